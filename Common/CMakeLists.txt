@@ -1,0 +1,3 @@
+vtk_module_add_module(ConformalMeshing::Common
+  NOWRAP_CLASSES cmMeshConversion)
+vtk_module_link(ConformalMeshing::Common PUBLIC ConformalMeshing::Core)

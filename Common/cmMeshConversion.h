@@ -1,0 +1,35 @@
+// Conversion between VTK data and the math core's SurfaceMesh, and small helpers for the filters' field data.
+// Every filter converts vtkPolyData -> SurfaceMesh once, runs the core, and writes arrays with these helpers.
+#pragma once
+
+#include "SurfaceMesh.h"
+#include "cmCommonModule.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+class vtkPolyData;
+class vtkFieldData;
+
+namespace cm
+{
+
+/// Copies the points and the polygons of `input` into `mesh`. Fails (false, with `error` set) on an empty or
+/// missing input, on triangle strips (run vtkTriangleFilter) and on vertices or lines mixed with polygons.
+CMCOMMON_EXPORT bool FromPolyData(vtkPolyData* input, SurfaceMesh& mesh, std::string& error);
+
+/// A vtkPolyData with the mesh's points and polygons.
+CMCOMMON_EXPORT vtkSmartPointer<vtkPolyData> ToPolyData(const SurfaceMesh& mesh);
+
+/// Field-data helpers: one array per global result, complex values as 2 components (re, im).
+CMCOMMON_EXPORT void SetFieldValue(vtkFieldData* fd, const char* name, double value);
+CMCOMMON_EXPORT void SetFieldValue(vtkFieldData* fd, const char* name, int value);
+CMCOMMON_EXPORT void SetFieldString(vtkFieldData* fd, const char* name, const std::string& value);
+/// `values` has tuples × components entries, row-major.
+CMCOMMON_EXPORT void SetFieldArray(
+  vtkFieldData* fd, const char* name, int components, const std::vector<double>& values);
+
+} // namespace cm

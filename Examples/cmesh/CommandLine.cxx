@@ -1,0 +1,126 @@
+#include "CommandLine.h"
+
+#include <iostream>
+
+namespace cmesh
+{
+
+std::string Arguments::Get(const std::string& name, const std::string& fallback) const
+{
+  const auto it = this->Values.find(name);
+  return it == this->Values.end() ? fallback : it->second;
+}
+
+double Arguments::GetDouble(const std::string& name, double fallback) const
+{
+  const auto it = this->Values.find(name);
+  if (it == this->Values.end())
+  {
+    return fallback;
+  }
+  try
+  {
+    size_t used = 0;
+    const double value = std::stod(it->second, &used);
+    if (used == it->second.size())
+    {
+      return value;
+    }
+  }
+  catch (const std::exception&)
+  {
+  }
+  throw BadInput(name + " expects a number, got '" + it->second + "'");
+}
+
+int Arguments::GetInt(const std::string& name, int fallback) const
+{
+  const auto it = this->Values.find(name);
+  if (it == this->Values.end())
+  {
+    return fallback;
+  }
+  try
+  {
+    size_t used = 0;
+    const int value = std::stoi(it->second, &used);
+    if (used == it->second.size())
+    {
+      return value;
+    }
+  }
+  catch (const std::exception&)
+  {
+  }
+  throw BadInput(name + " expects an integer, got '" + it->second + "'");
+}
+
+std::map<std::string, Command>& Commands()
+{
+  static std::map<std::string, Command> commands;
+  return commands;
+}
+
+CommandRegistrar::CommandRegistrar(Command command)
+{
+  const std::string name = command.Name;
+  Commands()[name] = std::move(command);
+}
+
+Arguments ParseArguments(const Command& command, int argc, char* argv[], int first)
+{
+  Arguments args;
+  for (int i = first; i < argc; ++i)
+  {
+    const std::string word = argv[i];
+    if (word.size() > 1 && word[0] == '-' && !(word.size() > 1 && (std::isdigit(word[1]) || word[1] == '.')))
+    {
+      std::string name = word, value;
+      const size_t eq = word.find('=');
+      const bool inlineValue = word.rfind("--", 0) == 0 && eq != std::string::npos;
+      if (inlineValue)
+      {
+        name = word.substr(0, eq);
+        value = word.substr(eq + 1);
+      }
+      if (command.ValueOptions.count(name))
+      {
+        if (!inlineValue)
+        {
+          if (i + 1 >= argc)
+          {
+            throw BadInput("option " + name + " needs a value (see cmesh " + command.Name + " --help)");
+          }
+          value = argv[++i];
+        }
+        args.Values[name] = value;
+      }
+      else if (command.FlagOptions.count(name) && !inlineValue)
+      {
+        args.Flags.insert(name);
+      }
+      else
+      {
+        throw BadInput("unknown option " + word + " for cmesh " + command.Name + " (see cmesh " + command.Name +
+          " --help)");
+      }
+    }
+    else
+    {
+      args.Positional.push_back(word);
+    }
+  }
+  return args;
+}
+
+double MillisecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void PrintJson(const Json& object)
+{
+  std::cout << object.dump(2) << std::endl;
+}
+
+} // namespace cmesh

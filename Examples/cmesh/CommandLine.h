@@ -1,0 +1,74 @@
+// Shared machinery of the `cmesh` tool: command registry, option parsing, exit codes, JSON output.
+// Each command lives in its own Command<Name>.cxx and registers itself with a static CommandRegistrar.
+#pragma once
+
+#include <vtk_nlohmannjson.h>
+#include VTK_NLOHMANN_JSON(json.hpp)
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cmesh
+{
+
+using Json = nlohmann::json;
+
+/// Exit codes: 0 success, 1 internal error, 2 bad input (message on stderr).
+enum ExitCode
+{
+  ExitOk = 0,
+  ExitInternalError = 1,
+  ExitBadInput = 2,
+};
+
+/// Thrown for problems with the user's input or arguments; main() prints it and exits with 2.
+struct BadInput : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// Parsed arguments: positional ones in order, `--name value` options and `--flag` switches.
+struct Arguments
+{
+  std::vector<std::string> Positional;
+  std::map<std::string, std::string> Values;
+  std::set<std::string> Flags;
+
+  bool Has(const std::string& name) const { return this->Flags.count(name) || this->Values.count(name); }
+  std::string Get(const std::string& name, const std::string& fallback = "") const;
+  double GetDouble(const std::string& name, double fallback) const;
+  int GetInt(const std::string& name, int fallback) const;
+};
+
+struct Command
+{
+  std::string Name;
+  std::string Summary;
+  std::string Usage;                    // full help text shown by `cmesh NAME --help`
+  std::set<std::string> ValueOptions;   // options that take a value, e.g. "-o", "--size"
+  std::set<std::string> FlagOptions;    // switches, e.g. "--json"
+  std::function<int(const Arguments&)> Run;
+};
+
+std::map<std::string, Command>& Commands();
+
+struct CommandRegistrar
+{
+  explicit CommandRegistrar(Command command);
+};
+
+/// Parses argv[first..] against the command's options; throws BadInput on unknown options or missing values.
+Arguments ParseArguments(const Command& command, int argc, char* argv[], int first);
+
+/// Milliseconds elapsed since `start`.
+double MillisecondsSince(std::chrono::steady_clock::time_point start);
+
+/// Prints exactly one JSON object on stdout.
+void PrintJson(const Json& object);
+
+} // namespace cmesh

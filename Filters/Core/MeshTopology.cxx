@@ -1,0 +1,235 @@
+#include "MeshTopology.h"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace cm
+{
+
+UnionFind::UnionFind(int n)
+  : Parent(n)
+{
+  std::iota(this->Parent.begin(), this->Parent.end(), 0);
+}
+
+int UnionFind::Find(int i)
+{
+  while (this->Parent[i] != i)
+  {
+    this->Parent[i] = this->Parent[this->Parent[i]];
+    i = this->Parent[i];
+  }
+  return i;
+}
+
+bool UnionFind::Union(int a, int b)
+{
+  a = this->Find(a);
+  b = this->Find(b);
+  if (a == b)
+  {
+    return false;
+  }
+  // Smaller root wins so that results do not depend on union order.
+  if (a < b)
+  {
+    this->Parent[b] = a;
+  }
+  else
+  {
+    this->Parent[a] = b;
+  }
+  return true;
+}
+
+MeshTopology::MeshTopology(int numberOfVertices, const FaceList& faces)
+  : NumVertices(numberOfVertices)
+  , Faces(faces)
+{
+  const int numFaces = faces.Size();
+  const int numSides = static_cast<int>(faces.Indices.size());
+  for (int v : faces.Indices)
+  {
+    if (v < 0 || v >= numberOfVertices)
+    {
+      throw std::invalid_argument("face vertex id " + std::to_string(v) + " is out of range");
+    }
+  }
+
+  // Sort all face sides by their (low, high) vertex pair: edges get ids in lexicographic order, deterministically.
+  std::vector<std::tuple<int, int, int>> keyed(numSides);
+  for (int f = 0; f < numFaces; ++f)
+  {
+    const int n = faces.Degree(f);
+    for (int c = 0; c < n; ++c)
+    {
+      const int u = faces.Vertex(f, c);
+      const int v = faces.Vertex(f, (c + 1) % n);
+      keyed[faces.Offsets[f] + c] = { std::min(u, v), std::max(u, v), faces.Offsets[f] + c };
+    }
+  }
+  std::sort(keyed.begin(), keyed.end());
+
+  this->FaceEdges.assign(numSides, -1);
+  this->FaceEdgeSigns.assign(numSides, 0);
+  this->Sides.reserve(numSides);
+  this->SideOffsets.push_back(0);
+  // Map a flat side index back to its face: faces are contiguous in Indices.
+  std::vector<int> sideFace(numSides);
+  for (int f = 0; f < numFaces; ++f)
+  {
+    for (int s = faces.Offsets[f]; s < faces.Offsets[f + 1]; ++s)
+    {
+      sideFace[s] = f;
+    }
+  }
+  for (int i = 0; i < numSides; ++i)
+  {
+    const auto [lo, hi, side] = keyed[i];
+    if (i == 0 || lo != std::get<0>(keyed[i - 1]) || hi != std::get<1>(keyed[i - 1]))
+    {
+      if (i > 0)
+      {
+        this->SideOffsets.push_back(static_cast<int>(this->Sides.size()));
+      }
+      this->Edges.push_back({ lo, hi });
+    }
+    const int e = static_cast<int>(this->Edges.size()) - 1;
+    const int f = sideFace[side];
+    const int corner = side - faces.Offsets[f];
+    const bool forward = faces.Indices[side] == lo;
+    this->FaceEdges[side] = e;
+    this->FaceEdgeSigns[side] = forward ? 1 : -1;
+    this->Sides.push_back({ f, corner, forward });
+  }
+  this->SideOffsets.push_back(static_cast<int>(this->Sides.size()));
+
+  const int numEdges = this->NumberOfEdges();
+  this->Left.assign(numEdges, -1);
+  this->Right.assign(numEdges, -1);
+  for (int e = 0; e < numEdges; ++e)
+  {
+    for (int i = 0; i < this->NumberOfEdgeSides(e); ++i)
+    {
+      const EdgeSide& s = this->GetEdgeSide(e, i);
+      int& slot = s.Forward ? this->Left[e] : this->Right[e];
+      if (slot < 0)
+      {
+        slot = s.Face;
+      }
+    }
+  }
+
+  // Vertex → incident edges (CSR).
+  this->VertexEdgeOffsets.assign(numberOfVertices + 1, 0);
+  for (const auto& ev : this->Edges)
+  {
+    ++this->VertexEdgeOffsets[ev[0] + 1];
+    ++this->VertexEdgeOffsets[ev[1] + 1];
+  }
+  std::partial_sum(
+    this->VertexEdgeOffsets.begin(), this->VertexEdgeOffsets.end(), this->VertexEdgeOffsets.begin());
+  this->VertexEdgeList.resize(2 * numEdges);
+  std::vector<int> fill(this->VertexEdgeOffsets.begin(), this->VertexEdgeOffsets.end() - 1);
+  for (int e = 0; e < numEdges; ++e)
+  {
+    this->VertexEdgeList[fill[this->Edges[e][0]]++] = e;
+    this->VertexEdgeList[fill[this->Edges[e][1]]++] = e;
+  }
+  this->NumUsedVertices = 0;
+  for (int v = 0; v < numberOfVertices; ++v)
+  {
+    this->NumUsedVertices += this->IsVertexUsed(v) ? 1 : 0;
+  }
+
+  // Components of faces through shared edges.
+  UnionFind components(numFaces);
+  for (int e = 0; e < numEdges; ++e)
+  {
+    for (int i = 1; i < this->NumberOfEdgeSides(e); ++i)
+    {
+      components.Union(this->GetEdgeSide(e, 0).Face, this->GetEdgeSide(e, i).Face);
+    }
+  }
+  this->FaceComponents.assign(numFaces, -1);
+  std::vector<int> label(numFaces, -1);
+  for (int f = 0; f < numFaces; ++f)
+  {
+    const int root = components.Find(f);
+    if (label[root] < 0)
+    {
+      label[root] = this->NumComponents++;
+    }
+    this->FaceComponents[f] = label[root];
+  }
+
+  // Boundary loops: from each boundary side u→v continue with the boundary side leaving v.
+  std::vector<int> nextBoundarySide(numberOfVertices, -1);
+  std::vector<int> boundarySides;
+  for (int e = 0; e < numEdges; ++e)
+  {
+    if (this->IsBoundaryEdge(e))
+    {
+      const EdgeSide& s = this->GetEdgeSide(e, 0);
+      const int from = s.Forward ? this->Edges[e][0] : this->Edges[e][1];
+      if (nextBoundarySide[from] < 0)
+      {
+        nextBoundarySide[from] = e;
+      }
+      boundarySides.push_back(e);
+    }
+  }
+  std::vector<char> visited(numEdges, 0);
+  for (int start : boundarySides)
+  {
+    if (visited[start])
+    {
+      continue;
+    }
+    std::vector<int> loop;
+    int e = start;
+    while (e >= 0 && !visited[e])
+    {
+      visited[e] = 1;
+      const EdgeSide& s = this->GetEdgeSide(e, 0);
+      const int from = s.Forward ? this->Edges[e][0] : this->Edges[e][1];
+      const int to = s.Forward ? this->Edges[e][1] : this->Edges[e][0];
+      loop.push_back(from);
+      e = nextBoundarySide[to];
+    }
+    this->Loops.push_back(std::move(loop));
+  }
+}
+
+int MeshTopology::FindEdge(int u, int v) const
+{
+  if (u < 0 || v < 0 || u >= this->NumVertices || v >= this->NumVertices)
+  {
+    return -1;
+  }
+  for (int i = 0; i < this->VertexDegree(u); ++i)
+  {
+    const int e = this->VertexEdge(u, i);
+    const auto& ev = this->Edges[e];
+    if ((ev[0] == u && ev[1] == v) || (ev[0] == v && ev[1] == u))
+    {
+      return e;
+    }
+  }
+  return -1;
+}
+
+int MeshTopology::EulerCharacteristic() const
+{
+  return this->NumUsedVertices - this->NumberOfEdges() + this->NumberOfFaces();
+}
+
+int MeshTopology::Genus() const
+{
+  return (2 - this->EulerCharacteristic() - static_cast<int>(this->Loops.size())) / 2;
+}
+
+} // namespace cm
