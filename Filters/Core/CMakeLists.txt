@@ -2,6 +2,8 @@
 add_library(ConformalMeshingCore STATIC
   MeshTopology.cxx
   MeshValidation.cxx
+  CotanOperators.cxx
+  HomologyBasis.cxx
 )
 add_library(ConformalMeshing::Core ALIAS ConformalMeshingCore)
 target_include_directories(ConformalMeshingCore PUBLIC

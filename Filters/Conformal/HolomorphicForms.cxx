@@ -1,0 +1,294 @@
+#include "HolomorphicForms.h"
+
+#include "CotanOperators.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SparseCholesky>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace cm
+{
+
+namespace
+{
+
+double Since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+std::complex<double> ReduceToFundamentalDomain(std::complex<double> tau)
+{
+  for (int iteration = 0; iteration < 1000; ++iteration)
+  {
+    tau -= std::round(tau.real());
+    if (std::norm(tau) < 1.0 - 1e-14)
+    {
+      tau = -1.0 / tau;
+    }
+    else
+    {
+      break;
+    }
+  }
+  return tau;
+}
+
+std::vector<Zero> ZerosOfForm(const MeshTopology& topology, const Eigen::VectorXd& form)
+{
+  const FaceList& faces = topology.GetFaces();
+  auto sign = [&](int f, int corner, bool outgoing) {
+    // Sign of α along the side (corner → corner+1), seen from its start (outgoing) or its end vertex.
+    const int e = topology.FaceEdge(f, corner);
+    const auto& ev = topology.EdgeVertices(e);
+    double value = form[e];
+    if (value == 0.0)
+    {
+      value = 1.0; // tie: increasing along low → high vertex id
+    }
+    const bool lowToHigh = topology.FaceEdgeSign(f, corner) > 0;
+    const bool fromStart = outgoing ? lowToHigh : !lowToHigh;
+    (void)ev;
+    return (value > 0) == fromStart ? 1 : -1;
+  };
+  std::vector<int> changes(topology.NumberOfVertices(), 0);
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    const int n = faces.Degree(f);
+    for (int c = 0; c < n; ++c)
+    {
+      // Corner c: edges c → c+1 (outgoing from vertex c) and c−1 → c (incoming, reversed to outgoing).
+      const int prev = (c + n - 1) % n;
+      if (sign(f, c, true) != sign(f, prev, false))
+      {
+        ++changes[faces.Vertex(f, c)];
+      }
+    }
+  }
+  std::vector<Zero> zeros;
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    if (topology.IsVertexUsed(v) && changes[v] != 2)
+    {
+      zeros.push_back({ v, changes[v] / 2 - 1 });
+    }
+  }
+  return zeros;
+}
+
+bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const HolomorphicFormsOptions& options,
+  HolomorphicForms& result, std::string& error)
+{
+  result = HolomorphicForms();
+  auto clock = std::chrono::steady_clock::now();
+  const MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  const int genus = topology.Genus();
+  result.Genus = genus;
+  if (genus < 1)
+  {
+    error = "surface has genus 0: a sphere carries no holomorphic 1-forms";
+    return false;
+  }
+  const int n = 2 * genus;
+  result.Generators = TreeCotreeGenerators(topology, mesh.Points);
+  const HomologyGenerators& generators = result.Generators;
+  if (static_cast<int>(generators.GeneratorEdges.size()) != n)
+  {
+    error = "tree-cotree found " + std::to_string(generators.GeneratorEdges.size()) + " generators, expected " +
+      std::to_string(n);
+    return false;
+  }
+  const Eigen::MatrixXd theta = DualCohomologyBasis(topology, generators);
+  const Eigen::MatrixXi intersection = IntersectionMatrix(topology, theta);
+  // The cup product is exact on integral cochains: use it as the wedge matrix of the harmonic forms too (they
+  // differ from θ by exact forms, which do not change ∫ α ∧ β).
+  const Eigen::MatrixXd wedge = WedgeMatrix(topology, theta).array().round().matrix();
+
+  // Canonical cycles: given, or the symplectic reduction of the generators.
+  std::vector<std::vector<int>> cycles = options.CanonicalCycles;
+  if (cycles.empty())
+  {
+    const Eigen::MatrixXi basis = SymplecticBasis(intersection);
+    for (int i = 0; i < n; ++i)
+    {
+      cycles.push_back(CombinedClosedWalk(topology, generators, basis.row(i).transpose()));
+    }
+  }
+  if (static_cast<int>(cycles.size()) != n)
+  {
+    error = "expected " + std::to_string(n) + " canonical cycles (" + std::to_string(genus) + " a and " +
+      std::to_string(genus) + " b) for genus " + std::to_string(genus) + ", got " + std::to_string(cycles.size());
+    return false;
+  }
+  std::vector<Chain> chains(n);
+  Eigen::MatrixXi inGenerators(n, n);
+  for (int i = 0; i < n; ++i)
+  {
+    std::string why;
+    if (!ChainOfClosedWalk(topology, cycles[i], chains[i], why))
+    {
+      error = std::string("cycle ") + (i < genus ? "a" : "b") + std::to_string(i % genus + 1) + ": " + why;
+      return false;
+    }
+    inGenerators.row(i) = Periods(chains[i], theta).array().round().cast<int>().matrix().transpose();
+  }
+  Eigen::MatrixXi j = Eigen::MatrixXi::Zero(n, n);
+  j.topRightCorner(genus, genus).setIdentity();
+  j.bottomLeftCorner(genus, genus) = -Eigen::MatrixXi::Identity(genus, genus);
+  const Eigen::MatrixXi cycleIntersection = inGenerators * intersection * inGenerators.transpose();
+  if (cycleIntersection != j)
+  {
+    std::ostringstream text;
+    text << cycleIntersection.format(Eigen::IOFormat(0, Eigen::DontAlignCols, " ", "; ", "", "", "[", "]"));
+    error = "the given cycles are not a canonical homology basis: their intersection matrix is " + text.str() +
+      ", expected a_i.b_j = delta_ij and a_i.a_j = b_i.b_j = 0";
+    return false;
+  }
+  result.ACycles.assign(cycles.begin(), cycles.begin() + genus);
+  result.BCycles.assign(cycles.begin() + genus, cycles.end());
+
+  // Harmonic projection on the used vertices, pinning the first one (the closed-surface Laplacian is singular).
+  const Eigen::VectorXd weights = CotanWeights(topology, mesh.Points);
+  std::vector<int> unknown(topology.NumberOfVertices(), -1);
+  int pinned = -1, numUnknowns = 0;
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    if (topology.IsVertexUsed(v))
+    {
+      if (pinned < 0)
+      {
+        pinned = v;
+      }
+      else
+      {
+        unknown[v] = numUnknowns++;
+      }
+    }
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(4 * topology.NumberOfEdges());
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    const int a = unknown[topology.EdgeVertices(e)[0]], b = unknown[topology.EdgeVertices(e)[1]];
+    const double w = weights[e];
+    if (a >= 0)
+    {
+      entries.emplace_back(a, a, w);
+    }
+    if (b >= 0)
+    {
+      entries.emplace_back(b, b, w);
+    }
+    if (a >= 0 && b >= 0)
+    {
+      entries.emplace_back(a, b, -w);
+      entries.emplace_back(b, a, -w);
+    }
+  }
+  Eigen::SparseMatrix<double> laplacian(numUnknowns, numUnknowns);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  result.TopologyMs = Since(clock);
+
+  clock = std::chrono::steady_clock::now();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
+  if (solver.info() != Eigen::Success)
+  {
+    error = "the cotan Laplacian could not be factored (degenerate geometry?)";
+    return false;
+  }
+  result.FactorizationMs = Since(clock);
+
+  clock = std::chrono::steady_clock::now();
+  const Eigen::MatrixXd divergence = CotanCodifferential(topology, weights, theta);
+  Eigen::MatrixXd rhs(numUnknowns, n);
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      rhs.row(unknown[v]) = -divergence.row(v);
+    }
+  }
+  const Eigen::MatrixXd potentials = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !potentials.allFinite())
+  {
+    error = "solving for the harmonic forms failed";
+    return false;
+  }
+  auto potential = [&](int v, int k) { return unknown[v] >= 0 ? potentials(unknown[v], k) : 0.0; };
+  Eigen::MatrixXd& h = result.Harmonic;
+  h = theta;
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    const auto& ev = topology.EdgeVertices(e);
+    for (int k = 0; k < n; ++k)
+    {
+      h(e, k) += potential(ev[1], k) - potential(ev[0], k);
+    }
+  }
+
+  // Invariants of harmonic forms: closed on faces, co-closed at vertices.
+  {
+    const double scale = h.cwiseAbs().maxCoeff();
+    result.ClosednessError = MaxFaceCirculation(topology, h).maxCoeff() / scale;
+    const Eigen::MatrixXd codifferential = CotanCodifferential(topology, weights, h);
+    Eigen::MatrixXd flux = Eigen::MatrixXd::Zero(topology.NumberOfVertices(), n);
+    for (int e = 0; e < topology.NumberOfEdges(); ++e)
+    {
+      const auto& ev = topology.EdgeVertices(e);
+      const Eigen::RowVectorXd magnitude = (std::abs(weights[e]) * h.row(e)).cwiseAbs();
+      flux.row(ev[0]) += magnitude;
+      flux.row(ev[1]) += magnitude;
+    }
+    result.CoclosednessError = codifferential.cwiseAbs().maxCoeff() / flux.maxCoeff();
+  }
+
+  // Conjugates: G = W Λᵀ with G_ij = ⟨h_i, h_j⟩ (cotan inner product) and W_ij = ∫ h_i ∧ h_j.
+  const Eigen::MatrixXd gram = h.transpose() * weights.asDiagonal() * h;
+  const Eigen::MatrixXd lambdaT = wedge.fullPivLu().solve(gram);
+  result.Conjugate = h * lambdaT;
+
+  // Normalise: ζ_i = Σ_k X_ki (h_k + i *h_k) with ∮_{a_j} ζ_i = δ_ij (a real 2g × 2g system).
+  Eigen::MatrixXd periodsH(n, n); // row c: ∮_{cycle c} h_k
+  for (int c = 0; c < n; ++c)
+  {
+    periodsH.row(c) = Periods(chains[c], h).transpose();
+  }
+  const Eigen::MatrixXd periodsConj = periodsH * lambdaT;
+  Eigen::MatrixXd system(n, n);
+  system << periodsH.topRows(genus), periodsConj.topRows(genus);
+  Eigen::MatrixXd target = Eigen::MatrixXd::Zero(n, genus);
+  target.topRows(genus).setIdentity();
+  const Eigen::MatrixXd x = system.fullPivLu().solve(target);
+  result.HolomorphicReal = h * x;
+  result.HolomorphicImag = result.Conjugate * x;
+  const std::complex<double> i(0.0, 1.0);
+  const Eigen::MatrixXcd aPeriods =
+    (periodsH.topRows(genus) * x).cast<std::complex<double>>() + i * (periodsConj.topRows(genus) * x);
+  const Eigen::MatrixXcd bPeriods =
+    (periodsH.bottomRows(genus) * x).cast<std::complex<double>>() + i * (periodsConj.bottomRows(genus) * x);
+  result.PeriodsA = aPeriods.transpose(); // (i, j) = ∮_{a_j} ζ_i
+  result.PeriodsB = bPeriods.transpose();
+
+  const Eigen::MatrixXcd& omega = result.PeriodsB;
+  result.SymmetryError = (omega - omega.transpose()).cwiseAbs().maxCoeff() / omega.cwiseAbs().maxCoeff();
+  const Eigen::MatrixXd imag = 0.5 * (omega.imag() + omega.imag().transpose());
+  result.ImagMinEigenvalue = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(imag).eigenvalues().minCoeff();
+  if (genus == 1)
+  {
+    result.Tau = ReduceToFundamentalDomain(omega(0, 0));
+  }
+  for (int k = 0; k < genus; ++k)
+  {
+    result.Zeros.push_back(ZerosOfForm(topology, result.HolomorphicReal.col(k)));
+  }
+  result.SolveMs = Since(clock);
+  return true;
+}
+
+} // namespace cm

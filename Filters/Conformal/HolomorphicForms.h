@@ -1,0 +1,74 @@
+// Holomorphic 1-forms of a closed triangle surface (Gu–Yau; DESIGN.md §4.2–4.3): harmonic forms by projecting
+// the tree-cotree cohomology basis, their conjugates by the wedge/inner-product pairing, the holomorphic basis
+// normalised on the canonical a-cycles, the Riemann matrix and the zeros. Pure C++ (Eigen), no VTK.
+#pragma once
+
+#include "HomologyBasis.h"
+#include "MeshTopology.h"
+#include "SurfaceMesh.h"
+
+#include <Eigen/Core>
+
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace cm
+{
+
+struct HolomorphicFormsOptions
+{
+  /// Canonical cycles to use (a_1..a_g then b_1..b_g, closed vertex walks with a_i·b_j = δ_ij); empty: compute
+  /// them (tree-cotree generators reduced to a symplectic basis).
+  std::vector<std::vector<int>> CanonicalCycles;
+};
+
+struct Zero
+{
+  int Vertex;
+  int Order;
+};
+
+struct HolomorphicForms
+{
+  int Genus = 0;
+  HomologyGenerators Generators;
+  /// Canonical basis as closed vertex walks: a_1..a_g, b_1..b_g.
+  std::vector<std::vector<int>> ACycles, BCycles;
+  /// E × 2g harmonic 1-forms h_k (h_k = θ_k + d f_k, θ_k the cochains dual to the generator loops) and their
+  /// conjugates *h_k = Σ_j Λ_kj h_j.
+  Eigen::MatrixXd Harmonic, Conjugate;
+  /// E × g real and imaginary parts of the normalised holomorphic basis ζ_i (∮_{a_j} ζ_i = δ_ij).
+  Eigen::MatrixXd HolomorphicReal, HolomorphicImag;
+  /// (i, j) = ∮_{a_j} ζ_i and ∮_{b_j} ζ_i; the Riemann matrix Ω is PeriodsB.
+  Eigen::MatrixXcd PeriodsA, PeriodsB;
+  /// Genus 1: τ = Ω_11 reduced to the fundamental domain |Re τ| ≤ ½, |τ| ≥ 1.
+  std::complex<double> Tau{ 0.0, 0.0 };
+  /// max |Ω − Ωᵀ| / max |Ω|, and the smallest eigenvalue of Im Ω (positive by Riemann's relations).
+  double SymmetryError = 0.0;
+  double ImagMinEigenvalue = 0.0;
+  /// Worst face circulation / worst |h(e)| (closedness) and worst |δh| / worst Σ|w h| at a vertex
+  /// (co-closedness), over all harmonic forms.
+  double ClosednessError = 0.0;
+  double CoclosednessError = 0.0;
+  /// Zeros of each ζ_i: vertices with non-zero index, order = (sign changes of Re ζ_i around the vertex)/2 − 1.
+  std::vector<std::vector<Zero>> Zeros;
+  /// Milliseconds: topology (tree-cotree, cohomology, cotan weights), factorization, solve (harmonic
+  /// projection, conjugates, normalisation, zeros).
+  double TopologyMs = 0.0, FactorizationMs = 0.0, SolveMs = 0.0;
+};
+
+/// Computes the holomorphic forms of a closed, connected, oriented manifold triangle mesh of genus ≥ 1 that passed
+/// ValidateSurface. Returns false with `error` set when the given cycles are not a canonical basis, or on a
+/// numerical failure.
+bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const HolomorphicFormsOptions& options,
+  HolomorphicForms& result, std::string& error);
+
+/// τ reduced to the fundamental domain of SL(2, Z): |Re τ| ≤ ½ and |τ| ≥ 1 (Im τ > 0 assumed).
+std::complex<double> ReduceToFundamentalDomain(std::complex<double> tau);
+
+/// Zeros of a real harmonic 1-form (edge cochain): vertices where the signs of α(v→w) change more than twice
+/// around v. Exact ties are broken by vertex id, so the orders always sum to −χ.
+std::vector<Zero> ZerosOfForm(const MeshTopology& topology, const Eigen::VectorXd& form);
+
+} // namespace cm

@@ -1,0 +1,283 @@
+#include "vtkHolomorphicOneForm.h"
+
+#include "CotanOperators.h"
+#include "HolomorphicForms.h"
+#include "MeshValidation.h"
+#include "cmMeshConversion.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTrivialProducer.h>
+
+#include <map>
+
+vtkStandardNewMacro(vtkHolomorphicOneForm);
+
+vtkHolomorphicOneForm::vtkHolomorphicOneForm()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkHolomorphicOneForm::~vtkHolomorphicOneForm() = default;
+
+void vtkHolomorphicOneForm::SetCyclesData(vtkPolyData* cycles)
+{
+  this->SetInputData(1, cycles);
+}
+
+int vtkHolomorphicOneForm::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+namespace
+{
+
+// Reads canonical cycles from closed polylines with VertexId / CycleKind / CycleIndex arrays.
+bool ReadCycles(vtkPolyData* cycles, int numberOfPoints, std::vector<std::vector<int>>& out, std::string& error)
+{
+  vtkDataArray* vertexIds = cycles->GetPointData()->GetArray("VertexId");
+  vtkDataArray* kinds = cycles->GetCellData()->GetArray("CycleKind");
+  vtkDataArray* indices = cycles->GetCellData()->GetArray("CycleIndex");
+  if (!vertexIds || !kinds || !indices)
+  {
+    error = "the cycles input needs point array VertexId and cell arrays CycleKind and CycleIndex (as written "
+            "by output 1 of vtkHolomorphicOneForm)";
+    return false;
+  }
+  std::map<std::pair<int, int>, std::vector<int>> byKey;
+  vtkCellArray* lines = cycles->GetLines();
+  vtkNew<vtkIdList> ids;
+  lines->InitTraversal();
+  for (vtkIdType cell = 0; lines->GetNextCell(ids); ++cell)
+  {
+    const vtkIdType cellId = cycles->GetNumberOfVerts() + cell;
+    const int kind = static_cast<int>(kinds->GetComponent(cellId, 0));
+    const int index = static_cast<int>(indices->GetComponent(cellId, 0));
+    std::vector<int> walk;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      const int v = static_cast<int>(vertexIds->GetComponent(ids->GetId(k), 0));
+      if (v < 0 || v >= numberOfPoints)
+      {
+        error = "cycle polyline " + std::to_string(cell) + " refers to vertex " + std::to_string(v) +
+          ", outside the surface's " + std::to_string(numberOfPoints) + " points";
+        return false;
+      }
+      walk.push_back(v);
+    }
+    if (walk.size() > 1 && walk.front() == walk.back())
+    {
+      walk.pop_back();
+    }
+    if (kind != 0 && kind != 1)
+    {
+      error = "cycle polyline " + std::to_string(cell) + " has CycleKind " + std::to_string(kind) +
+        " (0 = a, 1 = b)";
+      return false;
+    }
+    byKey[{ kind, index }] = walk;
+  }
+  const int g = static_cast<int>(byKey.size()) / 2;
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    for (int i = 0; i < g; ++i)
+    {
+      const auto it = byKey.find({ kind, i });
+      if (it == byKey.end())
+      {
+        error = std::string("the cycles input lacks cycle ") + (kind == 0 ? "a" : "b") + std::to_string(i + 1);
+        return false;
+      }
+      out.push_back(it->second);
+    }
+  }
+  return true;
+}
+
+std::vector<double> ComplexRowMajor(const Eigen::MatrixXcd& m)
+{
+  std::vector<double> values;
+  for (int r = 0; r < m.rows(); ++r)
+  {
+    for (int c = 0; c < m.cols(); ++c)
+    {
+      values.push_back(m(r, c).real());
+      values.push_back(m(r, c).imag());
+    }
+  }
+  return values;
+}
+
+} // namespace
+
+int vtkHolomorphicOneForm::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* cyclesInput = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* cyclesOutput = vtkPolyData::GetData(outputVector, 1);
+  this->Genus = -1;
+  this->Result.reset();
+
+  cm::SurfaceMesh mesh;
+  std::string error;
+  if (!cm::FromPolyData(input, mesh, error))
+  {
+    vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
+    return 0;
+  }
+  const cm::ValidationReport report = cm::ValidateSurface(mesh);
+  if (report.HasErrors())
+  {
+    vtkErrorMacro(<< "vtkHolomorphicOneForm: invalid input surface: " << report.ErrorMessage());
+    return 0;
+  }
+  for (const cm::MeshProblem& warning : report.Problems)
+  {
+    vtkWarningMacro(<< warning.Message);
+  }
+  this->UpdateProgress(0.1);
+
+  cm::HolomorphicFormsOptions options;
+  if (cyclesInput && cyclesInput->GetNumberOfCells() > 0)
+  {
+    if (!ReadCycles(cyclesInput, mesh.NumberOfPoints(), options.CanonicalCycles, error))
+    {
+      vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
+      return 0;
+    }
+  }
+  auto result = std::make_unique<cm::HolomorphicForms>();
+  if (!cm::ComputeHolomorphicForms(mesh, options, *result, error))
+  {
+    vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
+    return 0;
+  }
+  const int g = result->Genus;
+  if (this->SelectedForm >= g)
+  {
+    vtkErrorMacro(<< "vtkHolomorphicOneForm: SelectedForm " << this->SelectedForm << " is out of range: genus "
+                  << g << " has forms 0.." << g - 1);
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+
+  output->ShallowCopy(input);
+  const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  const int numFaces = mesh.NumberOfFaces();
+  vtkNew<vtkDoubleArray> real, imag;
+  real->SetName("HolomorphicFormReal");
+  imag->SetName("HolomorphicFormImag");
+  real->SetNumberOfComponents(3);
+  imag->SetNumberOfComponents(3);
+  real->SetNumberOfTuples(numFaces);
+  imag->SetNumberOfTuples(numFaces);
+  const Eigen::VectorXd re = result->HolomorphicReal.col(this->SelectedForm);
+  const Eigen::VectorXd im = result->HolomorphicImag.col(this->SelectedForm);
+  for (int f = 0; f < numFaces; ++f)
+  {
+    const Eigen::Vector3d vr = cm::FaceVector(topology, mesh.Points, f, re);
+    const Eigen::Vector3d vi = cm::FaceVector(topology, mesh.Points, f, im);
+    real->SetTuple(f, vr.data());
+    imag->SetTuple(f, vi.data());
+  }
+  output->GetCellData()->AddArray(real);
+  output->GetCellData()->AddArray(imag);
+  vtkNew<vtkIntArray> zeroOrder;
+  zeroOrder->SetName("ZeroOrder");
+  zeroOrder->SetNumberOfTuples(mesh.NumberOfPoints());
+  zeroOrder->FillValue(0);
+  for (const cm::Zero& z : result->Zeros[this->SelectedForm])
+  {
+    zeroOrder->SetValue(z.Vertex, z.Order);
+  }
+  output->GetPointData()->AddArray(zeroOrder);
+
+  vtkFieldData* fd = output->GetFieldData();
+  cm::SetFieldValue(fd, "Genus", g);
+  cm::SetFieldArray(fd, "PeriodMatrixA", 2, ComplexRowMajor(result->PeriodsA));
+  cm::SetFieldArray(fd, "PeriodMatrixB", 2, ComplexRowMajor(result->PeriodsB));
+  cm::SetFieldArray(fd, "RiemannMatrix", 2, ComplexRowMajor(result->PeriodsB));
+  if (g == 1)
+  {
+    cm::SetFieldArray(fd, "Tau", 2, { result->Tau.real(), result->Tau.imag() });
+  }
+  cm::SetFieldValue(fd, "SymmetryError", result->SymmetryError);
+  cm::SetFieldValue(fd, "ImagMinEigenvalue", result->ImagMinEigenvalue);
+  cm::SetFieldValue(fd, "ClosednessError", result->ClosednessError);
+  cm::SetFieldValue(fd, "CoclosednessError", result->CoclosednessError);
+  vtkNew<vtkIntArray> zeros;
+  zeros->SetName("Zeros");
+  zeros->SetNumberOfComponents(3);
+  for (int k = 0; k < g; ++k)
+  {
+    for (const cm::Zero& z : result->Zeros[k])
+    {
+      const int tuple[3] = { k, z.Vertex, z.Order };
+      zeros->InsertNextTypedTuple(tuple);
+    }
+  }
+  fd->AddArray(zeros);
+
+  // Output 1: the canonical cycles as closed polylines.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> vertexIds, kinds, indices;
+  vertexIds->SetName("VertexId");
+  kinds->SetName("CycleKind");
+  indices->SetName("CycleIndex");
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    const auto& cycles = kind == 0 ? result->ACycles : result->BCycles;
+    for (int i = 0; i < g; ++i)
+    {
+      const std::vector<int>& walk = cycles[i];
+      lines->InsertNextCell(static_cast<vtkIdType>(walk.size() + 1));
+      const vtkIdType first = points->GetNumberOfPoints();
+      for (int v : walk)
+      {
+        lines->InsertCellPoint(points->InsertNextPoint(mesh.Points[v].data()));
+        vertexIds->InsertNextValue(v);
+      }
+      lines->InsertCellPoint(first);
+      kinds->InsertNextValue(kind);
+      indices->InsertNextValue(i);
+    }
+  }
+  cyclesOutput->SetPoints(points);
+  cyclesOutput->SetLines(lines);
+  cyclesOutput->GetPointData()->AddArray(vertexIds);
+  cyclesOutput->GetCellData()->AddArray(kinds);
+  cyclesOutput->GetCellData()->AddArray(indices);
+
+  this->Genus = g;
+  this->Result = std::move(result);
+  return 1;
+}
+
+void vtkHolomorphicOneForm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SelectedForm: " << this->SelectedForm << "\n";
+  os << indent << "Genus: " << this->Genus << "\n";
+}

@@ -1,0 +1,78 @@
+/**
+ * @class   vtkHolomorphicOneForm
+ * @brief   Holomorphic 1-form basis, Riemann (period) matrix and zeros of a closed surface of genus g ≥ 1.
+ *
+ * Input 0: a closed, connected, consistently oriented manifold triangle surface (either orientation).
+ * Optional input 1: canonical cycles to use instead of computing them, as closed polylines whose points carry a
+ * `VertexId` point array (input 0's point ids) and whose cells carry `CycleKind` (0 = a, 1 = b) and
+ * `CycleIndex` (0..g-1) — exactly what output 1 of this filter produces, so two meshes with the same
+ * connectivity can be compared in the same basis.
+ *
+ * Output 0: the input surface with cell arrays `HolomorphicFormReal` / `HolomorphicFormImag` (the selected form
+ * ζ's constant vectors per triangle: ζ = Re + i Im, Im ≈ n × Re), point array `ZeroOrder` (order of the selected
+ * form's zero at each vertex, 0 almost everywhere), and field data `Genus`, `PeriodMatrixA`, `PeriodMatrixB`,
+ * `RiemannMatrix` (complex g×g, row-major tuples of (re, im)), `Tau` (genus 1, reduced to the fundamental
+ * domain), `SymmetryError`, `ImagMinEigenvalue`, `ClosednessError`, `CoclosednessError`, and `Zeros`
+ * (tuples form, vertex, order for every form).
+ * Output 1: the canonical cycles a_1..a_g, b_1..b_g as closed polylines (cell data `CycleKind`, `CycleIndex`;
+ * point data `VertexId`).
+ *
+ * Errors (empty outputs, RequestData returns 0): open, non-manifold, non-orientable, degenerate or non-triangle
+ * input; more than one component; genus 0; given cycles that are not a canonical basis.
+ */
+#ifndef vtkHolomorphicOneForm_h
+#define vtkHolomorphicOneForm_h
+
+#include "cmFiltersConformalModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+#include <memory>
+
+namespace cm
+{
+struct HolomorphicForms;
+}
+
+class CMFILTERSCONFORMAL_EXPORT vtkHolomorphicOneForm : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkHolomorphicOneForm* New();
+  vtkTypeMacro(vtkHolomorphicOneForm, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Which normalised form ζ_i (0..g-1) to write per cell and whose zeros to mark per point. Default 0.
+  vtkSetClampMacro(SelectedForm, int, 0, VTK_INT_MAX);
+  vtkGetMacro(SelectedForm, int);
+  ///@}
+
+  /// Canonical cycles to use (the optional input 1), e.g. output 1 of another vtkHolomorphicOneForm.
+  void SetCyclesConnection(vtkAlgorithmOutput* cycles) { this->SetInputConnection(1, cycles); }
+  void SetCyclesData(vtkPolyData* cycles);
+
+  /// The genus found by the last successful update (or -1).
+  vtkGetMacro(Genus, int);
+
+#if !defined(__VTK_WRAP__)
+  /// Everything the last successful update computed (C++ only).
+  const cm::HolomorphicForms* GetResult() const { return this->Result.get(); }
+#endif
+
+protected:
+  vtkHolomorphicOneForm();
+  ~vtkHolomorphicOneForm() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SelectedForm = 0;
+  int Genus = -1;
+  std::unique_ptr<cm::HolomorphicForms> Result;
+
+private:
+  vtkHolomorphicOneForm(const vtkHolomorphicOneForm&) = delete;
+  void operator=(const vtkHolomorphicOneForm&) = delete;
+};
+
+#endif
