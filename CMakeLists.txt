@@ -15,6 +15,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
+option(BUILD_SHARED_LIBS "Build the VTK modules as shared libraries (needed for Python and ParaView)" ON)
 option(CM_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CM_BUILD_TESTING "Build the test suites" ON)
 option(CM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -45,6 +46,11 @@ add_subdirectory(Filters/Core)
 
 # The project's VTK modules.
 vtk_module_find_modules(cm_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+# Developer aid: folders (relative to the source tree) to leave out of this build, e.g. "IO;Testing/Cxx/IO".
+set(CM_SKIP_DIRS "" CACHE STRING "Source folders to leave out of the build (developer aid)")
+foreach (skip IN LISTS CM_SKIP_DIRS)
+  list(FILTER cm_module_files EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/${skip}/")
+endforeach ()
 vtk_module_scan(
   MODULE_FILES     ${cm_module_files}
   PROVIDES_MODULES cm_modules

@@ -250,7 +250,14 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const HolomorphicFormsOpti
 
   // Conjugates: G = W Λᵀ with G_ij = ⟨h_i, h_j⟩ (cotan inner product) and W_ij = ∫ h_i ∧ h_j.
   const Eigen::MatrixXd gram = h.transpose() * weights.asDiagonal() * h;
-  const Eigen::MatrixXd lambdaT = wedge.fullPivLu().solve(gram);
+  // Galerkin estimate Λ₁ᵀ = W⁻¹G; the L² projection of the rotated face gradients gives Λ₂ᵀ = −G⁻¹W = −Λ₁⁻ᵀ.
+  // The smooth star has *² = −1, so both agree in the limit; their mean is one Newton step of Λ ↦ ½(Λ − Λ⁻¹)
+  // towards the nearest complex structure and cancels the first-order error that breaks *² = −1.
+  Eigen::MatrixXd lambdaT = wedge.fullPivLu().solve(gram);
+  if (options.HodgeStar == HodgeStarEstimate::Symmetrized)
+  {
+    lambdaT = 0.5 * (lambdaT - gram.fullPivLu().solve(wedge));
+  }
   result.Conjugate = h * lambdaT;
 
   // Normalise: ζ_i = Σ_k X_ki (h_k + i *h_k) with ∮_{a_j} ζ_i = δ_ij (a real 2g × 2g system).

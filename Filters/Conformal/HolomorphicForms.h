@@ -16,8 +16,19 @@
 namespace cm
 {
 
+/// How the conjugate *h of a harmonic form is expressed in the harmonic basis, *h_i = Σ_j Λ_ij h_j.
+enum class HodgeStarEstimate
+{
+  /// Λᵀ = W⁻¹ G from G_ij = ⟨h_i, h_j⟩ (cotan inner product) = ∫ h_i ∧ *h_j and W_ij = ∫ h_i ∧ h_j.
+  Galerkin = 0,
+  /// Λᵀ = ½ (W⁻¹ G − G⁻¹ W): the mean of the Galerkin estimate and of the L² projection of the rotated
+  /// gradients (−G⁻¹ W). Cancels the first-order defect of *² = −1; much more accurate (see Documentation).
+  Symmetrized = 1,
+};
+
 struct HolomorphicFormsOptions
 {
+  HodgeStarEstimate HodgeStar = HodgeStarEstimate::Symmetrized;
   /// Canonical cycles to use (a_1..a_g then b_1..b_g, closed vertex walks with a_i·b_j = δ_ij); empty: compute
   /// them (tree-cotree generators reduced to a symplectic basis).
   std::vector<std::vector<int>> CanonicalCycles;

@@ -158,6 +158,7 @@ int vtkHolomorphicOneForm::RequestData(
   this->UpdateProgress(0.1);
 
   cm::HolomorphicFormsOptions options;
+  options.HodgeStar = static_cast<cm::HodgeStarEstimate>(this->HodgeStar);
   if (cyclesInput && cyclesInput->GetNumberOfCells() > 0)
   {
     if (!ReadCycles(cyclesInput, mesh.NumberOfPoints(), options.CanonicalCycles, error))
@@ -279,5 +280,6 @@ void vtkHolomorphicOneForm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SelectedForm: " << this->SelectedForm << "\n";
+  os << indent << "HodgeStar: " << (this->HodgeStar == GALERKIN ? "Galerkin" : "Symmetrized") << "\n";
   os << indent << "Genus: " << this->Genus << "\n";
 }

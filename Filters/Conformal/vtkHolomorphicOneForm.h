@@ -47,6 +47,18 @@ public:
   vtkGetMacro(SelectedForm, int);
   ///@}
 
+  ///@{
+  /// Estimate of the Hodge star on harmonic forms: SYMMETRIZED (default, ½(W⁻¹G − G⁻¹W)) or GALERKIN (W⁻¹G,
+  /// the plain cotan discretization). See Documentation/HolomorphicOneForm.md.
+  enum HodgeStarEstimates
+  {
+    GALERKIN = 0,
+    SYMMETRIZED = 1
+  };
+  vtkSetClampMacro(HodgeStar, int, GALERKIN, SYMMETRIZED);
+  vtkGetMacro(HodgeStar, int);
+  ///@}
+
   /// Canonical cycles to use (the optional input 1), e.g. output 1 of another vtkHolomorphicOneForm.
   void SetCyclesConnection(vtkAlgorithmOutput* cycles) { this->SetInputConnection(1, cycles); }
   void SetCyclesData(vtkPolyData* cycles);
@@ -67,6 +79,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SelectedForm = 0;
+  int HodgeStar = SYMMETRIZED;
   int Genus = -1;
   std::unique_ptr<cm::HolomorphicForms> Result;
 

@@ -19,7 +19,8 @@ target_compile_definitions(cmTestSupport PRIVATE "CM_SHARED_DATA_DIR=\"${CM_SHAR
 
 file(GLOB cm_test_folders LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach (folder IN LISTS cm_test_folders)
-  if (IS_DIRECTORY "${folder}" AND EXISTS "${folder}/CMakeLists.txt")
+  file(RELATIVE_PATH relative "${CMAKE_SOURCE_DIR}" "${folder}")
+  if (IS_DIRECTORY "${folder}" AND EXISTS "${folder}/CMakeLists.txt" AND NOT relative IN_LIST CM_SKIP_DIRS)
     add_subdirectory("${folder}")
   endif ()
 endforeach ()

@@ -1,0 +1,238 @@
+// cmesh oneform: holomorphic 1-form basis, period matrices and zeros of a closed surface (vtkHolomorphicOneForm).
+#include "CommandLine.h"
+#include "SurfaceInput.h"
+
+#include "HolomorphicForms.h"
+#include "vtkHolomorphicOneForm.h"
+
+#include "cmMeshIO.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <fstream>
+#include <iostream>
+
+namespace
+{
+
+const char* const Usage = R"(usage: cmesh oneform IN [--json] [-o OUT.vtp] [--cycles-out F.json] [--cycles-in F.json]
+                    [--form K] [--hodge-star symmetrized|galerkin]
+
+Computes the canonical homology basis, the holomorphic 1-form basis normalised so that A = I, the Riemann
+matrix Omega = B and the zeros of each form, for a closed oriented triangle surface of genus >= 1.
+
+  IN                  surface (.vtp .vtu .vtk .stl .obj .ply .off .m)
+  --json              print one JSON object with every figure on stdout
+  -o OUT.vtp          write the surface with the selected form per cell and its zero orders per point
+  --cycles-out F.json write the canonical cycles as {"a": [[v0, v1, ...], ...], "b": [...]}
+  --cycles-in F.json  use these canonical cycles (closed vertex loops) instead of computing them
+  --form K            which normalised form (0..g-1) to write with -o (default 0)
+  --hodge-star S      symmetrized (default) or galerkin (plain cotan) estimate of the conjugate forms
+
+Exit codes: 0 success, 2 bad input, 1 internal error.)";
+
+cmesh::Json ComplexMatrix(const Eigen::MatrixXcd& m)
+{
+  cmesh::Json rows = cmesh::Json::array();
+  for (int r = 0; r < m.rows(); ++r)
+  {
+    cmesh::Json row = cmesh::Json::array();
+    for (int c = 0; c < m.cols(); ++c)
+    {
+      row.push_back({ m(r, c).real(), m(r, c).imag() });
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Canonical cycles from {"a": [[...]], "b": [[...]]} as the filter's cycles input.
+vtkSmartPointer<vtkPolyData> ReadCyclesFile(const std::string& path, vtkPolyData* surface)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw cmesh::BadInput("cannot open cycles file '" + path + "'");
+  }
+  cmesh::Json json;
+  try
+  {
+    in >> json;
+  }
+  catch (const std::exception& error)
+  {
+    throw cmesh::BadInput("cycles file '" + path + "' is not valid JSON: " + error.what());
+  }
+  if (!json.is_object() || !json.contains("a") || !json.contains("b") || !json["a"].is_array() ||
+    !json["b"].is_array() || json["a"].size() != json["b"].size())
+  {
+    throw cmesh::BadInput("cycles file '" + path + "' must hold {\"a\": [...], \"b\": [...]} with as many a as b loops");
+  }
+  auto cycles = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> ids, kinds, indices;
+  ids->SetName("VertexId");
+  kinds->SetName("CycleKind");
+  indices->SetName("CycleIndex");
+  const vtkIdType numPoints = surface->GetNumberOfPoints();
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    const cmesh::Json& loops = json[kind == 0 ? "a" : "b"];
+    for (size_t i = 0; i < loops.size(); ++i)
+    {
+      if (!loops[i].is_array() || loops[i].size() < 2)
+      {
+        throw cmesh::BadInput("cycles file '" + path + "': loop " + (kind == 0 ? "a" : "b") + std::to_string(i + 1) +
+          " must be a list of at least 2 vertex ids");
+      }
+      lines->InsertNextCell(static_cast<vtkIdType>(loops[i].size()));
+      for (const auto& v : loops[i])
+      {
+        if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= numPoints)
+        {
+          throw cmesh::BadInput("cycles file '" + path + "': loop " + (kind == 0 ? "a" : "b") +
+            std::to_string(i + 1) + " has vertex " + v.dump() + ", not a point id of the surface (0.." +
+            std::to_string(numPoints - 1) + ")");
+        }
+        const int id = v.get<int>();
+        lines->InsertCellPoint(points->InsertNextPoint(surface->GetPoint(id)));
+        ids->InsertNextValue(id);
+      }
+      kinds->InsertNextValue(kind);
+      indices->InsertNextValue(static_cast<int>(i));
+    }
+  }
+  cycles->SetPoints(points);
+  cycles->SetLines(lines);
+  cycles->GetPointData()->AddArray(ids);
+  cycles->GetCellData()->AddArray(kinds);
+  cycles->GetCellData()->AddArray(indices);
+  return cycles;
+}
+
+int RunOneForm(const cmesh::Arguments& args)
+{
+  const auto start = std::chrono::steady_clock::now();
+  if (args.Positional.size() != 1)
+  {
+    throw cmesh::BadInput("expected one input surface (see cmesh oneform --help)");
+  }
+  cmesh::SurfaceInput input = cmesh::ReadValidSurface(args.Positional[0]);
+  if (input.Report.Summary.Genus() < 1)
+  {
+    throw cmesh::BadInput("'" + args.Positional[0] + "' has genus 0: a sphere carries no holomorphic 1-forms");
+  }
+  const std::string star = args.Get("--hodge-star", "symmetrized");
+  if (star != "symmetrized" && star != "galerkin")
+  {
+    throw cmesh::BadInput("--hodge-star must be symmetrized or galerkin, got '" + star + "'");
+  }
+
+  vtkNew<vtkHolomorphicOneForm> filter;
+  cmesh::ErrorCapture errors(filter);
+  filter->SetInputData(input.Surface);
+  filter->SetSelectedForm(args.GetInt("--form", 0));
+  filter->SetHodgeStar(star == "galerkin" ? vtkHolomorphicOneForm::GALERKIN : vtkHolomorphicOneForm::SYMMETRIZED);
+  const bool cyclesGiven = args.Has("--cycles-in");
+  if (cyclesGiven)
+  {
+    filter->SetCyclesData(ReadCyclesFile(args.Get("--cycles-in"), input.Surface));
+  }
+  if (args.GetInt("--form", 0) < 0 || args.GetInt("--form", 0) >= input.Report.Summary.Genus())
+  {
+    throw cmesh::BadInput("--form must be between 0 and " + std::to_string(input.Report.Summary.Genus() - 1));
+  }
+  filter->Update();
+  const cm::HolomorphicForms* forms = filter->GetResult();
+  if (!forms)
+  {
+    if (cyclesGiven)
+    {
+      throw cmesh::BadInput(errors.Text());
+    }
+    throw std::runtime_error(errors.Text());
+  }
+
+  if (args.Has("-o"))
+  {
+    std::string error;
+    if (!cm::WriteMeshFile(filter->GetOutput(0), args.Get("-o"), error))
+    {
+      throw cmesh::BadInput(error);
+    }
+  }
+  if (args.Has("--cycles-out"))
+  {
+    std::ofstream out(args.Get("--cycles-out"));
+    if (!out)
+    {
+      throw cmesh::BadInput("cannot write '" + args.Get("--cycles-out") + "'");
+    }
+    out << cmesh::Json{ { "a", forms->ACycles }, { "b", forms->BCycles } }.dump() << "\n";
+  }
+
+  const int g = forms->Genus;
+  cmesh::Json zeros = cmesh::Json::array();
+  for (int k = 0; k < g; ++k)
+  {
+    for (const cm::Zero& z : forms->Zeros[k])
+    {
+      zeros.push_back({ { "form", k }, { "vertex", z.Vertex }, { "order", z.Order } });
+    }
+  }
+  const double totalMs = cmesh::MillisecondsSince(start);
+  if (args.Has("--json"))
+  {
+    cmesh::Json json = input.SummaryJson();
+    json["riemann_matrix"] = ComplexMatrix(forms->PeriodsB);
+    json["period_matrix_a"] = ComplexMatrix(forms->PeriodsA);
+    json["period_matrix_b"] = ComplexMatrix(forms->PeriodsB);
+    json["tau"] = g == 1 ? cmesh::Json{ forms->Tau.real(), forms->Tau.imag() } : cmesh::Json(nullptr);
+    json["symmetry_error"] = forms->SymmetryError;
+    json["imag_min_eigenvalue"] = forms->ImagMinEigenvalue;
+    json["closedness_error"] = forms->ClosednessError;
+    json["coclosedness_error"] = forms->CoclosednessError;
+    json["hodge_star"] = star;
+    json["zeros"] = zeros;
+    json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
+      { "topology", forms->TopologyMs }, { "factorization", forms->FactorizationMs }, { "solve", forms->SolveMs },
+      { "total", totalMs } };
+    cmesh::PrintJson(json);
+  }
+  else
+  {
+    std::cout << args.Positional[0] << ": " << input.Report.Summary.Vertices << " vertices, "
+              << input.Report.Summary.Faces << " faces, genus " << g << "\n";
+    std::cout << "Riemann matrix Omega (A = I):\n";
+    for (int r = 0; r < g; ++r)
+    {
+      for (int c = 0; c < g; ++c)
+      {
+        std::cout << "  " << forms->PeriodsB(r, c);
+      }
+      std::cout << "\n";
+    }
+    if (g == 1)
+    {
+      std::cout << "tau (fundamental domain) = " << forms->Tau << "\n";
+    }
+    std::cout << "symmetry error " << forms->SymmetryError << ", min eigenvalue of Im Omega "
+              << forms->ImagMinEigenvalue << "\n";
+    std::cout << "zeros: " << zeros.size() << " (total order " << g * (2 * g - 2) << " over " << g
+              << " forms)\n";
+    std::cout << "time " << totalMs << " ms\n";
+  }
+  return cmesh::ExitOk;
+}
+
+const cmesh::CommandRegistrar registrar({ "oneform", "holomorphic 1-forms, period matrices and zeros", Usage,
+  { "-o", "--cycles-out", "--cycles-in", "--form", "--hodge-star" }, { "--json" }, RunOneForm });
+
+} // namespace

@@ -1,0 +1,63 @@
+#include "SurfaceInput.h"
+
+#include "cmMeshConversion.h"
+#include "cmMeshIO.h"
+
+#include <vtkCommand.h>
+#include <vtkPolyData.h>
+
+namespace cmesh
+{
+
+Json SurfaceInput::SummaryJson() const
+{
+  const cm::SurfaceSummary& s = this->Report.Summary;
+  Json warnings = Json::array();
+  for (const cm::MeshProblem& p : this->Report.Problems)
+  {
+    if (!p.IsError)
+    {
+      warnings.push_back(p.Message);
+    }
+  }
+  return Json{ { "vertices", s.Vertices }, { "faces", s.Faces }, { "edges", s.Edges }, { "genus", s.Genus() },
+    { "boundary_loops", s.BoundaryLoops }, { "components", s.Components }, { "warnings", warnings } };
+}
+
+SurfaceInput ReadValidSurface(const std::string& path, const cm::ValidationOptions& options)
+{
+  SurfaceInput input;
+  auto clock = std::chrono::steady_clock::now();
+  std::string error;
+  input.Surface = cm::ReadSurfaceFile(path, error);
+  if (!input.Surface)
+  {
+    throw BadInput(error);
+  }
+  if (!cm::FromPolyData(input.Surface, input.Mesh, error))
+  {
+    throw BadInput("'" + path + "': " + error);
+  }
+  input.ReadMs = MillisecondsSince(clock);
+  clock = std::chrono::steady_clock::now();
+  input.Report = cm::ValidateSurface(input.Mesh, options);
+  input.ValidationMs = MillisecondsSince(clock);
+  if (input.Report.HasErrors())
+  {
+    throw BadInput("'" + path + "' is not a valid input: " + input.Report.ErrorMessage());
+  }
+  return input;
+}
+
+ErrorCapture::ErrorCapture(vtkObject* object)
+{
+  this->Callback->SetClientData(this);
+  this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* text) {
+    auto* capture = static_cast<ErrorCapture*>(self);
+    capture->Messages += (capture->Messages.empty() ? "" : "\n") + std::string(static_cast<const char*>(text));
+  });
+  object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+}
+
+} // namespace cmesh

@@ -1,0 +1,46 @@
+// Reading and validating the input surface of a cmesh command, and capturing VTK error messages.
+#pragma once
+
+#include "CommandLine.h"
+
+#include "MeshValidation.h"
+#include "SurfaceMesh.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkObject;
+class vtkPolyData;
+
+namespace cmesh
+{
+
+struct SurfaceInput
+{
+  vtkSmartPointer<vtkPolyData> Surface;
+  cm::SurfaceMesh Mesh;
+  cm::ValidationReport Report;
+  double ReadMs = 0.0, ValidationMs = 0.0;
+  /// vertices, faces, genus, boundary_loops, components (and warnings) for JSON reports.
+  Json SummaryJson() const;
+};
+
+/// Reads `path` (any supported format) and validates it with `options`; throws BadInput naming every error.
+SurfaceInput ReadValidSurface(const std::string& path, const cm::ValidationOptions& options = {});
+
+/// Collects the error and warning messages a VTK object emits (instead of printing them).
+class ErrorCapture
+{
+public:
+  explicit ErrorCapture(vtkObject* object);
+  const std::string& Text() const { return this->Messages; }
+
+private:
+  std::string Messages;
+  vtkNew<vtkCallbackCommand> Callback;
+};
+
+} // namespace cmesh
