@@ -124,11 +124,8 @@ int RunOneForm(const cmesh::Arguments& args)
   {
     throw cmesh::BadInput("expected one input surface (see cmesh oneform --help)");
   }
-  cmesh::SurfaceInput input = cmesh::ReadValidSurface(args.Positional[0]);
-  if (input.Report.Summary.Genus() < 1)
-  {
-    throw cmesh::BadInput("'" + args.Positional[0] + "' has genus 0: a sphere carries no holomorphic 1-forms");
-  }
+  // The filter validates the surface itself (once); its InvalidInput flag tells bad input from failure.
+  cmesh::SurfaceInput input = cmesh::ReadSurface(args.Positional[0]);
   const std::string star = args.Get("--hodge-star", "symmetrized");
   if (star != "symmetrized" && star != "galerkin")
   {
@@ -140,25 +137,26 @@ int RunOneForm(const cmesh::Arguments& args)
   filter->SetInputData(input.Surface);
   filter->SetSelectedForm(args.GetInt("--form", 0));
   filter->SetHodgeStar(star == "galerkin" ? vtkHolomorphicOneForm::GALERKIN : vtkHolomorphicOneForm::SYMMETRIZED);
-  const bool cyclesGiven = args.Has("--cycles-in");
-  if (cyclesGiven)
+  if (args.Has("--cycles-in"))
   {
     filter->SetCyclesData(ReadCyclesFile(args.Get("--cycles-in"), input.Surface));
   }
-  if (args.GetInt("--form", 0) < 0 || args.GetInt("--form", 0) >= input.Report.Summary.Genus())
+  if (args.GetInt("--form", 0) < 0)
   {
-    throw cmesh::BadInput("--form must be between 0 and " + std::to_string(input.Report.Summary.Genus() - 1));
+    throw cmesh::BadInput("--form must be at least 0");
   }
   filter->Update();
   const cm::HolomorphicForms* forms = filter->GetResult();
   if (!forms)
   {
-    if (cyclesGiven)
+    const std::string message = "'" + args.Positional[0] + "': " + errors.Text();
+    if (filter->GetInvalidInput())
     {
-      throw cmesh::BadInput(errors.Text());
+      throw cmesh::BadInput(message);
     }
-    throw std::runtime_error(errors.Text());
+    throw std::runtime_error(message);
   }
+  input.Report.Summary = *filter->GetInputSummary();
 
   if (args.Has("-o"))
   {
@@ -201,7 +199,7 @@ int RunOneForm(const cmesh::Arguments& args)
     json["coclosedness_error"] = forms->CoclosednessError;
     json["hodge_star"] = star;
     json["zeros"] = zeros;
-    json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
+    json["timings_ms"] = { { "read", input.ReadMs },
       { "topology", forms->TopologyMs }, { "factorization", forms->FactorizationMs }, { "solve", forms->SolveMs },
       { "total", totalMs } };
     cmesh::PrintJson(json);

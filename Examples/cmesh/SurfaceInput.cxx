@@ -24,10 +24,10 @@ Json SurfaceInput::SummaryJson() const
     { "boundary_loops", s.BoundaryLoops }, { "components", s.Components }, { "warnings", warnings } };
 }
 
-SurfaceInput ReadValidSurface(const std::string& path, const cm::ValidationOptions& options)
+SurfaceInput ReadSurface(const std::string& path)
 {
   SurfaceInput input;
-  auto clock = std::chrono::steady_clock::now();
+  const auto clock = std::chrono::steady_clock::now();
   std::string error;
   input.Surface = cm::ReadSurfaceFile(path, error);
   if (!input.Surface)
@@ -39,7 +39,13 @@ SurfaceInput ReadValidSurface(const std::string& path, const cm::ValidationOptio
     throw BadInput("'" + path + "': " + error);
   }
   input.ReadMs = MillisecondsSince(clock);
-  clock = std::chrono::steady_clock::now();
+  return input;
+}
+
+SurfaceInput ReadValidSurface(const std::string& path, const cm::ValidationOptions& options)
+{
+  SurfaceInput input = ReadSurface(path);
+  const auto clock = std::chrono::steady_clock::now();
   input.Report = cm::ValidateSurface(input.Mesh, options);
   input.ValidationMs = MillisecondsSince(clock);
   if (input.Report.HasErrors())

@@ -28,6 +28,9 @@ struct SurfaceInput
   Json SummaryJson() const;
 };
 
+/// Reads `path` (any supported format) into Surface and Mesh, without validating it; throws BadInput.
+SurfaceInput ReadSurface(const std::string& path);
+
 /// Reads `path` (any supported format) and validates it with `options`; throws BadInput naming every error.
 SurfaceInput ReadValidSurface(const std::string& path, const cm::ValidationOptions& options = {});
 

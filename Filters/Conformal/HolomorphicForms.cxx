@@ -85,9 +85,15 @@ std::vector<Zero> ZerosOfForm(const MeshTopology& topology, const Eigen::VectorX
 bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const HolomorphicFormsOptions& options,
   HolomorphicForms& result, std::string& error)
 {
+  const MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  return ComputeHolomorphicForms(mesh, topology, options, result, error);
+}
+
+bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const HolomorphicFormsOptions& options, HolomorphicForms& result, std::string& error)
+{
   result = HolomorphicForms();
   auto clock = std::chrono::steady_clock::now();
-  const MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
   const int genus = topology.Genus();
   result.Genus = genus;
   if (genus < 1)
@@ -105,10 +111,11 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const HolomorphicFormsOpti
     return false;
   }
   const Eigen::MatrixXd theta = DualCohomologyBasis(topology, generators);
-  const Eigen::MatrixXi intersection = IntersectionMatrix(topology, theta);
   // The cup product is exact on integral cochains: use it as the wedge matrix of the harmonic forms too (they
   // differ from θ by exact forms, which do not change ∫ α ∧ β).
-  const Eigen::MatrixXd wedge = WedgeMatrix(topology, theta).array().round().matrix();
+  const Eigen::MatrixXd thetaWedge = WedgeMatrix(topology, theta);
+  const Eigen::MatrixXi intersection = IntersectionMatrixFromWedge(thetaWedge);
+  const Eigen::MatrixXd wedge = thetaWedge.array().round().matrix();
 
   // Canonical cycles: given, or the symplectic reduction of the generators.
   std::vector<std::vector<int>> cycles = options.CanonicalCycles;
@@ -171,28 +178,7 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const HolomorphicFormsOpti
       }
     }
   }
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(4 * topology.NumberOfEdges());
-  for (int e = 0; e < topology.NumberOfEdges(); ++e)
-  {
-    const int a = unknown[topology.EdgeVertices(e)[0]], b = unknown[topology.EdgeVertices(e)[1]];
-    const double w = weights[e];
-    if (a >= 0)
-    {
-      entries.emplace_back(a, a, w);
-    }
-    if (b >= 0)
-    {
-      entries.emplace_back(b, b, w);
-    }
-    if (a >= 0 && b >= 0)
-    {
-      entries.emplace_back(a, b, -w);
-      entries.emplace_back(b, a, -w);
-    }
-  }
-  Eigen::SparseMatrix<double> laplacian(numUnknowns, numUnknowns);
-  laplacian.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SparseMatrix<double> laplacian = ReducedCotanLaplacian(topology, weights, unknown, numUnknowns);
   result.TopologyMs = Since(clock);
 
   clock = std::chrono::steady_clock::now();
@@ -237,13 +223,16 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const HolomorphicFormsOpti
     const double scale = h.cwiseAbs().maxCoeff();
     result.ClosednessError = MaxFaceCirculation(topology, h).maxCoeff() / scale;
     const Eigen::MatrixXd codifferential = CotanCodifferential(topology, weights, h);
+    // Scale of the co-differential at a vertex: Σ |w_e h(e)| over its edges.
     Eigen::MatrixXd flux = Eigen::MatrixXd::Zero(topology.NumberOfVertices(), n);
-    for (int e = 0; e < topology.NumberOfEdges(); ++e)
+    for (int k = 0; k < n; ++k)
     {
-      const auto& ev = topology.EdgeVertices(e);
-      const Eigen::RowVectorXd magnitude = (std::abs(weights[e]) * h.row(e)).cwiseAbs();
-      flux.row(ev[0]) += magnitude;
-      flux.row(ev[1]) += magnitude;
+      for (int e = 0; e < topology.NumberOfEdges(); ++e)
+      {
+        const double magnitude = std::abs(weights[e] * h(e, k));
+        flux(topology.EdgeVertices(e)[0], k) += magnitude;
+        flux(topology.EdgeVertices(e)[1], k) += magnitude;
+      }
     }
     result.CoclosednessError = codifferential.cwiseAbs().maxCoeff() / flux.maxCoeff();
   }

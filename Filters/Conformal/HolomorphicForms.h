@@ -74,6 +74,9 @@ struct HolomorphicForms
 /// numerical failure.
 bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const HolomorphicFormsOptions& options,
   HolomorphicForms& result, std::string& error);
+/// The same with the mesh's connectivity already built (e.g. ValidationReport::Topology).
+bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const HolomorphicFormsOptions& options, HolomorphicForms& result, std::string& error);
 
 /// τ reduced to the fundamental domain of SL(2, Z): |Re τ| ≤ ½ and |τ| ≥ 1 (Im τ > 0 assumed).
 std::complex<double> ReduceToFundamentalDomain(std::complex<double> tau);

@@ -136,7 +136,9 @@ int vtkHolomorphicOneForm::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* cyclesOutput = vtkPolyData::GetData(outputVector, 1);
   this->Genus = -1;
+  this->InvalidInput = true; // until the input has passed every check
   this->Result.reset();
+  this->Summary.reset();
 
   cm::SurfaceMesh mesh;
   std::string error;
@@ -155,6 +157,12 @@ int vtkHolomorphicOneForm::RequestData(
   {
     vtkWarningMacro(<< warning.Message);
   }
+  this->Summary = std::make_unique<cm::SurfaceSummary>(report.Summary);
+  if (report.Summary.Genus() < 1)
+  {
+    vtkErrorMacro(<< "vtkHolomorphicOneForm: surface has genus 0: a sphere carries no holomorphic 1-forms");
+    return 0;
+  }
   this->UpdateProgress(0.1);
 
   cm::HolomorphicFormsOptions options;
@@ -167,23 +175,26 @@ int vtkHolomorphicOneForm::RequestData(
       return 0;
     }
   }
+  if (this->SelectedForm >= report.Summary.Genus())
+  {
+    vtkErrorMacro(<< "vtkHolomorphicOneForm: SelectedForm " << this->SelectedForm << " is out of range: genus "
+                  << report.Summary.Genus() << " has forms 0.." << report.Summary.Genus() - 1);
+    return 0;
+  }
+  // Failures from here on are bad given cycles or numerical trouble.
+  this->InvalidInput = !options.CanonicalCycles.empty();
   auto result = std::make_unique<cm::HolomorphicForms>();
-  if (!cm::ComputeHolomorphicForms(mesh, options, *result, error))
+  if (!cm::ComputeHolomorphicForms(mesh, *report.Topology, options, *result, error))
   {
     vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
     return 0;
   }
+  this->InvalidInput = false;
   const int g = result->Genus;
-  if (this->SelectedForm >= g)
-  {
-    vtkErrorMacro(<< "vtkHolomorphicOneForm: SelectedForm " << this->SelectedForm << " is out of range: genus "
-                  << g << " has forms 0.." << g - 1);
-    return 0;
-  }
   this->UpdateProgress(0.9);
 
   output->ShallowCopy(input);
-  const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  const cm::MeshTopology& topology = *report.Topology;
   const int numFaces = mesh.NumberOfFaces();
   vtkNew<vtkDoubleArray> real, imag;
   real->SetName("HolomorphicFormReal");

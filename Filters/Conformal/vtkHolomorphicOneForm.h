@@ -32,6 +32,7 @@
 namespace cm
 {
 struct HolomorphicForms;
+struct SurfaceSummary;
 }
 
 class CMFILTERSCONFORMAL_EXPORT vtkHolomorphicOneForm : public vtkPolyDataAlgorithm
@@ -66,9 +67,15 @@ public:
   /// The genus found by the last successful update (or -1).
   vtkGetMacro(Genus, int);
 
+  /// Whether the last update failed because of its input (invalid surface, genus 0, bad cycles, bad
+  /// SelectedForm) rather than a numerical failure.
+  vtkGetMacro(InvalidInput, bool);
+
 #if !defined(__VTK_WRAP__)
   /// Everything the last successful update computed (C++ only).
   const cm::HolomorphicForms* GetResult() const { return this->Result.get(); }
+  /// Counts of the last input that passed validation (null before).
+  const cm::SurfaceSummary* GetInputSummary() const { return this->Summary.get(); }
 #endif
 
 protected:
@@ -81,7 +88,9 @@ protected:
   int SelectedForm = 0;
   int HodgeStar = SYMMETRIZED;
   int Genus = -1;
+  bool InvalidInput = false;
   std::unique_ptr<cm::HolomorphicForms> Result;
+  std::unique_ptr<cm::SurfaceSummary> Summary;
 
 private:
   vtkHolomorphicOneForm(const vtkHolomorphicOneForm&) = delete;

@@ -2,6 +2,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <cmath>
+
 namespace cm
 {
 
@@ -59,16 +62,66 @@ Eigen::VectorXd MaxFaceCirculation(const MeshTopology& topology, const Eigen::Ma
 {
   Eigen::VectorXd worst = Eigen::VectorXd::Zero(forms.cols());
   const FaceList& faces = topology.GetFaces();
-  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  for (int k = 0; k < forms.cols(); ++k)
   {
-    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(forms.cols());
-    for (int c = 0; c < faces.Degree(f); ++c)
+    for (int f = 0; f < topology.NumberOfFaces(); ++f)
     {
-      sum += topology.FaceEdgeSign(f, c) * forms.row(topology.FaceEdge(f, c));
+      double sum = 0.0;
+      for (int c = 0; c < faces.Degree(f); ++c)
+      {
+        sum += topology.FaceEdgeSign(f, c) * forms(topology.FaceEdge(f, c), k);
+      }
+      worst[k] = std::max(worst[k], std::abs(sum));
     }
-    worst = worst.cwiseMax(sum.cwiseAbs().transpose());
   }
   return worst;
+}
+
+Eigen::SparseMatrix<double> ReducedCotanLaplacian(
+  const MeshTopology& topology, const Eigen::VectorXd& weights, const std::vector<int>& unknown, int numUnknowns)
+{
+  // Assembled column by column from the vertex-edge adjacency (no triplet sort): column j of vertex v holds
+  // Σ w at the diagonal and −w_e at each unknown neighbour.
+  Eigen::SparseMatrix<double> laplacian(numUnknowns, numUnknowns);
+  Eigen::VectorXi perColumn = Eigen::VectorXi::Zero(numUnknowns);
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      perColumn[unknown[v]] = topology.VertexDegree(v) + 1;
+    }
+  }
+  laplacian.reserve(perColumn);
+  std::vector<std::pair<int, double>> column;
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    const int j = unknown[v];
+    if (j < 0)
+    {
+      continue;
+    }
+    column.clear();
+    double diagonal = 0.0;
+    for (int i = 0; i < topology.VertexDegree(v); ++i)
+    {
+      const int e = topology.VertexEdge(v, i);
+      const auto& ev = topology.EdgeVertices(e);
+      const int w = unknown[ev[0] == v ? ev[1] : ev[0]];
+      diagonal += weights[e];
+      if (w >= 0)
+      {
+        column.emplace_back(w, -weights[e]);
+      }
+    }
+    column.emplace_back(j, diagonal);
+    std::sort(column.begin(), column.end());
+    for (const auto& [row, value] : column)
+    {
+      laplacian.insert(row, j) = value;
+    }
+  }
+  laplacian.makeCompressed();
+  return laplacian;
 }
 
 Eigen::Vector3d FaceVector(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points, int f,

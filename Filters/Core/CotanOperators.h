@@ -20,6 +20,11 @@ Eigen::VectorXd CotanWeights(const MeshTopology& topology, const std::vector<Eig
 /// piecewise-linear functions: fᵀ L f = ∫ |∇f|²).
 Eigen::SparseMatrix<double> CotanLaplacian(const MeshTopology& topology, const Eigen::VectorXd& weights);
 
+/// The cotan Laplacian restricted to the vertices with unknown[v] >= 0 (their row/column index); the others are
+/// pinned (value 0) or unused. Pinning one vertex of a closed connected surface makes it positive definite.
+Eigen::SparseMatrix<double> ReducedCotanLaplacian(
+  const MeshTopology& topology, const Eigen::VectorXd& weights, const std::vector<int>& unknown, int numUnknowns);
+
 /// δα at every vertex with the cotan Hodge star: (δα)_v = Σ_{e ∋ v} w_e α(e) · (+1 if v is e's head, −1 if its tail).
 /// A 1-form is co-closed when this vanishes everywhere.
 Eigen::MatrixXd CotanCodifferential(

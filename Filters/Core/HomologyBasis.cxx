@@ -225,21 +225,25 @@ Eigen::MatrixXd DualCohomologyBasis(const MeshTopology& topology, const Homology
       continue;
     }
     int unknownCorner = -1;
-    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(n);
-    for (int c = 0; c < faces.Degree(f); ++c)
+    for (int c = 0; c < faces.Degree(f) && unknownCorner < 0; ++c)
     {
-      const int e = topology.FaceEdge(f, c);
-      if (known[e])
-      {
-        sum += topology.FaceEdgeSign(f, c) * theta.row(e);
-      }
-      else
-      {
-        unknownCorner = c;
-      }
+      unknownCorner = known[topology.FaceEdge(f, c)] ? -1 : c;
     }
+    // Closedness of f: Σ_sides sign · θ(e) = 0 determines θ on the unknown side, for every column.
     const int e = topology.FaceEdge(f, unknownCorner);
-    theta.row(e) = -sum / topology.FaceEdgeSign(f, unknownCorner);
+    const double sign = topology.FaceEdgeSign(f, unknownCorner);
+    for (int k = 0; k < n; ++k)
+    {
+      double sum = 0.0;
+      for (int c = 0; c < faces.Degree(f); ++c)
+      {
+        if (c != unknownCorner)
+        {
+          sum += topology.FaceEdgeSign(f, c) * theta(topology.FaceEdge(f, c), k);
+        }
+      }
+      theta(e, k) = -sum / sign;
+    }
     known[e] = 1;
     for (int i = 0; i < topology.NumberOfEdgeSides(e); ++i)
     {
@@ -264,31 +268,38 @@ Eigen::MatrixXd WedgeMatrix(const MeshTopology& topology, const Eigen::MatrixXd&
 {
   const int n = static_cast<int>(forms.cols());
   const FaceList& faces = topology.GetFaces();
-  Eigen::MatrixXd wedge = Eigen::MatrixXd::Zero(n, n);
-  Eigen::MatrixXd potential;
+  int numTriangles = 0;
   for (int f = 0; f < topology.NumberOfFaces(); ++f)
   {
-    const int degree = faces.Degree(f);
-    // Face-local potential u_c with u_0 = 0: closed forms integrate consistently around the face.
-    potential.setZero(degree, n);
-    for (int c = 0; c + 1 < degree; ++c)
+    numTriangles += faces.Degree(f) - 2;
+  }
+  // Row t of `first`/`second`: the face-local potentials u_c, u_{c+1} (u_0 = 0) at the far corners of fan
+  // triangle t = (0, c, c+1); closed forms integrate consistently around a face. The Whitney wedge of that
+  // triangle is ½ (u_c u_{c+1}ᵀ − u_{c+1} u_cᵀ), so W = ½ (firstᵀ second − secondᵀ first).
+  Eigen::MatrixXd first(numTriangles, n), second(numTriangles, n);
+  Eigen::RowVectorXd potential(n);
+  int t = 0;
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    potential = topology.FaceEdgeSign(f, 0) * forms.row(topology.FaceEdge(f, 0));
+    for (int c = 1; c + 1 < faces.Degree(f); ++c, ++t)
     {
-      potential.row(c + 1) = potential.row(c) + topology.FaceEdgeSign(f, c) * forms.row(topology.FaceEdge(f, c));
-    }
-    // Whitney wedge on the fan triangles (0, c, c+1): ½ (α_0c β_0,c+1 − α_0,c+1 β_0c).
-    for (int c = 1; c + 1 < degree; ++c)
-    {
-      const auto uc = potential.row(c).transpose();
-      const auto un = potential.row(c + 1).transpose();
-      wedge += 0.5 * (uc * un.transpose() - un * uc.transpose());
+      first.row(t) = potential;
+      potential += topology.FaceEdgeSign(f, c) * forms.row(topology.FaceEdge(f, c));
+      second.row(t) = potential;
     }
   }
-  return wedge;
+  const Eigen::MatrixXd product = first.transpose() * second;
+  return 0.5 * (product - product.transpose());
 }
 
 Eigen::MatrixXi IntersectionMatrix(const MeshTopology& topology, const Eigen::MatrixXd& cohomologyBasis)
 {
-  const Eigen::MatrixXd wedge = WedgeMatrix(topology, cohomologyBasis);
+  return IntersectionMatrixFromWedge(WedgeMatrix(topology, cohomologyBasis));
+}
+
+Eigen::MatrixXi IntersectionMatrixFromWedge(const Eigen::MatrixXd& wedge)
+{
   const int n = static_cast<int>(wedge.rows());
   Eigen::MatrixXi w = wedge.array().round().cast<int>().matrix();
   if ((wedge - w.cast<double>()).cwiseAbs().maxCoeff() > 1e-6 * std::max(1.0, wedge.cwiseAbs().maxCoeff()))

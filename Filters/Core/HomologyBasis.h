@@ -49,6 +49,8 @@ Eigen::MatrixXd WedgeMatrix(const MeshTopology& topology, const Eigen::MatrixXd&
 /// (∮_{γ_j} θ_k = δ_jk): I = −W⁻¹ with W the (integer) wedge matrix of the θ_k. Throws std::runtime_error when W
 /// is not an integer unimodular matrix (the cochains are not a closed integral basis).
 Eigen::MatrixXi IntersectionMatrix(const MeshTopology& topology, const Eigen::MatrixXd& cohomologyBasis);
+/// The same from the wedge matrix W of the cohomology basis (rounded to integers after checking it is integral).
+Eigen::MatrixXi IntersectionMatrixFromWedge(const Eigen::MatrixXd& wedge);
 
 /// An integer matrix P with P I Pᵀ = J = [[0, Id], [−Id, 0]] for a unimodular antisymmetric integer matrix I
 /// (symplectic Gram–Schmidt over the integers, Euclid on each pivot row). Row i of P expresses canonical cycle i

@@ -4,7 +4,6 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 
 namespace cm
 {
@@ -59,51 +58,60 @@ MeshTopology::MeshTopology(int numberOfVertices, const FaceList& faces)
     }
   }
 
-  // Sort all face sides by their (low, high) vertex pair: edges get ids in lexicographic order, deterministically.
-  std::vector<std::tuple<int, int, int>> keyed(numSides);
+  // Group all face sides by their (low, high) vertex pair: a counting sort on the low vertex, then a sort of each
+  // (short) bucket on the high one. Edges get ids in lexicographic (low, high) order, deterministically.
+  std::vector<int> sideFace(numSides);
+  std::vector<int> bucketStart(numberOfVertices + 1, 0);
   for (int f = 0; f < numFaces; ++f)
   {
     const int n = faces.Degree(f);
     for (int c = 0; c < n; ++c)
     {
-      const int u = faces.Vertex(f, c);
-      const int v = faces.Vertex(f, (c + 1) % n);
-      keyed[faces.Offsets[f] + c] = { std::min(u, v), std::max(u, v), faces.Offsets[f] + c };
+      const int side = faces.Offsets[f] + c;
+      sideFace[side] = f;
+      ++bucketStart[std::min(faces.Indices[side], faces.Vertex(f, (c + 1) % n)) + 1];
     }
   }
-  std::sort(keyed.begin(), keyed.end());
+  std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
+  std::vector<std::pair<int, int>> sorted(numSides); // (high vertex, side), bucketed by low vertex
+  {
+    std::vector<int> fill(bucketStart.begin(), bucketStart.end() - 1);
+    for (int f = 0; f < numFaces; ++f)
+    {
+      const int n = faces.Degree(f);
+      for (int c = 0; c < n; ++c)
+      {
+        const int side = faces.Offsets[f] + c;
+        const int u = faces.Indices[side], v = faces.Vertex(f, (c + 1) % n);
+        sorted[fill[std::min(u, v)]++] = { std::max(u, v), side };
+      }
+    }
+  }
 
   this->FaceEdges.assign(numSides, -1);
   this->FaceEdgeSigns.assign(numSides, 0);
   this->Sides.reserve(numSides);
-  this->SideOffsets.push_back(0);
-  // Map a flat side index back to its face: faces are contiguous in Indices.
-  std::vector<int> sideFace(numSides);
-  for (int f = 0; f < numFaces; ++f)
+  this->Edges.reserve(numSides / 2 + 1);
+  this->SideOffsets.reserve(numSides / 2 + 2);
+  for (int lo = 0; lo < numberOfVertices; ++lo)
   {
-    for (int s = faces.Offsets[f]; s < faces.Offsets[f + 1]; ++s)
+    const auto first = sorted.begin() + bucketStart[lo], last = sorted.begin() + bucketStart[lo + 1];
+    std::sort(first, last);
+    for (auto it = first; it != last; ++it)
     {
-      sideFace[s] = f;
-    }
-  }
-  for (int i = 0; i < numSides; ++i)
-  {
-    const auto [lo, hi, side] = keyed[i];
-    if (i == 0 || lo != std::get<0>(keyed[i - 1]) || hi != std::get<1>(keyed[i - 1]))
-    {
-      if (i > 0)
+      const auto [hi, side] = *it;
+      if (it == first || hi != (it - 1)->first)
       {
         this->SideOffsets.push_back(static_cast<int>(this->Sides.size()));
+        this->Edges.push_back({ lo, hi });
       }
-      this->Edges.push_back({ lo, hi });
+      const int e = static_cast<int>(this->Edges.size()) - 1;
+      const int f = sideFace[side];
+      const bool forward = faces.Indices[side] == lo;
+      this->FaceEdges[side] = e;
+      this->FaceEdgeSigns[side] = forward ? 1 : -1;
+      this->Sides.push_back({ f, side - faces.Offsets[f], forward });
     }
-    const int e = static_cast<int>(this->Edges.size()) - 1;
-    const int f = sideFace[side];
-    const int corner = side - faces.Offsets[f];
-    const bool forward = faces.Indices[side] == lo;
-    this->FaceEdges[side] = e;
-    this->FaceEdgeSigns[side] = forward ? 1 : -1;
-    this->Sides.push_back({ f, corner, forward });
   }
   this->SideOffsets.push_back(static_cast<int>(this->Sides.size()));
 

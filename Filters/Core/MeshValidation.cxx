@@ -207,7 +207,9 @@ ValidationReport ValidateSurface(const SurfaceMesh& mesh, const ValidationOption
     }
   }
 
-  const MeshTopology topology(numPoints, mesh.Faces);
+  auto sharedTopology = std::make_shared<const MeshTopology>(numPoints, mesh.Faces);
+  report.Topology = sharedTopology;
+  const MeshTopology& topology = *sharedTopology;
   const int numEdges = topology.NumberOfEdges();
 
   // Non-manifold and inconsistently oriented edges.

@@ -2,7 +2,10 @@
 // on and the elements where it occurs. Pure C++ (no VTK types).
 #pragma once
 
+#include "MeshTopology.h"
 #include "SurfaceMesh.h"
+
+#include <memory>
 
 #include <string>
 #include <vector>
@@ -75,6 +78,8 @@ struct ValidationReport
 {
   std::vector<MeshProblem> Problems;
   SurfaceSummary Summary;
+  /// The connectivity built while validating (null when face indices were invalid), for reuse by the caller.
+  std::shared_ptr<const MeshTopology> Topology;
   bool HasErrors() const;
   /// The error messages joined with "; " (empty when there are none).
   std::string ErrorMessage() const;

@@ -1,0 +1,16 @@
+# Pure math of this module (no VTK types): the hex-existence check (Erickson 2014) with its two algorithms,
+# linking numbers of pushed-off loops and Z2 homology of a TetGen tetrahedralization.
+add_library(ConformalMeshingTopologyMath STATIC
+  DomainGeometry.cxx
+  IntegerLattice.cxx
+  LinkingNumbers.cxx
+  Z2Homology.cxx
+  HexExistence.cxx)
+add_library(ConformalMeshing::TopologyMath ALIAS ConformalMeshingTopologyMath)
+target_include_directories(ConformalMeshingTopologyMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(ConformalMeshingTopologyMath PUBLIC ConformalMeshing::Core PRIVATE TetGen::TetGen)
+install(TARGETS ConformalMeshingTopologyMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+
+vtk_module_add_module(ConformalMeshing::FiltersTopology
+  CLASSES vtkHexExistenceCheck)
+vtk_module_link(ConformalMeshing::FiltersTopology PRIVATE ConformalMeshingTopologyMath)

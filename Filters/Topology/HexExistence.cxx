@@ -1,0 +1,622 @@
+#include "HexExistence.h"
+
+#include "LinkingNumbers.h"
+#include "MeshTopology.h"
+#include "MeshValidation.h"
+#include "Z2Homology.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+
+namespace cm
+{
+
+const char* HexCheckMethodName(HexCheckMethod method)
+{
+  switch (method)
+  {
+    case HexCheckMethod::Linking: return "linking";
+    case HexCheckMethod::Homology: return "homology";
+    case HexCheckMethod::Both: return "both";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> ValidateQuadSurface(const SurfaceMesh& mesh)
+{
+  ValidationOptions options;
+  options.Faces = RequiredFaces::Quads;
+  options.RequireClosed = true;
+  options.RequireSingleComponent = false;
+  const ValidationReport report = ValidateSurface(mesh, options);
+  if (report.HasErrors())
+  {
+    throw HexInputError("invalid quad surface: " + report.ErrorMessage());
+  }
+  std::vector<std::string> warnings;
+  for (const MeshProblem& problem : report.Problems)
+  {
+    if (!problem.IsError)
+    {
+      warnings.push_back(problem.Message);
+    }
+  }
+  // Coincident vertices: the surface touches itself there.
+  std::vector<int> used;
+  {
+    std::vector<char> isUsed(mesh.NumberOfPoints(), 0);
+    for (int v : mesh.Faces.Indices)
+    {
+      isUsed[v] = 1;
+    }
+    for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+    {
+      if (isUsed[v])
+      {
+        used.push_back(v);
+      }
+    }
+  }
+  auto less = [&](int a, int b) {
+    const Eigen::Vector3d& p = mesh.Points[a];
+    const Eigen::Vector3d& q = mesh.Points[b];
+    return p[0] != q[0] ? p[0] < q[0] : (p[1] != q[1] ? p[1] < q[1] : (p[2] != q[2] ? p[2] < q[2] : a < b));
+  };
+  std::sort(used.begin(), used.end(), less);
+  int duplicates = 0;
+  int firstA = -1, firstB = -1;
+  for (size_t i = 1; i < used.size(); ++i)
+  {
+    if (mesh.Points[used[i]] == mesh.Points[used[i - 1]])
+    {
+      if (duplicates++ == 0)
+      {
+        firstA = std::min(used[i - 1], used[i]);
+        firstB = std::max(used[i - 1], used[i]);
+      }
+    }
+  }
+  if (duplicates > 0)
+  {
+    const Eigen::Vector3d& p = mesh.Points[firstA];
+    throw HexInputError(std::to_string(duplicates) + (duplicates == 1 ? " vertex has" : " vertices have") +
+      " the same coordinates as another vertex, first vertices " + std::to_string(firstA) + " and " +
+      std::to_string(firstB) + " at (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
+      std::to_string(p[2]) + "): the surface touches itself there (merge the points, e.g. vtkCleanPolyData, if "
+                             "they are one vertex)");
+  }
+  return warnings;
+}
+
+std::vector<std::vector<int>> HandleWalks(
+  const MeshTopology& topology, const HomologyGenerators& generators, const Eigen::VectorXi& coefficients)
+{
+  std::map<int, Eigen::VectorXi> byComponent;
+  for (int k = 0; k < coefficients.size(); ++k)
+  {
+    if (coefficients[k] != 0)
+    {
+      auto it = byComponent.find(generators.LoopComponent[k]);
+      if (it == byComponent.end())
+      {
+        it = byComponent.emplace(generators.LoopComponent[k], Eigen::VectorXi::Zero(coefficients.size())).first;
+      }
+      it->second[k] = coefficients[k];
+    }
+  }
+  std::vector<std::vector<int>> walks;
+  for (const auto& [component, c] : byComponent)
+  {
+    std::vector<int> walk = CombinedClosedWalk(topology, generators, c);
+    if (!walk.empty())
+    {
+      walks.push_back(std::move(walk));
+    }
+  }
+  return walks;
+}
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double Ms(Clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+int WalkEdges(const std::vector<std::vector<int>>& walks)
+{
+  int n = 0;
+  for (const auto& w : walks)
+  {
+    n += static_cast<int>(w.size());
+  }
+  return n;
+}
+
+
+// Shortest closed walk starting at one of `starts` whose Z2 class lies in the bounding subspace (spanned mod 2 by
+// the rows of `boundingBasis`, in generator coordinates) and whose length is odd: BFS in the cover of the vertex
+// graph by Z2^(g+1) whose edge labels are the annihilator cochains of the bounding subspace and the parity 1.
+// Only walks shorter than `maxLength` are searched; empty when none is found or the cover is too large.
+std::vector<int> ShortestOddBoundingWalk(const MeshTopology& topology, const Eigen::MatrixXd& theta,
+  const IntegerMatrix& boundingBasis, const std::vector<int>& starts, int maxLength)
+{
+  const int g = static_cast<int>(boundingBasis.rows());
+  const int bits = g + 1;
+  const int numVertices = topology.NumberOfVertices();
+  if (bits > 20 || (static_cast<long long>(numVertices) << bits) > 4000000LL)
+  {
+    return {};
+  }
+  const IntegerMatrix annihilator = NullSpaceMod2(boundingBasis);
+  const int numEdges = topology.NumberOfEdges();
+  std::vector<std::uint32_t> label(numEdges, 0);
+  for (int e = 0; e < numEdges; ++e)
+  {
+    std::uint32_t mask = 1u << g;
+    for (int i = 0; i < annihilator.rows(); ++i)
+    {
+      long long sum = 0;
+      for (int k = 0; k < annihilator.cols(); ++k)
+      {
+        if (annihilator(i, k) & 1)
+        {
+          sum += std::llround(theta(e, k));
+        }
+      }
+      if (sum & 1)
+      {
+        mask |= 1u << i;
+      }
+    }
+    label[e] = mask;
+  }
+  const std::uint32_t states = static_cast<std::uint32_t>(numVertices) << bits;
+  std::vector<int> stamp(states, -1);
+  std::vector<std::uint32_t> parent(states, 0);
+  std::vector<int> distance(states, 0);
+  std::vector<int> best;
+  int round = 0;
+  for (int s : starts)
+  {
+    ++round;
+    const std::uint32_t source = static_cast<std::uint32_t>(s) << bits;
+    const std::uint32_t target = source | (1u << g);
+    std::deque<std::uint32_t> queue{ source };
+    stamp[source] = round;
+    distance[source] = 0;
+    const int limit = best.empty() ? maxLength : static_cast<int>(best.size());
+    bool found = false;
+    while (!queue.empty() && !found)
+    {
+      const std::uint32_t state = queue.front();
+      queue.pop_front();
+      if (distance[state] + 1 >= limit)
+      {
+        break; // BFS order: every later state is at least as far
+      }
+      const int v = static_cast<int>(state >> bits);
+      const std::uint32_t mask = state & ((1u << bits) - 1);
+      for (int i = 0; i < topology.VertexDegree(v) && !found; ++i)
+      {
+        const int e = topology.VertexEdge(v, i);
+        const auto& ev = topology.EdgeVertices(e);
+        const int w = ev[0] == v ? ev[1] : ev[0];
+        const std::uint32_t next = (static_cast<std::uint32_t>(w) << bits) | (mask ^ label[e]);
+        if (stamp[next] == round)
+        {
+          continue;
+        }
+        stamp[next] = round;
+        parent[next] = state;
+        distance[next] = distance[state] + 1;
+        queue.push_back(next);
+        found = next == target;
+      }
+    }
+    if (found)
+    {
+      std::vector<int> walk;
+      for (std::uint32_t state = parent[target]; state != source; state = parent[state])
+      {
+        walk.push_back(static_cast<int>(state >> bits));
+      }
+      walk.push_back(s);
+      std::reverse(walk.begin(), walk.end());
+      best = std::move(walk); // closed: the last vertex is joined to s by the final edge
+    }
+  }
+  return best;
+}
+
+// Integer coordinates of a closed walk in the generator basis: its periods of the dual cohomology basis.
+Eigen::VectorXi WalkCoordinates(const MeshTopology& topology, const Eigen::MatrixXd& theta,
+  const std::vector<std::vector<int>>& walks)
+{
+  Eigen::VectorXd periods = Eigen::VectorXd::Zero(theta.cols());
+  for (const auto& walk : walks)
+  {
+    Chain chain;
+    std::string error;
+    if (!ChainOfClosedWalk(topology, walk, chain, error))
+    {
+      throw std::runtime_error("internal error: a handle walk is not closed: " + error);
+    }
+    periods += Periods(chain, theta);
+  }
+  return periods.array().round().cast<int>().matrix();
+}
+
+} // namespace
+
+HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions& options)
+{
+  const Clock::time_point begin = Clock::now();
+  Clock::time_point phase = begin;
+  HexCheckResult result;
+  auto lap = [&](const char* name, double done) {
+    result.TimingsMs.emplace_back(name, Ms(phase));
+    phase = Clock::now();
+    if (options.Progress)
+    {
+      options.Progress(done);
+    }
+  };
+  result.Method = HexCheckMethodName(options.Method);
+  const bool useLinking = options.Method != HexCheckMethod::Homology;
+  const bool useHomology = options.Method != HexCheckMethod::Linking;
+
+  // Validation and counts.
+  result.Warnings = ValidateQuadSurface(mesh);
+  const MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  const int numVertices = topology.NumberOfVertices();
+  const int numEdges = topology.NumberOfEdges();
+  const int numFaces = topology.NumberOfFaces();
+  {
+    std::map<std::pair<int, int>, int> sharedEdges;
+    for (int e = 0; e < numEdges; ++e)
+    {
+      const int a = topology.LeftFace(e), b = topology.RightFace(e);
+      ++sharedEdges[{ std::min(a, b), std::max(a, b) }];
+    }
+    int pairs = 0;
+    std::pair<int, int> first{ -1, -1 };
+    for (const auto& [faces, count] : sharedEdges)
+    {
+      if (count > 1 && pairs++ == 0)
+      {
+        first = faces;
+      }
+    }
+    if (pairs > 0)
+    {
+      result.Warnings.push_back(std::to_string(pairs) + " pairs of quads share more than one edge, first quads " +
+        std::to_string(first.first) + " and " + std::to_string(first.second) +
+        " (a valence-2 vertex): the input is not a strict quad mesh; the parity criterion is evaluated anyway");
+    }
+  }
+  result.Quads = numFaces;
+  result.BoundaryComponents = topology.NumberOfComponents();
+  const int numComponents = result.BoundaryComponents;
+  std::vector<int> componentVertices(numComponents, 0), componentEdges(numComponents, 0);
+  result.ComponentQuads.assign(numComponents, 0);
+  std::vector<int> vertexComponent(numVertices, -1);
+  for (int f = 0; f < numFaces; ++f)
+  {
+    const int c = topology.FaceComponent(f);
+    ++result.ComponentQuads[c];
+    for (int k = 0; k < mesh.Faces.Degree(f); ++k)
+    {
+      vertexComponent[mesh.Faces.Vertex(f, k)] = c;
+    }
+  }
+  for (int v = 0; v < numVertices; ++v)
+  {
+    if (vertexComponent[v] >= 0)
+    {
+      ++componentVertices[vertexComponent[v]];
+    }
+  }
+  for (int e = 0; e < numEdges; ++e)
+  {
+    ++componentEdges[topology.FaceComponent(topology.GetEdgeSide(e, 0).Face)];
+  }
+  int totalGenus = 0;
+  for (int c = 0; c < numComponents; ++c)
+  {
+    const int chi = componentVertices[c] - componentEdges[c] + result.ComponentQuads[c];
+    result.ComponentGenus.push_back((2 - chi) / 2);
+    totalGenus += result.ComponentGenus.back();
+  }
+  // Valences, colorability, bipartiteness.
+  result.Valence.assign(numVertices, 0);
+  result.Colorable = true;
+  for (int v = 0; v < numVertices; ++v)
+  {
+    result.Valence[v] = topology.VertexDegree(v);
+    if (topology.IsVertexUsed(v) && result.Valence[v] % 2 != 0)
+    {
+      result.Colorable = false;
+    }
+  }
+  result.VertexColor.assign(numVertices, -1);
+  result.Bipartite = true;
+  for (int root = 0; root < numVertices; ++root)
+  {
+    if (!topology.IsVertexUsed(root) || result.VertexColor[root] >= 0)
+    {
+      continue;
+    }
+    result.VertexColor[root] = 0;
+    std::deque<int> queue{ root };
+    while (!queue.empty())
+    {
+      const int v = queue.front();
+      queue.pop_front();
+      for (int i = 0; i < topology.VertexDegree(v); ++i)
+      {
+        const auto& ev = topology.EdgeVertices(topology.VertexEdge(v, i));
+        const int w = ev[0] == v ? ev[1] : ev[0];
+        if (result.VertexColor[w] < 0)
+        {
+          result.VertexColor[w] = 1 - result.VertexColor[v];
+          queue.push_back(w);
+        }
+        else if (result.VertexColor[w] == result.VertexColor[v])
+        {
+          result.Bipartite = false;
+        }
+      }
+    }
+  }
+  lap("validate", 0.1);
+
+  // The domain: orientation and the components of Ω.
+  result.Domain = DecomposeDomain(mesh, topology);
+  result.DomainQuads.assign(result.Domain.DomainComponents, 0);
+  for (int c = 0; c < numComponents; ++c)
+  {
+    result.DomainQuads[result.Domain.ComponentDomain[c]] += result.ComponentQuads[c];
+  }
+  result.EvenQuadCount = std::all_of(
+    result.DomainQuads.begin(), result.DomainQuads.end(), [](int quads) { return quads % 2 == 0; });
+  lap("domain", 0.2);
+
+  if (options.DetectSelfIntersections || useHomology)
+  {
+    const std::vector<int> faces = SelfIntersectingFaces(mesh);
+    if (!faces.empty())
+    {
+      std::string list;
+      for (size_t i = 0; i < faces.size() && i < 6; ++i)
+      {
+        list += (i ? ", " : "") + std::to_string(faces[i]);
+      }
+      throw HexInputError("the surface intersects itself: " + std::to_string(faces.size()) +
+        " quads are involved in self-intersections (quads " + list + (faces.size() > 6 ? ", ..." : "") +
+        "); a domain boundary must be embedded");
+    }
+    lap("self_intersections", 0.35);
+  }
+
+  // Homology generators of the surface and their dual cohomology basis.
+  result.Generators = TreeCotreeGenerators(topology, mesh.Points);
+  const int numLoops = static_cast<int>(result.Generators.Loops.size());
+  if (numLoops != 2 * totalGenus)
+  {
+    throw std::runtime_error("internal error: tree-cotree gave " + std::to_string(numLoops) +
+      " generator loops for total genus " + std::to_string(totalGenus));
+  }
+  const Eigen::MatrixXd theta = DualCohomologyBasis(topology, result.Generators);
+  const Eigen::MatrixXi intersection = IntersectionMatrix(topology, theta);
+  std::vector<int> loopLength(numLoops);
+  for (int k = 0; k < numLoops; ++k)
+  {
+    loopLength[k] = static_cast<int>(result.Generators.Loops[k].size());
+  }
+  lap("generators", 0.45);
+
+  // The bounding subspace by each requested method.
+  IntegerMatrix linkingBasis, homologyBasis;
+  std::unique_ptr<LinkingAnalysis> linking;
+  std::unique_ptr<Z2DomainHomology> homology;
+  std::unique_ptr<TetrahedralMesh> tets;
+  if (useLinking)
+  {
+    linking = std::make_unique<LinkingAnalysis>(mesh, result.Generators, options.PushOffFraction);
+    result.LinkingMatrix = linking->LinkingMatrix();
+    linkingBasis = linking->BoundingCombinations();
+    if (linkingBasis.rows() != totalGenus)
+    {
+      throw std::runtime_error("internal error: the linking matrix has rank " +
+        std::to_string(numLoops - linkingBasis.rows()) + ", expected " + std::to_string(totalGenus) +
+        " (the pushed-off loops cross the surface?); try Method=Homology");
+    }
+    // The bounding subspace is isotropic: bounding cycles have zero algebraic intersection.
+    const IntegerMatrix products = linkingBasis * intersection.cast<std::int64_t>() * linkingBasis.transpose();
+    if (!products.isZero())
+    {
+      throw std::runtime_error("internal error: the linking-number kernel is not isotropic for the "
+                               "intersection form");
+    }
+    lap("linking", 0.7);
+  }
+  if (useHomology)
+  {
+    tets = std::make_unique<TetrahedralMesh>(TetrahedralizeDomain(mesh, options.TetGenSwitches));
+    result.Tetrahedra = static_cast<int>(tets->Tetrahedra.size());
+    lap("tetrahedralize", 0.8);
+    homology = std::make_unique<Z2DomainHomology>(*tets);
+    if (homology->FirstBettiNumber() != totalGenus)
+    {
+      throw std::runtime_error("internal error: H1 of the tetrahedralization has rank " +
+        std::to_string(homology->FirstBettiNumber()) + ", expected the total genus " + std::to_string(totalGenus));
+    }
+    std::vector<std::vector<std::vector<int>>> cycles(numLoops);
+    for (int k = 0; k < numLoops; ++k)
+    {
+      std::vector<int> walk;
+      for (int v : result.Generators.Loops[k])
+      {
+        walk.push_back(tets->SurfaceVertex[v]);
+      }
+      cycles[k] = { walk };
+    }
+    homologyBasis = homology->BoundingCombinations(cycles);
+    if (homologyBasis.rows() != totalGenus)
+    {
+      throw std::runtime_error("internal error: " + std::to_string(homologyBasis.rows()) +
+        " independent generator combinations bound in the tetrahedralization, expected " +
+        std::to_string(totalGenus));
+    }
+    const IntegerMatrix products = homologyBasis * intersection.cast<std::int64_t>() * homologyBasis.transpose();
+    for (int i = 0; i < products.rows(); ++i)
+    {
+      for (int j = 0; j < products.cols(); ++j)
+      {
+        if (products(i, j) % 2 != 0)
+        {
+          throw std::runtime_error("internal error: the Z2-homology kernel is not isotropic");
+        }
+      }
+    }
+    lap("homology", 0.9);
+  }
+  if (useLinking && useHomology)
+  {
+    IntegerMatrix stacked(linkingBasis.rows() + homologyBasis.rows(), numLoops);
+    stacked << linkingBasis, homologyBasis;
+    if (RankMod2(linkingBasis) != totalGenus || RankMod2(stacked) != totalGenus)
+    {
+      throw std::runtime_error("internal error: the linking-number and Z2-homology methods disagree on which "
+                               "loops bound in the domain");
+    }
+  }
+
+  // Handle cycles: a basis with at most one odd element (the other odd ones get the first added).
+  IntegerMatrix basis = useLinking ? linkingBasis : homologyBasis;
+  auto parity = [&](int row) {
+    long long sum = 0;
+    for (int k = 0; k < numLoops; ++k)
+    {
+      sum += basis(row, k) * loopLength[k];
+    }
+    return static_cast<int>(((sum % 2) + 2) % 2);
+  };
+  std::vector<std::vector<std::vector<int>>> walks(basis.rows());
+  int witness = -1;
+  for (int i = 0; i < basis.rows(); ++i)
+  {
+    walks[i] = HandleWalks(topology, result.Generators, basis.row(i).cast<int>().transpose());
+    if (parity(i) == 1 && (witness < 0 || WalkEdges(walks[i]) < WalkEdges(walks[witness])))
+    {
+      witness = i;
+    }
+  }
+  if (witness >= 0)
+  {
+    for (int i = 0; i < basis.rows(); ++i)
+    {
+      if (i != witness && parity(i) == 1)
+      {
+        basis.row(i) -= basis.row(witness);
+        if (!useLinking)
+        {
+          basis.row(i) = basis.row(i).unaryExpr([](std::int64_t x) { return ((x % 2) + 2) % 2; });
+        }
+        walks[i] = HandleWalks(topology, result.Generators, basis.row(i).cast<int>().transpose());
+      }
+    }
+  }
+  for (int i = 0; i < basis.rows(); ++i)
+  {
+    HandleCycle cycle;
+    cycle.Coefficients = basis.row(i).cast<int>().transpose();
+    cycle.Walks = walks[i];
+    cycle.Edges = WalkEdges(walks[i]);
+    cycle.Odd = cycle.Edges % 2 != 0;
+    if (static_cast<int>(cycle.Odd) != parity(i))
+    {
+      throw std::runtime_error("internal error: the parity of a handle walk does not match its coefficients");
+    }
+    result.HandleCycles.push_back(std::move(cycle));
+  }
+  result.Witness = witness;
+
+  // A shorter witness: the shortest odd bounding walk through a few of the witness's vertices.
+  if (witness >= 0 && options.ShortenWitness)
+  {
+    HandleCycle& w = result.HandleCycles[witness];
+    std::vector<int> vertices;
+    for (const auto& walk : w.Walks)
+    {
+      vertices.insert(vertices.end(), walk.begin(), walk.end());
+    }
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    std::vector<int> starts;
+    const size_t maxStarts = 16;
+    for (size_t i = 0; i < std::min(vertices.size(), maxStarts); ++i)
+    {
+      starts.push_back(vertices[i * vertices.size() / std::min(vertices.size(), maxStarts)]);
+    }
+    IntegerMatrix mod2 = basis.unaryExpr([](std::int64_t x) { return ((x % 2) + 2) % 2; });
+    const std::vector<int> shorter = ShortestOddBoundingWalk(topology, theta, mod2, starts, w.Edges);
+    if (!shorter.empty() && static_cast<int>(shorter.size()) < w.Edges)
+    {
+      const std::vector<std::vector<int>> shorterWalks{ shorter };
+      bool bounds = false;
+      if (linking)
+      {
+        bounds = linking->Bounds(shorterWalks, /*mod2=*/true);
+      }
+      else
+      {
+        std::vector<int> mapped;
+        for (int v : shorter)
+        {
+          mapped.push_back(tets->SurfaceVertex[v]);
+        }
+        bounds = homology->Bounds({ mapped });
+      }
+      if (!bounds)
+      {
+        throw std::runtime_error("internal error: the shortened witness does not bound in the domain");
+      }
+      w.Walks = shorterWalks;
+      w.Edges = static_cast<int>(shorter.size());
+      w.Coefficients = WalkCoordinates(topology, theta, shorterWalks);
+      w.Odd = true;
+    }
+  }
+  lap("handles", 1.0);
+
+  if (!result.EvenQuadCount)
+  {
+    result.AdmitsHexMesh = false;
+    result.Reason = "odd number of quads";
+  }
+  else if (witness >= 0)
+  {
+    result.AdmitsHexMesh = false;
+    result.Reason = "odd cycle bounding in the domain";
+  }
+  else
+  {
+    result.AdmitsHexMesh = true;
+    result.Reason = "admits";
+  }
+  result.TimingsMs.emplace_back("total", Ms(begin));
+  return result;
+}
+
+} // namespace cm

@@ -1,0 +1,78 @@
+// Z2 homology of a tetrahedralization of the solid Ω (DESIGN.md §4.6, method 2): TetGen tetrahedralizes the
+// domain bounded by the surface (quads split into two triangles, boundary preserved), and a surface cycle bounds
+// in Ω iff it is the boundary of a Z2 2-chain of the tetrahedral complex. The complex is first shrunk by
+// elementary collapses (tetrahedron through a free triangle, then triangle through a free edge; each a homotopy
+// equivalence whose effect on cycles is recorded), then the few remaining triangles are reduced by sparse Z2
+// elimination against the non-tree edges of a spanning forest. Pure C++; tetgen.h is only included in the .cxx.
+#pragma once
+
+#include "IntegerLattice.h"
+#include "SurfaceMesh.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace cm
+{
+
+/// The faces of `mesh` whose triangles (AppendFaceTriangles) intersect other faces, from TetGen's
+/// self-intersection detection (-d); empty when the surface is embedded. Faces sharing a vertex or an edge only
+/// do not count.
+std::vector<int> SelfIntersectingFaces(const SurfaceMesh& mesh);
+
+/// A tetrahedralization of Ω: its points start with the surface's used vertices (SurfaceVertex maps surface
+/// vertex ids to point ids, −1 for unused vertices), followed by TetGen's interior Steiner points.
+struct TetrahedralMesh
+{
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<std::array<int, 4>> Tetrahedra;
+  std::vector<int> SurfaceVertex;
+  int Regions = 0;            // regions of R³ \ S that TetGen meshed
+  int DiscardedTetrahedra = 0; // tetrahedra of the regions outside Ω (voids)
+};
+
+/// Tetrahedralizes the region of winding number 1 bounded by the closed oriented surface `mesh` with TetGen
+/// `switches` (which must keep the boundary, e.g. "pYQ"). Throws HexInputError when TetGen rejects the input and
+/// std::runtime_error when its output does not contain every surface triangle.
+TetrahedralMesh TetrahedralizeDomain(const SurfaceMesh& mesh, const std::string& switches = "pYQ");
+
+/// H1(K; Z2) of the complex K of a tetrahedral mesh (its tetrahedra with all their faces, edges and vertices).
+class Z2DomainHomology
+{
+public:
+  explicit Z2DomainHomology(const TetrahedralMesh& mesh);
+
+  int FirstBettiNumber() const { return this->Betti1; }
+  /// Sizes before and after the collapses, for reports.
+  int NumberOfTriangles() const { return this->NumTriangles; }
+  int NumberOfEdges() const { return static_cast<int>(this->Edges.size()); }
+  int RemainingTriangles() const { return this->NumRemainingTriangles; }
+
+  /// Whether the Z2 1-cycle (closed walks of the mesh's point ids along edges of K) bounds a 2-chain of K.
+  /// Throws std::invalid_argument when two consecutive walk vertices are not joined by an edge of K.
+  bool Bounds(const std::vector<std::vector<int>>& walks) const;
+
+  /// A Z2 basis (rows of 0/1 over the given cycles) of the combinations of `cycles` that bound in K.
+  IntegerMatrix BoundingCombinations(const std::vector<std::vector<std::vector<int>>>& cycles) const;
+
+private:
+  using SparseZ2 = std::vector<int>; // sorted indices of the nonzero entries
+  int EdgeId(int a, int b) const;
+  SparseZ2 Reduced(const std::vector<std::vector<int>>& walks) const;
+  static void AddInto(SparseZ2& target, const SparseZ2& source);
+
+  std::vector<std::array<int, 2>> Edges;       // sorted, low < high
+  std::vector<int> VertexEdgeOffsets, VertexEdges; // edges incident to each vertex (for lookups)
+  std::vector<std::array<int, 3>> Collapses;   // edge e removed with a triangle whose other edges are e1, e2
+  std::vector<int> NonTreeIndex;               // per edge: index among surviving non-tree edges, or −1
+  std::vector<SparseZ2> Relations;             // reduced boundaries of the surviving triangles (distinct pivots)
+  std::vector<int> PivotRelation;              // per non-tree index: relation whose largest entry it is, or −1
+  int Betti1 = 0;
+  int NumTriangles = 0;
+  int NumRemainingTriangles = 0;
+};
+
+} // namespace cm
