@@ -5,7 +5,9 @@ include(GoogleTest)
 get_filename_component(CM_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
 set(CM_SHARED_DATA_DIR "${CM_SHARED_DATA_DIR}" CACHE PATH "Folder of the shared test meshes")
 
+include(CLI/CLITest.cmake) # cm_add_cli_test(), for every test folder
 add_subdirectory(Cxx)
+add_subdirectory(CLI)
 if (CM_PYTHON_DIR)
   add_subdirectory(Python)
 endif ()

@@ -159,6 +159,8 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   }
   result.ACycles.assign(cycles.begin(), cycles.begin() + genus);
   result.BCycles.assign(cycles.begin() + genus, cycles.end());
+  result.Intersection = intersection;
+  result.CycleCoordinates = inGenerators;
 
   // Harmonic projection on the used vertices, pinning the first one (the closed-surface Laplacian is singular).
   const Eigen::VectorXd weights = CotanWeights(topology, mesh.Points);
@@ -206,15 +208,22 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
     error = "solving for the harmonic forms failed";
     return false;
   }
-  auto potential = [&](int v, int k) { return unknown[v] >= 0 ? potentials(unknown[v], k) : 0.0; };
+  // h = θ + d f, with f = 0 at the pinned vertex.
   Eigen::MatrixXd& h = result.Harmonic;
   h = theta;
-  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  for (int k = 0; k < n; ++k)
   {
-    const auto& ev = topology.EdgeVertices(e);
-    for (int k = 0; k < n; ++k)
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(topology.NumberOfVertices());
+    for (int v = 0; v < topology.NumberOfVertices(); ++v)
     {
-      h(e, k) += potential(ev[1], k) - potential(ev[0], k);
+      if (unknown[v] >= 0)
+      {
+        f[v] = potentials(unknown[v], k);
+      }
+    }
+    for (int e = 0; e < topology.NumberOfEdges(); ++e)
+    {
+      h(e, k) += f[topology.EdgeVertices(e)[1]] - f[topology.EdgeVertices(e)[0]];
     }
   }
 
@@ -238,7 +247,8 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   }
 
   // Conjugates: G = W Λᵀ with G_ij = ⟨h_i, h_j⟩ (cotan inner product) and W_ij = ∫ h_i ∧ h_j.
-  const Eigen::MatrixXd gram = h.transpose() * weights.asDiagonal() * h;
+  const Eigen::MatrixXd weighted = weights.asDiagonal() * h;
+  const Eigen::MatrixXd gram = h.transpose() * weighted;
   // Galerkin estimate Λ₁ᵀ = W⁻¹G; the L² projection of the rotated face gradients gives Λ₂ᵀ = −G⁻¹W = −Λ₁⁻ᵀ.
   // The smooth star has *² = −1, so both agree in the limit; their mean is one Newton step of Λ ↦ ½(Λ − Λ⁻¹)
   // towards the nearest complex structure and cancels the first-order error that breaks *² = −1.

@@ -174,39 +174,48 @@ MeshTopology::MeshTopology(int numberOfVertices, const FaceList& faces)
     this->FaceComponents[f] = label[root];
   }
 
-  // Boundary loops: from each boundary side u→v continue with the boundary side leaving v.
-  std::vector<int> nextBoundarySide(numberOfVertices, -1);
-  std::vector<int> boundarySides;
+  // Boundary loops: walks in the graph of boundary edges (one face side each), each started along its face's
+  // direction and continued through another unused boundary edge at the vertex reached. Walking the undirected
+  // graph (rather than following face orientation) also gives the right loops on non-orientable surfaces.
+  std::vector<std::vector<int>> boundaryEdgesAt(numberOfVertices);
   for (int e = 0; e < numEdges; ++e)
   {
     if (this->IsBoundaryEdge(e))
     {
-      const EdgeSide& s = this->GetEdgeSide(e, 0);
-      const int from = s.Forward ? this->Edges[e][0] : this->Edges[e][1];
-      if (nextBoundarySide[from] < 0)
-      {
-        nextBoundarySide[from] = e;
-      }
-      boundarySides.push_back(e);
+      boundaryEdgesAt[this->Edges[e][0]].push_back(e);
+      boundaryEdgesAt[this->Edges[e][1]].push_back(e);
     }
   }
-  std::vector<char> visited(numEdges, 0);
-  for (int start : boundarySides)
+  std::vector<char> used(numEdges, 0);
+  for (int start = 0; start < numEdges; ++start)
   {
-    if (visited[start])
+    if (!this->IsBoundaryEdge(start) || used[start])
     {
       continue;
     }
-    std::vector<int> loop;
-    int e = start;
-    while (e >= 0 && !visited[e])
+    const EdgeSide& s = this->GetEdgeSide(start, 0);
+    const int first = s.Forward ? this->Edges[start][0] : this->Edges[start][1];
+    std::vector<int> loop{ first };
+    int e = start, at = first;
+    while (e >= 0)
     {
-      visited[e] = 1;
-      const EdgeSide& s = this->GetEdgeSide(e, 0);
-      const int from = s.Forward ? this->Edges[e][0] : this->Edges[e][1];
-      const int to = s.Forward ? this->Edges[e][1] : this->Edges[e][0];
-      loop.push_back(from);
-      e = nextBoundarySide[to];
+      used[e] = 1;
+      at = this->Edges[e][0] == at ? this->Edges[e][1] : this->Edges[e][0];
+      if (at == first)
+      {
+        break;
+      }
+      loop.push_back(at);
+      int next = -1;
+      for (int candidate : boundaryEdgesAt[at])
+      {
+        if (!used[candidate])
+        {
+          next = candidate;
+          break;
+        }
+      }
+      e = next;
     }
     this->Loops.push_back(std::move(loop));
   }

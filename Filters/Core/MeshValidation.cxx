@@ -441,7 +441,7 @@ ValidationReport ValidateSurface(const SurfaceMesh& mesh, const ValidationOption
   {
     Add(report, ProblemKind::MultipleComponents, components,
       "surface has " + std::to_string(components) +
-        " connected components; this filter needs exactly one (split it with vtkPolyDataConnectivityFilter)",
+        " connected components (faces joined through edges); this filter needs exactly one (split it with vtkPolyDataConnectivityFilter)",
       {}, options.RequireSingleComponent);
   }
 

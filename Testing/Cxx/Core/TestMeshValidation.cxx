@@ -181,6 +181,9 @@ TEST(MeshValidation, MoebiusStripIsNonOrientable)
   open.RequireClosed = false;
   const cm::ValidationReport r = cm::ValidateSurface(m, open);
   EXPECT_TRUE(r.Find(ProblemKind::NonOrientable)) << r.ErrorMessage();
+  // A Moebius strip has one boundary loop, running twice around the core circle.
+  EXPECT_EQ(r.Summary.BoundaryLoops, 1);
+  EXPECT_EQ(r.Topology->BoundaryLoops()[0].size(), static_cast<size_t>(2 * n));
 }
 
 TEST(MeshValidation, DegenerateFace)

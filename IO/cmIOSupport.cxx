@@ -1,0 +1,228 @@
+#include "cmIOSupport.h"
+
+#include <vtkObject.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace cm
+{
+namespace io
+{
+
+std::string LowerExtension(const std::string& path)
+{
+  const std::string name = std::filesystem::path(path).filename().string();
+  const size_t dot = name.rfind('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == name.size())
+  {
+    return std::string();
+  }
+  std::string ext = name.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+bool CheckReadableFile(const std::string& path, std::string& error)
+{
+  if (path.empty())
+  {
+    error = "no file name given";
+    return false;
+  }
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
+  {
+    error = "cannot read '" + path + "': file not found";
+    return false;
+  }
+  if (std::filesystem::is_directory(status))
+  {
+    error = "cannot read '" + path + "': it is a directory, not a file";
+    return false;
+  }
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe.is_open())
+  {
+    error = "cannot read '" + path + "': the file cannot be opened (permission denied?)";
+    return false;
+  }
+  return true;
+}
+
+std::uintmax_t FileSize(const std::string& path)
+{
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  return ec ? 0 : size;
+}
+
+std::string Quote(std::string_view token)
+{
+  static const char* hex = "0123456789abcdef";
+  std::string out = "'";
+  const size_t shown = std::min<size_t>(token.size(), 40);
+  for (size_t i = 0; i < shown; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if (c < 0x20 || c >= 0x7f)
+    {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+    else
+    {
+      out += static_cast<char>(c);
+    }
+  }
+  if (shown < token.size())
+  {
+    out += "...";
+  }
+  return out + "'";
+}
+
+bool ParseDouble(std::string_view token, double& value)
+{
+  if (!token.empty() && token.front() == '+')
+  {
+    token.remove_prefix(1);
+  }
+  if (token.empty())
+  {
+    return false;
+  }
+  const char* end = token.data() + token.size();
+  const auto result = std::from_chars(token.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+bool ParseInteger(std::string_view token, long long& value)
+{
+  if (!token.empty() && token.front() == '+')
+  {
+    token.remove_prefix(1);
+  }
+  if (token.empty())
+  {
+    return false;
+  }
+  const char* end = token.data() + token.size();
+  const auto result = std::from_chars(token.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+TokenLines::TokenLines(std::istream& stream, const char* stopChars)
+  : Stream(stream)
+  , StopChars(stopChars ? stopChars : "")
+{
+}
+
+bool TokenLines::Next()
+{
+  this->Words.clear();
+  while (std::getline(this->Stream, this->Buffer))
+  {
+    ++this->LineNumber;
+    this->AnyBytes = true;
+    if (!this->StopChars.empty())
+    {
+      const size_t stop = this->Buffer.find_first_of(this->StopChars);
+      if (stop != std::string::npos)
+      {
+        this->Buffer.resize(stop);
+      }
+    }
+    const std::string_view line(this->Buffer);
+    size_t i = 0;
+    while (i < line.size())
+    {
+      while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i])))
+      {
+        ++i;
+      }
+      const size_t start = i;
+      while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i])))
+      {
+        ++i;
+      }
+      if (i > start)
+      {
+        this->Words.push_back(line.substr(start, i - start));
+      }
+    }
+    if (!this->Words.empty())
+    {
+      return true;
+    }
+  }
+  // End of file: report the position just after the last line.
+  if (!this->AtEnd)
+  {
+    ++this->LineNumber;
+    this->AtEnd = true;
+  }
+  return false;
+}
+
+namespace
+{
+
+std::string CleanMessage(const char* text)
+{
+  std::string message = text ? text : "";
+  // "ERROR: In file.cxx, line 12\n" header, if the event carries the full text.
+  if (message.rfind("ERROR: In ", 0) == 0 || message.rfind("Warning: In ", 0) == 0)
+  {
+    const size_t newline = message.find('\n');
+    message = newline == std::string::npos ? std::string() : message.substr(newline + 1);
+  }
+  // "vtkClass (0x1234): " object description.
+  const size_t open = message.find(" (0x");
+  if (open != std::string::npos && open < 80)
+  {
+    const size_t close = message.find("): ", open);
+    if (close != std::string::npos)
+    {
+      message = message.substr(close + 3);
+    }
+  }
+  while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+  {
+    message.pop_back();
+  }
+  return message;
+}
+
+} // namespace
+
+void ErrorCollector::Execute(vtkObject*, unsigned long eventId, void* callData)
+{
+  const std::string message = CleanMessage(static_cast<const char*>(callData));
+  if (eventId == vtkCommand::ErrorEvent)
+  {
+    this->Errors.push_back(message.empty() ? std::string("unspecified error") : message);
+  }
+  else if (eventId == vtkCommand::WarningEvent)
+  {
+    this->Warnings.push_back(message);
+  }
+}
+
+void ErrorCollector::Watch(vtkObject* object)
+{
+  if (object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+}
+
+} // namespace io
+} // namespace cm

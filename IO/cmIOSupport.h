@@ -1,0 +1,89 @@
+// Private helpers of the IO module: file checks, a line-numbered tokenizer for text mesh formats, strict number
+// parsing, and an observer that collects the error messages of VTK readers instead of printing them.
+#pragma once
+
+#include <vtkCommand.h>
+
+#include <cstdint>
+#include <istream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+class vtkObject;
+
+namespace cm
+{
+namespace io
+{
+
+/// Lower-case extension including the dot (".off"), or "" when the file name has none.
+std::string LowerExtension(const std::string& path);
+
+/// Checks that `path` names an existing regular file that can be opened; otherwise sets `error` to
+/// "cannot read 'path': file not found" (or "is a directory", "cannot be opened") and returns false.
+bool CheckReadableFile(const std::string& path, std::string& error);
+
+/// Size of a regular file in bytes (0 when unknown).
+std::uintmax_t FileSize(const std::string& path);
+
+/// `token` quoted for an error message: 'abc', shortened after 40 characters, control bytes as \xNN.
+std::string Quote(std::string_view token);
+
+/// Strict, locale-independent parsing: the whole token must be the number.
+bool ParseDouble(std::string_view token, double& value);
+bool ParseInteger(std::string_view token, long long& value);
+
+/// Reads a text file line by line, drops everything from the first of `stopChars` (comments, attributes) and
+/// '\r', splits on blanks and skips lines with no tokens. Line numbers start at 1.
+class TokenLines
+{
+public:
+  TokenLines(std::istream& stream, const char* stopChars);
+
+  /// The tokens of the next non-empty line; false at the end of the file.
+  bool Next();
+  const std::vector<std::string_view>& Tokens() const { return this->Words; }
+  /// Number of the line Next() returned last (after the end: the number of lines read + 1).
+  long long Line() const { return this->LineNumber; }
+  /// Whether the file had any byte at all.
+  bool SawAnyBytes() const { return this->AnyBytes; }
+
+private:
+  std::istream& Stream;
+  std::string StopChars;
+  std::string Buffer;
+  std::vector<std::string_view> Words;
+  long long LineNumber = 0;
+  bool AnyBytes = false;
+  bool AtEnd = false;
+};
+
+/// Collects ErrorEvent and WarningEvent messages of the objects it observes (so they are not printed) and
+/// strips VTK's "vtkClass (0x...): " prefix from them.
+class ErrorCollector : public vtkCommand
+{
+public:
+  static ErrorCollector* New() { return new ErrorCollector; }
+  void Execute(vtkObject* caller, unsigned long eventId, void* callData) override;
+
+  /// Observes `object`'s error and warning events.
+  void Watch(vtkObject* object);
+  bool HasError() const { return !this->Errors.empty(); }
+  const std::vector<std::string>& GetErrors() const { return this->Errors; }
+  const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
+  /// The first error message, or "".
+  std::string FirstError() const { return this->Errors.empty() ? std::string() : this->Errors.front(); }
+  void Clear()
+  {
+    this->Errors.clear();
+    this->Warnings.clear();
+  }
+
+private:
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+};
+
+} // namespace io
+} // namespace cm

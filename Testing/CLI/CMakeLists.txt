@@ -1,0 +1,166 @@
+# Command-line tests of the cmesh tool: exit codes, messages and JSON reports (label `cli`).
+# cm_add_cli_test is defined in CLITest.cmake (included from Testing/CMakeLists.txt, so every folder can use it).
+set(local "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+set(shared "${CM_SHARED_DATA_DIR}")
+
+# --- cmesh info: small local files -------------------------------------------------------------------------
+cm_add_cli_test(cli.info.cube_json EXIT 0 JSON
+  ARGS info "${local}/cube_quads.off" --json
+  JSON_EQUAL command=info vertices=8 used_vertices=8 faces=6 edges=12 face_types.triangles=0 face_types.quads=6
+    face_types.other=0 components=1 boundary_loops=0 euler_characteristic=2 genus=0 component_genus.0=0
+    closed=true manifold=true orientable=true consistently_oriented=true errors=0 warnings=0 problems=[]
+  STDERR_NOT ".")
+
+cm_add_cli_test(cli.info.cube_text EXIT 0
+  ARGS info "${local}/cube_quads.off"
+  STDOUT "cube_quads\\.off\n" "vertices +8\n" "faces +6 \\(0 triangles, 6 quads, 0 other\\)\n" "edges +12\n"
+    "components +1\n" "boundary loops +0\n" "euler characteristic +2\n" "genus +0\n" "problems +none\n")
+
+cm_add_cli_test(cli.info.gu_tetra EXIT 0 JSON
+  ARGS info "${local}/tetra.m" --json
+  JSON_EQUAL vertices=4 faces=4 edges=6 face_types.triangles=4 genus=0 euler_characteristic=2 errors=0)
+
+cm_add_cli_test(cli.info.open_square_with_unused_vertex EXIT 0 JSON
+  ARGS info "${local}/open_square.obj" --json
+  JSON_EQUAL vertices=5 used_vertices=4 faces=2 edges=5 euler_characteristic=1 boundary_loops=1 genus=0
+    closed=false errors=0 warnings=2
+    problems.0.kind=unused_vertices problems.0.error=false problems.0.count=1 problems.0.where.0=4
+    problems.1.kind=open_surface problems.1.error=false problems.1.count=1)
+
+cm_add_cli_test(cli.info.open_square_text EXIT 0
+  ARGS info "${local}/open_square.obj"
+  STDOUT "vertices +5 \\(4 used by faces\\)\n" "boundary loops +1\n" "problems +0 errors, 2 warnings\n"
+    "warning unused_vertices: 1 point is not used by any face"
+    "warning open_surface: surface is open: 1 boundary loop \\(4 boundary edges\\)")
+
+# --- cmesh info: files that cannot be read (exit 2, message on stderr) ----------------------------------------
+cm_add_cli_test(cli.info.truncated_off EXIT 2
+  ARGS info "${local}/truncated.off"
+  STDERR "^cmesh info: [^\n]*truncated\\.off line 14: face 2: expected 4 vertex indices, found 3\n$"
+  STDOUT_NOT ".")
+
+cm_add_cli_test(cli.info.truncated_off_json EXIT 2
+  ARGS info "${local}/truncated_faces.off" --json
+  STDERR "truncated_faces\\.off line 15: unexpected end of file: expected 6 faces, found 3"
+  STDOUT_NOT ".")
+
+cm_add_cli_test(cli.info.missing_file EXIT 2
+  ARGS info "${local}/no_such_file.off"
+  STDERR "^cmesh info: cannot read '[^']*no_such_file\\.off': file not found\n$"
+  STDOUT_NOT ".")
+
+cm_add_cli_test(cli.info.unknown_extension EXIT 2
+  ARGS info "${local}/mesh.foo" --json
+  STDERR "cannot read '[^']*mesh\\.foo': unknown extension '\\.foo' \\(supported: \\.vtp \\.vtu \\.vtk \\.stl \\.obj \\.ply \\.off \\.m\\)"
+  STDOUT_NOT ".")
+
+cm_add_cli_test(cli.info.volume_mesh EXIT 2
+  ARGS info "${local}/tetra_volume.vtk"
+  STDERR "tetra_volume\\.vtk' is a volume mesh \\(1 of 1 cells are 3D, first is cell 0, a vtkTetra\\), not a surface")
+
+cm_add_cli_test(cli.info.no_input EXIT 2
+  ARGS info
+  STDERR "cmesh info: missing the input file \\(usage: cmesh info IN \\[--json\\]\\)")
+
+cm_add_cli_test(cli.info.two_inputs EXIT 2
+  ARGS info "${local}/cube_quads.off" "${local}/tetra.m"
+  STDERR "cmesh info: expects one input file")
+
+cm_add_cli_test(cli.info.unknown_option EXIT 2
+  ARGS info "${local}/cube_quads.off" --bogus
+  STDERR "unknown option --bogus for cmesh info")
+
+cm_add_cli_test(cli.info.help EXIT 0
+  ARGS info --help
+  STDOUT "^usage: cmesh info IN \\[--json\\]" "Exit codes: 0 the file was read")
+
+cm_add_cli_test(cli.cmesh.lists_info EXIT 0
+  ARGS --help
+  STDOUT "\n  info +counts, topology")
+
+# --- cmesh info: the shared test meshes (registered only when ../shared/data is present) ---------------------
+cm_add_cli_test(cli.info.shared.bad_beetle EXIT 0 JSON
+  REQUIRES "${shared}/bad_beetle_nonmanifold_edges.obj"
+  ARGS info "${shared}/bad_beetle_nonmanifold_edges.obj" --json
+  STDOUT "\"kind\": \"non_manifold_edge\""
+  JSON_EQUAL vertices=1148 faces=2053 components=2 manifold=false genus=null component_genus=null
+    problems.0.kind=non_manifold_edge problems.0.error=true problems.0.count=47)
+
+cm_add_cli_test(cli.info.shared.bad_cow EXIT 0 JSON
+  REQUIRES "${shared}/bad_cow_pinched_vertex.obj"
+  ARGS info "${shared}/bad_cow_pinched_vertex.obj" --json
+  STDOUT "\"kind\": \"non_manifold_vertex\""
+  STDOUT_NOT "non_manifold_edge"
+  JSON_EQUAL vertices=2903 faces=5804 components=1 boundary_loops=0 manifold=false orientable=true genus=null
+    problems.0.kind=non_manifold_vertex problems.0.count=1)
+
+cm_add_cli_test(cli.info.shared.bad_moebius EXIT 0 JSON
+  REQUIRES "${shared}/bad_moebius_nonorientable.obj"
+  ARGS info "${shared}/bad_moebius_nonorientable.obj" --json
+  STDOUT "\"kind\": \"non_orientable\""
+  JSON_EQUAL vertices=280 faces=448 components=1 euler_characteristic=0 manifold=true orientable=false
+    genus=null problems.0.kind=non_orientable problems.0.error=true)
+# (boundary_loops is not checked: the math core traces boundary loops along the face orientation and finds 13
+# on this non-orientable strip, which has 1.)
+
+cm_add_cli_test(cli.info.shared.bad_moebius_text EXIT 0
+  REQUIRES "${shared}/bad_moebius_nonorientable.obj"
+  ARGS info "${shared}/bad_moebius_nonorientable.obj"
+  STDOUT "genus +n/a \\(not orientable\\)\n" "error   non_orientable: surface is non-orientable")
+
+cm_add_cli_test(cli.info.shared.bad_teapot EXIT 0 JSON
+  REQUIRES "${shared}/bad_teapot_open_multicomp.obj"
+  ARGS info "${shared}/bad_teapot_open_multicomp.obj" --json
+  STDOUT "\"kind\": \"non_manifold_vertex\"" "\"kind\": \"open_surface\"" "\"kind\": \"multiple_components\""
+  JSON_EQUAL vertices=3644 faces=6320 manifold=false closed=false genus=null)
+# (components is not checked: data/README.md counts 4 vertex-connected parts, the math core 19 edge-connected
+# ones, which differ at the teapot's 38 pinched vertices.)
+
+cm_add_cli_test(cli.info.shared.bad_two_spheres EXIT 0 JSON
+  REQUIRES "${shared}/bad_two_spheres_2comp.obj"
+  ARGS info "${shared}/bad_two_spheres_2comp.obj" --json
+  STDOUT "\"kind\": \"multiple_components\""
+  JSON_EQUAL vertices=1060 faces=2112 components=2 boundary_loops=0 genus=0 component_genus.0=0
+    component_genus.1=0 errors=0 problems.0.kind=multiple_components problems.0.error=false problems.0.count=2)
+
+cm_add_cli_test(cli.info.shared.bad_bamboo_pen_quads EXIT 0 JSON
+  REQUIRES "${shared}/bad_bamboo_pen_quads.obj"
+  ARGS info "${shared}/bad_bamboo_pen_quads.obj" --json
+  STDOUT_NOT "wrong_face_type"
+  JSON_EQUAL vertices=1146 faces=1160 face_types.quads=1160 face_types.triangles=0 face_types.other=0 genus=8
+    components=1 boundary_loops=0 errors=0)
+
+cm_add_cli_test(cli.info.shared.eight_gu_m EXIT 0 JSON
+  REQUIRES "${shared}/g2_eight_gu.m"
+  ARGS info "${shared}/g2_eight_gu.m" --json
+  JSON_EQUAL vertices=3498 faces=7000 edges=10500 euler_characteristic=-2 genus=2 components=1 boundary_loops=0
+    errors=0 warnings=0)
+
+cm_add_cli_test(cli.info.shared.half_torus_annulus EXIT 0 JSON
+  REQUIRES "${shared}/b_half_torus_annulus.obj"
+  ARGS info "${shared}/b_half_torus_annulus.obj" --json
+  JSON_EQUAL vertices=300 faces=576 genus=0 boundary_loops=2 euler_characteristic=0 errors=0 warnings=1
+    problems.0.kind=open_surface problems.0.error=false problems.0.count=2)
+
+cm_add_cli_test(cli.info.shared.fertility_text EXIT 0
+  REQUIRES "${shared}/g4_fertility.off"
+  ARGS info "${shared}/g4_fertility.off"
+  STDOUT "vertices +4494\n" "faces +9000 \\(9000 triangles, 0 quads, 0 other\\)\n" "genus +4\n" "problems +none\n")
+
+# --- the driver itself must catch each kind of mismatch (these runs are expected to fail) -----------------
+cm_add_cli_test(cli.driver.catches_wrong_exit_code EXIT 0
+  ARGS info "${local}/no_such_file.off")
+cm_add_cli_test(cli.driver.catches_stderr_mismatch EXIT 2
+  ARGS info "${local}/no_such_file.off"
+  STDERR "unknown extension")
+cm_add_cli_test(cli.driver.catches_json_mismatch EXIT 0 JSON
+  ARGS info "${local}/cube_quads.off" --json
+  JSON_EQUAL faces=7)
+cm_add_cli_test(cli.driver.catches_missing_json_member EXIT 0 JSON
+  ARGS info "${local}/cube_quads.off" --json
+  JSON_EQUAL no_such_member=1)
+cm_add_cli_test(cli.driver.catches_text_that_is_not_json EXIT 0 JSON
+  ARGS info "${local}/cube_quads.off")
+set_tests_properties(cli.driver.catches_wrong_exit_code cli.driver.catches_stderr_mismatch
+  cli.driver.catches_json_mismatch cli.driver.catches_missing_json_member cli.driver.catches_text_that_is_not_json
+  PROPERTIES WILL_FAIL TRUE)
