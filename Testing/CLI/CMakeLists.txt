@@ -164,3 +164,62 @@ cm_add_cli_test(cli.driver.catches_text_that_is_not_json EXIT 0 JSON
 set_tests_properties(cli.driver.catches_wrong_exit_code cli.driver.catches_stderr_mismatch
   cli.driver.catches_json_mismatch cli.driver.catches_missing_json_member cli.driver.catches_text_that_is_not_json
   PROPERTIES WILL_FAIL TRUE)
+
+# --- cmesh oneform --------------------------------------------------------------------------------------------
+cm_add_cli_test(cli.oneform.eight EXIT 0 JSON
+  ARGS oneform "${shared}/g2_eight_gu.obj" --json
+  JSON_EQUAL genus=2 vertices=3498 faces=7000 boundary_loops=0 components=1 tau=null
+  REQUIRES "${shared}/g2_eight_gu.obj")
+cm_add_cli_test(cli.oneform.torus_gu EXIT 0 JSON
+  ARGS oneform "${shared}/g1_torus_gu.obj" --json
+  JSON_EQUAL genus=1 vertices=1798 zeros=[]
+  REQUIRES "${shared}/g1_torus_gu.obj")
+cm_add_cli_test(cli.oneform.text EXIT 0
+  ARGS oneform "${shared}/g1_torus_gu.obj"
+  STDOUT "genus 1\n" "tau \\(fundamental domain\\) = "
+  REQUIRES "${shared}/g1_torus_gu.obj")
+cm_add_cli_test(cli.oneform.genus_zero EXIT 2
+  ARGS oneform "${local}/tetra.m" --json
+  STDERR "genus 0: a sphere carries no holomorphic 1-forms" STDOUT_NOT ".")
+cm_add_cli_test(cli.oneform.quads EXIT 2
+  ARGS oneform "${local}/cube_quads.off"
+  STDERR "6 faces are not triangles" STDOUT_NOT ".")
+cm_add_cli_test(cli.oneform.truncated_off EXIT 2
+  ARGS oneform "${local}/truncated.off"
+  STDERR "truncated\\.off line 14" STDOUT_NOT ".")
+cm_add_cli_test(cli.oneform.missing_file EXIT 2
+  ARGS oneform "${local}/does_not_exist.off"
+  STDERR "does_not_exist\\.off" STDOUT_NOT ".")
+foreach (case IN ITEMS
+    "bad_beetle_nonmanifold_edges.obj|47 non-manifold edges"
+    "bad_cow_pinched_vertex.obj|1 non-manifold vertex"
+    "bad_moebius_nonorientable.obj|non-orientable"
+    "bad_teapot_open_multicomp.obj|non-manifold"
+    "bad_two_spheres_2comp.obj|2 connected components"
+    "bad_bamboo_pen_quads.obj|faces are not triangles")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 file)
+  list(GET parts 1 message)
+  cm_add_cli_test(cli.oneform.${file} EXIT 2
+    ARGS oneform "${shared}/${file}" --json
+    STDERR "${message}" STDOUT_NOT "."
+    REQUIRES "${shared}/${file}")
+endforeach ()
+# The same basis on a second run: --cycles-out, then --cycles-in (a fixture writes the cycles file).
+if (EXISTS "${shared}/g2_eight_gu.obj")
+  cm_add_cli_test(cli.oneform.cycles_out EXIT 0
+    ARGS oneform "${shared}/g2_eight_gu.obj" --cycles-out "${CMAKE_CURRENT_BINARY_DIR}/eight-cycles.json")
+  set_tests_properties(cli.oneform.cycles_out PROPERTIES FIXTURES_SETUP eight_cycles)
+  cm_add_cli_test(cli.oneform.cycles_in EXIT 0 JSON
+    ARGS oneform "${shared}/g2_eight_gu.obj" --cycles-in "${CMAKE_CURRENT_BINARY_DIR}/eight-cycles.json" --json
+    JSON_EQUAL genus=2)
+  set_tests_properties(cli.oneform.cycles_in PROPERTIES FIXTURES_REQUIRED eight_cycles)
+  cm_add_cli_test(cli.oneform.cycles_in_wrong_surface EXIT 2
+    ARGS oneform "${shared}/g1_torus_gu.obj" --cycles-in "${CMAKE_CURRENT_BINARY_DIR}/eight-cycles.json"
+    STDERR "expected 2 canonical cycles|not joined by an edge|not a point id" STDOUT_NOT ".")
+  set_tests_properties(cli.oneform.cycles_in_wrong_surface PROPERTIES FIXTURES_REQUIRED eight_cycles)
+endif ()
+cm_add_cli_test(cli.oneform.cycles_in_not_json EXIT 2
+  ARGS oneform "${shared}/g1_torus_gu.obj" --cycles-in "${local}/tetra.m"
+  STDERR "is not valid JSON" STDOUT_NOT "."
+  REQUIRES "${shared}/g1_torus_gu.obj")
