@@ -14,3 +14,13 @@ foreach (script IN LISTS cm_python_tests)
   get_filename_component(stem "${script}" NAME_WE)
   cm_add_python_test("python.${stem}" "${script}")
 endforeach ()
+
+# The same package in ParaView's own interpreter.
+find_program(CM_PVPYTHON pvpython)
+if (CM_PVPYTHON)
+  add_test(NAME pvpython.test_holomorphic_oneform
+    COMMAND "${CM_PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/test_holomorphic_oneform.py")
+  set_tests_properties(pvpython.test_holomorphic_oneform PROPERTIES
+    LABELS "python;paraview"
+    ENVIRONMENT "PYTHONPATH=${CM_PYTHON_DIR}")
+endif ()
