@@ -92,6 +92,27 @@ else ()
   message(STATUS "ConformalMeshing: VTK without Python wrapping; the Python package is not built")
 endif ()
 
+# ParaView plugin, when ParaView's development files are there (not with a standalone VTK).
+find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager)
+set(CM_PLUGIN_DIR "")
+if (ParaView_FOUND)
+  paraview_plugin_scan(
+    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS  cm_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS              ${cm_plugins}
+    RUNTIME_DESTINATION  "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    DISABLE_XML_DOCUMENTATION ON)
+  set(CM_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/ConformalMeshing")
+  message(STATUS "ConformalMeshing: ParaView ${ParaView_VERSION} plugin in ${CM_PLUGIN_DIR}")
+else ()
+  message(STATUS "ConformalMeshing: ParaView not found; the plugin is not built")
+endif ()
+
 add_subdirectory(Examples)
 
 if (CM_BUILD_TESTING)

@@ -1,0 +1,103 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="HolomorphicOneForm" class="vtkHolomorphicOneForm" label="Holomorphic One-Form">
+      <Documentation short_help="Holomorphic 1-form basis, Riemann matrix and zeros of a closed surface."
+        long_help="Canonical homology basis, holomorphic 1-forms normalised on the a-cycles, the Riemann (period) matrix and the zeros of a closed oriented triangle surface of genus g &gt;= 1.">
+        Computes a canonical homology basis a1..ag, b1..bg (tree-cotree generators reduced to a symplectic basis),
+        the harmonic 1-forms and their conjugates, the holomorphic basis normalised so that its a-periods are the
+        identity, the Riemann matrix Omega = B (field data RiemannMatrix, PeriodMatrixA, PeriodMatrixB, Tau for
+        genus 1) and the zeros of the selected form (point data ZeroOrder). Output 1 holds the canonical cycles
+        as closed polylines; connect it to the Cycles input of another Holomorphic One-Form to compute a second
+        mesh with the same connectivity in the same basis.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A closed, connected, consistently oriented manifold triangle surface of genus at least 1.</Documentation>
+      </InputProperty>
+      <InputProperty name="Cycles" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Optional canonical cycles (output 1 of another Holomorphic One-Form) to use instead of computing them.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+      <IntVectorProperty name="SelectedForm" command="SetSelectedForm" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Which normalised form (0..g-1) is written per cell and whose zeros are marked per point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="HodgeStar" command="SetHodgeStar" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Galerkin (plain cotan)"/>
+          <Entry value="1" text="Symmetrized"/>
+        </EnumerationDomain>
+        <Documentation>Estimate of the Hodge star on harmonic forms; Symmetrized is more accurate.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Surface" index="0"/>
+      <OutputPort name="Canonical Cycles" index="1"/>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="sources">
+    <SourceProxy name="GenusSurfaceSource" class="vtkGenusSurfaceSource" label="Genus Surface">
+      <Documentation short_help="A smooth closed surface of genus g."
+        long_help="The boundary of a tube around a planar chain of g loops, contoured from an implicit function.">
+        Generates a closed, outward oriented triangle surface of the given genus by contouring an implicit
+        function sampled with Resolution samples per unit length.
+      </Documentation>
+      <IntVectorProperty name="Genus" command="SetGenus" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="8"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="60">
+        <IntRangeDomain name="range" min="8" max="2000"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Thickness" command="SetThickness" number_of_elements="1" default_values="0.12">
+        <DoubleRangeDomain name="range" min="0.001" max="1.0"/>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Flatness" command="SetFlatness" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="0.01" max="100.0"/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="OFFReader" class="vtkOFFReader" label="OFF Reader">
+      <Documentation short_help="Reads Object File Format (.off) surfaces."/>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0"
+        panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .off file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="off" file_description="Object File Format (ConformalMeshing)"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="GuMeshReader" class="vtkGuMeshReader" label="Gu .m Mesh Reader">
+      <Documentation short_help="Reads Gu's .m half-edge mesh format (Vertex/Face lines)."/>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0"
+        panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .m file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="m" file_description="Gu .m mesh (ConformalMeshing)"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

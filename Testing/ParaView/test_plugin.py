@@ -1,0 +1,41 @@
+"""Loads the ConformalMeshing ParaView plugin in pvpython/pvbatch and runs its filters and readers."""
+import os
+import sys
+import tempfile
+
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+
+plugin = sys.argv[1]
+LoadPlugin(plugin, remote=False, ns=globals())
+
+# Source -> filter, as a user would build it in the GUI.
+surface = GenusSurface(Genus=2, Resolution=40)
+forms = HolomorphicOneForm(Input=surface)
+forms.SelectedForm = 1
+forms.UpdatePipeline()
+data = servermanager.Fetch(forms)
+fd = data.GetFieldData()
+assert fd.GetArray("Genus").GetValue(0) == 2
+omega = fd.GetArray("RiemannMatrix")
+assert omega.GetNumberOfTuples() == 4 and omega.GetNumberOfComponents() == 2
+# Omega symmetric with positive imaginary diagonal.
+o = [omega.GetTuple2(i) for i in range(4)]
+assert abs(o[1][0] - o[2][0]) < 1e-5 and abs(o[1][1] - o[2][1]) < 1e-5, o
+assert o[0][1] > 0 and o[3][1] > 0, o
+assert data.GetCellData().GetArray("HolomorphicFormReal") is not None
+
+folder = tempfile.mkdtemp()
+out = os.path.join(folder, "forms.vtp")
+SaveData(out, proxy=forms)
+assert os.path.getsize(out) > 0
+
+# The readers registered for .off and .m.
+off = os.path.join(folder, "tetra.off")
+with open(off, "w") as f:
+    f.write("OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+reader = OpenDataFile(off)
+assert reader is not None and reader.GetXMLName() == "OFFReader", reader
+reader.UpdatePipeline()
+assert servermanager.Fetch(reader).GetNumberOfPoints() == 4
+print("ok")
