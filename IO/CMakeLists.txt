@@ -8,5 +8,12 @@ vtk_module_add_module(ConformalMeshing::IO
     cmMeshIO
   SOURCES
     cmIOSupport.cxx
+    cmGmshWriter.cxx
   PRIVATE_HEADERS
-    cmIOSupport.h)
+    cmIOSupport.h
+    cmGmshWriter.h)
+# Exodus II output through VTK's writer where the VTK build has it (ParaView's does).
+if (TARGET VTK::IOExodus)
+  vtk_module_link(ConformalMeshing::IO PRIVATE VTK::IOExodus)
+  vtk_module_definitions(ConformalMeshing::IO PRIVATE CM_HAVE_EXODUS)
+endif ()

@@ -1,5 +1,10 @@
 #include "cmMeshIO.h"
 
+#include "cmGmshWriter.h"
+#ifdef CM_HAVE_EXODUS
+#include <vtkExodusIIWriter.h>
+#endif
+
 #include "cmIOSupport.h"
 #include "vtkMeshReader.h"
 
@@ -79,7 +84,11 @@ std::vector<std::string> SupportedReadExtensions()
 
 std::vector<std::string> SupportedWriteExtensions()
 {
-  return { ".vtp", ".vtu", ".vtk" };
+#ifdef CM_HAVE_EXODUS
+  return { ".vtp", ".vtu", ".vtk", ".msh", ".exo", ".e" };
+#else
+  return { ".vtp", ".vtu", ".vtk", ".msh" };
+#endif
 }
 
 vtkSmartPointer<vtkDataObject> ReadMeshFile(const std::string& path, std::string& error)
@@ -292,9 +301,26 @@ bool WriteMeshFile(vtkDataObject* data, const std::string& path, std::string& er
     return false;
   }
 
+  if (ext == ".msh")
+  {
+    return WriteGmsh41(dataSet, path, error);
+  }
   vtkNew<io::ErrorCollector> collector;
   int written = 0;
   unsigned long code = vtkErrorCode::NoError;
+#ifdef CM_HAVE_EXODUS
+  if (ext == ".exo" || ext == ".e")
+  {
+    vtkNew<vtkExodusIIWriter> writer;
+    collector->Watch(writer);
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(UnstructuredGridFromDataSet(dataSet));
+    writer->WriteAllTimeStepsOff();
+    written = writer->Write();
+    code = writer->GetErrorCode();
+  }
+  else
+#endif
   if (ext == ".vtp")
   {
     std::string conversionError;

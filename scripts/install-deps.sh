@@ -12,6 +12,7 @@ packages=(
   libpng-dev libx11-dev libglew-dev libgl-dev libjpeg-dev libtiff-dev
   libnetcdf-dev libhdf5-mpi-dev
   libeigen3-dev libtet1.5-dev libgtest-dev libbenchmark-dev
+  gmsh  # only for the test that Gmsh reads our .msh files back
   xvfb xauth
 )
 

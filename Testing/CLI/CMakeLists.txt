@@ -223,3 +223,28 @@ cm_add_cli_test(cli.oneform.cycles_in_not_json EXIT 2
   ARGS oneform "${shared}/g1_torus_gu.obj" --cycles-in "${local}/tetra.m"
   STDERR "is not valid JSON" STDOUT_NOT "."
   REQUIRES "${shared}/g1_torus_gu.obj")
+
+# --- cmesh convert: .msh read back by Gmsh itself, Exodus II read back by VTK ------------------------------
+set(converted "${CMAKE_CURRENT_BINARY_DIR}/converted")
+file(MAKE_DIRECTORY "${converted}")
+cm_add_cli_test(cli.convert.quads_to_msh EXIT 0
+  ARGS convert "${local}/cube_quads.off" "${converted}/cube.msh"
+  STDOUT "cube\\.msh: 8 points, 6 cells")
+cm_add_cli_test(cli.convert.hexes_to_msh EXIT 0
+  ARGS convert "${local}/two_hexes.vtk" "${converted}/hexes.msh"
+  STDOUT "hexes\\.msh: 12 points, 2 cells")
+set_tests_properties(cli.convert.quads_to_msh cli.convert.hexes_to_msh PROPERTIES FIXTURES_SETUP msh_files)
+find_program(CM_GMSH gmsh)
+if (CM_GMSH)
+  cm_add_cli_test(cli.convert.gmsh_reads_quads EXIT 0 COMMAND "${CM_GMSH}"
+    ARGS "${converted}/cube.msh" -save -format msh41 -o "${converted}/cube-gmsh.msh"
+    STDOUT "Info +: 8 nodes\n" "Info +: 6 elements\n" STDOUT_NOT "Error")
+  cm_add_cli_test(cli.convert.gmsh_reads_hexes EXIT 0 COMMAND "${CM_GMSH}"
+    ARGS "${converted}/hexes.msh" -save -format msh41 -o "${converted}/hexes-gmsh.msh"
+    STDOUT "Info +: 12 nodes\n" "Info +: 2 elements\n" STDOUT_NOT "Error")
+  set_tests_properties(cli.convert.gmsh_reads_quads cli.convert.gmsh_reads_hexes PROPERTIES
+    FIXTURES_REQUIRED msh_files)
+endif ()
+cm_add_cli_test(cli.convert.unknown_output EXIT 2
+  ARGS convert "${local}/cube_quads.off" "${converted}/cube.xyz"
+  STDERR "unknown extension '\\.xyz'")
