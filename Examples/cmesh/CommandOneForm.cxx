@@ -6,9 +6,15 @@
 #include "vtkHolomorphicOneForm.h"
 
 #include "cmMeshIO.h"
+#ifdef CM_HAVE_RENDERING
+#include "Pictures.h"
+#include <vtkCellArray.h>
+#endif
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -34,6 +40,8 @@ matrix Omega = B and the zeros of each form, for a closed oriented triangle surf
   --cycles-in F.json  use these canonical cycles (closed vertex loops) instead of computing them
   --form K            which normalised form (0..g-1) to write with -o (default 0)
   --hodge-star S      symmetrized (default) or galerkin (plain cotan) estimate of the conjugate forms
+  --png F.png         picture: the surface, the canonical cycles (a red, b blue) and the selected form's zeros
+                      (black); needs an X display (xvfb-run -a on headless machines)
 
 Exit codes: 0 success, 2 bad input, 1 internal error.)";
 
@@ -175,6 +183,56 @@ int RunOneForm(const cmesh::Arguments& args)
     }
     out << cmesh::Json{ { "a", forms->ACycles }, { "b", forms->BCycles } }.dump() << "\n";
   }
+  if (args.Has("--png"))
+  {
+#ifdef CM_HAVE_RENDERING
+    vtkPolyData* cycles = filter->GetOutput(1);
+    std::vector<cmesh::PictureLayer> layers(1);
+    layers[0].Data = filter->GetOutput(0);
+    for (int kind = 0; kind < 2; ++kind)
+    {
+      // One layer per cycle kind: the polylines whose CycleKind is `kind`.
+      auto lines = vtkSmartPointer<vtkPolyData>::New();
+      lines->SetPoints(cycles->GetPoints());
+      vtkNew<vtkCellArray> cells;
+      vtkDataArray* kinds = cycles->GetCellData()->GetArray("CycleKind");
+      vtkNew<vtkIdList> ids;
+      for (vtkIdType c = 0; c < cycles->GetNumberOfCells(); ++c)
+      {
+        if (static_cast<int>(kinds->GetComponent(c, 0)) == kind)
+        {
+          cycles->GetCellPoints(c, ids);
+          cells->InsertNextCell(ids);
+        }
+      }
+      lines->SetLines(cells);
+      cmesh::PictureLayer layer;
+      layer.Data = lines;
+      layer.Color = kind == 0 ? std::array<double, 3>{ 0.85, 0.1, 0.1 } : std::array<double, 3>{ 0.1, 0.2, 0.9 };
+      layer.TubeRadius = 0.003;
+      layers.push_back(layer);
+    }
+    auto zeroPoints = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    for (const cm::Zero& z : forms->Zeros[filter->GetSelectedForm()])
+    {
+      points->InsertNextPoint(input.Surface->GetPoint(z.Vertex));
+    }
+    zeroPoints->SetPoints(points);
+    cmesh::PictureLayer zerosLayer;
+    zerosLayer.Data = zeroPoints;
+    zerosLayer.Color = { 0.05, 0.05, 0.05 };
+    zerosLayer.SphereRadius = 0.012;
+    layers.push_back(zerosLayer);
+    if (!cmesh::HaveDisplay())
+    {
+      throw cmesh::BadInput("--png needs an X display (DISPLAY is unset): run under xvfb-run -a");
+    }
+    cmesh::RenderPicture(layers, args.Get("--png"));
+#else
+    throw cmesh::BadInput("--png: this cmesh was built without VTK rendering");
+#endif
+  }
 
   const int g = forms->Genus;
   cmesh::Json zeros = cmesh::Json::array();
@@ -231,6 +289,6 @@ int RunOneForm(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "oneform", "holomorphic 1-forms, period matrices and zeros", Usage,
-  { "-o", "--cycles-out", "--cycles-in", "--form", "--hodge-star" }, { "--json" }, RunOneForm });
+  { "-o", "--cycles-out", "--cycles-in", "--form", "--hodge-star", "--png" }, { "--json" }, RunOneForm });
 
 } // namespace

@@ -248,3 +248,13 @@ endif ()
 cm_add_cli_test(cli.convert.unknown_output EXIT 2
   ARGS convert "${local}/cube_quads.off" "${converted}/cube.xyz"
   STDERR "unknown extension '\\.xyz'")
+
+# --- pictures: offscreen renders compared with committed baselines (need an X display: test.sh uses xvfb-run;
+# without one the tests are skipped) ------------------------------------------------------------------------
+if (CM_PYTHON_DIR)
+  add_test(NAME cli.render.oneform_genus2
+    COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/Testing/Python/render_and_compare.py"
+      "$<TARGET_FILE:cmesh>" "${CMAKE_CURRENT_BINARY_DIR}/rendered" "${CMAKE_SOURCE_DIR}/Testing/Baselines"
+      oneform-genus2)
+  set_tests_properties(cli.render.oneform_genus2 PROPERTIES LABELS "cli;rendering" SKIP_RETURN_CODE 77)
+endif ()
