@@ -24,3 +24,10 @@ if (CM_PVPYTHON)
     LABELS "python;paraview"
     ENVIRONMENT "PYTHONPATH=${CM_PYTHON_DIR}")
 endif ()
+
+# The examples in Examples/Python run as tests too.
+file(GLOB cm_python_examples CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/Examples/Python/*.py")
+foreach (script IN LISTS cm_python_examples)
+  get_filename_component(stem "${script}" NAME_WE)
+  cm_add_python_test("python.example.${stem}" "${script}")
+endforeach ()
