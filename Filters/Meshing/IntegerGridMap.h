@@ -1,0 +1,104 @@
+// Integer grid map of the natural coordinate of an orientable Strebel differential Φ = ω² (DESIGN.md §4.5).
+//
+// Input: two closed 1-forms as edge cochains (oriented low → high vertex id), du = Re ω = −*h (along the leaves)
+// and dv = Im ω = h (across the leaves), and the zeros of ω at vertices. Output: the closed cochains
+//   dU = N_U du + c_U,  dV = N_V dv + c_V
+// whose periods on every homology cycle are integers and whose integrals between any two zeros are integers, with
+// c the smallest (cotan Dirichlet energy) correction that is zero on a small disk around every zero, so that the
+// cone structure of ω at its zeros is kept exactly (a correction that does not vanish there would move the
+// branch points off the vertices). U and V are then circle-valued functions (R/Z) with integer translations as
+// transition maps, and their integer iso-lines are a quad mesh (QuadExtraction.h).
+//
+// The map is stored exactly: per vertex a fixed-point value (multiples of 2^-FractionBits grid units) and per
+// edge an integer jump, so every face chart, every chart transition and every predicate of the extraction is
+// exact integer arithmetic. Vertices that are not zeros are placed off every integer and half-integer line
+// (their fixed-point values are odd: a shift of at most 2^-FractionBits grid units); zeros are exactly at
+// integer points. Pure C++ (Eigen), no VTK.
+#pragma once
+
+#include "HolomorphicForms.h"
+#include "MeshTopology.h"
+#include "SurfaceMesh.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cm
+{
+
+struct IntegerGridMapOptions
+{
+  /// Grid steps per unit of du and dv (the quad edge is 1/Scale in the |ω| metric). Both must be positive.
+  double ScaleU = 1.0, ScaleV = 1.0;
+  /// Round the periods of dU to even integers (every closed loop, in particular every leaf, then crosses an even
+  /// number of U iso-lines: even quad counts along the leaves).
+  bool EvenLeaves = false;
+  /// Radius of the rigid disk around each zero, in grid units (at most 0.35 × the grid distance between the two
+  /// closest zeros). The one-ring of a zero is always rigid.
+  double ZeroDiskRadius = 1.0;
+};
+
+struct IntegerGridMap
+{
+  static constexpr int FractionBits = 24;
+  static constexpr std::int64_t One = std::int64_t(1) << FractionBits;
+
+  double ScaleU = 1.0, ScaleV = 1.0;
+  /// Final cochains dU, dV (grid units), per edge low → high.
+  Eigen::VectorXd DU, DV;
+  /// Per vertex (U, V) in fixed point (× One); per edge (lo, hi) the integer jumps t with
+  /// dU(e) = U(hi) − U(lo) + t_U(e) exactly (likewise V), after fixed-point rounding.
+  std::vector<std::array<std::int64_t, 2>> Coordinates;
+  std::vector<std::array<int, 2>> EdgeJump;
+  /// Zeros of ω, and per vertex the index of its zero or -1.
+  std::vector<Zero> Zeros;
+  std::vector<int> ZeroIndex;
+  /// Tree-cotree generator loops used for the periods and the rounded integer periods of dU and dV on them.
+  std::vector<std::vector<int>> GeneratorLoops;
+  std::vector<std::array<long long, 2>> GeneratorPeriods;
+  /// Before rounding: periods of N_U du, N_V dv on the generator loops.
+  std::vector<std::array<double, 2>> RawPeriods;
+  /// Rounding offsets of the zeros (relative to zero 0) in grid units, and the largest of them.
+  std::vector<std::array<double, 2>> ZeroShift;
+  /// ∫ dU ∧ dV = the signed area of all face charts: an exact integer (cup product of the integer periods),
+  /// the number of quads of the grid.
+  long long GridArea = 0;
+  /// Faces whose chart triangle is not positively oriented (the map folds there; 0 for a valid map).
+  int InvertedFaces = 0;
+  /// Faces where N_U du ∧ N_V dv (before any correction) is not positive, and the largest grid distance from
+  /// an inverted face (either kind) to the nearest zero (diagnostics: the discrete conjugate is least accurate
+  /// next to the zeros).
+  int RawInvertedFaces = 0;
+  double InvertedZeroDistance = 0.0;
+  /// Rigid disks: radius used (grid units) and vertices pinned.
+  double DiskRadius = 0.0;
+  int DiskVertices = 0;
+  /// ‖c‖ / ‖N du, N dv‖ in the cotan norm: the relative size of the correction.
+  double RelativeCorrection = 0.0;
+  double FactorizationMs = 0.0, SolveMs = 0.0;
+};
+
+/// Chooses (ScaleU, ScaleV) for about `targetQuads` quads on a surface where ∫ du ∧ dv = `formArea` (> 0):
+/// ScaleV = max(1, round(√(targetQuads / formArea))) is an integer so that N_V dv keeps the integer periods of
+/// h (the quad rows are exactly the leaves), and ScaleU = targetQuads / (formArea · ScaleV).
+std::array<double, 2> GridScalesForQuadCount(double formArea, double targetQuads);
+
+/// ∫ du ∧ dv over the surface (Whitney wedge per face): ‖h‖² for du = −*h, dv = h.
+double FormWedgeArea(const MeshTopology& topology, const Eigen::VectorXd& du, const Eigen::VectorXd& dv);
+
+/// Computes the integer grid map of a closed, connected, oriented manifold triangle mesh. Returns false with
+/// `error` set on inconsistent input or a numerical failure.
+bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
+  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const IntegerGridMapOptions& options,
+  IntegerGridMap& result, std::string& error);
+
+/// Chart of face f: (U, V) of its three corners in fixed point, translated consistently (corner 0 at its vertex
+/// value). Exact.
+std::array<std::array<std::int64_t, 2>, 3> FaceChart(
+  const MeshTopology& topology, const IntegerGridMap& map, int f);
+
+} // namespace cm

@@ -1,0 +1,66 @@
+// The whole quad-meshing pipeline of DESIGN.md §4.4–4.5 on a closed triangle surface, in pure C++ (no VTK):
+// holomorphic forms → the harmonic form h with integer periods c (the orientable Strebel differential
+// Φ = ω², ω = −*h + i h) → integer grid map of ∫ω → quad extraction → combinatorial checks.
+//
+// The class c is given on the canonical basis a_1..a_g, b_1..b_g of ComputeHolomorphicForms; the default
+// (0 on every a_i, 1 on every b_i) makes the leaves (level sets of ∫h) homologous to combinations of the a-cycles:
+// on a torus the leaves are the a-curves and there are ScaleV rows of quads along the b direction.
+#pragma once
+
+#include "HolomorphicForms.h"
+#include "IntegerGridMap.h"
+#include "QuadExtraction.h"
+
+#include <string>
+#include <vector>
+
+namespace cm
+{
+
+struct QuadMeshingOptions
+{
+  /// Target quad edge length in the units of the surface (> 0), or 0 to use TargetQuadCount.
+  double TargetEdgeLength = 0.0;
+  /// Target number of quads (used when TargetEdgeLength is 0).
+  double TargetQuadCount = 1000.0;
+  /// Even number of quad edges along every leaf loop (IntegerGridMapOptions::EvenLeaves).
+  bool EvenLeaves = false;
+  /// Integer periods of h on a_1..a_g, b_1..b_g; empty: 0 on the a_i, 1 on the b_i.
+  std::vector<int> ClassPeriods;
+  HodgeStarEstimate HodgeStar = HodgeStarEstimate::Symmetrized;
+};
+
+struct QuadMeshingResult
+{
+  HolomorphicForms Forms;
+  /// h (Im ω) and *h as edge cochains, the class used, ∫ du ∧ dv = ‖h‖² and the surface area.
+  Eigen::VectorXd H, StarH;
+  std::vector<int> ClassPeriods;
+  double FormArea = 0.0, SurfaceArea = 0.0;
+  std::vector<Zero> Zeros;
+  IntegerGridMap Map;
+  QuadMesh Quads;
+  QuadMeshCheck Check;
+  double FormsMs = 0.0, GridMapMs = 0.0, ExtractionMs = 0.0;
+};
+
+/// Σ over faces of the triangle areas.
+double SurfaceArea(const SurfaceMesh& mesh);
+
+/// The forms du = −*h, dv = h of the class on the canonical basis of `forms` (see QuadMeshingOptions).
+bool FoliationForms(const HolomorphicForms& forms, const std::vector<int>& classPeriods, Eigen::VectorXd& h,
+  Eigen::VectorXd& starH, std::string& error);
+
+/// Grid scales for the options: the target quad count is TargetQuadCount, or SurfaceArea / TargetEdgeLength².
+std::array<double, 2> GridScales(const QuadMeshingOptions& options, double surfaceArea, double formArea);
+
+/// Quad mesh from given foliation forms du = −*h, dv = h and the zeros of ω.
+bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
+  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
+  QuadMeshingResult& result, std::string& error);
+
+/// The full pipeline on a validated closed, connected, oriented surface of genus ≥ 1.
+bool QuadMeshFromSurface(const SurfaceMesh& mesh, const MeshTopology& topology, const QuadMeshingOptions& options,
+  QuadMeshingResult& result, std::string& error);
+
+} // namespace cm

@@ -1,0 +1,111 @@
+/**
+ * @class   vtkQuadFromFoliation
+ * @brief   Quad mesh of a closed surface of genus g ≥ 1 from the foliation of an orientable Strebel differential.
+ *
+ * Input: a closed, connected, oriented manifold triangle surface — typically the output of
+ * vtkStrebelDifferential, whose cell array `Cylinder` (if present) becomes the quads' `CylinderId`. The filter
+ * computes the foliation itself through the math core (holomorphic forms, then the harmonic form h with integer
+ * periods c on the canonical cycles a_1..a_g, b_1..b_g; default c = 0 on every a_i and 1 on every b_i, so on a
+ * torus the leaves are the a-curves), builds the integer grid map of ζ = ∫ω, ω = −*h + i h (DESIGN.md §4.5),
+ * and extracts the quads along the integer iso-lines (Documentation/QuadFromFoliation.md).
+ *
+ * Output 0: the quad mesh (vtkPolyData of VTK_QUAD, counter-clockwise like the input), point data `Valence`
+ * (quad edges at the vertex) and `Singular` (1 where the valence is not 4: exactly the zeros of ω), cell data
+ * `CylinderId` and `ScaledJacobian`, field data `QuadCount`, `SingularVertexCounts` (tuples valence, count),
+ * `GaussBonnetResidual` (Σ(4 − k) − 4χ, 0 for every closed quad mesh), `ClosedManifold`, `Colorable`,
+ * `MinScaledJacobian`, `MeanScaledJacobian` (vtkMeshQuality), `FoldedQuads` (scaled Jacobian ≤ 0),
+ * `HausdorffRelative` (symmetric Hausdorff distance to the input / its bounding-box diagonal), `GridScale`
+ * (grid steps per unit of ∫−*h and ∫h), `ClassPeriods`.
+ * Output 1: the quad edges as lines with cell data `Color`: 0 (red) along the leaves (V constant), 1 (blue)
+ * across them (U constant).
+ *
+ * Errors (empty outputs, RequestData returns 0): invalid or genus-0 input, no target size, a grid map that folds.
+ */
+#ifndef vtkQuadFromFoliation_h
+#define vtkQuadFromFoliation_h
+
+#include "cmFiltersMeshingModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+#include <memory>
+#include <vector>
+
+namespace cm
+{
+struct QuadMeshingResult;
+}
+
+class CMFILTERSMESHING_EXPORT vtkQuadFromFoliation : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkQuadFromFoliation* New();
+  vtkTypeMacro(vtkQuadFromFoliation, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Target quad edge length in the input's units; 0 (default) uses TargetQuadCount.
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /// Target number of quads when TargetEdgeLength is 0 (default 1000).
+  vtkSetClampMacro(TargetQuadCount, int, 1, VTK_INT_MAX);
+  vtkGetMacro(TargetQuadCount, int);
+  ///@}
+
+  ///@{
+  /// Force an even number of quad edges on every leaf loop (all periods of the leaf coordinate U even).
+  vtkSetMacro(EvenLeaves, bool);
+  vtkGetMacro(EvenLeaves, bool);
+  vtkBooleanMacro(EvenLeaves, bool);
+  ///@}
+
+  ///@{
+  /// Whether to compute the Hausdorff distance to the input (default on; two closest-point queries per
+  /// sample).
+  vtkSetMacro(ComputeHausdorff, bool);
+  vtkGetMacro(ComputeHausdorff, bool);
+  vtkBooleanMacro(ComputeHausdorff, bool);
+  ///@}
+
+  /// The class c: 2g integer periods of h on a_1..a_g, b_1..b_g; empty (default): 0 on a_i, 1 on b_i.
+  void SetClassPeriods(const std::vector<int>& periods);
+  const std::vector<int>& GetClassPeriods() const { return this->ClassPeriods; }
+
+  /// Whether the last update failed because of its input rather than a numerical failure.
+  vtkGetMacro(InvalidInput, bool);
+
+#if !defined(__VTK_WRAP__)
+  /// Everything the last successful update computed (C++ only).
+  const cm::QuadMeshingResult* GetResult() const { return this->Result.get(); }
+  /// Milliseconds of the last update: forms, grid map, extraction, quality and Hausdorff, total.
+  double GetFormsMs() const { return this->FormsMs; }
+  double GetGridMapMs() const { return this->GridMapMs; }
+  double GetExtractionMs() const { return this->ExtractionMs; }
+  double GetQualityMs() const { return this->QualityMs; }
+#endif
+
+protected:
+  vtkQuadFromFoliation();
+  ~vtkQuadFromFoliation() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double TargetEdgeLength = 0.0;
+  int TargetQuadCount = 1000;
+  bool EvenLeaves = false;
+  bool ComputeHausdorff = true;
+  bool InvalidInput = false;
+  std::vector<int> ClassPeriods;
+  std::unique_ptr<cm::QuadMeshingResult> Result;
+  double FormsMs = 0.0, GridMapMs = 0.0, ExtractionMs = 0.0, QualityMs = 0.0;
+
+private:
+  vtkQuadFromFoliation(const vtkQuadFromFoliation&) = delete;
+  void operator=(const vtkQuadFromFoliation&) = delete;
+};
+
+#endif

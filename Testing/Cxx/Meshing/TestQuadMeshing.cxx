@@ -1,0 +1,127 @@
+// The integer grid map and the quad extraction (pure C++ core) on analytic tori: a torus of revolution has a
+// holomorphic 1-form without zeros, so its Strebel quad mesh is a perfectly regular grid.
+#include "MeshValidation.h"
+#include "QuadMeshing.h"
+#include "TestSurfaces.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+
+struct Case
+{
+  double R, r;
+  int nu, nv;
+  double jitter;
+  int targetQuads;
+};
+
+cm::QuadMeshingResult Mesh(const cm::SurfaceMesh& mesh, const cm::QuadMeshingOptions& options)
+{
+  const cm::ValidationReport report = cm::ValidateSurface(mesh);
+  EXPECT_FALSE(report.HasErrors()) << report.ErrorMessage();
+  cm::QuadMeshingResult result;
+  std::string error;
+  EXPECT_TRUE(cm::QuadMeshFromSurface(mesh, *report.Topology, options, result, error)) << error;
+  return result;
+}
+
+// Scaled Jacobian of a quad (the vtkMeshQuality definition: min over corners of the normalised corner
+// Jacobian, with the corner normals compared to the quad's mean normal).
+double ScaledJacobian(const std::array<Eigen::Vector3d, 4>& x)
+{
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 4; ++i)
+  {
+    normal += (x[(i + 1) % 4] - x[i]).cross(x[(i + 3) % 4] - x[i]);
+  }
+  normal.normalize();
+  double worst = 1.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    const Eigen::Vector3d a = (x[(i + 1) % 4] - x[i]).normalized(), b = (x[(i + 3) % 4] - x[i]).normalized();
+    worst = std::min(worst, a.cross(b).dot(normal));
+  }
+  return worst;
+}
+
+} // namespace
+
+class TorusQuads : public ::testing::TestWithParam<Case>
+{
+};
+
+TEST_P(TorusQuads, RegularClosedColorableGrid)
+{
+  const Case c = GetParam();
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(c.R, c.r, c.nu, c.nv, c.jitter);
+  cm::QuadMeshingOptions options;
+  options.TargetQuadCount = c.targetQuads;
+  const cm::QuadMeshingResult result = Mesh(torus, options);
+  const cm::QuadMesh& quads = result.Quads;
+  const int n = static_cast<int>(quads.Quads.size());
+  std::cout << "torus R=" << c.R << " r=" << c.r << " " << c.nu << "x" << c.nv << ": " << n << " quads (target "
+            << c.targetQuads << "), scales " << result.Map.ScaleU << " " << result.Map.ScaleV << ", correction "
+            << result.Map.RelativeCorrection << ", grid map " << result.GridMapMs << " ms, extraction "
+            << result.ExtractionMs << " ms\n";
+  EXPECT_TRUE(result.Zeros.empty());
+  EXPECT_EQ(result.Map.InvertedFaces, 0);
+  // The number of quads is the exact cup product of the integer periods.
+  EXPECT_EQ(n, result.Map.GridArea);
+  EXPECT_NEAR(n, c.targetQuads, 0.1 * c.targetQuads);
+  for (int k : quads.Valence)
+  {
+    ASSERT_EQ(k, 4);
+  }
+  EXPECT_TRUE(result.Check.ClosedManifold);
+  EXPECT_TRUE(result.Check.Colorable);
+  EXPECT_EQ(result.Check.EulerCharacteristic, 0);
+  EXPECT_EQ(result.Check.GaussBonnetResidual, 0);
+  EXPECT_EQ(quads.Points.size() * 2, quads.Edges.size());
+  double minJacobian = 1.0;
+  for (const auto& q : quads.Quads)
+  {
+    minJacobian = std::min(minJacobian,
+      ScaledJacobian({ quads.Points[q[0]], quads.Points[q[1]], quads.Points[q[2]], quads.Points[q[3]] }));
+  }
+  std::cout << "  min scaled Jacobian " << minJacobian << "\n";
+  EXPECT_GE(minJacobian, 0.8);
+  // Every quad vertex lies on the torus.
+  for (const Eigen::Vector3d& x : quads.Points)
+  {
+    const double rho = std::hypot(x[0], x[1]);
+    EXPECT_NEAR(std::hypot(rho - c.R, x[2]), c.r, 0.01 * c.r);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Tori, TorusQuads,
+  ::testing::Values(Case{ 2.0, 1.0, 60, 30, 0.0, 400 }, Case{ 2.0, 1.0, 120, 60, 0.0, 1500 },
+    Case{ 2.0, 1.0, 96, 48, 0.3, 800 }, Case{ 3.0, 1.3, 96, 40, 0.0, 600 }, Case{ 3.0, 1.3, 150, 64, 0.25, 3000 }));
+
+TEST(TorusQuads, EvenLeavesAndTargetEdgeLength)
+{
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(2.0, 1.0, 90, 45, 0.2);
+  cm::QuadMeshingOptions options;
+  options.TargetEdgeLength = 0.27;
+  options.EvenLeaves = true;
+  const cm::QuadMeshingResult result = Mesh(torus, options);
+  for (const auto& p : result.Map.GeneratorPeriods)
+  {
+    EXPECT_EQ(p[0] % 2, 0);
+  }
+  // Area of the torus 4π²Rr over the target edge length squared.
+  const double target = 4.0 * M_PI * M_PI * 2.0 / (0.27 * 0.27);
+  EXPECT_NEAR(static_cast<double>(result.Quads.Quads.size()), target, 0.1 * target);
+  EXPECT_TRUE(result.Check.ClosedManifold);
+  EXPECT_TRUE(result.Check.Colorable);
+}
+
+TEST(IntegerGridMap, ScalesForQuadCount)
+{
+  const auto s = cm::GridScalesForQuadCount(2.0, 800.0);
+  EXPECT_EQ(s[1], 20.0);
+  EXPECT_NEAR(s[0] * s[1] * 2.0, 800.0, 1e-9);
+}
