@@ -163,7 +163,14 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   result.CycleCoordinates = inGenerators;
 
   // Harmonic projection on the used vertices, pinning the first one (the closed-surface Laplacian is singular).
-  const Eigen::VectorXd weights = CotanWeights(topology, mesh.Points);
+  if (options.EdgeWeights.size() != 0 && options.EdgeWeights.size() != topology.NumberOfEdges())
+  {
+    error = "EdgeWeights has " + std::to_string(options.EdgeWeights.size()) + " entries for " +
+      std::to_string(topology.NumberOfEdges()) + " edges";
+    return false;
+  }
+  const Eigen::VectorXd weights =
+    options.EdgeWeights.size() != 0 ? options.EdgeWeights : CotanWeights(topology, mesh.Points);
   std::vector<int> unknown(topology.NumberOfVertices(), -1);
   int pinned = -1, numUnknowns = 0;
   for (int v = 0; v < topology.NumberOfVertices(); ++v)

@@ -29,6 +29,10 @@ enum class HodgeStarEstimate
 struct HolomorphicFormsOptions
 {
   HodgeStarEstimate HodgeStar = HodgeStarEstimate::Symmetrized;
+  /// Edge weights (the discrete Hodge star on 1-forms) to use instead of the cotan weights of the embedding,
+  /// one per edge of MeshTopology; e.g. 1 on every edge of a quad mesh for its quad-mesh metric (each quad a
+  /// unit square, triangulated: the diagonals get weight 0). Needed for polygon (non-triangle) faces.
+  Eigen::VectorXd EdgeWeights;
   /// Canonical cycles to use (a_1..a_g then b_1..b_g, closed vertex walks with a_i·b_j = δ_ij); empty: compute
   /// them (tree-cotree generators reduced to a symplectic basis).
   std::vector<std::vector<int>> CanonicalCycles;
@@ -46,6 +50,11 @@ struct HolomorphicForms
   HomologyGenerators Generators;
   /// Canonical basis as closed vertex walks: a_1..a_g, b_1..b_g.
   std::vector<std::vector<int>> ACycles, BCycles;
+  /// 2g × 2g algebraic intersection numbers γ_i·γ_j of the generator loops (Generators.Loops).
+  Eigen::MatrixXi Intersection;
+  /// 2g × 2g integer coordinates of the canonical cycles in the generator loops: row i is a_1..a_g, b_1..b_g
+  /// expressed as Σ_j CycleCoordinates(i, j) γ_j (so CycleCoordinates · Intersection · CycleCoordinatesᵀ = J).
+  Eigen::MatrixXi CycleCoordinates;
   /// E × 2g harmonic 1-forms h_k (h_k = θ_k + d f_k, θ_k the cochains dual to the generator loops) and their
   /// conjugates *h_k = Σ_j Λ_kj h_j.
   Eigen::MatrixXd Harmonic, Conjugate;

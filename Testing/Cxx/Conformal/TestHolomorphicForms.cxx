@@ -104,3 +104,31 @@ TEST(HolomorphicForms, FundamentalDomainReduction)
   const std::complex<double> already(0.1, 1.7);
   EXPECT_EQ(cm::ReduceToFundamentalDomain(already), already);
 }
+
+TEST(HolomorphicForms, QuadMeshMetricOfATorusGridIsExactlyFlat)
+{
+  // An nu × nv quad grid on a torus, each quad a unit square (weight 1 on every edge): the flat torus
+  // C / (nu Z + i nv Z), whose modulus is exactly i nv / nu (reduced), whatever the embedding.
+  const int nu = 12, nv = 7;
+  const cm::SurfaceMesh triangles = cmtest::TorusOfRevolution(3.0, 1.0, nu, nv);
+  cm::SurfaceMesh quads;
+  quads.Points = triangles.Points;
+  auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      quads.Faces.Add({ id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  const cm::MeshTopology topology(quads.NumberOfPoints(), quads.Faces);
+  cm::HolomorphicFormsOptions options;
+  options.EdgeWeights = Eigen::VectorXd::Ones(topology.NumberOfEdges());
+  cm::HolomorphicForms forms;
+  std::string error;
+  ASSERT_TRUE(cm::ComputeHolomorphicForms(quads, topology, options, forms, error)) << error;
+  const std::complex<double> exact = cm::ReduceToFundamentalDomain({ 0.0, static_cast<double>(nv) / nu });
+  std::cout << "quad torus tau " << forms.Tau << " exact " << exact << "\n";
+  EXPECT_LT(std::abs(forms.Tau - exact), 1e-10);
+  EXPECT_TRUE(forms.Zeros[0].empty());
+}
