@@ -258,3 +258,13 @@ if (CM_PYTHON_DIR)
       oneform-genus2)
   set_tests_properties(cli.render.oneform_genus2 PROPERTIES LABELS "cli;rendering" SKIP_RETURN_CODE 77)
 endif ()
+include("${CMAKE_CURRENT_SOURCE_DIR}/QuadAnalysis.cmake")
+
+# --- cmesh pipeline: the main job on its embedded default input ------------------------------------------------
+cm_add_cli_test(cli.pipeline.default EXIT 0 JSON
+  ARGS pipeline -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline" --no-pictures --quiet
+  JSON_EQUAL steps.oneform.genus=2 steps.quad.gauss_bonnet_residual=0 steps.quad.closed_manifold=true
+    steps.quad.colorable=true steps.quad.folded_quads=0 steps.quad.valence_histogram.8=2)
+cm_add_cli_test(cli.pipeline.genus_zero EXIT 2
+  ARGS pipeline "${local}/tetra.m" -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline" --no-pictures
+  STDERR "genus 0")

@@ -1,0 +1,82 @@
+// cmesh pipeline: the main job. Surface -> holomorphic 1-forms -> Strebel foliation -> quad mesh -> hex-existence
+// verdict of the quad mesh, with every figure in one report and pictures of each step.
+#include "CommandLine.h"
+#include "PipelineSteps.h"
+#include "SurfaceInput.h"
+
+#include "cmMeshIO.h"
+#include "vtkGenusSurfaceSource.h"
+
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+namespace
+{
+
+const char* const Usage = R"(usage: cmesh pipeline [IN] [--size H | --target-quads N] [-o OUTDIR] [--quiet] [--no-pictures]
+
+Runs the whole chain on a closed surface of genus >= 1: holomorphic 1-forms and the Riemann matrix, the Strebel
+differential and its foliation, the quad mesh read off the foliation, and whether a hex mesh with that quad
+boundary exists. Without IN it runs on the embedded default input, a genus-2 surface the project generates.
+
+Writes OUTDIR/<name>-foliation.vtp, <name>-quads.vtu and .vtp, <name>-report.json (all figures of every step)
+and PNG pictures (<name>-oneform.png, <name>-quads.png; they need an X display: xvfb-run -a on headless
+machines, or --no-pictures). OUTDIR defaults to ./out. A progress line per step goes to stderr when it is a
+terminal; --quiet silences it.)";
+
+int RunPipeline(const cmesh::Arguments& args)
+{
+  const auto start = std::chrono::steady_clock::now();
+  if (args.Positional.size() > 1)
+  {
+    throw cmesh::BadInput("expected at most one input surface (see cmesh pipeline --help)");
+  }
+  const std::filesystem::path outdir = args.Get("-o", "out");
+  std::error_code ec;
+  std::filesystem::create_directories(outdir, ec);
+  if (!std::filesystem::is_directory(outdir))
+  {
+    throw cmesh::BadInput("cannot create output folder '" + outdir.string() + "'");
+  }
+  cmesh::PipelineOptions options;
+  options.TargetEdgeLength = args.GetDouble("--size", 0.0);
+  options.TargetQuadCount = args.GetInt("--target-quads", 2000);
+  options.Pictures = !args.Has("--no-pictures");
+  options.Progress = !args.Has("--quiet") && isatty(STDERR_FILENO);
+
+  cmesh::SurfaceInput input;
+  std::string name;
+  if (args.Positional.empty())
+  {
+    vtkNew<vtkGenusSurfaceSource> source;
+    source->SetGenus(2);
+    source->SetResolution(40);
+    source->Update();
+    input.Surface = source->GetOutput();
+    name = "default-genus2";
+  }
+  else
+  {
+    input = cmesh::ReadSurface(args.Positional[0]);
+    name = std::filesystem::path(args.Positional[0]).stem().string();
+  }
+  const std::string prefix = (outdir / name).string();
+
+  cmesh::Json report = cmesh::RunPipelineSteps(input.Surface, prefix, options);
+  report["input"] = args.Positional.empty() ? std::string("(generated genus-2 surface)") : args.Positional[0];
+  report["timings_ms"]["read"] = input.ReadMs;
+  report["timings_ms"]["total"] = cmesh::MillisecondsSince(start);
+  std::ofstream(prefix + "-report.json") << report.dump(2) << "\n";
+  cmesh::PrintJson(report);
+  return cmesh::ExitOk;
+}
+
+const cmesh::CommandRegistrar registrar({ "pipeline", "the whole chain: forms, foliation, quads, hex verdict", Usage,
+  { "-o", "--size", "--target-quads" }, { "--quiet", "--no-pictures" }, RunPipeline });
+
+} // namespace

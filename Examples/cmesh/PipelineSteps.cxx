@@ -1,0 +1,199 @@
+#include "PipelineSteps.h"
+
+#include "HolomorphicForms.h"
+#include "QuadMeshing.h"
+#include "SurfaceInput.h"
+#include "cmMeshIO.h"
+#include "vtkHolomorphicOneForm.h"
+#include "vtkQuadFromFoliation.h"
+#ifdef CM_HAVE_RENDERING
+#include "Pictures.h"
+#endif
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <iostream>
+#include <map>
+
+namespace cmesh
+{
+
+namespace
+{
+
+void Progress(const PipelineOptions& options, const std::string& step)
+{
+  if (options.Progress)
+  {
+    std::cerr << "cmesh pipeline: " << step << std::endl;
+  }
+}
+
+double FieldValue(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array ? array->GetComponent(0, 0) : 0.0;
+}
+
+Json ComplexMatrix(const Eigen::MatrixXcd& m)
+{
+  Json rows = Json::array();
+  for (int r = 0; r < m.rows(); ++r)
+  {
+    Json row = Json::array();
+    for (int c = 0; c < m.cols(); ++c)
+    {
+      row.push_back({ m(r, c).real(), m(r, c).imag() });
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void Write(vtkPolyData* data, const std::string& path, Json& files)
+{
+  std::string error;
+  if (!cm::WriteMeshFile(data, path, error))
+  {
+    throw std::runtime_error(error);
+  }
+  files.push_back(path);
+}
+
+} // namespace
+
+Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const PipelineOptions& options)
+{
+  Json report;
+  Json files = Json::array();
+  Json pictures = Json::array();
+
+  // 1. Holomorphic 1-forms and the Riemann matrix.
+  Progress(options, "holomorphic 1-forms");
+  auto clock = std::chrono::steady_clock::now();
+  vtkNew<vtkHolomorphicOneForm> oneForm;
+  ErrorCapture oneFormErrors(oneForm);
+  oneForm->SetInputData(surface);
+  oneForm->Update();
+  const cm::HolomorphicForms* forms = oneForm->GetResult();
+  if (!forms)
+  {
+    if (oneForm->GetInvalidInput())
+    {
+      throw BadInput(oneFormErrors.Text());
+    }
+    throw std::runtime_error(oneFormErrors.Text());
+  }
+  Json zeros = Json::array();
+  for (int k = 0; k < forms->Genus; ++k)
+  {
+    for (const cm::Zero& z : forms->Zeros[k])
+    {
+      zeros.push_back({ { "form", k }, { "vertex", z.Vertex }, { "order", z.Order } });
+    }
+  }
+  report["steps"]["oneform"] = { { "genus", forms->Genus }, { "vertices", surface->GetNumberOfPoints() },
+    { "faces", surface->GetNumberOfPolys() }, { "riemann_matrix", ComplexMatrix(forms->PeriodsB) },
+    { "tau", forms->Genus == 1 ? Json{ forms->Tau.real(), forms->Tau.imag() } : Json(nullptr) },
+    { "symmetry_error", forms->SymmetryError }, { "imag_min_eigenvalue", forms->ImagMinEigenvalue },
+    { "zeros", zeros } };
+  report["timings_ms"]["oneform"] = MillisecondsSince(clock);
+  Write(oneForm->GetOutput(0), prefix + "-oneform.vtp", files);
+
+  // 2. Quad mesh from the foliation.
+  Progress(options, "quad mesh from the foliation");
+  clock = std::chrono::steady_clock::now();
+  vtkNew<vtkQuadFromFoliation> quad;
+  ErrorCapture quadErrors(quad);
+  quad->SetInputData(surface);
+  if (options.TargetEdgeLength > 0.0)
+  {
+    quad->SetTargetEdgeLength(options.TargetEdgeLength);
+  }
+  quad->SetTargetQuadCount(options.TargetQuadCount);
+  quad->Update();
+  const cm::QuadMeshingResult* quads = quad->GetResult();
+  if (!quads)
+  {
+    throw std::runtime_error("quad mesh: " + quadErrors.Text());
+  }
+  vtkPolyData* quadMesh = quad->GetOutput(0);
+  std::map<int, int> histogram;
+  Json singular = Json::array();
+  vtkDataArray* valence = quadMesh->GetPointData()->GetArray("Valence");
+  for (vtkIdType v = 0; valence && v < quadMesh->GetNumberOfPoints(); ++v)
+  {
+    const int k = static_cast<int>(valence->GetComponent(v, 0));
+    ++histogram[k];
+    if (k != 4)
+    {
+      singular.push_back({ { "vertex", v }, { "valence", k } });
+    }
+  }
+  Json valences;
+  for (const auto& [k, count] : histogram)
+  {
+    valences[std::to_string(k)] = count;
+  }
+  report["steps"]["quad"] = { { "quads", quadMesh->GetNumberOfCells() }, { "vertices", quadMesh->GetNumberOfPoints() },
+    { "singular_vertices", singular }, { "valence_histogram", valences },
+    { "gauss_bonnet_residual", quads->Check.GaussBonnetResidual }, { "colorable", quads->Check.Colorable },
+    { "closed_manifold", quads->Check.ClosedManifold },
+    { "min_scaled_jacobian", FieldValue(quadMesh, "MinScaledJacobian") },
+    { "mean_scaled_jacobian", FieldValue(quadMesh, "MeanScaledJacobian") },
+    { "folded_quads", static_cast<int>(FieldValue(quadMesh, "FoldedQuads")) },
+    { "hausdorff_relative", FieldValue(quadMesh, "HausdorffRelative") } };
+  report["timings_ms"]["quad"] = MillisecondsSince(clock);
+  Write(quadMesh, prefix + "-quads.vtu", files);
+  Write(quadMesh, prefix + "-quads.vtp", files);
+
+  // Pictures of each step.
+  if (options.Pictures)
+  {
+#ifdef CM_HAVE_RENDERING
+    if (!HaveDisplay())
+    {
+      report["pictures_skipped"] = "no X display (run under xvfb-run -a, or pass --no-pictures)";
+    }
+    else
+    {
+      Progress(options, "pictures");
+      std::vector<PictureLayer> layers(1);
+      layers[0].Data = quadMesh;
+      layers[0].Color = { 0.92, 0.9, 0.8 };
+      layers[0].ShowEdges = true;
+      auto singularPoints = vtkSmartPointer<vtkPolyData>::New();
+      vtkNew<vtkPoints> points;
+      vtkNew<vtkIntArray> valenceOfPoint;
+      valenceOfPoint->SetName("Valence");
+      for (const auto& s : singular)
+      {
+        points->InsertNextPoint(quadMesh->GetPoint(s["vertex"].get<vtkIdType>()));
+        valenceOfPoint->InsertNextValue(s["valence"].get<int>());
+      }
+      singularPoints->SetPoints(points);
+      singularPoints->GetPointData()->AddArray(valenceOfPoint);
+      PictureLayer marks;
+      marks.Data = singularPoints;
+      marks.SphereRadius = 0.012;
+      marks.Color = { 0.85, 0.1, 0.1 };
+      layers.push_back(marks);
+      RenderPicture(layers, prefix + "-quads.png");
+      pictures.push_back(prefix + "-quads.png");
+    }
+#else
+    report["pictures_skipped"] = "cmesh was built without VTK rendering";
+#endif
+  }
+  report["files"] = files;
+  report["pictures"] = pictures;
+  return report;
+}
+
+} // namespace cmesh
