@@ -301,15 +301,15 @@ Eigen::MatrixXi IntersectionMatrix(const MeshTopology& topology, const Eigen::Ma
 Eigen::MatrixXi IntersectionMatrixFromWedge(const Eigen::MatrixXd& wedge)
 {
   const int n = static_cast<int>(wedge.rows());
+  if (n == 0)
+  {
+    return Eigen::MatrixXi(0, 0); // genus 0: no generators
+  }
   Eigen::MatrixXi w = wedge.array().round().cast<int>().matrix();
   if ((wedge - w.cast<double>()).cwiseAbs().maxCoeff() > 1e-6 * std::max(1.0, wedge.cwiseAbs().maxCoeff()))
   {
     throw std::runtime_error("the wedge matrix of the cohomology basis is not integral: the cochains are not "
                              "closed integral forms");
-  }
-  if (n == 0)
-  {
-    return Eigen::MatrixXi(0, 0);
   }
   const Eigen::MatrixXd inverse = w.cast<double>().inverse();
   Eigen::MatrixXi intersection = (-inverse).array().round().cast<int>().matrix();

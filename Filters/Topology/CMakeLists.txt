@@ -4,13 +4,17 @@ add_library(ConformalMeshingTopologyMath STATIC
   DomainGeometry.cxx
   IntegerLattice.cxx
   LinkingNumbers.cxx
+  SelfIntersections.cxx
   Z2Homology.cxx
-  HexExistence.cxx)
+  HexExistence.cxx
+  QuadMeshAnalysis.cxx)
 add_library(ConformalMeshing::TopologyMath ALIAS ConformalMeshingTopologyMath)
 target_include_directories(ConformalMeshingTopologyMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ConformalMeshingTopologyMath PUBLIC ConformalMeshing::Core PRIVATE TetGen::TetGen)
+# Quad-mesh analysis (QuadMeshAnalysis.cxx): the Abel–Jacobi residual uses the holomorphic forms.
+target_link_libraries(ConformalMeshingTopologyMath PUBLIC ConformalMeshingConformalMath)
 install(TARGETS ConformalMeshingTopologyMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(ConformalMeshing::FiltersTopology
-  CLASSES vtkHexExistenceCheck)
+  CLASSES vtkHexExistenceCheck vtkQuadMeshAnalysis)
 vtk_module_link(ConformalMeshing::FiltersTopology PRIVATE ConformalMeshingTopologyMath)

@@ -3,6 +3,7 @@
 #include "LinkingNumbers.h"
 #include "MeshTopology.h"
 #include "MeshValidation.h"
+#include "SelfIntersections.h"
 #include "Z2Homology.h"
 
 #include <algorithm>
@@ -37,7 +38,14 @@ std::vector<std::string> ValidateQuadSurface(const SurfaceMesh& mesh)
   const ValidationReport report = ValidateSurface(mesh, options);
   if (report.HasErrors())
   {
-    throw HexInputError("invalid quad surface: " + report.ErrorMessage());
+    std::string message = "invalid quad surface: " + report.ErrorMessage();
+    const MeshProblem* open = report.Find(ProblemKind::OpenSurface);
+    if (open && open->IsError)
+    {
+      message += " (faces given separately, with their own copies of shared points, look open: merge coincident "
+                 "points first, e.g. vtkCleanPolyData)";
+    }
+    throw HexInputError(message);
   }
   std::vector<std::string> warnings;
   for (const MeshProblem& problem : report.Problems)
@@ -249,7 +257,7 @@ Eigen::VectorXi WalkCoordinates(const MeshTopology& topology, const Eigen::Matri
     std::string error;
     if (!ChainOfClosedWalk(topology, walk, chain, error))
     {
-      throw std::runtime_error("internal error: a handle walk is not closed: " + error);
+      throw std::runtime_error("a handle walk is not closed: " + error);
     }
     periods += Periods(chain, theta);
   }
@@ -380,18 +388,55 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
   }
   lap("validate", 0.1);
 
-  // The domain: orientation and the components of Ω.
-  result.Domain = DecomposeDomain(mesh, topology);
-  result.DomainQuads.assign(result.Domain.DomainComponents, 0);
-  for (int c = 0; c < numComponents; ++c)
-  {
-    result.DomainQuads[result.Domain.ComponentDomain[c]] += result.ComponentQuads[c];
-  }
-  result.EvenQuadCount = std::all_of(
-    result.DomainQuads.begin(), result.DomainQuads.end(), [](int quads) { return quads % 2 == 0; });
-  lap("domain", 0.2);
-
   if (options.DetectSelfIntersections || useHomology)
+  {
+    const std::vector<std::array<int, 2>> pairs = FindSelfIntersections(mesh);
+    if (!pairs.empty())
+    {
+      std::string list;
+      for (size_t i = 0; i < pairs.size() && i < 4; ++i)
+      {
+        list += (i ? ", " : "") + std::to_string(pairs[i][0]) + "-" + std::to_string(pairs[i][1]);
+      }
+      throw HexInputError("the surface intersects itself: " + std::to_string(pairs.size()) +
+        (pairs.size() >= 1000 ? " or more" : "") + (pairs.size() == 1 ? " pair" : " pairs") +
+        " of quads intersect (quads " + list + (pairs.size() > 4 ? ", ..." : "") +
+        "); a domain boundary must be embedded");
+    }
+  }
+  if (useHomology)
+  {
+    // TetGen treats points closer than 1e-8 of the bounding box as coincident and fails on them (fatally, in
+    // TetGen 1.5.0): reject such input with a message instead.
+    std::vector<int> order;
+    Eigen::AlignedBox3d box;
+    for (int v = 0; v < numVertices; ++v)
+    {
+      if (topology.IsVertexUsed(v))
+      {
+        order.push_back(v);
+        box.extend(mesh.Points[v]);
+      }
+    }
+    const double tolerance = 1e-8 * box.diagonal().norm();
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return mesh.Points[a][0] < mesh.Points[b][0]; });
+    for (size_t i = 0; i < order.size(); ++i)
+    {
+      for (size_t j = i + 1; j < order.size() && mesh.Points[order[j]][0] - mesh.Points[order[i]][0] <= tolerance;
+           ++j)
+      {
+        const double d = (mesh.Points[order[j]] - mesh.Points[order[i]]).norm();
+        if (d <= tolerance)
+        {
+          throw HexInputError("vertices " + std::to_string(std::min(order[i], order[j])) + " and " +
+            std::to_string(std::max(order[i], order[j])) + " are only " + std::to_string(d) +
+            " apart (less than 1e-8 of the model size): TetGen cannot mesh such features; merge them or use "
+            "Method=Linking");
+        }
+      }
+    }
+  }
+  if (useHomology && options.TetGenSelfIntersectionCheck)
   {
     const std::vector<int> faces = SelfIntersectingFaces(mesh);
     if (!faces.empty())
@@ -401,23 +446,52 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
       {
         list += (i ? ", " : "") + std::to_string(faces[i]);
       }
-      throw HexInputError("the surface intersects itself: " + std::to_string(faces.size()) +
-        " quads are involved in self-intersections (quads " + list + (faces.size() > 6 ? ", ..." : "") +
+      throw HexInputError("the surface intersects itself: TetGen finds " + std::to_string(faces.size()) +
+        " quads involved in self-intersections (quads " + list + (faces.size() > 6 ? ", ..." : "") +
         "); a domain boundary must be embedded");
     }
-    lap("self_intersections", 0.35);
   }
+  if (options.DetectSelfIntersections || useHomology)
+  {
+    lap("self_intersections", 0.25);
+  }
+
+  // The domain: orientation and the components of Ω.
+  const bool detected = options.DetectSelfIntersections || useHomology;
+  try
+  {
+    result.Domain = DecomposeDomain(mesh, topology);
+  }
+  catch (const HexInputError& error)
+  {
+    if (detected)
+    {
+      throw;
+    }
+    throw HexInputError(std::string(error.what()) +
+      " (or the surface intersects itself: self-intersection detection was off)");
+  }
+  result.DomainQuads.assign(result.Domain.DomainComponents, 0);
+  for (int c = 0; c < numComponents; ++c)
+  {
+    result.DomainQuads[result.Domain.ComponentDomain[c]] += result.ComponentQuads[c];
+  }
+  result.EvenQuadCount = std::all_of(
+    result.DomainQuads.begin(), result.DomainQuads.end(), [](int quads) { return quads % 2 == 0; });
+  lap("domain", 0.35);
 
   // Homology generators of the surface and their dual cohomology basis.
   result.Generators = TreeCotreeGenerators(topology, mesh.Points);
   const int numLoops = static_cast<int>(result.Generators.Loops.size());
   if (numLoops != 2 * totalGenus)
   {
-    throw std::runtime_error("internal error: tree-cotree gave " + std::to_string(numLoops) +
+    throw std::runtime_error("tree-cotree gave " + std::to_string(numLoops) +
       " generator loops for total genus " + std::to_string(totalGenus));
   }
   const Eigen::MatrixXd theta = DualCohomologyBasis(topology, result.Generators);
-  const Eigen::MatrixXi intersection = IntersectionMatrix(topology, theta);
+  // (IntersectionMatrix cannot take an empty basis: Eigen's maxCoeff of an empty matrix is undefined.)
+  const Eigen::MatrixXi intersection =
+    numLoops > 0 ? IntersectionMatrix(topology, theta) : Eigen::MatrixXi(0, 0);
   std::vector<int> loopLength(numLoops);
   for (int k = 0; k < numLoops; ++k)
   {
@@ -434,10 +508,19 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
   {
     linking = std::make_unique<LinkingAnalysis>(mesh, result.Generators, options.PushOffFraction);
     result.LinkingMatrix = linking->LinkingMatrix();
+    // lk(γ_i, γ_j⁺) − lk(γ_j, γ_i⁺) = lk(γ_i, γ_j⁺) − lk(γ_i, γ_j⁻) counts the crossings of γ_i with the band from
+    // γ_j⁻ to γ_j⁺: the algebraic intersection number. A push-off that crosses the surface breaks this identity.
+    const IntegerMatrix skew = result.LinkingMatrix - result.LinkingMatrix.transpose();
+    if (skew != -intersection.cast<std::int64_t>())
+    {
+      throw std::runtime_error("the linking numbers of the pushed-off loops are inconsistent with their "
+                               "intersection numbers (L - Lt != -I): a push-off crosses the surface; try a "
+                               "smaller PushOffFraction or Method=Homology");
+    }
     linkingBasis = linking->BoundingCombinations();
     if (linkingBasis.rows() != totalGenus)
     {
-      throw std::runtime_error("internal error: the linking matrix has rank " +
+      throw std::runtime_error("the linking matrix has rank " +
         std::to_string(numLoops - linkingBasis.rows()) + ", expected " + std::to_string(totalGenus) +
         " (the pushed-off loops cross the surface?); try Method=Homology");
     }
@@ -445,7 +528,7 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
     const IntegerMatrix products = linkingBasis * intersection.cast<std::int64_t>() * linkingBasis.transpose();
     if (!products.isZero())
     {
-      throw std::runtime_error("internal error: the linking-number kernel is not isotropic for the "
+      throw std::runtime_error("the linking-number kernel is not isotropic for the "
                                "intersection form");
     }
     lap("linking", 0.7);
@@ -458,7 +541,7 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
     homology = std::make_unique<Z2DomainHomology>(*tets);
     if (homology->FirstBettiNumber() != totalGenus)
     {
-      throw std::runtime_error("internal error: H1 of the tetrahedralization has rank " +
+      throw std::runtime_error("H1 of the tetrahedralization has rank " +
         std::to_string(homology->FirstBettiNumber()) + ", expected the total genus " + std::to_string(totalGenus));
     }
     std::vector<std::vector<std::vector<int>>> cycles(numLoops);
@@ -474,7 +557,7 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
     homologyBasis = homology->BoundingCombinations(cycles);
     if (homologyBasis.rows() != totalGenus)
     {
-      throw std::runtime_error("internal error: " + std::to_string(homologyBasis.rows()) +
+      throw std::runtime_error("" + std::to_string(homologyBasis.rows()) +
         " independent generator combinations bound in the tetrahedralization, expected " +
         std::to_string(totalGenus));
     }
@@ -485,7 +568,7 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
       {
         if (products(i, j) % 2 != 0)
         {
-          throw std::runtime_error("internal error: the Z2-homology kernel is not isotropic");
+          throw std::runtime_error("the Z2-homology kernel is not isotropic");
         }
       }
     }
@@ -497,7 +580,7 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
     stacked << linkingBasis, homologyBasis;
     if (RankMod2(linkingBasis) != totalGenus || RankMod2(stacked) != totalGenus)
     {
-      throw std::runtime_error("internal error: the linking-number and Z2-homology methods disagree on which "
+      throw std::runtime_error("the linking-number and Z2-homology methods disagree on which "
                                "loops bound in the domain");
     }
   }
@@ -546,7 +629,7 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
     cycle.Odd = cycle.Edges % 2 != 0;
     if (static_cast<int>(cycle.Odd) != parity(i))
     {
-      throw std::runtime_error("internal error: the parity of a handle walk does not match its coefficients");
+      throw std::runtime_error("the parity of a handle walk does not match its coefficients");
     }
     result.HandleCycles.push_back(std::move(cycle));
   }
@@ -590,7 +673,7 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
       }
       if (!bounds)
       {
-        throw std::runtime_error("internal error: the shortened witness does not bound in the domain");
+        throw std::runtime_error("the shortened witness does not bound in the domain");
       }
       w.Walks = shorterWalks;
       w.Edges = static_cast<int>(shorter.size());

@@ -34,12 +34,16 @@ const char* HexCheckMethodName(HexCheckMethod method);
 struct HexCheckOptions
 {
   HexCheckMethod Method = HexCheckMethod::Linking;
-  /// Run TetGen's self-intersection detection first (always done by the homology method, which needs an embedded
-  /// surface); self-intersecting input is rejected with HexInputError.
+  /// Detect self-intersections first (a uniform-grid triangle-pair test, about linear time; always done by the
+  /// homology method, which needs an embedded surface); self-intersecting input is rejected with HexInputError.
   bool DetectSelfIntersections = true;
+  /// The homology method also runs TetGen's own detection (-d) before tetrahedralizing, since TetGen cannot
+  /// recover from input it finds self-intersecting. Much slower on large coplanar patches; turn it off only for
+  /// surfaces known to be embedded.
+  bool TetGenSelfIntersectionCheck = true;
   /// TetGen switches of the homology method's tetrahedralization; must preserve the boundary ("Y").
   std::string TetGenSwitches = "pYQ";
-  /// Push-off distance of the linking method, as a fraction of the shortest edge at each vertex.
+  /// Push-off distance of the linking method, as a fraction of the shortest edge at each vertex (at most 0.25).
   double PushOffFraction = 0.05;
   /// Replace the witness by the shortest odd bounding closed walk through its vertices (BFS in a Z2 cover).
   bool ShortenWitness = true;

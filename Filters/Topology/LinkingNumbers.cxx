@@ -3,6 +3,7 @@
 #include "DomainGeometry.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -104,6 +105,28 @@ SurfacePushOff::SurfacePushOff(const SurfaceMesh& mesh, double fraction)
   this->HasDirection.assign(n, 0);
 }
 
+std::vector<int> SurfacePushOff::Star(int v) const
+{
+  return std::vector<int>(
+    this->StarTriangles.begin() + this->StarOffsets[v], this->StarTriangles.begin() + this->StarOffsets[v + 1]);
+}
+
+double SurfacePushOff::ShortestEdge(int v) const
+{
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int i = this->StarOffsets[v]; i < this->StarOffsets[v + 1]; ++i)
+  {
+    for (int x : this->Triangles[this->StarTriangles[i]])
+    {
+      if (x != v)
+      {
+        shortest = std::min(shortest, (this->Mesh.Points[x] - this->Mesh.Points[v]).norm());
+      }
+    }
+  }
+  return shortest;
+}
+
 double SurfacePushOff::StarSolidAngle(const std::vector<int>& triangles, const Eigen::Vector3d& p) const
 {
   double sum = 0.0;
@@ -116,15 +139,99 @@ double SurfacePushOff::StarSolidAngle(const std::vector<int>& triangles, const E
   return sum;
 }
 
-std::vector<int> SurfacePushOff::EdgeStar(int u, int w) const
+Eigen::Vector3d SurfacePushOff::EdgeBisector(int v, int x) const
 {
-  std::vector<int> star(this->StarTriangles.begin() + this->StarOffsets[u],
-    this->StarTriangles.begin() + this->StarOffsets[u + 1]);
-  star.insert(star.end(), this->StarTriangles.begin() + this->StarOffsets[w],
-    this->StarTriangles.begin() + this->StarOffsets[w + 1]);
-  std::sort(star.begin(), star.end());
-  star.erase(std::unique(star.begin(), star.end()), star.end());
-  return star;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i = this->StarOffsets[v]; i < this->StarOffsets[v + 1]; ++i)
+  {
+    const auto& tri = this->Triangles[this->StarTriangles[i]];
+    if (tri[0] == x || tri[1] == x || tri[2] == x)
+    {
+      const Eigen::Vector3d& a = this->Mesh.Points[tri[0]];
+      const Eigen::Vector3d cross = (this->Mesh.Points[tri[1]] - a).cross(this->Mesh.Points[tri[2]] - a);
+      if (cross.norm() > 0.0)
+      {
+        sum += cross.normalized();
+      }
+    }
+  }
+  const double norm = sum.norm();
+  return norm > 1e-9 ? Eigen::Vector3d(sum / norm) : Eigen::Vector3d::Zero();
+}
+
+std::vector<int> SurfacePushOff::FanBetween(int v, int a, int b) const
+{
+  // next[x] = y for every triangle (v, x, y) in orientation order: the link of v as a cycle.
+  std::map<int, int> next;
+  for (int i = this->StarOffsets[v]; i < this->StarOffsets[v + 1]; ++i)
+  {
+    const auto& tri = this->Triangles[this->StarTriangles[i]];
+    const int c = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+    next[tri[(c + 1) % 3]] = tri[(c + 2) % 3];
+  }
+  auto arc = [&](int from, int to) {
+    std::vector<int> path{ from };
+    for (size_t guard = 0; guard <= next.size() && (path.size() == 1 || path.back() != to); ++guard)
+    {
+      const auto it = next.find(path.back());
+      if (it == next.end())
+      {
+        return std::vector<int>();
+      }
+      path.push_back(it->second);
+      if (path.back() == to)
+      {
+        break;
+      }
+    }
+    return path.back() == to ? path : std::vector<int>();
+  };
+  if (a == b)
+  {
+    return { a };
+  }
+  std::vector<int> forward = arc(a, b);
+  std::vector<int> backward = arc(b, a);
+  std::reverse(backward.begin(), backward.end());
+  if (forward.empty() || (!backward.empty() && backward.size() < forward.size()))
+  {
+    return backward;
+  }
+  return forward;
+}
+
+bool SurfacePushOff::SegmentCrosses(
+  const Eigen::Vector3d& p, const Eigen::Vector3d& q, const std::vector<int>& triangles) const
+{
+  const Eigen::Vector3d pq = q - p;
+  for (int t : triangles)
+  {
+    const auto& tri = this->Triangles[t];
+    const Eigen::Vector3d& a = this->Mesh.Points[tri[0]];
+    const Eigen::Vector3d& b = this->Mesh.Points[tri[1]];
+    const Eigen::Vector3d& c = this->Mesh.Points[tri[2]];
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
+    const double scale = normal.norm() * std::max({ pq.norm(), (p - a).norm(), (q - a).norm() });
+    const double tolerance = 1e-12 * scale;
+    const double dp = normal.dot(p - a), dq = normal.dot(q - a);
+    if ((dp > tolerance && dq > tolerance) || (dp < -tolerance && dq < -tolerance))
+    {
+      continue; // both ends strictly on one side of the plane
+    }
+    // Does the line p→q pass through the triangle? (Conservative near its edges.)
+    const double s1 = pq.dot((a - p).cross(b - p));
+    const double s2 = pq.dot((b - p).cross(c - p));
+    const double s3 = pq.dot((c - p).cross(a - p));
+    const double edgeTolerance = 1e-12 * pq.norm() * std::max({ (a - p).squaredNorm(), (b - p).squaredNorm(),
+                                                  (c - p).squaredNorm() });
+    const bool allPositive = s1 >= -edgeTolerance && s2 >= -edgeTolerance && s3 >= -edgeTolerance;
+    const bool allNegative = s1 <= edgeTolerance && s2 <= edgeTolerance && s3 <= edgeTolerance;
+    if (allPositive || allNegative)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 const SurfacePushOff::Direction& SurfacePushOff::VertexDirection(int v) const
@@ -133,8 +240,7 @@ const SurfacePushOff::Direction& SurfacePushOff::VertexDirection(int v) const
   {
     return this->Directions[v];
   }
-  const std::vector<int> star(this->StarTriangles.begin() + this->StarOffsets[v],
-    this->StarTriangles.begin() + this->StarOffsets[v + 1]);
+  const std::vector<int> star = this->Star(v);
   if (star.empty())
   {
     throw std::runtime_error("vertex " + std::to_string(v) + " is not used by any face");
@@ -142,29 +248,25 @@ const SurfacePushOff::Direction& SurfacePushOff::VertexDirection(int v) const
   const Eigen::Vector3d& pv = this->Mesh.Points[v];
   Eigen::Vector3d angleWeighted = Eigen::Vector3d::Zero(), areaWeighted = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> candidates;
-  double shortest = std::numeric_limits<double>::infinity();
   for (int t : star)
   {
     const auto& tri = this->Triangles[t];
     const int corner = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
-    const Eigen::Vector3d& a = this->Mesh.Points[tri[(corner + 1) % 3]];
-    const Eigen::Vector3d& b = this->Mesh.Points[tri[(corner + 2) % 3]];
-    const Eigen::Vector3d ea = a - pv, eb = b - pv;
+    const Eigen::Vector3d ea = this->Mesh.Points[tri[(corner + 1) % 3]] - pv;
+    const Eigen::Vector3d eb = this->Mesh.Points[tri[(corner + 2) % 3]] - pv;
     const Eigen::Vector3d cross = ea.cross(eb);
     const double norm = cross.norm();
-    shortest = std::min({ shortest, ea.norm(), eb.norm() });
     if (norm == 0.0)
     {
       continue;
     }
-    const double angle = std::atan2(norm, ea.dot(eb));
-    angleWeighted += angle * cross / norm;
+    angleWeighted += std::atan2(norm, ea.dot(eb)) * cross / norm;
     areaWeighted += cross;
     candidates.push_back(cross / norm);
   }
   candidates.insert(candidates.begin(), areaWeighted);
   candidates.insert(candidates.begin(), angleWeighted);
-  const double step = this->Fraction * shortest;
+  const double step = this->Fraction * this->ShortestEdge(v);
   int best = -1;
   double bestMargin = -std::numeric_limits<double>::infinity(), firstMargin = bestMargin;
   for (size_t i = 0; i < candidates.size(); ++i)
@@ -203,83 +305,145 @@ const SurfacePushOff::Direction& SurfacePushOff::VertexDirection(int v) const
 
 Polygon SurfacePushOff::Push(const std::vector<int>& walk, int side) const
 {
-  const size_t n = walk.size();
-  Polygon pushed;
-  pushed.reserve(2 * n);
-  std::vector<Eigen::Vector3d> points(n);
-  for (size_t i = 0; i < n; ++i)
+  const int n = static_cast<int>(walk.size());
+  if (n < 2)
   {
-    const Direction& d = this->VertexDirection(walk[i]);
-    points[i] = this->Mesh.Points[walk[i]] + side * d.Step * d.Normal;
+    throw std::invalid_argument("a closed walk needs at least two vertices");
   }
-  // The expected sign of the local solid angle: positive behind (side −1), negative in front (side +1).
-  auto onSide = [&](double solidAngle) { return side < 0 ? solidAngle > 1e-3 : solidAngle < -1e-3; };
-  for (size_t i = 0; i < n; ++i)
+  std::vector<char> fan(n, 0);
+  std::vector<double> scale(n, 1.0);
+  std::vector<std::vector<int>> stars(n);
+  for (int i = 0; i < n; ++i)
   {
-    pushed.push_back(points[i]);
-    const int u = walk[i], w = walk[(i + 1) % n];
-    if (u == w)
+    stars[i] = this->Star(walk[i]);
+  }
+  auto sideOk = [&](const std::vector<int>& star, const Eigen::Vector3d& p) {
+    const double solidAngle = this->StarSolidAngle(star, p);
+    return side < 0 ? solidAngle > 1e-3 : solidAngle < -1e-3;
+  };
+  for (int attempt = 0; attempt < 8 * n + 32; ++attempt)
+  {
+    // The points of each vertex: its pushed position, or its fan route from the incoming to the outgoing edge.
+    std::vector<std::vector<Eigen::Vector3d>> groups(n);
+    for (int i = 0; i < n; ++i)
     {
-      continue;
-    }
-    const std::vector<int> star = this->EdgeStar(u, w);
-    const Eigen::Vector3d middle = 0.5 * (points[i] + points[(i + 1) % n]);
-    if (onSide(this->StarSolidAngle(star, middle)))
-    {
-      continue;
-    }
-    // Insert the pushed edge midpoint, along the normal of the faces at the edge.
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    for (int t : star)
-    {
-      const auto& tri = this->Triangles[t];
-      const bool hasU = tri[0] == u || tri[1] == u || tri[2] == u;
-      const bool hasW = tri[0] == w || tri[1] == w || tri[2] == w;
-      if (hasU && hasW)
+      const int v = walk[i], p = walk[(i + n - 1) % n], w = walk[(i + 1) % n];
+      const Eigen::Vector3d& pv = this->Mesh.Points[v];
+      if (!fan[i])
       {
-        const Eigen::Vector3d& a = this->Mesh.Points[tri[0]];
-        const Eigen::Vector3d cross = (this->Mesh.Points[tri[1]] - a).cross(this->Mesh.Points[tri[2]] - a);
-        if (cross.norm() > 0.0)
+        const Direction& d = this->VertexDirection(v);
+        groups[i].push_back(pv + side * scale[i] * d.Step * d.Normal);
+        continue;
+      }
+      const double shortest = this->ShortestEdge(v);
+      const double along = 0.5 * shortest, lift = scale[i] * this->Fraction * shortest;
+      for (int x : this->FanBetween(v, p, w))
+      {
+        const Eigen::Vector3d bisector = this->EdgeBisector(v, x);
+        if (bisector.norm() == 0.0)
         {
-          normal += cross.normalized();
+          throw std::runtime_error("cannot push loops off the surface at edge " + std::to_string(v) + "-" +
+            std::to_string(x) + ": its two faces fold onto each other; use Method=Homology");
         }
+        const Eigen::Vector3d toward = (this->Mesh.Points[x] - pv).normalized();
+        groups[i].push_back(pv + along * toward + side * lift * bisector);
       }
     }
-    const double step = std::min(this->VertexDirection(u).Step, this->VertexDirection(w).Step);
-    const Eigen::Vector3d extra =
-      0.5 * (this->Mesh.Points[u] + this->Mesh.Points[w]) + side * step * normal.normalized();
-    if (normal.norm() == 0.0 || !onSide(this->StarSolidAngle(star, extra)) ||
-      !onSide(this->StarSolidAngle(star, 0.5 * (points[i] + extra))) ||
-      !onSide(this->StarSolidAngle(star, 0.5 * (extra + points[(i + 1) % n]))))
+    bool ok = true;
+    bool tooSmall = false;
+    for (int i = 0; i < n && ok; ++i)
     {
-      throw std::runtime_error("cannot push the loop off the surface along edge " + std::to_string(u) + "-" +
-        std::to_string(w) + " (a very sharp edge); use Method=Homology");
+      const int j = (i + 1) % n;
+      for (size_t k = 0; k < groups[i].size() && ok; ++k)
+      {
+        const bool inside = sideOk(stars[i], groups[i][k]);
+        const bool crossing = k + 1 < groups[i].size() && this->SegmentCrosses(groups[i][k], groups[i][k + 1], stars[i]);
+        if (!inside || crossing)
+        {
+          if (!fan[i] && !inside)
+          {
+            fan[i] = 1;
+          }
+          else
+          {
+            scale[i] *= 0.5;
+          }
+          ok = false;
+        }
+      }
+      if (!ok)
+      {
+        tooSmall = tooSmall || scale[i] < 1.0 / 256;
+        break;
+      }
+      std::vector<int> both = stars[i];
+      both.insert(both.end(), stars[j].begin(), stars[j].end());
+      std::sort(both.begin(), both.end());
+      both.erase(std::unique(both.begin(), both.end()), both.end());
+      if (this->SegmentCrosses(groups[i].back(), groups[j].front(), both))
+      {
+        if (!fan[i] || !fan[j])
+        {
+          fan[i] = fan[j] = 1;
+        }
+        else
+        {
+          scale[i] *= 0.5;
+          scale[j] *= 0.5;
+          tooSmall = scale[i] < 1.0 / 256;
+        }
+        ok = false;
+      }
     }
-    pushed.push_back(extra);
+    if (ok)
+    {
+      Polygon pushed;
+      for (const auto& group : groups)
+      {
+        pushed.insert(pushed.end(), group.begin(), group.end());
+      }
+      return pushed;
+    }
+    if (tooSmall)
+    {
+      break;
+    }
   }
-  return pushed;
+  throw std::runtime_error("cannot push a loop off the surface near vertex " + std::to_string(walk[0]) +
+    " without crossing it (folded or self-touching geometry); use Method=Homology");
 }
 
 LinkingAnalysis::LinkingAnalysis(
   const SurfaceMesh& mesh, const HomologyGenerators& generators, double pushOffFraction)
-  : PushOff(mesh, pushOffFraction)
+  : Mesh(mesh)
+  , PushOff(mesh, pushOffFraction)
 {
   const int n = static_cast<int>(generators.Loops.size());
-  std::vector<Polygon> inward(n);
   this->Outward.resize(n);
   for (int k = 0; k < n; ++k)
   {
-    inward[k] = this->PushOff.Push(generators.Loops[k], -1);
     this->Outward[k] = this->PushOff.Push(generators.Loops[k], +1);
   }
   this->Linking.resize(n, n);
   for (int i = 0; i < n; ++i)
   {
+    const Polygon loop = this->OnSurface(generators.Loops[i]);
     for (int j = 0; j < n; ++j)
     {
-      this->Linking(i, j) = LinkingNumber(inward[i], this->Outward[j]);
+      this->Linking(i, j) = LinkingNumber(loop, this->Outward[j]);
     }
   }
+}
+
+Polygon LinkingAnalysis::OnSurface(const std::vector<int>& walk) const
+{
+  Polygon polygon;
+  polygon.reserve(walk.size());
+  for (int v : walk)
+  {
+    polygon.push_back(this->Mesh.Points[v]);
+  }
+  return polygon;
 }
 
 Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1> LinkingAnalysis::LinkingWithGenerators(
@@ -293,10 +457,10 @@ Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1> LinkingAnalysis::LinkingWithGener
     {
       continue;
     }
-    const Polygon pushed = this->PushOff.Push(walk, -1);
+    const Polygon loop = this->OnSurface(walk);
     for (int j = 0; j < n; ++j)
     {
-      result[j] += LinkingNumber(pushed, this->Outward[j]);
+      result[j] += LinkingNumber(loop, this->Outward[j]);
     }
   }
   return result;

@@ -46,6 +46,7 @@ void vtkHexExistenceCheck::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << this->GetMethodAsString() << "\n";
   os << indent << "DetectSelfIntersections: " << (this->DetectSelfIntersections ? "On" : "Off") << "\n";
+  os << indent << "TetGenSelfIntersectionCheck: " << (this->TetGenSelfIntersectionCheck ? "On" : "Off") << "\n";
   os << indent << "TetGenSwitches: " << (this->TetGenSwitches ? this->TetGenSwitches : "(none)") << "\n";
   os << indent << "PushOffFraction: " << this->PushOffFraction << "\n";
   os << indent << "ShortenWitness: " << (this->ShortenWitness ? "On" : "Off") << "\n";
@@ -89,6 +90,7 @@ int vtkHexExistenceCheck::RequestData(
   cm::HexCheckOptions options;
   options.Method = static_cast<cm::HexCheckMethod>(this->Method);
   options.DetectSelfIntersections = this->DetectSelfIntersections != 0;
+  options.TetGenSelfIntersectionCheck = this->TetGenSelfIntersectionCheck != 0;
   options.TetGenSwitches = this->TetGenSwitches ? this->TetGenSwitches : "pYQ";
   options.PushOffFraction = this->PushOffFraction;
   options.ShortenWitness = this->ShortenWitness != 0;

@@ -23,8 +23,8 @@
  * homology of a TetGen tetrahedralization) or Both (a disagreement is an error).
  *
  * Errors (RequestData returns 0, empty outputs): non-quad faces, open, non-manifold or non-orientable input,
- * coincident vertices, self-intersections (TetGen's detection, when DetectSelfIntersections is on or the homology
- * method runs), an orientation that does not describe a solid.
+ * coincident vertices, self-intersections (when DetectSelfIntersections is on or the homology method runs; the
+ * homology method also asks TetGen), an orientation that does not describe a solid.
  */
 #ifndef vtkHexExistenceCheck_h
 #define vtkHexExistenceCheck_h
@@ -66,11 +66,20 @@ public:
   ///@}
 
   ///@{
-  /// Run TetGen's self-intersection detection also for the linking method (default on; the homology method always
-  /// runs it).
+  /// Detect self-intersections (a fast grid-based triangle-pair test) also for the linking method (default on; the
+  /// homology method always runs it).
   vtkSetMacro(DetectSelfIntersections, vtkTypeBool);
   vtkGetMacro(DetectSelfIntersections, vtkTypeBool);
   vtkBooleanMacro(DetectSelfIntersections, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// The homology method also runs TetGen's own self-intersection detection before tetrahedralizing (default on;
+  /// TetGen cannot recover from input it finds self-intersecting, but its detection is slow on large coplanar
+  /// patches).
+  vtkSetMacro(TetGenSelfIntersectionCheck, vtkTypeBool);
+  vtkGetMacro(TetGenSelfIntersectionCheck, vtkTypeBool);
+  vtkBooleanMacro(TetGenSelfIntersectionCheck, vtkTypeBool);
   ///@}
 
   ///@{
@@ -81,7 +90,7 @@ public:
 
   ///@{
   /// Push-off distance of the linking method as a fraction of the shortest edge at each vertex (default 0.05).
-  vtkSetClampMacro(PushOffFraction, double, 1e-6, 0.45);
+  vtkSetClampMacro(PushOffFraction, double, 1e-6, 0.25);
   vtkGetMacro(PushOffFraction, double);
   ///@}
 
@@ -115,6 +124,7 @@ protected:
 
   int Method = Linking;
   vtkTypeBool DetectSelfIntersections = 1;
+  vtkTypeBool TetGenSelfIntersectionCheck = 1;
   char* TetGenSwitches = nullptr;
   double PushOffFraction = 0.05;
   vtkTypeBool ShortenWitness = 1;

@@ -8,3 +8,20 @@ cm_add_gtest(cmConformalFilterTests
   LIBRARIES ConformalMeshing::FiltersConformal ConformalMeshing::Sources ConformalMeshing::Common
     VTK::IOGeometry VTK::FiltersCore VTK::FiltersSources VTK::CommonCore
   LABELS conformal)
+
+cm_add_gtest(cmStrebelTests
+  SOURCES TestStrebelDifferential.cxx
+  LIBRARIES ConformalMeshingStrebelMath
+  LABELS conformal)
+
+# The filter tests check leaves against pushed-off loops with Filters/Topology's linking numbers (compiled into
+# ConformalMeshingStrebelMath when that folder is skipped).
+cm_add_gtest(cmStrebelFilterTests
+  SOURCES TestStrebelFilter.cxx
+  LIBRARIES ConformalMeshing::FiltersConformal ConformalMeshing::Sources ConformalMeshing::Common
+    ConformalMeshingStrebelMath VTK::IOGeometry VTK::FiltersCore VTK::FiltersSources VTK::CommonCore
+  LABELS conformal)
+target_include_directories(cmStrebelFilterTests PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Topology")
+if (NOT "Filters/Topology" IN_LIST CM_SKIP_DIRS)
+  target_link_libraries(cmStrebelFilterTests PRIVATE ConformalMeshingTopologyMath)
+endif ()

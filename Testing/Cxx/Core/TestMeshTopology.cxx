@@ -1,3 +1,4 @@
+#include "HomologyBasis.h"
 #include "MeshTopology.h"
 #include "TestSurfaces.h"
 
@@ -64,4 +65,48 @@ TEST(MeshTopology, BoundaryLoopsOfAnAnnulus)
   {
     EXPECT_EQ(loop.size(), static_cast<size_t>(n));
   }
+}
+
+TEST(HomologyBasis, GenusZeroHasNoGenerators)
+{
+  // An octahedron: tree-cotree leaves no edge over, and the intersection matrix is empty (no crash).
+  cm::SurfaceMesh m;
+  m.Points = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+  const int faces[8][3] = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 },
+    { 3, 1, 5 }, { 0, 3, 5 } };
+  for (const auto& f : faces)
+  {
+    m.Faces.Add({ f[0], f[1], f[2] });
+  }
+  const cm::MeshTopology topology(m.NumberOfPoints(), m.Faces);
+  const cm::HomologyGenerators generators = cm::TreeCotreeGenerators(topology, m.Points);
+  EXPECT_TRUE(generators.GeneratorEdges.empty());
+  const Eigen::MatrixXd theta = cm::DualCohomologyBasis(topology, generators);
+  EXPECT_EQ(theta.cols(), 0);
+  EXPECT_EQ(cm::IntersectionMatrix(topology, theta).size(), 0);
+}
+
+TEST(HomologyBasis, TorusGeneratorsFormACanonicalPair)
+{
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(2.0, 1.0, 12, 8);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  const cm::HomologyGenerators generators = cm::TreeCotreeGenerators(topology, torus.Points);
+  ASSERT_EQ(generators.GeneratorEdges.size(), 2u);
+  const Eigen::MatrixXd theta = cm::DualCohomologyBasis(topology, generators);
+  // Dual to the loops: the period of θ_k on loop j is δ_jk, and every θ_k is closed.
+  for (int j = 0; j < 2; ++j)
+  {
+    cm::Chain chain;
+    std::string error;
+    ASSERT_TRUE(cm::ChainOfClosedWalk(topology, generators.Loops[j], chain, error)) << error;
+    const Eigen::VectorXd periods = cm::Periods(chain, theta);
+    EXPECT_EQ(periods, Eigen::Vector2d::Unit(j));
+  }
+  const Eigen::MatrixXi intersection = cm::IntersectionMatrix(topology, theta);
+  EXPECT_EQ(std::abs(intersection(0, 1)), 1);
+  EXPECT_EQ(intersection(0, 1), -intersection(1, 0));
+  const Eigen::MatrixXi basis = cm::SymplecticBasis(intersection);
+  Eigen::Matrix2i j;
+  j << 0, 1, -1, 0;
+  EXPECT_EQ(basis * intersection * basis.transpose(), j);
 }

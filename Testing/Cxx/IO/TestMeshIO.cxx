@@ -110,7 +110,9 @@ TEST(MeshIO, SupportedExtensions)
 {
   EXPECT_EQ(cm::SupportedReadExtensions(),
     (std::vector<std::string>{ ".vtp", ".vtu", ".vtk", ".stl", ".obj", ".ply", ".off", ".m" }));
-  EXPECT_EQ(cm::SupportedWriteExtensions(), (std::vector<std::string>{ ".vtp", ".vtu", ".vtk" }));
+  // ParaView's VTK has the Exodus writer, so .exo/.e are there too.
+  EXPECT_EQ(cm::SupportedWriteExtensions(),
+    (std::vector<std::string>{ ".vtp", ".vtu", ".vtk", ".msh", ".exo", ".e" }));
 }
 
 TEST(MeshIO, RoundTripsThroughVTPVTUAndLegacyVTK)
@@ -278,9 +280,9 @@ TEST(MeshIO, WriteErrors)
   std::string error;
   const vtkSmartPointer<vtkPolyData> surface = MixedSurface();
   EXPECT_FALSE(cm::WriteMeshFile(surface, dir.File("s.foo"), error));
-  EXPECT_EQ(error, "cannot write '" + dir.File("s.foo") + "': unknown extension '.foo' (supported: .vtp .vtu .vtk)");
+  EXPECT_EQ(error, "cannot write '" + dir.File("s.foo") + "': unknown extension '.foo' (supported: .vtp .vtu .vtk .msh .exo .e)");
   EXPECT_FALSE(cm::WriteMeshFile(surface, dir.File("noext"), error));
-  EXPECT_EQ(error, "cannot write '" + dir.File("noext") + "': the file name has no extension (supported: .vtp .vtu .vtk)");
+  EXPECT_EQ(error, "cannot write '" + dir.File("noext") + "': the file name has no extension (supported: .vtp .vtu .vtk .msh .exo .e)");
   const std::string nowhere = dir.File("no/such/folder/s.vtp");
   EXPECT_FALSE(cm::WriteMeshFile(surface, nowhere, error));
   EXPECT_EQ(error, "cannot write '" + nowhere + "': directory '" + dir.File("no/such/folder") + "' does not exist");
