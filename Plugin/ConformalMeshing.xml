@@ -50,6 +50,59 @@
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="StrebelDifferential" class="vtkStrebelDifferential" label="Strebel Differential">
+      <Documentation short_help="Orientable Strebel differential: a foliation of the surface by closed leaves."
+        long_help="Phi = omega^2 with Im omega the harmonic representative of an integral cohomology class; its horizontal leaves are level sets of the circle-valued function s = integral of Im omega mod 1.">
+        Computes omega = -*h + i h for the harmonic form h with integer periods (the class: Meridians, whose leaves
+        bound disks inside the solid, Longitudes, or explicit periods), the leaf coordinate in [0, 1) per point,
+        the cylinders cut out by the critical leaves (their heights and circumferences in the |Phi| metric), the
+        critical graph (output 1), a picture of the horizontal and vertical foliations (output 2) and the
+        canonical cycles the class refers to (output 3).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A closed, connected, consistently oriented manifold triangle surface of genus at least 1.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="CohomologyClass" command="SetCohomologyClass" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Meridians"/>
+          <Entry value="1" text="Longitudes"/>
+          <Entry value="2" text="Explicit periods"/>
+        </EnumerationDomain>
+        <Documentation>Which leaves: meridians (bound disks inside the solid; what hex sweeping needs), longitudes, or explicit integer periods.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Periods" command="SetPeriod" use_index="1" repeat_command="1"
+        number_of_elements_per_command="1" set_number_command="SetNumberOfPeriods" number_of_elements="0">
+        <Documentation>Explicit periods on a_1..a_g, b_1..b_g (2g integers), used with the Explicit periods class.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>Number of leaf rows per unit of the class (resolution used downstream).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LeavesPerUnit" command="SetLeavesPerUnit" number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>Horizontal leaves drawn per unit of the leaf coordinate in the foliation picture.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="HodgeStar" command="SetHodgeStar" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Galerkin (plain cotan)"/>
+          <Entry value="1" text="Symmetrized"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <OutputPort name="Surface" index="0"/>
+      <OutputPort name="Critical Graph" index="1"/>
+      <OutputPort name="Foliations" index="2"/>
+      <OutputPort name="Canonical Cycles" index="3"/>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="sources">

@@ -70,6 +70,16 @@ double Field(vtkPolyData* data, const char* name)
   return array ? array->GetComponent(0, 0) : 0.0;
 }
 
+cmesh::Json FieldPoint(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  if (!array || array->GetNumberOfComponents() != 3)
+  {
+    return cmesh::Json(nullptr);
+  }
+  return { array->GetComponent(0, 0), array->GetComponent(0, 1), array->GetComponent(0, 2) };
+}
+
 int RunQuad(const cmesh::Arguments& args)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -172,7 +182,19 @@ int RunQuad(const cmesh::Arguments& args)
     json["folded_quads"] = static_cast<int>(Field(quads, "FoldedQuads"));
     json["hausdorff_relative"] =
       args.Has("--no-hausdorff") ? cmesh::Json(nullptr) : cmesh::Json(Field(quads, "HausdorffRelative"));
+    if (!args.Has("--no-hausdorff"))
+    {
+      json["hausdorff_quad_to_input"] = Field(quads, "HausdorffQuadToInputRelative");
+      json["hausdorff_input_to_quad"] = Field(quads, "HausdorffInputToQuadRelative");
+      json["hausdorff_quad_to_input_at"] = FieldPoint(quads, "HausdorffQuadToInputPoint");
+      json["hausdorff_input_to_quad_at"] = FieldPoint(quads, "HausdorffInputToQuadPoint");
+    }
+    json["max_quad_diameter_relative"] = Field(quads, "MaxQuadDiameterRelative");
+    json["oversized_quads"] = static_cast<int>(Field(quads, "OversizedQuads"));
     json["grid_scale"] = { result->Map.ScaleU, result->Map.ScaleV };
+    json["untangled_faces"] = result->Map.UntangledFaces;
+    json["untangled_regions"] = result->Map.UntangledRegions;
+    json["refined_faces"] = result->RefinedFaces;
     json["even_leaves"] = args.Has("--even-leaves");
     json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
       { "forms", filter->GetFormsMs() }, { "grid_map", filter->GetGridMapMs() },
@@ -188,7 +210,9 @@ int RunQuad(const cmesh::Arguments& args)
               << result->Check.GaussBonnetResidual << "\n";
     std::cout << "scaled Jacobian min " << Field(quads, "MinScaledJacobian") << " mean "
               << Field(quads, "MeanScaledJacobian") << ", folded quads " << Field(quads, "FoldedQuads")
-              << ", Hausdorff/diagonal " << Field(quads, "HausdorffRelative") << "\n";
+              << ", Hausdorff/diagonal " << Field(quads, "HausdorffRelative") << " (quads to input "
+              << Field(quads, "HausdorffQuadToInputRelative") << ", input to quads "
+              << Field(quads, "HausdorffInputToQuadRelative") << ")\n";
     std::cout << "time " << totalMs << " ms\n";
   }
   return cmesh::ExitOk;

@@ -4,12 +4,10 @@
 #include "HomologyBasis.h"
 
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <complex>
-#include <map>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -78,195 +76,440 @@ Eigen::VectorXd TreeIntegral(const MeshTopology& topology, const Eigen::VectorXd
 }
 
 
-// Whether the chart triangle of face f under the vertex values `w` (complex) is positively oriented.
-bool Positive(const MeshTopology& topology, const std::vector<std::complex<double>>& w, int f)
+// Whether the chart triangle of face f under the edge cochain `map` (E × 2) is positively oriented, with a margin
+// so that the fixed-point rounding of the vertex values (less than 2 units of 2^-FractionBits per coordinate)
+// cannot flip it.
+bool ChartPositive(const MeshTopology& topology, const Eigen::MatrixXd& map, int f)
 {
-  const FaceList& faces = topology.GetFaces();
-  const std::complex<double> a = w[faces.Vertex(f, 0)], b = w[faces.Vertex(f, 1)], c = w[faces.Vertex(f, 2)];
-  return std::imag(std::conj(b - a) * (c - a)) > 0.0;
+  const int e01 = topology.FaceEdge(f, 0), e20 = topology.FaceEdge(f, 2);
+  const double s01 = topology.FaceEdgeSign(f, 0), s20 = topology.FaceEdgeSign(f, 2);
+  const double u1 = s01 * map(e01, 0), v1 = s01 * map(e01, 1);
+  const double u2 = -s20 * map(e20, 0), v2 = -s20 * map(e20, 1);
+  const double cross = u1 * v2 - v1 * u2;
+  const double perimeter = std::hypot(u1, v1) + std::hypot(u2, v2) + std::hypot(u2 - u1, v2 - v1);
+  return cross > 16.0 * perimeter / static_cast<double>(IntegerGridMap::One);
 }
 
-void RepairZeroNeighbourhood(const MeshTopology& topology, const Eigen::MatrixXd& alpha, const Zero& zero, int k,
-  const std::vector<int>& disk, const Eigen::MatrixXd& local, Eigen::MatrixXd& fixedValue)
+// Re-embeds the k-ring of `center` where the map folds. The region's boundary ring keeps its values; the inner
+// vertices are placed by a convex-combination (Tutte) map with Floater's mean-value weights of the surface, which
+// are positive on any triangle mesh. At a zero of order m the embedding is done in the uniformizing coordinate
+// ξ = (w − w_z)^{1/(m+1)}, w = ∫_z (dU + i dV), in which the zero is a regular point, with the zero pinned at
+// ξ = 0; then w = w_z + ξ^{m+1}, so the zero keeps its value and its cone angle 2π(m + 1). The change is d of a
+// function supported on the inner vertices: closedness, all periods and every zero value are unchanged.
+// Returns true when every face of the region is then positively oriented (and commits the change).
+bool UntangleRegion(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
+  const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros, int center, int k, Eigen::MatrixXd& map)
 {
-  (void)alpha;
   const int n = topology.NumberOfVertices();
-  const int z = zero.Vertex;
-  const int m1 = zero.Order + 1;
   const FaceList& faces = topology.GetFaces();
-  // Graph rings around z inside the disk.
   std::vector<int> ring(n, -1);
-  std::vector<int> order{ z };
-  ring[z] = 0;
+  std::vector<int> order{ center };
+  ring[center] = 0;
   for (size_t i = 0; i < order.size(); ++i)
   {
     const int v = order[i];
+    if (ring[v] == k)
+    {
+      continue;
+    }
     for (int j = 0; j < topology.VertexDegree(v); ++j)
     {
       const auto& ev = topology.EdgeVertices(topology.VertexEdge(v, j));
       const int w = ev[0] == v ? ev[1] : ev[0];
-      if (ring[w] < 0 && disk[w] == k)
+      if (ring[w] < 0)
       {
         ring[w] = ring[v] + 1;
         order.push_back(w);
       }
     }
   }
-  std::vector<std::complex<double>> w(n, 0.0);
+  const int zero = zeroIndex[center];
+  const int m1 = zero >= 0 ? zeros[zero].Order + 1 : 1;
+  // Region: a topological disk (χ = 1) without any other zero strictly inside.
+  std::vector<int> regionEdges, regionFaces;
   for (int v : order)
   {
-    w[v] = { local(v, 0), local(v, 1) };
-  }
-  // Faces of the disk (all corners in it) and the depth of the deepest folded one.
-  int depth = 1;
-  std::vector<int> diskFaces;
-  std::vector<std::vector<int>> vertexFaces;
-  for (int f = 0; f < topology.NumberOfFaces(); ++f)
-  {
-    const int a = faces.Vertex(f, 0), b = faces.Vertex(f, 1), c = faces.Vertex(f, 2);
-    if (ring[a] < 0 || ring[b] < 0 || ring[c] < 0)
+    if (v != center && zeroIndex[v] >= 0 && ring[v] < k)
     {
-      continue;
+      return false;
     }
-    diskFaces.push_back(f);
-    if (!Positive(topology, w, f))
+    for (int j = 0; j < topology.VertexDegree(v); ++j)
     {
-      depth = std::max(depth, std::max({ ring[a], ring[b], ring[c] }));
-    }
-  }
-  const int maxRing = ring[order.back()];
-  if (depth == 1)
-  {
-    bool folded = false;
-    for (int f : diskFaces)
-    {
-      folded = folded || !Positive(topology, w, f);
-    }
-    if (!folded)
-    {
-      return; // nothing to repair
-    }
-  }
-  // Star of the one-ring: the faces whose chart changes when ring-1 vertices move.
-  std::vector<int> star;
-  for (int f : diskFaces)
-  {
-    if (ring[faces.Vertex(f, 0)] <= 1 || ring[faces.Vertex(f, 1)] <= 1 || ring[faces.Vertex(f, 2)] <= 1)
-    {
-      star.push_back(f);
-    }
-  }
-  (void)maxRing;
-  // The one-ring in counter-clockwise order around z.
-  std::map<int, int> next;
-  for (int f : diskFaces)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (faces.Vertex(f, c) == z)
+      const int e = topology.VertexEdge(v, j);
+      const auto& ev = topology.EdgeVertices(e);
+      if (ev[0] == v && ring[ev[1]] >= 0)
       {
-        next[faces.Vertex(f, (c + 1) % 3)] = faces.Vertex(f, (c + 2) % 3);
+        regionEdges.push_back(e);
+      }
+      else if (ev[1] == v && ring[ev[0]] >= 0)
+      {
+        regionEdges.push_back(e);
       }
     }
   }
-  std::vector<int> cycle;
-  if (next.empty())
+  std::sort(regionEdges.begin(), regionEdges.end());
+  regionEdges.erase(std::unique(regionEdges.begin(), regionEdges.end()), regionEdges.end());
+  for (int e : regionEdges)
   {
-    return;
-  }
-  for (int v = next.begin()->first; cycle.size() <= next.size();)
-  {
-    cycle.push_back(v);
-    const auto it = next.find(v);
-    if (it == next.end())
+    for (int f : { topology.LeftFace(e), topology.RightFace(e) })
     {
-      return;
+      if (f >= 0 && ring[faces.Vertex(f, 0)] >= 0 && ring[faces.Vertex(f, 1)] >= 0 && ring[faces.Vertex(f, 2)] >= 0)
+      {
+        regionFaces.push_back(f);
+      }
     }
-    v = it->second;
-    if (v == cycle[0])
+  }
+  std::sort(regionFaces.begin(), regionFaces.end());
+  regionFaces.erase(std::unique(regionFaces.begin(), regionFaces.end()), regionFaces.end());
+  if (static_cast<int>(order.size()) - static_cast<int>(regionEdges.size()) + static_cast<int>(regionFaces.size()) != 1)
+  {
+    return false;
+  }
+  // Local chart w = ∫_center (dU + i dV) (single-valued: the map is closed and the region simply connected).
+  using C = std::complex<double>;
+  std::vector<C> w(n, 0.0);
+  {
+    std::vector<char> done(n, 0);
+    done[center] = 1;
+    std::vector<int> stack{ center };
+    for (size_t i = 0; i < stack.size(); ++i)
+    {
+      const int v = stack[i];
+      for (int j = 0; j < topology.VertexDegree(v); ++j)
+      {
+        const int e = topology.VertexEdge(v, j);
+        const auto& ev = topology.EdgeVertices(e);
+        const int u = ev[0] == v ? ev[1] : ev[0];
+        if (ring[u] >= 0 && !done[u])
+        {
+          done[u] = 1;
+          const double sign = ev[0] == v ? 1.0 : -1.0;
+          w[u] = w[v] + sign * C(map(e, 0), map(e, 1));
+          stack.push_back(u);
+        }
+      }
+    }
+  }
+  // Coordinates in which to embed: ξ on the boundary ring, continued along the annulus of rings k − 1 and k
+  // (the (m+1)-th root nearest to the neighbour's), so that it winds once around 0.
+  std::vector<C> xi(n, 0.0);
+  if (m1 == 1)
+  {
+    for (int v : order)
+    {
+      xi[v] = w[v];
+    }
+  }
+  else
+  {
+    if (k < 2)
+    {
+      return false;
+    }
+    std::vector<char> done(n, 0);
+    int start = -1;
+    for (int v : order)
+    {
+      if (ring[v] == k)
+      {
+        start = v;
+        break;
+      }
+    }
+    if (start < 0 || std::abs(w[start]) == 0.0)
+    {
+      return false;
+    }
+    xi[start] = std::pow(w[start], 1.0 / m1);
+    done[start] = 1;
+    std::vector<int> stack{ start };
+    for (size_t i = 0; i < stack.size(); ++i)
+    {
+      const int v = stack[i];
+      for (int j = 0; j < topology.VertexDegree(v); ++j)
+      {
+        const auto& ev = topology.EdgeVertices(topology.VertexEdge(v, j));
+        const int u = ev[0] == v ? ev[1] : ev[0];
+        if (ring[u] >= k - 1 && !done[u])
+        {
+          if (std::abs(w[u]) == 0.0)
+          {
+            return false;
+          }
+          const C root = std::pow(w[u], 1.0 / m1);
+          C best = root;
+          for (int r = 1; r < m1; ++r)
+          {
+            const C candidate = root * std::polar(1.0, 2.0 * M_PI * r / m1);
+            if (std::abs(candidate - xi[v]) < std::abs(best - xi[v]))
+            {
+              best = candidate;
+            }
+          }
+          xi[u] = best;
+          done[u] = 1;
+          stack.push_back(u);
+        }
+      }
+    }
+    for (int v : order)
+    {
+      if (ring[v] == k && !done[v])
+      {
+        return false;
+      }
+    }
+  }
+  // Mean-value weights: for the corner p of a face with angle θ, tan(θ/2) / |x_p − x_q| towards both q. The
+  // free vertices are those strictly inside (the centre too unless it is a zero); with `pinRing` the one-ring
+  // of the zero keeps the ξ values given in `xi`.
+  auto embed = [&](bool pinRing, bool uniform, std::vector<C>& xiOut) -> bool {
+    std::vector<int> local(n, -1);
+    std::vector<int> inner;
+    for (int v : order)
+    {
+      if (ring[v] < k && (ring[v] > 0 || zero < 0) && !(pinRing && ring[v] == 1))
+      {
+        local[v] = static_cast<int>(inner.size());
+        inner.push_back(v);
+      }
+    }
+    if (inner.empty())
+    {
+      return true;
+    }
+    std::vector<Eigen::Triplet<double>> triplets;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<int>(inner.size()), 2);
+    for (int f : regionFaces)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const int p = faces.Vertex(f, c), q = faces.Vertex(f, (c + 1) % 3), r = faces.Vertex(f, (c + 2) % 3);
+        if (local[p] < 0)
+        {
+          continue;
+        }
+        const Eigen::Vector3d a = points[q] - points[p], b = points[r] - points[p];
+        const double t = std::tan(0.5 * std::atan2(a.cross(b).norm(), a.dot(b)));
+        for (const auto& [other, length] : { std::pair<int, double>{ q, a.norm() }, std::pair<int, double>{ r, b.norm() } })
+        {
+          const double weight = uniform ? 1.0 : t / std::max(length, 1e-300);
+          triplets.emplace_back(local[p], local[p], weight);
+          if (local[other] >= 0)
+          {
+            triplets.emplace_back(local[p], local[other], -weight);
+          }
+          else
+          {
+            rhs(local[p], 0) += weight * xiOut[other].real();
+            rhs(local[p], 1) += weight * xiOut[other].imag();
+          }
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> matrix(static_cast<int>(inner.size()), static_cast<int>(inner.size()));
+    matrix.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+    solver.compute(matrix);
+    if (solver.info() != Eigen::Success)
+    {
+      return false;
+    }
+    const Eigen::MatrixXd x = solver.solve(rhs);
+    if (solver.info() != Eigen::Success || !x.allFinite())
+    {
+      return false;
+    }
+    for (size_t i = 0; i < inner.size(); ++i)
+    {
+      xiOut[inner[i]] = C(x(static_cast<int>(i), 0), x(static_cast<int>(i), 1));
+    }
+    return true;
+  };
+  // w = w_z + ξ^{m+1} (w_z = 0; w = ξ away from the zeros) on the moved vertices, and the check of every face.
+  Eigen::MatrixXd candidate;
+  auto accept = [&](const std::vector<C>& xiIn) -> bool {
+    std::vector<C> placed = w;
+    std::vector<char> moved(n, 0);
+    for (int v : order)
+    {
+      if (ring[v] < k && (ring[v] > 0 || zero < 0))
+      {
+        C power = 1.0;
+        for (int r = 0; r < m1; ++r)
+        {
+          power *= xiIn[v];
+        }
+        placed[v] = power;
+        moved[v] = 1;
+      }
+    }
+    candidate = map;
+    for (int e : regionEdges)
+    {
+      const auto& ev = topology.EdgeVertices(e);
+      if (moved[ev[0]] || moved[ev[1]])
+      {
+        const C d = placed[ev[1]] - placed[ev[0]];
+        candidate(e, 0) = d.real();
+        candidate(e, 1) = d.imag();
+      }
+    }
+    for (int f : regionFaces)
+    {
+      if (!ChartPositive(topology, candidate, f))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  bool ok = false;
+  for (const bool uniform : { false, true })
+  {
+    std::vector<C> first = xi;
+    if (!embed(false, uniform, first))
+    {
+      return false;
+    }
+    ok = accept(first);
+    if (!ok && zero >= 0)
+    {
+      // The corner angles at the zero are multiplied by m + 1: an obtuse corner of a simple zero folds. Spread
+      // the one-ring evenly in angle around ξ = 0 (order and mean radius of the first embedding), then re-embed
+      // the rest with the one-ring pinned.
+      std::vector<std::pair<double, int>> around;
+      double radius = 0.0;
+      for (int v : order)
+      {
+        if (ring[v] == 1)
+        {
+          around.push_back({ std::arg(first[v]), v });
+          radius += std::abs(first[v]);
+        }
+      }
+      std::sort(around.begin(), around.end());
+      const int valence = static_cast<int>(around.size());
+      radius /= std::max(valence, 1);
+      for (double blend : { 0.5, 1.0 })
+      {
+        if (ok || valence * (M_PI / m1) <= 2.0 * M_PI)
+        {
+          break;
+        }
+        std::vector<C> second = xi;
+        for (int i = 0; i < valence; ++i)
+        {
+          const double even = around[0].first + 2.0 * M_PI * i / valence;
+          const double angle = (1.0 - blend) * around[i].first + blend * even;
+          const double r = (1.0 - blend) * std::abs(first[around[i].second]) + blend * radius;
+          second[around[i].second] = std::polar(r, angle);
+        }
+        ok = embed(true, uniform, second) && accept(second);
+      }
+    }
+    if (ok)
     {
       break;
     }
   }
-  const int numRing = static_cast<int>(cycle.size());
-  // Angular increments (in (−π, π]) and their total, which must be the cone angle 2π(m + 1).
-  std::vector<double> increment(numRing);
-  double total = 0.0;
-  for (int i = 0; i < numRing; ++i)
+  if (!ok)
   {
-    const std::complex<double> a = w[cycle[i]] - w[z], b = w[cycle[(i + 1) % numRing]] - w[z];
-    increment[i] = std::arg(b / a);
-    total += increment[i];
+    return false;
   }
-  // A corner angle ≥ π at the zero cannot be a positively oriented chart triangle: those appear with a
-  // principal increment wrapped by −2π. Unwrap the most negative increments until the total is the cone angle.
-  const double cone = 2.0 * M_PI * m1;
-  const int wraps = static_cast<int>(std::lround((cone - total) / (2.0 * M_PI)));
-  if (wraps < 0 || wraps > numRing)
-  {
-    return;
-  }
-  for (int j = 0; j < wraps; ++j)
-  {
-    int worst = 0;
-    for (int i = 1; i < numRing; ++i)
+  map = std::move(candidate);
+  return true;
+}
+
+// Untangles the folds of `map` region by region (around the nearest zero within a few rings, else around the
+// folded face), growing each region until it embeds. Returns the number of faces still folded.
+int UntangleFolds(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
+  const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros, Eigen::MatrixXd& map, int& regions)
+{
+  const int n = topology.NumberOfVertices();
+  const FaceList& faces = topology.GetFaces();
+  auto countFolded = [&]() {
+    std::vector<int> folded;
+    for (int f = 0; f < topology.NumberOfFaces(); ++f)
     {
-      if (increment[i] < increment[worst])
+      if (!ChartPositive(topology, map, f))
       {
-        worst = i;
+        folded.push_back(f);
       }
     }
-    increment[worst] += 2.0 * M_PI;
-  }
-  // Monotone increments in [mean/5, 0.85π], summing to the cone angle (possible when the zero has more than
-  // 4(m + 1)/1.7 neighbours).
-  const double mean = cone / numRing, lo = 0.2 * mean, hi = 0.85 * M_PI;
-  if (numRing * hi <= cone)
+    return folded;
+  };
+  std::vector<int> folded = countFolded();
+  std::vector<int> depth(n, -1);
+  for (int pass = 0; pass < 10 && !folded.empty(); ++pass)
   {
-    return;
-  }
-  for (int iteration = 0; iteration < 100; ++iteration)
-  {
-    double sum = 0.0;
-    for (double& a : increment)
+    bool progress = false;
+    for (int f : folded)
     {
-      a = std::clamp(a, lo, hi);
-      sum += a;
-    }
-    for (double& a : increment)
-    {
-      a *= cone / sum;
-    }
-  }
-  const std::vector<std::complex<double>> original = w;
-  for (double t : { 1.0, 0.7, 0.5, 0.35, 0.25, 0.15 })
-  {
-    double theta = std::arg(original[cycle[0]] - original[z]);
-    for (int i = 0; i < numRing; ++i)
-    {
-      const int v = cycle[i];
-      w[v] = original[z] + std::polar(t * std::abs(original[v] - original[z]), theta);
-      theta += increment[i];
-    }
-    int folded = 0;
-    for (int f : star)
-    {
-      folded += !Positive(topology, w, f);
-    }
-    if (std::getenv("CM_DEBUG_REPAIR"))
-    {
-      fprintf(stderr, "zero %d valence %d depth %d t %g: folded %d\n", z, numRing, depth, t, folded);
-    }
-    if (folded == 0)
-    {
-      for (int v : cycle)
+      if (ChartPositive(topology, map, f))
       {
-        fixedValue(v, 0) += w[v].real() - original[v].real();
-        fixedValue(v, 1) += w[v].imag() - original[v].imag();
+        continue; // untangled with an earlier region
       }
-      return;
+      // The nearest zero within 4 rings of the face, else the face's first corner.
+      std::vector<int> visit;
+      int center = -1;
+      for (int c = 0; c < 3; ++c)
+      {
+        const int v = faces.Vertex(f, c);
+        if (depth[v] < 0)
+        {
+          depth[v] = 0;
+          visit.push_back(v);
+        }
+      }
+      for (size_t i = 0; i < visit.size() && center < 0; ++i)
+      {
+        const int v = visit[i];
+        if (zeroIndex[v] >= 0)
+        {
+          center = v;
+          break;
+        }
+        if (depth[v] == 4)
+        {
+          continue;
+        }
+        for (int j = 0; j < topology.VertexDegree(v); ++j)
+        {
+          const auto& ev = topology.EdgeVertices(topology.VertexEdge(v, j));
+          const int u = ev[0] == v ? ev[1] : ev[0];
+          if (depth[u] < 0)
+          {
+            depth[u] = depth[v] + 1;
+            visit.push_back(u);
+          }
+        }
+      }
+      for (int v : visit)
+      {
+        depth[v] = -1;
+      }
+      if (center < 0)
+      {
+        center = faces.Vertex(f, 0);
+      }
+      for (int k = zeroIndex[center] >= 0 ? 2 : 1; k <= 8; ++k)
+      {
+        if (UntangleRegion(topology, points, zeroIndex, zeros, center, k, map))
+        {
+          ++regions;
+          progress = true;
+          break;
+        }
+      }
+    }
+    folded = countFolded();
+    if (!progress)
+    {
+      break;
     }
   }
+  return static_cast<int>(folded.size());
 }
 
 } // namespace
@@ -362,8 +605,18 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
   alpha.col(1) = options.ScaleV * dv;
 
   // Periods on the tree-cotree generator loops, rounded; θ = Σ r_k θ_k corrects them exactly.
-  const HomologyGenerators generators = TreeCotreeGenerators(topology, mesh.Points);
-  const Eigen::MatrixXd theta = DualCohomologyBasis(topology, generators);
+  // θ_k: the harmonic forms of the caller when given (then θ = Σ r_k θ_k is already the energy-minimising
+  // correction of the periods and, without zeros, nothing is left to solve), else the dual cochains of fresh
+  // tree-cotree generators (harmonically corrected by the solve below).
+  const bool harmonicBasis = options.Generators && options.Harmonic && options.Harmonic->rows() == numEdges &&
+    options.Harmonic->cols() == static_cast<Eigen::Index>(options.Generators->Loops.size());
+  HomologyGenerators ownGenerators;
+  if (!harmonicBasis)
+  {
+    ownGenerators = TreeCotreeGenerators(topology, mesh.Points);
+  }
+  const HomologyGenerators& generators = harmonicBasis ? *options.Generators : ownGenerators;
+  const Eigen::MatrixXd theta = harmonicBasis ? *options.Harmonic : DualCohomologyBasis(topology, generators);
   const int numLoops = static_cast<int>(generators.Loops.size());
   Eigen::MatrixXd rounding = Eigen::MatrixXd::Zero(numLoops, 2);
   result.GeneratorLoops = generators.Loops;
@@ -485,7 +738,6 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
   Eigen::MatrixXd fixedValue = Eigen::MatrixXd::Zero(n, 2);
   std::vector<int> unknown(n, -1);
   int numUnknowns = 0;
-  Eigen::MatrixXd local = Eigen::MatrixXd::Zero(n, 2); // ∫_z^v α inside the disk of zero z
   {
     std::vector<char> visited(n, 0);
     for (size_t k = 0; k < zeros.size(); ++k)
@@ -507,7 +759,6 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
             visited[w] = 1;
             const double sign = ev[0] == v ? 1.0 : -1.0;
             fixedValue.row(w) = fixedValue.row(v) - sign * periodFix.row(e);
-            local.row(w) = local.row(v) + sign * alpha.row(e);
             stack.push_back(w);
           }
         }
@@ -523,14 +774,6 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
         return false;
       }
     }
-  }
-  // The discrete conjugate is least accurate right at the zeros, where |ω| → 0: a few triangles of the
-  // uncorrected map may fold there. Re-embed each zero's neighbourhood (rigid anyway) in the uniformizing
-  // coordinate ξ = w^{1/(m+1)}, w = ∫_z α, by a Tutte (uniform convex-combination) map with the zero at 0 and the
-  // surrounding ring fixed, then map back by w = ξ^{m+1}: the zero keeps its cone angle 2π(m+1).
-  for (size_t k = 0; k < zeros.size(); ++k)
-  {
-    RepairZeroNeighbourhood(topology, alpha, zeros[k], static_cast<int>(k), disk, local, fixedValue);
   }
   for (int v = 0; v < n; ++v)
   {
@@ -564,7 +807,7 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
     }
   }
   Eigen::MatrixXd phi = fixedValue;
-  if (numUnknowns > 0)
+  if (numUnknowns > 0 && !(harmonicBasis && zeros.empty()))
   {
     const Eigen::SparseMatrix<double> laplacian = ReducedCotanLaplacian(topology, weights, unknown, numUnknowns);
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
@@ -597,7 +840,17 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
     const auto& ev = topology.EdgeVertices(e);
     correction.row(e) += phi.row(ev[1]) - phi.row(ev[0]);
   }
-  const Eigen::MatrixXd final = alpha + correction;
+  Eigen::MatrixXd final = alpha + correction;
+  // The discrete conjugate is least accurate right at the zeros, where |ω| → 0, and the cotan weights of obtuse
+  // triangles are negative (no maximum principle for the correction): a few charts may fold there. Re-embed
+  // those neighbourhoods with positive weights, in the uniformizing coordinate of the zero when there is one.
+  result.UntangledFaces = 0;
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    result.UntangledFaces += ChartPositive(topology, final, f) ? 0 : 1;
+  }
+  UntangleFolds(topology, mesh.Points, result.ZeroIndex, zeros, final, result.UntangledRegions);
+  correction = final - alpha;
   result.DU = final.col(0);
   result.DV = final.col(1);
   double alphaNorm = 0.0, correctionNorm = 0.0;
@@ -684,14 +937,11 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
     double raw = 0.0;
     {
       // Wedge of the uncorrected forms on the face: α_U(e01) α_V(e02) − α_V(e01) α_U(e02).
-      const FaceList& faces = topology.GetFaces();
-      const int v0 = faces.Vertex(f, 0);
       const int e01 = topology.FaceEdge(f, 0), e20 = topology.FaceEdge(f, 2);
       const double s01 = topology.FaceEdgeSign(f, 0), s20 = topology.FaceEdgeSign(f, 2);
       const double u1 = s01 * alpha(e01, 0), v1 = s01 * alpha(e01, 1);
       const double u2 = -s20 * alpha(e20, 0), v2 = -s20 * alpha(e20, 1);
       raw = u1 * v2 - v1 * u2;
-      (void)v0;
     }
     if (raw <= 0.0)
     {

@@ -7,7 +7,11 @@
 // c the smallest (cotan Dirichlet energy) correction that is zero on a small disk around every zero, so that the
 // cone structure of ω at its zeros is kept exactly (a correction that does not vanish there would move the
 // branch points off the vertices). U and V are then circle-valued functions (R/Z) with integer translations as
-// transition maps, and their integer iso-lines are a quad mesh (QuadExtraction.h).
+// transition maps, and their integer iso-lines are a quad mesh (QuadExtraction.h). Where the corrected map still
+// folds a chart (next to a zero, or where negative cotan weights of obtuse triangles break the maximum principle),
+// the neighbourhood is re-embedded by a mean-value Tutte map, in the uniformizing coordinate (w − w_z)^{1/(m+1)}
+// around a zero of order m: d of a function supported inside the neighbourhood, so every period and every zero
+// value stays exact.
 //
 // The map is stored exactly: per vertex a fixed-point value (multiples of 2^-FractionBits grid units) and per
 // edge an integer jump, so every face chart, every chart transition and every predicate of the extraction is
@@ -17,6 +21,7 @@
 #pragma once
 
 #include "HolomorphicForms.h"
+#include "HomologyBasis.h"
 #include "MeshTopology.h"
 #include "SurfaceMesh.h"
 
@@ -40,6 +45,12 @@ struct IntegerGridMapOptions
   /// Radius of the rigid disk around each zero, in grid units (at most 0.35 × the grid distance between the two
   /// closest zeros). The one-ring of a zero is always rigid.
   double ZeroDiskRadius = 1.0;
+  /// Optional, both or neither: tree-cotree generators of this mesh and harmonic 1-forms dual to them
+  /// (E × 2g, ∮_{γ_j} h_k = δ_jk), e.g. HolomorphicForms::Generators and ::Harmonic. The periods are then
+  /// corrected with these harmonic forms, which makes the Laplacian solve unnecessary when there are no zeros;
+  /// otherwise the generators are recomputed and their dual cochains harmonically corrected.
+  const HomologyGenerators* Generators = nullptr;
+  const Eigen::MatrixXd* Harmonic = nullptr;
 };
 
 struct IntegerGridMap
@@ -74,6 +85,10 @@ struct IntegerGridMap
   /// next to the zeros).
   int RawInvertedFaces = 0;
   double InvertedZeroDistance = 0.0;
+  /// Faces folded by the corrected map before untangling, and the neighbourhoods re-embedded to untangle them
+  /// (mean-value Tutte maps, in the uniformizing coordinate ξ = (w − w_z)^{1/(m+1)} around a zero).
+  int UntangledFaces = 0;
+  int UntangledRegions = 0;
   /// Rigid disks: radius used (grid units) and vertices pinned.
   double DiskRadius = 0.0;
   int DiskVertices = 0;

@@ -2,8 +2,10 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace cm
 {
@@ -14,6 +16,253 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
+// A mesh refined around some zeros: every edge of the star of a zero's one-ring that subtends more than
+// angleFactor · π/(m + 1) at the zero (the corner angle for the edges opposite the zero, else the angle in the
+// tangent plane) is split where the bisector of that angle meets it, widest first. The cone angle 2π(m + 1)
+// multiplies the angles around a zero by m + 1: a triangle subtending more than π/(m + 1) cannot be a straight
+// chart triangle (an obtuse corner at a simple zero folds). The original vertices keep their ids (the zeros stay where they are),
+// the forms are refined exactly (linear along the split edge, so closedness and every period are kept), and each
+// refined face records the input face it lies in with the input-face barycentric coordinates of its corners.
+struct RefinedMesh
+{
+  SurfaceMesh Mesh;
+  std::unique_ptr<MeshTopology> Topology;
+  Eigen::VectorXd DU, DV;
+  std::vector<int> Parent;
+  std::vector<Eigen::Matrix3d> Corners; // row c: barycentric coordinates of corner c in the parent face
+  int Splits = 0;
+};
+
+void RefineAroundZeros(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
+  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const std::vector<char>& refineVertex,
+  double angleFactor, RefinedMesh& refined)
+{
+  struct Face
+  {
+    std::array<int, 3> V;
+    std::array<Eigen::Vector2d, 3> Chart; // the forms' face chart, consistent across edges up to translation
+    Eigen::Matrix3d Bary;
+    int Parent;
+  };
+  const FaceList& faceList = topology.GetFaces();
+  std::vector<Face> faces(topology.NumberOfFaces());
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    Face& face = faces[f];
+    face.Chart[0].setZero();
+    for (int c = 0; c < 3; ++c)
+    {
+      face.V[c] = faceList.Vertex(f, c);
+      if (c < 2)
+      {
+        const int e = topology.FaceEdge(f, c);
+        face.Chart[c + 1] = face.Chart[c] + topology.FaceEdgeSign(f, c) * Eigen::Vector2d(du[e], dv[e]);
+      }
+    }
+    face.Bary = Eigen::Matrix3d::Identity();
+    face.Parent = f;
+  }
+  std::vector<Eigen::Vector3d> points = mesh.Points;
+  auto angleAt = [&](const Face& face, int c) {
+    const Eigen::Vector3d a = points[face.V[(c + 1) % 3]] - points[face.V[c]];
+    const Eigen::Vector3d b = points[face.V[(c + 2) % 3]] - points[face.V[c]];
+    return std::atan2(a.cross(b).norm(), a.dot(b));
+  };
+  refined.Splits = 0;
+  for (const Zero& zero : zeros)
+  {
+    const int z = zero.Vertex;
+    if (!refineVertex[z])
+    {
+      continue;
+    }
+    const double maxAngle = angleFactor * M_PI / (zero.Order + 1);
+    for (int split = 0; split < 64; ++split)
+    {
+      // Tangent plane at z (area-weighted normal of its faces) and the star of its one-ring.
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+      std::vector<char> ringOne(points.size(), 0);
+      for (const Face& face : faces)
+      {
+        if (face.V[0] == z || face.V[1] == z || face.V[2] == z)
+        {
+          normal += (points[face.V[1]] - points[face.V[0]]).cross(points[face.V[2]] - points[face.V[0]]);
+          for (int v : face.V)
+          {
+            ringOne[v] = 1;
+          }
+        }
+      }
+      if (!(normal.norm() > 0.0))
+      {
+        break;
+      }
+      normal.normalize();
+      const Eigen::Vector3d e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
+      auto direction = [&](int v) {
+        const Eigen::Vector3d d = points[v] - points[z];
+        return std::atan2(d.dot(e2), d.dot(e1));
+      };
+      // The widest angle an edge of the star subtends at z (for an edge opposite z: the corner angle).
+      int widest = -1, corner = -1;
+      double widestAngle = maxAngle;
+      for (size_t f = 0; f < faces.size(); ++f)
+      {
+        const Face& face = faces[f];
+        if (!ringOne[face.V[0]] && !ringOne[face.V[1]] && !ringOne[face.V[2]])
+        {
+          continue;
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          const int a = face.V[(c + 1) % 3], b = face.V[(c + 2) % 3];
+          if (a == z || b == z)
+          {
+            continue;
+          }
+          double angle = 0.0;
+          if (face.V[c] == z)
+          {
+            angle = angleAt(face, c);
+          }
+          else
+          {
+            angle = std::abs(std::remainder(direction(a) - direction(b), 2.0 * M_PI));
+          }
+          if (angle > widestAngle)
+          {
+            widestAngle = angle;
+            widest = static_cast<int>(f);
+            corner = c;
+          }
+        }
+      }
+      if (widest < 0)
+      {
+        break;
+      }
+      const int a = faces[widest].V[(corner + 1) % 3], b = faces[widest].V[(corner + 2) % 3];
+      int other = -1, otherCorner = -1; // the face (b, a, x)
+      for (size_t f = 0; f < faces.size() && other < 0; ++f)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          if (faces[f].V[c] == b && faces[f].V[(c + 1) % 3] == a)
+          {
+            other = static_cast<int>(f);
+            otherCorner = c;
+          }
+        }
+      }
+      if (other < 0)
+      {
+        break;
+      }
+      const double la = (points[a] - points[z]).norm(), lb = (points[b] - points[z]).norm();
+      const double t = la / (la + lb); // the bisector meets ab at a + t (b − a)
+      const int p = static_cast<int>(points.size());
+      points.push_back((1.0 - t) * points[a] + t * points[b]);
+      // (z, a, b) → (z, a, p), (z, p, b) and (b, a, x) → (b, p, x), (p, a, x).
+      auto splitFace = [&](int f, int c0, bool first) {
+        const Face old = faces[f];
+        const int i0 = c0, i1 = (c0 + 1) % 3, i2 = (c0 + 2) % 3;
+        // The split edge is corner i1 → i2 in the first face (a → b) and i0 → i1 in the second (b → a).
+        const int s0 = first ? i1 : i0, s1 = first ? i2 : i1;
+        const double u = first ? t : 1.0 - t; // p = (1 − u) V[s0] + u V[s1]
+        const Eigen::Vector2d chart = (1.0 - u) * old.Chart[s0] + u * old.Chart[s1];
+        const Eigen::RowVector3d bary = (1.0 - u) * old.Bary.row(s0) + u * old.Bary.row(s1);
+        Face one = old, two = old;
+        one.V[s1] = p;
+        one.Chart[s1] = chart;
+        one.Bary.row(s1) = bary;
+        two.V[s0] = p;
+        two.Chart[s0] = chart;
+        two.Bary.row(s0) = bary;
+        faces[f] = one;
+        faces.push_back(two);
+      };
+      splitFace(widest, corner, true);
+      splitFace(other, otherCorner, false);
+      ++refined.Splits;
+    }
+  }
+  refined.Mesh.Points = points;
+  refined.Mesh.Faces = FaceList();
+  refined.Parent.clear();
+  refined.Corners.clear();
+  for (const Face& face : faces)
+  {
+    refined.Mesh.Faces.Add({ face.V[0], face.V[1], face.V[2] });
+    refined.Parent.push_back(face.Parent);
+    refined.Corners.push_back(face.Bary);
+  }
+  refined.Topology = std::make_unique<MeshTopology>(static_cast<int>(points.size()), refined.Mesh.Faces);
+  const MeshTopology& r = *refined.Topology;
+  refined.DU = Eigen::VectorXd::Zero(r.NumberOfEdges());
+  refined.DV = Eigen::VectorXd::Zero(r.NumberOfEdges());
+  for (int f = 0; f < r.NumberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int e = r.FaceEdge(f, c);
+      const Eigen::Vector2d d = r.FaceEdgeSign(f, c) * (faces[f].Chart[(c + 1) % 3] - faces[f].Chart[c]);
+      refined.DU[e] = d[0];
+      refined.DV[e] = d[1];
+    }
+  }
+}
+
+// Vertices of the zeros with a folded chart triangle within `rings` rings.
+std::vector<char> ZerosNearFolds(const MeshTopology& topology, const IntegerGridMap& map, int rings)
+{
+  const int n = topology.NumberOfVertices();
+  const FaceList& faces = topology.GetFaces();
+  std::vector<int> depth(n, -1);
+  std::vector<int> front;
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    const auto chart = FaceChart(topology, map, f);
+    const __int128 ax = chart[1][0] - chart[0][0], ay = chart[1][1] - chart[0][1];
+    const __int128 bx = chart[2][0] - chart[0][0], by = chart[2][1] - chart[0][1];
+    if (ax * by - ay * bx <= 0)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const int v = faces.Vertex(f, c);
+        if (depth[v] < 0)
+        {
+          depth[v] = 0;
+          front.push_back(v);
+        }
+      }
+    }
+  }
+  std::vector<char> refine(n, 0);
+  for (size_t i = 0; i < front.size(); ++i)
+  {
+    const int v = front[i];
+    if (map.ZeroIndex[v] >= 0)
+    {
+      refine[v] = 1;
+    }
+    if (depth[v] == rings)
+    {
+      continue;
+    }
+    for (int j = 0; j < topology.VertexDegree(v); ++j)
+    {
+      const auto& ev = topology.EdgeVertices(topology.VertexEdge(v, j));
+      const int w = ev[0] == v ? ev[1] : ev[0];
+      if (depth[w] < 0)
+      {
+        depth[w] = depth[v] + 1;
+        front.push_back(w);
+      }
+    }
+  }
+  return refine;
+}
+
 } // namespace
 
 double SurfaceArea(const SurfaceMesh& mesh)
@@ -107,15 +356,76 @@ bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, co
   mapOptions.ScaleU = scales[0];
   mapOptions.ScaleV = scales[1];
   mapOptions.EvenLeaves = options.EvenLeaves;
+  if (result.Forms.Genus > 0 && result.Forms.Harmonic.rows() == topology.NumberOfEdges())
+  {
+    mapOptions.Generators = &result.Forms.Generators; // from QuadMeshFromSurface: reuse the harmonic basis
+    mapOptions.Harmonic = &result.Forms.Harmonic;
+  }
   if (!ComputeIntegerGridMap(mesh, topology, du, dv, zeros, mapOptions, result.Map, error))
   {
     return false;
   }
+  // Where the map still folds next to a zero (a low-valence zero with obtuse corners: the cone angle doubles
+  // the corner angles there), split the faces around that zero and map again, at most twice.
+  std::vector<std::unique_ptr<RefinedMesh>> refinements;
+  std::vector<char> refine(mesh.NumberOfPoints(), 0);
+  for (const double angleFactor : { 0.8, 0.6 })
+  {
+    if (result.Map.InvertedFaces == 0)
+    {
+      break;
+    }
+    const MeshTopology& currentTopology = refinements.empty() ? topology : *refinements.back()->Topology;
+    const std::vector<char> near = ZerosNearFolds(currentTopology, result.Map, 4);
+    bool any = false;
+    for (const Zero& z : zeros)
+    {
+      any = any || (near[z.Vertex] && !refine[z.Vertex]);
+      refine[z.Vertex] = refine[z.Vertex] || near[z.Vertex];
+    }
+    if (!any && !refinements.empty() && angleFactor == 0.8)
+    {
+      break;
+    }
+    auto next = std::make_unique<RefinedMesh>();
+    RefineAroundZeros(mesh, topology, du, dv, zeros, refine, angleFactor, *next);
+    if (next->Splits == 0)
+    {
+      continue;
+    }
+    result.RefinedFaces = static_cast<int>(next->Parent.size()) - mesh.NumberOfFaces();
+    IntegerGridMap map;
+    mapOptions.Generators = nullptr; // the harmonic basis lives on the unrefined edges
+    mapOptions.Harmonic = nullptr;
+    if (!ComputeIntegerGridMap(next->Mesh, *next->Topology, next->DU, next->DV, zeros, mapOptions, map, error))
+    {
+      return false;
+    }
+    result.Map = std::move(map);
+    refinements.push_back(std::move(next));
+  }
   result.GridMapMs = MillisecondsSince(start);
   start = std::chrono::steady_clock::now();
-  if (!ExtractQuads(mesh, topology, result.Map, result.Quads, error))
+  const SurfaceMesh& finalMesh = refinements.empty() ? mesh : refinements.back()->Mesh;
+  const MeshTopology& finalTopology = refinements.empty() ? topology : *refinements.back()->Topology;
+  if (!ExtractQuads(finalMesh, finalTopology, result.Map, result.Quads, error))
   {
     return false;
+  }
+  if (!refinements.empty())
+  {
+    // Back to the input faces: the quads' faces and barycentric coordinates.
+    const RefinedMesh& r = *refinements.back();
+    for (size_t p = 0; p < result.Quads.PointFace.size(); ++p)
+    {
+      const int f = result.Quads.PointFace[p];
+      result.Quads.PointBarycentric[p] = r.Corners[f].transpose() * result.Quads.PointBarycentric[p];
+      result.Quads.PointFace[p] = r.Parent[f];
+    }
+    for (int& f : result.Quads.QuadFace)
+    {
+      f = r.Parent[f];
+    }
   }
   result.Check = CheckQuadMesh(result.Quads);
   result.ExtractionMs = MillisecondsSince(start);

@@ -38,7 +38,11 @@ struct QuadMeshingResult
   std::vector<int> ClassPeriods;
   double FormArea = 0.0, SurfaceArea = 0.0;
   std::vector<Zero> Zeros;
+  /// The grid map. When it folded next to a zero, the faces around that zero were split at their centroids
+  /// (RefinedFaces > 0 more faces than the input) and the map is on that refined mesh; the quads' PointFace,
+  /// PointBarycentric and QuadFace always refer to the input faces.
   IntegerGridMap Map;
+  int RefinedFaces = 0;
   QuadMesh Quads;
   QuadMeshCheck Check;
   double FormsMs = 0.0, GridMapMs = 0.0, ExtractionMs = 0.0;
@@ -54,7 +58,10 @@ bool FoliationForms(const HolomorphicForms& forms, const std::vector<int>& class
 /// Grid scales for the options: the target quad count is TargetQuadCount, or SurfaceArea / TargetEdgeLength².
 std::array<double, 2> GridScales(const QuadMeshingOptions& options, double surfaceArea, double formArea);
 
-/// Quad mesh from given foliation forms du = −*h, dv = h and the zeros of ω.
+/// Quad mesh from given foliation forms du = −*h, dv = h and the zeros of ω. When `result.Forms` already holds the
+/// holomorphic forms of this mesh (as QuadMeshFromSurface leaves it), their harmonic basis corrects the periods
+/// (IntegerGridMapOptions::Harmonic); otherwise pass a fresh result. Where the map folds next to a zero, the
+/// faces around it are split and the map recomputed (QuadMeshingResult::RefinedFaces).
 bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
   const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
   QuadMeshingResult& result, std::string& error);

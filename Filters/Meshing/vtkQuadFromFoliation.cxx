@@ -2,6 +2,7 @@
 
 #include "MeshValidation.h"
 #include "QuadMeshing.h"
+#include "SurfaceDistance.h"
 #include "cmMeshConversion.h"
 
 #include <vtkCellArray.h>
@@ -9,7 +10,6 @@
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
-#include <vtkGenericCell.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
@@ -19,7 +19,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkStaticCellLocator.h>
 
 #include <algorithm>
 #include <chrono>
@@ -81,22 +80,6 @@ vtkSmartPointer<vtkIntArray> IntArray(const char* name, vtkIdType tuples, int co
   array->SetNumberOfComponents(components);
   array->SetNumberOfTuples(tuples);
   return array;
-}
-
-// Largest distance from the samples to the closest point of the locator's data set.
-double MaxDistance(vtkStaticCellLocator* locator, const std::vector<Eigen::Vector3d>& samples)
-{
-  vtkNew<vtkGenericCell> cell;
-  double worst = 0.0;
-  for (const Eigen::Vector3d& x : samples)
-  {
-    double p[3] = { x[0], x[1], x[2] }, closest[3], d2 = 0.0;
-    vtkIdType cellId;
-    int subId;
-    locator->FindClosestPoint(p, closest, cell, cellId, subId, d2);
-    worst = std::max(worst, d2);
-  }
-  return std::sqrt(worst);
 }
 
 } // namespace
@@ -228,17 +211,35 @@ int vtkQuadFromFoliation::RequestData(
   quadMesh->GetCellData()->AddArray(jacobianArray);
   const double meanJacobian = numQuads > 0 ? sumJacobian / numQuads : 0.0;
 
-  // Hausdorff distance, both directions: quad vertices, edge midpoints and centroids to the input surface;
-  // input vertices to the quad mesh.
+  // Bounding-box diagonal of the input (the unit of the relative figures).
   double bounds[6];
   input->GetBounds(bounds);
   const double diagonal =
     std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) + (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-  double hausdorff = -1.0;
+  // Quad sizes: the largest diagonal, and the quads whose larger diagonal exceeds 5 target edge lengths (the
+  // grid map's quads are s / |ω| across, so they grow where |ω| is small).
+  const double targetEdge = this->TargetEdgeLength > 0.0
+    ? this->TargetEdgeLength
+    : std::sqrt(result->SurfaceArea / std::max(1, this->TargetQuadCount));
+  double maxQuadDiameter = 0.0;
+  int oversized = 0;
+  for (const auto& q : quads.Quads)
+  {
+    const double d = std::max(
+      (quads.Points[q[0]] - quads.Points[q[2]]).norm(), (quads.Points[q[1]] - quads.Points[q[3]]).norm());
+    maxQuadDiameter = std::max(maxQuadDiameter, d);
+    oversized += d > 5.0 * targetEdge ? 1 : 0;
+  }
+
+  // Hausdorff distance, both directions: quad edge midpoints and centroids to the input surface (the quad
+  // vertices lie on it by construction); input vertices to the quad mesh (its quads split into two triangles).
+  double hausdorff = -1.0, forward = -1.0, backward = -1.0;
+  Eigen::Vector3d forwardWhere = Eigen::Vector3d::Zero(), backwardWhere = Eigen::Vector3d::Zero();
   if (this->ComputeHausdorff && numQuads > 0)
   {
-    std::vector<Eigen::Vector3d> samples = quads.Points;
+    std::vector<Eigen::Vector3d> samples;
+    samples.reserve(quads.Edges.size() + quads.Quads.size());
     for (const auto& e : quads.Edges)
     {
       samples.push_back(0.5 * (quads.Points[e[0]] + quads.Points[e[1]]));
@@ -248,26 +249,38 @@ int vtkQuadFromFoliation::RequestData(
       samples.push_back(
         0.25 * (quads.Points[q[0]] + quads.Points[q[1]] + quads.Points[q[2]] + quads.Points[q[3]]));
     }
-    vtkNew<vtkStaticCellLocator> toInput;
-    toInput->SetDataSet(input);
-    toInput->BuildLocator();
-    const double forward = MaxDistance(toInput, samples);
-    // The quads as triangles (a closest point on a non-planar quad is only approximate).
-    vtkNew<vtkPolyData> triangles;
-    triangles->SetPoints(points);
-    vtkNew<vtkCellArray> tris;
+    std::vector<std::array<int, 3>> inputTriangles(mesh.NumberOfFaces());
+    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    {
+      inputTriangles[f] = cm::Triangle(mesh, f);
+    }
+    int where = -1;
+    const cm::TriangleGrid toInput(mesh.Points, inputTriangles);
+    forward = cm::MaxDistance(toInput, samples, where);
+    if (where >= 0)
+    {
+      forwardWhere = samples[where];
+    }
+    // The quads as two triangles each (a closest point on a non-planar quad is only approximate).
+    std::vector<std::array<int, 3>> quadTriangles;
+    quadTriangles.reserve(2 * quads.Quads.size());
     for (const auto& q : quads.Quads)
     {
-      const vtkIdType a[3] = { q[0], q[1], q[2] }, b[3] = { q[0], q[2], q[3] };
-      tris->InsertNextCell(3, a);
-      tris->InsertNextCell(3, b);
+      quadTriangles.push_back({ q[0], q[1], q[2] });
+      quadTriangles.push_back({ q[0], q[2], q[3] });
     }
-    triangles->SetPolys(tris);
-    vtkNew<vtkStaticCellLocator> toQuads;
-    toQuads->SetDataSet(triangles);
-    toQuads->BuildLocator();
-    const double backward = MaxDistance(toQuads, mesh.Points);
-    hausdorff = diagonal > 0.0 ? std::max(forward, backward) / diagonal : 0.0;
+    const cm::TriangleGrid toQuads(quads.Points, quadTriangles);
+    backward = cm::MaxDistance(toQuads, mesh.Points, where);
+    if (where >= 0)
+    {
+      backwardWhere = mesh.Points[where];
+    }
+    if (diagonal > 0.0)
+    {
+      forward /= diagonal;
+      backward /= diagonal;
+    }
+    hausdorff = std::max(forward, backward);
   }
 
   output->ShallowCopy(quadMesh);
@@ -289,6 +302,12 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldValue(fd, "MeanScaledJacobian", meanJacobian);
   cm::SetFieldValue(fd, "FoldedQuads", folded);
   cm::SetFieldValue(fd, "HausdorffRelative", hausdorff);
+  cm::SetFieldValue(fd, "HausdorffQuadToInputRelative", forward);
+  cm::SetFieldValue(fd, "HausdorffInputToQuadRelative", backward);
+  cm::SetFieldArray(fd, "HausdorffQuadToInputPoint", 3, { forwardWhere[0], forwardWhere[1], forwardWhere[2] });
+  cm::SetFieldArray(fd, "HausdorffInputToQuadPoint", 3, { backwardWhere[0], backwardWhere[1], backwardWhere[2] });
+  cm::SetFieldValue(fd, "MaxQuadDiameterRelative", diagonal > 0.0 ? maxQuadDiameter / diagonal : 0.0);
+  cm::SetFieldValue(fd, "OversizedQuads", oversized);
   cm::SetFieldArray(fd, "GridScale", 2, { result->Map.ScaleU, result->Map.ScaleV });
   std::vector<double> classPeriods;
   const int g = report.Summary.Genus();

@@ -14,8 +14,12 @@
  * `CylinderId` and `ScaledJacobian`, field data `QuadCount`, `SingularVertexCounts` (tuples valence, count),
  * `GaussBonnetResidual` (Σ(4 − k) − 4χ, 0 for every closed quad mesh), `ClosedManifold`, `Colorable`,
  * `MinScaledJacobian`, `MeanScaledJacobian` (vtkMeshQuality), `FoldedQuads` (scaled Jacobian ≤ 0),
- * `HausdorffRelative` (symmetric Hausdorff distance to the input / its bounding-box diagonal), `GridScale`
- * (grid steps per unit of ∫−*h and ∫h), `ClassPeriods`.
+ * `HausdorffRelative` (symmetric Hausdorff distance to the input / its bounding-box diagonal) with its two
+ * directions `HausdorffQuadToInputRelative` (quad edge midpoints and centroids to the input) and
+ * `HausdorffInputToQuadRelative` (input vertices to the quads) and the samples where they occur
+ * (`HausdorffQuadToInputPoint`, `HausdorffInputToQuadPoint`), `MaxQuadDiameterRelative` (largest quad diagonal /
+ * the input's diagonal), `OversizedQuads` (quads whose larger diagonal exceeds 5 target edge lengths),
+ * `GridScale` (grid steps per unit of ∫−*h and ∫h), `ClassPeriods`.
  * Output 1: the quad edges as lines with cell data `Color`: 0 (red) along the leaves (V constant), 1 (blue)
  * across them (U constant).
  *
@@ -63,8 +67,8 @@ public:
   ///@}
 
   ///@{
-  /// Whether to compute the Hausdorff distance to the input (default on; two closest-point queries per
-  /// sample).
+  /// Whether to compute the Hausdorff distance to the input (default on; exact point-triangle distances
+  /// through a bucket grid, cm::TriangleGrid).
   vtkSetMacro(ComputeHausdorff, bool);
   vtkGetMacro(ComputeHausdorff, bool);
   vtkBooleanMacro(ComputeHausdorff, bool);

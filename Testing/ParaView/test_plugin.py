@@ -38,4 +38,24 @@ reader = OpenDataFile(off)
 assert reader is not None and reader.GetXMLName() == "OFFReader", reader
 reader.UpdatePipeline()
 assert servermanager.Fetch(reader).GetNumberOfPoints() == 4
+# Strebel foliation (meridians), quads from it, the hex-existence verdict and the analysis of the quads.
+torus = GenusSurface(Genus=1, Resolution=30)
+strebel = StrebelDifferential(Input=torus)
+strebel.UpdatePipeline()
+s = servermanager.Fetch(strebel)
+assert s.GetPointData().GetArray("LeafCoordinate") is not None
+quads = QuadFromFoliation(Input=torus, TargetQuadCount=400, EvenLeaves=1)
+quads.UpdatePipeline()
+q = servermanager.Fetch(quads)
+assert q.GetNumberOfCells() > 300, q.GetNumberOfCells()
+valence = q.GetPointData().GetArray("Valence")
+assert all(valence.GetValue(i) == 4 for i in range(q.GetNumberOfPoints()))
+check = HexExistenceCheck(Input=quads)
+check.UpdatePipeline()
+c = servermanager.Fetch(check)
+assert c.GetFieldData().GetArray("QuadCount").GetValue(0) == q.GetNumberOfCells()
+analysis = QuadMeshAnalysis(Input=quads)
+analysis.UpdatePipeline()
+a = servermanager.Fetch(analysis)
+assert a.GetFieldData().GetArray("GaussBonnetResidual").GetValue(0) == 0
 print("ok")

@@ -93,8 +93,13 @@ void CheckQuadMesh(vtkQuadFromFoliation* filter, int genus)
 
 } // namespace
 
-// Known failure, issue open: Hausdorff distance 5.9% of the diagonal against the required 0.5% (the quads grow
-// where |omega| is small). Disabled, with its tolerance unchanged, until the extraction meets it.
+// Known limitation of the pure omega^2 grid map, kept disabled with its tolerance unchanged (the measurement is
+// right; the quad mesh is not). On a torus every class c gives a complex multiple of the one holomorphic form, and
+// on the kitten |omega| falls to 0.035 x its RMS at the ear tip (0.46, 0.75, 0.21): the quads there are ~29 target
+// edges wide and cut the ear off. At 1.5 % of the diagonal: 4224 quads, Hausdorff input->quads 5.93 % (at
+// (0.488, 0.697, 0.204)), quads->input 3.96 %, largest quad diagonal 17.5 % of the diagonal, 50 quads wider than 5
+// target edges. Even at a 0.25 % target (153k quads) the distance is still 2.65 %. Meeting 0.5 % at this size needs
+// a grid map that is not a pure translation (cone singularities placed where |omega| is small), outside DESIGN 4.5.
 TEST(QuadFromFoliation, DISABLED_KittenGenus1)
 {
   CM_REQUIRE_SHARED_FILE(path, "g1_kitten.obj");
@@ -152,7 +157,4 @@ TEST_P(HigherGenus, SingularitiesAtTheZeros)
 
 INSTANTIATE_TEST_SUITE_P(Shared, HigherGenus,
   ::testing::Values(std::make_pair("g2_eight_gu.obj", 2), std::make_pair("g3_3holes_2k.obj", 3)));
-// Known failure, issue open: on g4_fertility.off the grid map still folds triangles around two of the six zeros,
-// so the filter refuses to extract. Disabled until the map is untangled there.
-INSTANTIATE_TEST_SUITE_P(DISABLED_SharedGenus4, HigherGenus,
-  ::testing::Values(std::make_pair("g4_fertility.off", 4)));
+INSTANTIATE_TEST_SUITE_P(SharedGenus4, HigherGenus, ::testing::Values(std::make_pair("g4_fertility.off", 4)));

@@ -2,11 +2,13 @@
 // holomorphic 1-form without zeros, so its Strebel quad mesh is a perfectly regular grid.
 #include "MeshValidation.h"
 #include "QuadMeshing.h"
+#include "SurfaceDistance.h"
 #include "TestSurfaces.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -124,4 +126,51 @@ TEST(IntegerGridMap, ScalesForQuadCount)
   const auto s = cm::GridScalesForQuadCount(2.0, 800.0);
   EXPECT_EQ(s[1], 20.0);
   EXPECT_NEAR(s[0] * s[1] * 2.0, 800.0, 1e-9);
+}
+
+// The bucket-grid distance used for the Hausdorff check equals the brute-force minimum over all triangles, for
+// points near, on and far from the surface (also outside the grid's box).
+TEST(SurfaceDistance, GridMatchesBruteForce)
+{
+  const cm::SurfaceMesh mesh = cmtest::TorusOfRevolution(2.0, 0.7, 40, 20, 0.2);
+  std::vector<std::array<int, 3>> triangles;
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    triangles.push_back(cm::Triangle(mesh, f));
+  }
+  const cm::TriangleGrid grid(mesh.Points, triangles);
+  std::vector<Eigen::Vector3d> samples;
+  unsigned state = 12345u;
+  auto uniform = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) / static_cast<double>(1u << 24);
+  };
+  for (int i = 0; i < 400; ++i)
+  {
+    const double scale = i < 200 ? 3.2 : 8.0;
+    samples.emplace_back(scale * (2 * uniform() - 1), scale * (2 * uniform() - 1), scale * (2 * uniform() - 1));
+  }
+  for (int v = 0; v < mesh.NumberOfPoints(); v += 7)
+  {
+    samples.push_back(mesh.Points[v]);
+  }
+  double worst = 0.0;
+  for (const Eigen::Vector3d& p : samples)
+  {
+    double brute = std::numeric_limits<double>::infinity();
+    for (const auto& t : triangles)
+    {
+      brute = std::min(brute, cm::PointTriangleDistance2(p, mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]]));
+    }
+    EXPECT_NEAR(grid.Distance2(p), brute, 1e-12 * (1.0 + brute));
+    worst = std::max(worst, brute);
+  }
+  int where = -1;
+  EXPECT_NEAR(cm::MaxDistance(grid, samples, where), std::sqrt(worst), 1e-12);
+  ASSERT_GE(where, 0);
+  // A point-triangle distance against the closed form: above the interior, beyond an edge, beyond a vertex.
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_DOUBLE_EQ(cm::PointTriangleDistance2({ 0.2, 0.2, 0.5 }, a, b, c), 0.25);
+  EXPECT_DOUBLE_EQ(cm::PointTriangleDistance2({ 0.5, -1.0, 0.0 }, a, b, c), 1.0);
+  EXPECT_DOUBLE_EQ(cm::PointTriangleDistance2({ 2.0, 2.0, 0.0 }, a, b, c), 4.5);
 }
