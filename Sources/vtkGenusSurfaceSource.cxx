@@ -9,6 +9,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkReverseSense.h>
 
 #include <cmath>
 #include <vector>
@@ -105,8 +106,14 @@ int vtkGenusSurfaceSource::RequestData(vtkInformation*, vtkInformationVector**, 
   contour->ComputeNormalsOff();
   contour->ComputeGradientsOff();
   contour->ComputeScalarsOff();
-  contour->Update();
-  output->ShallowCopy(contour->GetOutput());
+  // vtkFlyingEdges3D orients the triangles towards decreasing values, i.e. into the solid (F < 0 inside):
+  // reverse them so the surface is outward oriented.
+  vtkNew<vtkReverseSense> outward;
+  outward->SetInputConnection(contour->GetOutputPort());
+  outward->ReverseCellsOn();
+  outward->ReverseNormalsOff();
+  outward->Update();
+  output->ShallowCopy(outward->GetOutput());
   return 1;
 }
 

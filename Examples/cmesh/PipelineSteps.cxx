@@ -4,8 +4,12 @@
 #include "QuadMeshing.h"
 #include "SurfaceInput.h"
 #include "cmMeshIO.h"
+#include "HexExistence.h"
+#include "StrebelDifferential.h"
+#include "vtkHexExistenceCheck.h"
 #include "vtkHolomorphicOneForm.h"
 #include "vtkQuadFromFoliation.h"
+#include "vtkStrebelDifferential.h"
 #ifdef CM_HAVE_RENDERING
 #include "Pictures.h"
 #endif
@@ -106,7 +110,33 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   report["timings_ms"]["oneform"] = MillisecondsSince(clock);
   Write(oneForm->GetOutput(0), prefix + "-oneform.vtp", files);
 
-  // 2. Quad mesh from the foliation.
+  // 2. Strebel differential (meridian leaves where the surface bounds a solid) and its foliation.
+  Progress(options, "Strebel differential and foliation");
+  clock = std::chrono::steady_clock::now();
+  vtkNew<vtkStrebelDifferential> strebel;
+  ErrorCapture strebelErrors(strebel);
+  strebel->SetInputData(surface);
+  strebel->Update();
+  const cm::StrebelResult* foliation = strebel->GetResult();
+  if (!foliation)
+  {
+    throw std::runtime_error("Strebel differential: " + strebelErrors.Text());
+  }
+  Json cylinders = Json::array();
+  for (const cm::StrebelCylinder& c : foliation->Cylinders)
+  {
+    cylinders.push_back({ { "height", c.Height }, { "circumference", c.Circumference }, { "area", c.Area } });
+  }
+  report["steps"]["strebel"] = { { "class", foliation->CycleBasis == "solid" ? "meridians" : "tree-cotree periods" },
+    { "periods", std::vector<int>(foliation->Periods.data(), foliation->Periods.data() + foliation->Periods.size()) },
+    { "bounds_solid", foliation->BoundsSolid }, { "zeros", foliation->Zeros.size() }, { "cylinders", cylinders },
+    { "continuity_error", foliation->ContinuityError }, { "total_area", foliation->TotalArea },
+    { "warnings", foliation->Warnings } };
+  report["timings_ms"]["strebel"] = MillisecondsSince(clock);
+  Write(strebel->GetOutput(0), prefix + "-foliation.vtp", files);
+  Write(strebel->GetOutput(2), prefix + "-foliation-leaves.vtp", files);
+
+  // 3. Quad mesh from the foliation.
   Progress(options, "quad mesh from the foliation");
   clock = std::chrono::steady_clock::now();
   vtkNew<vtkQuadFromFoliation> quad;
@@ -153,6 +183,34 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   Write(quadMesh, prefix + "-quads.vtu", files);
   Write(quadMesh, prefix + "-quads.vtp", files);
 
+  // 4. Does a hex mesh with this quad boundary exist?
+  Progress(options, "hex-mesh existence of the quad mesh");
+  clock = std::chrono::steady_clock::now();
+  vtkNew<vtkHexExistenceCheck> hexCheck;
+  ErrorCapture hexCheckErrors(hexCheck);
+  hexCheck->SetInputData(quadMesh);
+  hexCheck->Update();
+  const cm::HexCheckResult* verdict = hexCheck->GetResult();
+  if (verdict)
+  {
+    Json loops = Json::array();
+    for (const cm::HandleCycle& cycle : verdict->HandleCycles)
+    {
+      loops.push_back({ { "edges", cycle.Edges }, { "odd", cycle.Odd } });
+    }
+    report["steps"]["hexcheck"] = { { "admits_hex_mesh", verdict->AdmitsHexMesh }, { "reason", verdict->Reason },
+      { "quads", verdict->Quads }, { "bipartite", verdict->Bipartite }, { "colorable", verdict->Colorable },
+      { "handle_loops", loops }, { "method", verdict->Method } };
+  }
+  else
+  {
+    // E.g. a quad mesh of a self-intersecting surface: report why instead of failing the whole run.
+    report["steps"]["hexcheck"] = { { "error", hexCheckErrors.Text() } };
+  }
+  report["timings_ms"]["hexcheck"] = MillisecondsSince(clock);
+  report["steps"]["hex"] = { { "made", false },
+    { "why", "the hex sweep (vtkHexSweep) is not implemented yet" } };
+
   // Pictures of each step.
   if (options.Pictures)
   {
@@ -186,6 +244,20 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
       layers.push_back(marks);
       RenderPicture(layers, prefix + "-quads.png");
       pictures.push_back(prefix + "-quads.png");
+
+      // The foliation: horizontal leaves (blue) and vertical trajectories (grey) over the surface, the critical
+      // graph in red.
+      std::vector<PictureLayer> foliationLayers(3);
+      foliationLayers[0].Data = strebel->GetOutput(0);
+      foliationLayers[0].Color = { 0.95, 0.95, 0.95 };
+      foliationLayers[1].Data = strebel->GetOutput(2);
+      foliationLayers[1].Color = { 0.1, 0.3, 0.8 };
+      foliationLayers[1].TubeRadius = 0.0012;
+      foliationLayers[2].Data = strebel->GetOutput(1);
+      foliationLayers[2].Color = { 0.85, 0.1, 0.1 };
+      foliationLayers[2].TubeRadius = 0.003;
+      RenderPicture(foliationLayers, prefix + "-foliation.png");
+      pictures.push_back(prefix + "-foliation.png");
     }
 #else
     report["pictures_skipped"] = "cmesh was built without VTK rendering";
