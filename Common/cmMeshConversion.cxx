@@ -66,6 +66,23 @@ bool FromPolyData(vtkPolyData* input, SurfaceMesh& mesh, std::string& error)
   return true;
 }
 
+bool ToValidSurface(vtkPolyData* input, const ValidationOptions& options, SurfaceMesh& mesh,
+  ValidationReport& report, std::string& error)
+{
+  report = ValidationReport();
+  if (!FromPolyData(input, mesh, error))
+  {
+    return false;
+  }
+  report = ValidateSurface(mesh, options);
+  if (report.HasErrors())
+  {
+    error = "invalid input surface: " + report.ErrorMessage();
+    return false;
+  }
+  return true;
+}
+
 vtkSmartPointer<vtkPolyData> ToPolyData(const SurfaceMesh& mesh)
 {
   auto points = vtkSmartPointer<vtkPoints>::New();

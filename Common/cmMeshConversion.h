@@ -2,6 +2,7 @@
 // Every filter converts vtkPolyData -> SurfaceMesh once, runs the core, and writes arrays with these helpers.
 #pragma once
 
+#include "MeshValidation.h"
 #include "SurfaceMesh.h"
 #include "cmCommonModule.h"
 
@@ -20,6 +21,11 @@ namespace cm
 /// Copies the points and the polygons of `input` into `mesh`. Fails (false, with `error` set) on an empty or
 /// missing input, on triangle strips (run vtkTriangleFilter) and on vertices or lines mixed with polygons.
 CMCOMMON_EXPORT bool FromPolyData(vtkPolyData* input, SurfaceMesh& mesh, std::string& error);
+
+/// FromPolyData followed by ValidateSurface(mesh, options): false with `error` set ("invalid input surface: "
+/// followed by every error found) when either fails. Warnings stay in report.Problems (IsError false).
+CMCOMMON_EXPORT bool ToValidSurface(vtkPolyData* input, const ValidationOptions& options, SurfaceMesh& mesh,
+  ValidationReport& report, std::string& error);
 
 /// A vtkPolyData with the mesh's points and polygons.
 CMCOMMON_EXPORT vtkSmartPointer<vtkPolyData> ToPolyData(const SurfaceMesh& mesh);

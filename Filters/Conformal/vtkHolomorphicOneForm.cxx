@@ -141,16 +141,11 @@ int vtkHolomorphicOneForm::RequestData(
   this->Summary.reset();
 
   cm::SurfaceMesh mesh;
+  cm::ValidationReport report;
   std::string error;
-  if (!cm::FromPolyData(input, mesh, error))
+  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error))
   {
     vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
-    return 0;
-  }
-  const cm::ValidationReport report = cm::ValidateSurface(mesh);
-  if (report.HasErrors())
-  {
-    vtkErrorMacro(<< "vtkHolomorphicOneForm: invalid input surface: " << report.ErrorMessage());
     return 0;
   }
   for (const cm::MeshProblem& warning : report.Problems)

@@ -123,16 +123,11 @@ int vtkStrebelDifferential::RequestData(
   this->Summary.reset();
 
   cm::SurfaceMesh mesh;
+  cm::ValidationReport report;
   std::string error;
-  if (!cm::FromPolyData(input, mesh, error))
+  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error))
   {
     vtkErrorMacro(<< "vtkStrebelDifferential: " << error);
-    return 0;
-  }
-  const cm::ValidationReport report = cm::ValidateSurface(mesh);
-  if (report.HasErrors())
-  {
-    vtkErrorMacro(<< "vtkStrebelDifferential: invalid input surface: " << report.ErrorMessage());
     return 0;
   }
   for (const cm::MeshProblem& warning : report.Problems)

@@ -94,16 +94,11 @@ int vtkQuadFromFoliation::RequestData(
   this->Result.reset();
 
   cm::SurfaceMesh mesh;
+  cm::ValidationReport report;
   std::string error;
-  if (!cm::FromPolyData(input, mesh, error))
+  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error))
   {
     vtkErrorMacro(<< "vtkQuadFromFoliation: " << error);
-    return 0;
-  }
-  const cm::ValidationReport report = cm::ValidateSurface(mesh);
-  if (report.HasErrors())
-  {
-    vtkErrorMacro(<< "vtkQuadFromFoliation: invalid input surface: " << report.ErrorMessage());
     return 0;
   }
   if (report.Summary.Genus() < 1)

@@ -2,6 +2,7 @@
 // bilinear relations, conformal invariance under a sphere inversion, and its errors.
 #include "HolomorphicForms.h"
 #include "SharedData.h"
+#include "VTKTestUtilities.h"
 #include "vtkGenusSurfaceSource.h"
 #include "vtkHolomorphicOneForm.h"
 
@@ -26,40 +27,9 @@
 namespace
 {
 
-// Collects error messages of a filter instead of printing them.
-struct ErrorCatcher
-{
-  std::string Messages;
-  vtkNew<vtkCallbackCommand> Callback;
-  explicit ErrorCatcher(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* text) {
-      static_cast<ErrorCatcher*>(self)->Messages += static_cast<const char*>(text);
-    });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
-  }
-};
-
-vtkSmartPointer<vtkPolyData> GenusSurface(int genus, int resolution)
-{
-  vtkNew<vtkGenusSurfaceSource> source;
-  source->SetGenus(genus);
-  source->SetResolution(resolution);
-  source->Update();
-  vtkSmartPointer<vtkPolyData> out = source->GetOutput();
-  return out;
-}
-
-vtkSmartPointer<vtkPolyData> ReadObj(const std::string& path)
-{
-  vtkNew<vtkOBJReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> out = reader->GetOutput();
-  return out;
-}
+using cmtest::ErrorCatcher;
+using cmtest::GenusSurface;
+using cmtest::ReadObj;
 
 struct Checked
 {

@@ -2,6 +2,7 @@
 // (closed leaves, 2g − 2 zeros, cylinder decomposition), its output arrays, and the errors of bad inputs.
 #include "LinkingNumbers.h"
 #include "SharedData.h"
+#include "VTKTestUtilities.h"
 #include "StrebelDifferential.h"
 #include "cmMeshConversion.h"
 #include "vtkGenusSurfaceSource.h"
@@ -33,39 +34,9 @@
 namespace
 {
 
-struct ErrorCatcher
-{
-  std::string Messages;
-  vtkNew<vtkCallbackCommand> Callback;
-  explicit ErrorCatcher(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* text) {
-      static_cast<ErrorCatcher*>(self)->Messages += static_cast<const char*>(text);
-    });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
-  }
-};
-
-vtkSmartPointer<vtkPolyData> GenusSurface(int genus, int resolution)
-{
-  vtkNew<vtkGenusSurfaceSource> source;
-  source->SetGenus(genus);
-  source->SetResolution(resolution);
-  source->Update();
-  vtkSmartPointer<vtkPolyData> out = source->GetOutput();
-  return out;
-}
-
-vtkSmartPointer<vtkPolyData> ReadObj(const std::string& path)
-{
-  vtkNew<vtkOBJReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> out = reader->GetOutput();
-  return out;
-}
+using cmtest::ErrorCatcher;
+using cmtest::GenusSurface;
+using cmtest::ReadObj;
 
 // Edges of the polygons of `surface` as vertex pairs (lower id first).
 std::set<std::pair<vtkIdType, vtkIdType>> SurfaceEdges(vtkPolyData* surface)
