@@ -2,6 +2,9 @@
 #include "CommandLine.h"
 
 #include <iostream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #ifndef CM_VERSION
 #define CM_VERSION "0.1.0"
@@ -26,6 +29,12 @@ void PrintUsage(std::ostream& out)
 
 int main(int argc, char* argv[])
 {
+#if defined(__GLIBC__)
+  // Touching fresh pages is costly (notably in virtual machines): keep freed blocks in the heap for reuse by the
+  // next step instead of returning every large block to the system.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
   {
     PrintUsage(argc < 2 ? std::cerr : std::cout);

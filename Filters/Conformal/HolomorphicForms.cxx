@@ -110,7 +110,7 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
       std::to_string(n);
     return false;
   }
-  const Eigen::MatrixXd theta = DualCohomologyBasis(topology, generators);
+  Eigen::MatrixXd theta = DualCohomologyBasis(topology, generators);
   // The cup product is exact on integral cochains: use it as the wedge matrix of the harmonic forms too (they
   // differ from θ by exact forms, which do not change ∫ α ∧ β).
   const Eigen::MatrixXd thetaWedge = WedgeMatrix(topology, theta);
@@ -217,7 +217,7 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   }
   // h = θ + d f, with f = 0 at the pinned vertex.
   Eigen::MatrixXd& h = result.Harmonic;
-  h = theta;
+  h = std::move(theta); // θ is not needed any more: reuse its memory
   for (int k = 0; k < n; ++k)
   {
     Eigen::VectorXd f = Eigen::VectorXd::Zero(topology.NumberOfVertices());
@@ -238,24 +238,37 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   {
     const double scale = h.cwiseAbs().maxCoeff();
     result.ClosednessError = MaxFaceCirculation(topology, h).maxCoeff() / scale;
-    const Eigen::MatrixXd codifferential = CotanCodifferential(topology, weights, h);
-    // Scale of the co-differential at a vertex: Σ |w_e h(e)| over its edges.
-    Eigen::MatrixXd flux = Eigen::MatrixXd::Zero(topology.NumberOfVertices(), n);
+    // Per column: |δh| at each vertex against its scale Σ |w_e h(e)| over the vertex's edges.
+    Eigen::VectorXd divergenceAt(topology.NumberOfVertices()), fluxAt(topology.NumberOfVertices());
+    double worstDivergence = 0.0, largestFlux = 0.0;
     for (int k = 0; k < n; ++k)
     {
+      divergenceAt.setZero();
+      fluxAt.setZero();
       for (int e = 0; e < topology.NumberOfEdges(); ++e)
       {
-        const double magnitude = std::abs(weights[e] * h(e, k));
-        flux(topology.EdgeVertices(e)[0], k) += magnitude;
-        flux(topology.EdgeVertices(e)[1], k) += magnitude;
+        const auto& ev = topology.EdgeVertices(e);
+        const double flow = weights[e] * h(e, k);
+        divergenceAt[ev[1]] += flow;
+        divergenceAt[ev[0]] -= flow;
+        fluxAt[ev[0]] += std::abs(flow);
+        fluxAt[ev[1]] += std::abs(flow);
       }
+      worstDivergence = std::max(worstDivergence, divergenceAt.cwiseAbs().maxCoeff());
+      largestFlux = std::max(largestFlux, fluxAt.maxCoeff());
     }
-    result.CoclosednessError = codifferential.cwiseAbs().maxCoeff() / flux.maxCoeff();
+    result.CoclosednessError = worstDivergence / largestFlux;
   }
 
   // Conjugates: G = W Λᵀ with G_ij = ⟨h_i, h_j⟩ (cotan inner product) and W_ij = ∫ h_i ∧ h_j.
-  const Eigen::MatrixXd weighted = weights.asDiagonal() * h;
-  const Eigen::MatrixXd gram = h.transpose() * weighted;
+  Eigen::MatrixXd gram(n, n); // entrywise, so no E × 2g temporary is allocated
+  for (int a = 0; a < n; ++a)
+  {
+    for (int b = a; b < n; ++b)
+    {
+      gram(a, b) = gram(b, a) = (h.col(a).array() * weights.array() * h.col(b).array()).sum();
+    }
+  }
   // Galerkin estimate Λ₁ᵀ = W⁻¹G; the L² projection of the rotated face gradients gives Λ₂ᵀ = −G⁻¹W = −Λ₁⁻ᵀ.
   // The smooth star has *² = −1, so both agree in the limit; their mean is one Newton step of Λ ↦ ½(Λ − Λ⁻¹)
   // towards the nearest complex structure and cancels the first-order error that breaks *² = −1.
@@ -264,7 +277,7 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   {
     lambdaT = 0.5 * (lambdaT - gram.fullPivLu().solve(wedge));
   }
-  result.Conjugate = h * lambdaT;
+  result.LambdaT = lambdaT;
 
   // Normalise: ζ_i = Σ_k X_ki (h_k + i *h_k) with ∮_{a_j} ζ_i = δ_ij (a real 2g × 2g system).
   Eigen::MatrixXd periodsH(n, n); // row c: ∮_{cycle c} h_k
@@ -279,7 +292,7 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   target.topRows(genus).setIdentity();
   const Eigen::MatrixXd x = system.fullPivLu().solve(target);
   result.HolomorphicReal = h * x;
-  result.HolomorphicImag = result.Conjugate * x;
+  result.HolomorphicImag = h * (lambdaT * x); // Σ_k X_ki *h_k, without forming the E × 2g conjugates
   const std::complex<double> i(0.0, 1.0);
   const Eigen::MatrixXcd aPeriods =
     (periodsH.topRows(genus) * x).cast<std::complex<double>>() + i * (periodsConj.topRows(genus) * x);

@@ -55,9 +55,12 @@ struct HolomorphicForms
   /// 2g × 2g integer coordinates of the canonical cycles in the generator loops: row i is a_1..a_g, b_1..b_g
   /// expressed as Σ_j CycleCoordinates(i, j) γ_j (so CycleCoordinates · Intersection · CycleCoordinatesᵀ = J).
   Eigen::MatrixXi CycleCoordinates;
-  /// E × 2g harmonic 1-forms h_k (h_k = θ_k + d f_k, θ_k the cochains dual to the generator loops) and their
-  /// conjugates *h_k = Σ_j Λ_kj h_j.
-  Eigen::MatrixXd Harmonic, Conjugate;
+  /// E × 2g harmonic 1-forms h_k (h_k = θ_k + d f_k, θ_k the cochains dual to the generator loops).
+  Eigen::MatrixXd Harmonic;
+  /// 2g × 2g Λᵀ of the conjugates: *h_k = Σ_j Λ_kj h_j, i.e. the matrix of conjugates is Harmonic · LambdaT.
+  Eigen::MatrixXd LambdaT;
+  /// The conjugate *α of the harmonic form α = Harmonic · coefficients (an edge cochain).
+  Eigen::VectorXd Conjugate(const Eigen::VectorXd& coefficients) const { return Harmonic * (LambdaT * coefficients); }
   /// E × g real and imaginary parts of the normalised holomorphic basis ζ_i (∮_{a_j} ζ_i = δ_ij).
   Eigen::MatrixXd HolomorphicReal, HolomorphicImag;
   /// (i, j) = ∮_{a_j} ζ_i and ∮_{b_j} ζ_i; the Riemann matrix Ω is PeriodsB.

@@ -322,7 +322,7 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
   result.Periods = c;
   result.HarmonicCoordinates = y;
   result.H = forms.Harmonic * y.cast<double>();
-  result.StarH = forms.Conjugate * y.cast<double>();
+  result.StarH = forms.Conjugate(y.cast<double>());
   const Eigen::VectorXd& h = result.H;
   const double hScale = std::max(h.cwiseAbs().maxCoeff(), 1e-300);
   result.ClosednessError = MaxFaceCirculation(topology, h).maxCoeff() / hScale;

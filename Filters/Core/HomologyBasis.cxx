@@ -268,29 +268,37 @@ Eigen::MatrixXd WedgeMatrix(const MeshTopology& topology, const Eigen::MatrixXd&
 {
   const int n = static_cast<int>(forms.cols());
   const FaceList& faces = topology.GetFaces();
-  int numTriangles = 0;
+  // Face-local potentials u_c (u_0 = 0): closed forms integrate consistently around a face. The Whitney wedge of
+  // fan triangle (0, c, c+1) is ½ (u_c u_{c+1}ᵀ − u_{c+1} u_cᵀ); accumulated in place (no per-face or
+  // per-triangle matrices: fresh memory is costly).
+  Eigen::MatrixXd upper = Eigen::MatrixXd::Zero(n, n);
+  std::vector<double> current(n), next(n);
   for (int f = 0; f < topology.NumberOfFaces(); ++f)
   {
-    numTriangles += faces.Degree(f) - 2;
-  }
-  // Row t of `first`/`second`: the face-local potentials u_c, u_{c+1} (u_0 = 0) at the far corners of fan
-  // triangle t = (0, c, c+1); closed forms integrate consistently around a face. The Whitney wedge of that
-  // triangle is ½ (u_c u_{c+1}ᵀ − u_{c+1} u_cᵀ), so W = ½ (firstᵀ second − secondᵀ first).
-  Eigen::MatrixXd first(numTriangles, n), second(numTriangles, n);
-  Eigen::RowVectorXd potential(n);
-  int t = 0;
-  for (int f = 0; f < topology.NumberOfFaces(); ++f)
-  {
-    potential = topology.FaceEdgeSign(f, 0) * forms.row(topology.FaceEdge(f, 0));
-    for (int c = 1; c + 1 < faces.Degree(f); ++c, ++t)
+    for (int k = 0; k < n; ++k)
     {
-      first.row(t) = potential;
-      potential += topology.FaceEdgeSign(f, c) * forms.row(topology.FaceEdge(f, c));
-      second.row(t) = potential;
+      current[k] = topology.FaceEdgeSign(f, 0) * forms(topology.FaceEdge(f, 0), k);
+    }
+    for (int c = 1; c + 1 < faces.Degree(f); ++c)
+    {
+      const int e = topology.FaceEdge(f, c);
+      const double sign = topology.FaceEdgeSign(f, c);
+      for (int k = 0; k < n; ++k)
+      {
+        next[k] = current[k] + sign * forms(e, k);
+      }
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = i + 1; j < n; ++j)
+        {
+          upper(i, j) += current[i] * next[j] - next[i] * current[j];
+        }
+      }
+      std::swap(current, next);
     }
   }
-  const Eigen::MatrixXd product = first.transpose() * second;
-  return 0.5 * (product - product.transpose());
+  const Eigen::MatrixXd half = 0.5 * upper;
+  return half - half.transpose();
 }
 
 Eigen::MatrixXi IntersectionMatrix(const MeshTopology& topology, const Eigen::MatrixXd& cohomologyBasis)

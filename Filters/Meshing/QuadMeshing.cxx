@@ -321,7 +321,7 @@ bool FoliationForms(const HolomorphicForms& forms, const std::vector<int>& class
     y[k] = std::round(y[k]);
   }
   h = forms.Harmonic * y;
-  starH = forms.Conjugate * y;
+  starH = forms.Conjugate(y);
   return true;
 }
 
