@@ -270,3 +270,6 @@ cm_add_cli_test(cli.pipeline.default EXIT 0 JSON
 cm_add_cli_test(cli.pipeline.genus_zero EXIT 2
   ARGS pipeline "${local}/tetra.m" -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline" --no-pictures
   STDERR "genus 0")
+cm_add_cli_test(cli.oneform.truncated_m EXIT 2
+  ARGS oneform "${local}/truncated.m"
+  STDERR "truncated\\.m line 7" STDOUT_NOT ".")
