@@ -4,7 +4,7 @@
 # keeps memory until exit, so leak detection is off for them). Extra arguments go to ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-CM_BUILD_DIR=build-asan CM_BUILD_TYPE=RelWithDebInfo ./scripts/build.sh -DCM_ENABLE_SANITIZERS=ON >/dev/null
+CM_BUILD_DIR=build-asan CM_BUILD_TYPE=RelWithDebInfo ./scripts/build.sh -DCM_ENABLE_SANITIZERS=ON -DCM_SKIP_DIRS= >/dev/null
 cd build-asan
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j 2 -E '^(python|pvpython)\.' "$@"
