@@ -1,5 +1,7 @@
 #include "cmIOSupport.h"
 
+#include <vtkErrorCode.h>
+
 #include <vtkObject.h>
 
 #include <algorithm>
@@ -13,6 +15,26 @@ namespace cm
 {
 namespace io
 {
+
+std::ifstream OpenForReading(const char* fileName)
+{
+  const std::string name = fileName ? fileName : "";
+  if (name.empty())
+  {
+    throw ReadError{ vtkErrorCode::NoFileNameError, "no file name given (call SetFileName)" };
+  }
+  std::string error;
+  if (!CheckReadableFile(name, error))
+  {
+    throw ReadError{ vtkErrorCode::FileNotFoundError, error };
+  }
+  std::ifstream stream(name, std::ios::binary);
+  if (!stream.is_open())
+  {
+    throw ReadError{ vtkErrorCode::CannotOpenFileError, "cannot read '" + name + "': cannot open it" };
+  }
+  return stream;
+}
 
 std::string LowerExtension(const std::string& path)
 {

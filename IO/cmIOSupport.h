@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,16 @@ namespace io
 
 /// Lower-case extension including the dot (".off"), or "" when the file name has none.
 std::string LowerExtension(const std::string& path);
+
+/// A reader failure: a vtkErrorCode and the message for the user.
+struct ReadError
+{
+  unsigned long Code;
+  std::string Message;
+};
+
+/// Opens `fileName` for a text reader; throws ReadError (no file name, not found/readable, cannot open).
+std::ifstream OpenForReading(const char* fileName);
 
 /// Checks that `path` names an existing regular file that can be opened; otherwise sets `error` to
 /// "cannot read 'path': file not found" (or "is a directory", "cannot be opened") and returns false.

@@ -26,11 +26,7 @@ vtkStandardNewMacro(vtkGuMeshReader);
 namespace
 {
 
-struct ParseError
-{
-  unsigned long Code;
-  std::string Message;
-};
+using ParseError = cm::io::ReadError;
 
 bool SameWord(std::string_view a, const char* b)
 {
@@ -208,20 +204,7 @@ int vtkGuMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
   const std::string fileName = this->FileName ? this->FileName : "";
   try
   {
-    if (fileName.empty())
-    {
-      throw ParseError{ vtkErrorCode::NoFileNameError, "no file name given (call SetFileName)" };
-    }
-    std::string error;
-    if (!cm::io::CheckReadableFile(fileName, error))
-    {
-      throw ParseError{ vtkErrorCode::FileNotFoundError, error };
-    }
-    std::ifstream stream(fileName, std::ios::binary);
-    if (!stream.is_open())
-    {
-      throw ParseError{ vtkErrorCode::CannotOpenFileError, "cannot read '" + fileName + "': cannot open it" };
-    }
+    std::ifstream stream = cm::io::OpenForReading(this->FileName);
     auto points = vtkSmartPointer<vtkPoints>::New();
     auto polys = vtkSmartPointer<vtkCellArray>::New();
     auto vertexIds = vtkSmartPointer<vtkIdTypeArray>::New();

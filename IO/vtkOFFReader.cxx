@@ -21,11 +21,7 @@ vtkStandardNewMacro(vtkOFFReader);
 namespace
 {
 
-struct ParseError
-{
-  unsigned long Code;
-  std::string Message;
-};
+using ParseError = cm::io::ReadError;
 
 std::string Plural(long long n, const char* one, const char* many)
 {
@@ -248,20 +244,7 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
   const std::string fileName = this->FileName ? this->FileName : "";
   try
   {
-    if (fileName.empty())
-    {
-      throw ParseError{ vtkErrorCode::NoFileNameError, "no file name given (call SetFileName)" };
-    }
-    std::string error;
-    if (!cm::io::CheckReadableFile(fileName, error))
-    {
-      throw ParseError{ vtkErrorCode::FileNotFoundError, error };
-    }
-    std::ifstream stream(fileName, std::ios::binary);
-    if (!stream.is_open())
-    {
-      throw ParseError{ vtkErrorCode::CannotOpenFileError, "cannot read '" + fileName + "': cannot open it" };
-    }
+    std::ifstream stream = cm::io::OpenForReading(this->FileName);
     auto points = vtkSmartPointer<vtkPoints>::New();
     auto polys = vtkSmartPointer<vtkCellArray>::New();
     OFFParser parser(fileName, stream);
