@@ -45,21 +45,6 @@ matrix Omega = B and the zeros of each form, for a closed oriented triangle surf
 
 Exit codes: 0 success, 2 bad input, 1 internal error.)";
 
-cmesh::Json ComplexMatrix(const Eigen::MatrixXcd& m)
-{
-  cmesh::Json rows = cmesh::Json::array();
-  for (int r = 0; r < m.rows(); ++r)
-  {
-    cmesh::Json row = cmesh::Json::array();
-    for (int c = 0; c < m.cols(); ++c)
-    {
-      row.push_back({ m(r, c).real(), m(r, c).imag() });
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 // Canonical cycles from {"a": [[...]], "b": [[...]]} as the filter's cycles input.
 vtkSmartPointer<vtkPolyData> ReadCyclesFile(const std::string& path, vtkPolyData* surface)
 {
@@ -157,12 +142,7 @@ int RunOneForm(const cmesh::Arguments& args)
   const cm::HolomorphicForms* forms = filter->GetResult();
   if (!forms)
   {
-    const std::string message = "'" + args.Positional[0] + "': " + errors.Text();
-    if (filter->GetInvalidInput())
-    {
-      throw cmesh::BadInput(message);
-    }
-    throw std::runtime_error(message);
+    cmesh::ThrowFilterFailure(args.Positional[0], errors, filter->GetInvalidInput());
   }
   input.Report.Summary = *filter->GetInputSummary();
 
@@ -247,9 +227,9 @@ int RunOneForm(const cmesh::Arguments& args)
   if (args.Has("--json"))
   {
     cmesh::Json json = input.SummaryJson();
-    json["riemann_matrix"] = ComplexMatrix(forms->PeriodsB);
-    json["period_matrix_a"] = ComplexMatrix(forms->PeriodsA);
-    json["period_matrix_b"] = ComplexMatrix(forms->PeriodsB);
+    json["riemann_matrix"] = cmesh::ComplexMatrixJson(forms->PeriodsB);
+    json["period_matrix_a"] = cmesh::ComplexMatrixJson(forms->PeriodsA);
+    json["period_matrix_b"] = cmesh::ComplexMatrixJson(forms->PeriodsB);
     json["tau"] = g == 1 ? cmesh::Json{ forms->Tau.real(), forms->Tau.imag() } : cmesh::Json(nullptr);
     json["symmetry_error"] = forms->SymmetryError;
     json["imag_min_eigenvalue"] = forms->ImagMinEigenvalue;

@@ -144,12 +144,7 @@ int RunStrebel(const cmesh::Arguments& args)
   const cm::StrebelResult* result = filter->GetResult();
   if (!result)
   {
-    const std::string message = "'" + args.Positional[0] + "': " + errors.Text();
-    if (filter->GetInvalidInput())
-    {
-      throw cmesh::BadInput(message);
-    }
-    throw std::runtime_error(message);
+    cmesh::ThrowFilterFailure(args.Positional[0], errors, filter->GetInvalidInput());
   }
   input.Report.Summary = *filter->GetInputSummary();
   if (args.Has("-o"))

@@ -45,21 +45,6 @@ double FieldValue(vtkPolyData* data, const char* name)
   return array ? array->GetComponent(0, 0) : 0.0;
 }
 
-Json ComplexMatrix(const Eigen::MatrixXcd& m)
-{
-  Json rows = Json::array();
-  for (int r = 0; r < m.rows(); ++r)
-  {
-    Json row = Json::array();
-    for (int c = 0; c < m.cols(); ++c)
-    {
-      row.push_back({ m(r, c).real(), m(r, c).imag() });
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 void Write(vtkPolyData* data, const std::string& path, Json& files)
 {
   std::string error;
@@ -103,7 +88,7 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     }
   }
   report["steps"]["oneform"] = { { "genus", forms->Genus }, { "vertices", surface->GetNumberOfPoints() },
-    { "faces", surface->GetNumberOfPolys() }, { "riemann_matrix", ComplexMatrix(forms->PeriodsB) },
+    { "faces", surface->GetNumberOfPolys() }, { "riemann_matrix", ComplexMatrixJson(forms->PeriodsB) },
     { "tau", forms->Genus == 1 ? Json{ forms->Tau.real(), forms->Tau.imag() } : Json(nullptr) },
     { "symmetry_error", forms->SymmetryError }, { "imag_min_eigenvalue", forms->ImagMinEigenvalue },
     { "zeros", zeros } };

@@ -55,6 +55,31 @@ SurfaceInput ReadValidSurface(const std::string& path, const cm::ValidationOptio
   return input;
 }
 
+Json ComplexMatrixJson(const Eigen::MatrixXcd& m)
+{
+  Json rows = Json::array();
+  for (int r = 0; r < m.rows(); ++r)
+  {
+    Json row = Json::array();
+    for (int c = 0; c < m.cols(); ++c)
+    {
+      row.push_back({ m(r, c).real(), m(r, c).imag() });
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void ThrowFilterFailure(const std::string& inputName, const ErrorCapture& errors, bool invalidInput)
+{
+  const std::string message = "'" + inputName + "': " + errors.Text();
+  if (invalidInput)
+  {
+    throw BadInput(message);
+  }
+  throw std::runtime_error(message);
+}
+
 ErrorCapture::ErrorCapture(vtkObject* object)
 {
   this->Callback->SetClientData(this);

@@ -6,6 +6,8 @@
 #include "MeshValidation.h"
 #include "SurfaceMesh.h"
 
+#include <Eigen/Core>
+
 #include <vtkCallbackCommand.h>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -33,6 +35,15 @@ SurfaceInput ReadSurface(const std::string& path);
 
 /// Reads `path` (any supported format) and validates it with `options`; throws BadInput naming every error.
 SurfaceInput ReadValidSurface(const std::string& path, const cm::ValidationOptions& options = {});
+
+/// A complex matrix as rows of [re, im] pairs.
+Json ComplexMatrixJson(const Eigen::MatrixXcd& m);
+
+class ErrorCapture;
+
+/// A filter's update failed: BadInput (exit 2) when it blamed its input, std::runtime_error (exit 1) otherwise,
+/// with the filter's messages prefixed by the input's name.
+[[noreturn]] void ThrowFilterFailure(const std::string& inputName, const ErrorCapture& errors, bool invalidInput);
 
 /// Collects the error and warning messages a VTK object emits (instead of printing them).
 class ErrorCapture
