@@ -3,7 +3,9 @@
 #include "cmMeshConversion.h"
 #include "cmMeshIO.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCommand.h>
+#include <vtkExecutive.h>
 #include <vtkPolyData.h>
 
 namespace cmesh
@@ -84,11 +86,32 @@ ErrorCapture::ErrorCapture(vtkObject* object)
 {
   this->Callback->SetClientData(this);
   this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* text) {
+    // VTK formats "ERROR: In file.cxx, line N\nvtkClass (0x...): message\n\n": keep only the message.
+    std::string message = static_cast<const char*>(text);
+    if (message.rfind("ERROR: In ", 0) == 0 || message.rfind("Warning: In ", 0) == 0)
+    {
+      const size_t lineEnd = message.find('\n');
+      const size_t start = lineEnd == std::string::npos ? std::string::npos : message.find("): ", lineEnd);
+      if (start != std::string::npos)
+      {
+        message = message.substr(start + 3);
+      }
+    }
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+    {
+      message.pop_back();
+    }
     auto* capture = static_cast<ErrorCapture*>(self);
-    capture->Messages += (capture->Messages.empty() ? "" : "\n") + std::string(static_cast<const char*>(text));
+    capture->Messages += (capture->Messages.empty() ? "" : "; ") + message;
   });
   object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
   object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  // The executive's "Algorithm ... returned failure for request" only repeats that the filter failed: the
+  // filter's own message (captured above) says why, so the executive's is swallowed.
+  if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
+  {
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Silence);
+  }
 }
 
 } // namespace cmesh

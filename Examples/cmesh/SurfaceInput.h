@@ -55,6 +55,7 @@ public:
 private:
   std::string Messages;
   vtkNew<vtkCallbackCommand> Callback;
+  vtkNew<vtkCallbackCommand> Silence; // no callback: observing the event is enough to keep VTK from printing it
 };
 
 } // namespace cmesh
