@@ -127,19 +127,6 @@ cm::HexCheckResult CheckAgreeing(const cm::SurfaceMesh& mesh)
   return both;
 }
 
-cm::SurfaceMesh Reoriented(const cm::SurfaceMesh& mesh)
-{
-  cm::SurfaceMesh out;
-  out.Points = mesh.Points;
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    std::vector<int> face(mesh.Faces.Begin(f), mesh.Faces.Begin(f) + mesh.Faces.Degree(f));
-    std::reverse(face.begin(), face.end());
-    out.Faces.Add(face.begin(), face.end());
-  }
-  return out;
-}
-
 std::string InputError(const cm::SurfaceMesh& mesh, HexCheckMethod method = HexCheckMethod::Linking)
 {
   try
@@ -575,8 +562,8 @@ TEST(HexExistence, BadInputsAreRejectedWithTheirReason)
   std::reverse(flipped.Faces.Indices.begin(), flipped.Faces.Indices.begin() + 4);
   EXPECT_NE(InputError(flipped).find("orientation"), std::string::npos) << InputError(flipped);
   // Inward orientation.
-  EXPECT_NE(InputError(Reoriented(cube)).find("oriented inward"), std::string::npos)
-    << InputError(Reoriented(cube));
+  EXPECT_NE(InputError(cmtest::Reversed(cube)).find("oriented inward"), std::string::npos)
+    << InputError(cmtest::Reversed(cube));
   // A void oriented like an outer boundary: a unit cube inside a 3 × 3 × 3 box, both with outward normals.
   const cm::SurfaceMesh nested = cmtest::Union(
     cmtest::VoxelBoundary(cmtest::BoxVoxels(3, 3, 3, -1, -1, -1)), cmtest::Translated(cube, { 0.0, 0.0, 0.0 }));
@@ -585,7 +572,7 @@ TEST(HexExistence, BadInputsAreRejectedWithTheirReason)
     << wrong;
   // Reversing the inner cube makes it a void: then it is fine.
   const cm::SurfaceMesh hollow =
-    cmtest::Union(cmtest::VoxelBoundary(cmtest::BoxVoxels(3, 3, 3, -1, -1, -1)), Reoriented(cube));
+    cmtest::Union(cmtest::VoxelBoundary(cmtest::BoxVoxels(3, 3, 3, -1, -1, -1)), cmtest::Reversed(cube));
   EXPECT_EQ(InputError(hollow), "no error");
   // Self-intersecting: two overlapping cubes, by both methods.
   const cm::SurfaceMesh overlapping = cmtest::Union(cube, cmtest::Translated(cube, { 0.5, 0.25, 0.375 }));
