@@ -5,7 +5,13 @@ target_include_directories(ConformalMeshingMeshingMath PUBLIC "$<BUILD_INTERFACE
 target_link_libraries(ConformalMeshingMeshingMath PUBLIC ConformalMeshing::Core ConformalMeshingConformalMath)
 install(TARGETS ConformalMeshingMeshingMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
+# The hex sweep of solid tori (uses the linking numbers and the hex-existence check of Filters/Topology).
+add_library(ConformalMeshingSweepMath STATIC HexSweep.cxx)
+target_include_directories(ConformalMeshingSweepMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(ConformalMeshingSweepMath PUBLIC ConformalMeshing::Core PRIVATE ConformalMeshingTopologyMath)
+install(TARGETS ConformalMeshingSweepMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+
 vtk_module_add_module(ConformalMeshing::FiltersMeshing
-  CLASSES vtkQuadFromFoliation)
+  CLASSES vtkQuadFromFoliation vtkHexSweep)
 # PUBLIC: GetResult() exposes the core types (QuadMeshing.h) to C++ users such as cmesh.
-vtk_module_link(ConformalMeshing::FiltersMeshing PUBLIC ConformalMeshingMeshingMath)
+vtk_module_link(ConformalMeshing::FiltersMeshing PUBLIC ConformalMeshingMeshingMath ConformalMeshingSweepMath)

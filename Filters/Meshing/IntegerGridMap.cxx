@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <complex>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -514,6 +515,67 @@ int UntangleFolds(const MeshTopology& topology, const std::vector<Eigen::Vector3
 
 } // namespace
 
+namespace
+{
+
+long long ExtendedGcd(long long a, long long b, long long& x, long long& y)
+{
+  if (b == 0)
+  {
+    x = a >= 0 ? 1 : -1;
+    y = 0;
+    return std::llabs(a);
+  }
+  long long x1 = 0, y1 = 0;
+  const long long g = ExtendedGcd(b, a % b, x1, y1);
+  x = y1;
+  y = x1 - (a / b) * y1;
+  return g;
+}
+
+// Genus 1 (DESIGN.md §4.7): integer periods (U, V) on the two generator loops such that the leaf class m — the
+// primitive combination with zero V-period — has U-period M = 4k > 0 and a class l with V-period g (the number of
+// rows) has U-period a multiple of k. (m, l) is a Z-basis of H_1, so these two numbers fix the generator periods.
+bool SweepableRounding(const std::vector<std::array<double, 2>>& raw, std::vector<std::array<long long, 2>>& rounded,
+  IntegerGridMap& result, std::string& error)
+{
+  if (raw.size() != 2)
+  {
+    error = "the sweepable option needs a genus-1 surface (it has genus " + std::to_string(raw.size() / 2) + ")";
+    return false;
+  }
+  const long long v1 = std::llround(raw[0][1]), v2 = std::llround(raw[1][1]);
+  long long x = 0, y = 0;
+  const long long rows = ExtendedGcd(v1, v2, x, y); // v1 x + v2 y = rows
+  if (rows == 0)
+  {
+    error = "the leaf coordinate has no periods, so its leaves are not closed loops of one class";
+    return false;
+  }
+  long long m1 = v2 / rows, m2 = -v1 / rows; // V-period of m: 0
+  double leafPeriod = m1 * raw[0][0] + m2 * raw[1][0];
+  if (leafPeriod < 0.0)
+  {
+    m1 = -m1;
+    m2 = -m2;
+    leafPeriod = -leafPeriod;
+  }
+  const long long k = std::max<long long>(1, std::llround(leafPeriod / 4.0));
+  const long long leafEdges = 4 * k;
+  const double twistPeriod = x * raw[0][0] + y * raw[1][0];
+  const long long twist = k * std::llround(twistPeriod / static_cast<double>(k));
+  const long long det = m1 * y - m2 * x; // ±1
+  rounded.assign(2, { 0, 0 });
+  rounded[0] = { (y * leafEdges - m2 * twist) / det, v1 };
+  rounded[1] = { (m1 * twist - x * leafEdges) / det, v2 };
+  result.LeafEdges = leafEdges;
+  result.Rows = rows;
+  result.Twist = ((twist % leafEdges) + leafEdges) % leafEdges;
+  return true;
+}
+
+} // namespace
+
 std::array<double, 2> GridScalesForQuadCount(double formArea, double targetQuads)
 {
   const double n = std::sqrt(std::max(targetQuads, 1.0) / formArea);
@@ -631,11 +693,23 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
     std::array<long long, 2> rounded{};
     for (int c = 0; c < 2; ++c)
     {
-      rounded[c] = (c == 0 && options.EvenLeaves) ? 2 * std::llround(p[c] / 2.0) : std::llround(p[c]);
-      rounding(k, c) = static_cast<double>(rounded[c]) - p[c];
+      const bool even = c == 0 && (options.EvenLeaves || options.Sweepable);
+      rounded[c] = even ? 2 * std::llround(p[c] / 2.0) : std::llround(p[c]);
     }
     result.RawPeriods.push_back({ p[0], p[1] });
     result.GeneratorPeriods.push_back(rounded);
+  }
+  if (options.Sweepable &&
+    !SweepableRounding(result.RawPeriods, result.GeneratorPeriods, result, error))
+  {
+    return false;
+  }
+  for (int k = 0; k < numLoops; ++k)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      rounding(k, c) = static_cast<double>(result.GeneratorPeriods[k][c]) - result.RawPeriods[k][c];
+    }
   }
   const Eigen::MatrixXd periodFix = theta * rounding; // E × 2, closed, integer-period corrections
 

@@ -42,6 +42,12 @@ struct IntegerGridMapOptions
   /// Round the periods of dU to even integers (every closed loop, in particular every leaf, then crosses an even
   /// number of U iso-lines: even quad counts along the leaves).
   bool EvenLeaves = false;
+  /// Genus 1 only: round so that the grid can be swept into a hex mesh (DESIGN.md §4.7). The leaf loops (level
+  /// sets of V, the primitive class m with zero V-period) get a U-period M that is a positive multiple of 4
+  /// (M = 4k edges per leaf), and a class l with V-period equal to the number of rows gets a U-period (the twist
+  /// accumulated once around) that is a multiple of k: a whole number of quarter turns of the leaf loop.
+  /// Implies EvenLeaves.
+  bool Sweepable = false;
   /// Radius of the rigid disk around each zero, in grid units (at most 0.35 × the grid distance between the two
   /// closest zeros). The one-ring of a zero is always rigid.
   double ZeroDiskRadius = 1.0;
@@ -73,6 +79,9 @@ struct IntegerGridMap
   std::vector<std::array<long long, 2>> GeneratorPeriods;
   /// Before rounding: periods of N_U du, N_V dv on the generator loops.
   std::vector<std::array<double, 2>> RawPeriods;
+  /// Sweepable maps only: edges per leaf loop (M = 4k), rows (the V-period of l) and twist (U-period of l,
+  /// a multiple of k, taken in [0, M)).
+  long long LeafEdges = 0, Rows = 0, Twist = 0;
   /// Rounding offsets of the zeros (relative to zero 0) in grid units, and the largest of them.
   std::vector<std::array<double, 2>> ZeroShift;
   /// ∫ dU ∧ dV = the signed area of all face charts: an exact integer (cup product of the integer periods),

@@ -356,6 +356,7 @@ bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, co
   mapOptions.ScaleU = scales[0];
   mapOptions.ScaleV = scales[1];
   mapOptions.EvenLeaves = options.EvenLeaves;
+  mapOptions.Sweepable = options.Sweepable;
   if (result.Forms.Genus > 0 && result.Forms.Harmonic.rows() == topology.NumberOfEdges())
   {
     mapOptions.Generators = &result.Forms.Generators; // from QuadMeshFromSurface: reuse the harmonic basis

@@ -25,6 +25,9 @@ struct QuadMeshingOptions
   double TargetQuadCount = 1000.0;
   /// Even number of quad edges along every leaf loop (IntegerGridMapOptions::EvenLeaves).
   bool EvenLeaves = false;
+  /// Genus 1: leaf loops of 4k edges and a twist of a multiple of k edges (IntegerGridMapOptions::Sweepable),
+  /// what vtkHexSweep needs.
+  bool Sweepable = false;
   /// Integer periods of h on a_1..a_g, b_1..b_g; empty: 0 on the a_i, 1 on the b_i.
   std::vector<int> ClassPeriods;
   HodgeStarEstimate HodgeStar = HodgeStarEstimate::Symmetrized;

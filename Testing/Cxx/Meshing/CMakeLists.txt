@@ -8,3 +8,8 @@ cm_add_gtest(cmMeshingFilterTests
   LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common
     ConformalMeshingMeshingMath VTK::CommonCore VTK::CommonDataModel
   LABELS meshing)
+
+cm_add_gtest(cmHexSweepTests
+  SOURCES TestHexSweep.cxx
+  LIBRARIES ConformalMeshingSweepMath ConformalMeshingMeshingMath ConformalMeshingStrebelMath
+  LABELS meshing)
