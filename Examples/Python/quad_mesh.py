@@ -1,4 +1,5 @@
-"""Structured quad mesh of a closed surface from the foliation of a Strebel differential.
+"""Structured quad mesh of a closed surface from the foliation of a Strebel differential (vtkStrebelDifferential,
+then vtkQuadFromFoliation on its output).
 
     python3 quad_mesh.py [SURFACE] [OUT.vtu]     (default: a generated genus-2 surface; no file written)
 
@@ -18,8 +19,17 @@ else:
     source.Update()
     surface = source.GetOutput()
 
+# The foliation: meridian leaves (each bounds a disk inside the solid the surface encloses). Its output 0 carries
+# h and *h per edge (FoliationH, FoliationStarH), which the quad filter uses instead of recomputing the forms.
+strebel = cm.vtkStrebelDifferential()
+strebel.SetInputData(surface)
+strebel.SetCohomologyClassToMeridians()
+strebel.FallBackToTreeCotreeOn()      # a surface that bounds no solid: the tree-cotree class, with a warning
+strebel.SetLeavesPerUnit(0)           # no foliation picture needed
+strebel.Update()
+
 quads = cm.vtkQuadFromFoliation()
-quads.SetInputData(surface)
+quads.SetInputConnection(strebel.GetOutputPort(0))
 quads.SetTargetQuadCount(2000)
 quads.Update()
 mesh = quads.GetOutput(0)
@@ -33,7 +43,8 @@ for i in range(mesh.GetNumberOfPoints()):
 fields = mesh.GetFieldData()
 print("quads", mesh.GetNumberOfCells(), "valences", dict(sorted(histogram.items())))
 print("Gauss-Bonnet residual", fields.GetArray("GaussBonnetResidual").GetValue(0),
-      "min scaled Jacobian", fields.GetArray("MinScaledJacobian").GetValue(0))
+      "min scaled Jacobian", fields.GetArray("MinScaledJacobian").GetValue(0),
+      "foliation from", fields.GetAbstractArray("FoliationSource").GetValue(0))
 # Singular vertices only at the zeros of omega: valence 8 for each simple zero, 2g - 2 of them.
 assert fields.GetArray("GaussBonnetResidual").GetValue(0) == 0
 if len(sys.argv) > 2:

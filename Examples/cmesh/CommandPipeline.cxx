@@ -1,5 +1,5 @@
-// cmesh pipeline: the main job. Surface -> holomorphic 1-forms -> Strebel foliation -> quad mesh -> hex-existence
-// verdict of the quad mesh, with every figure in one report and pictures of each step.
+// cmesh pipeline: the main job. Surface -> holomorphic 1-forms -> Strebel foliation -> quad mesh (from the Strebel
+// output's h and *h) -> hex-existence verdict of the quad mesh, with every figure in one report and pictures.
 #include "CommandLine.h"
 #include "PipelineSteps.h"
 #include "SurfaceInput.h"
@@ -21,8 +21,10 @@ namespace
 const char* const Usage = R"(usage: cmesh pipeline [IN] [--size H | --target-quads N] [-o OUTDIR] [--quiet] [--no-pictures]
 
 Runs the whole chain on a closed surface of genus >= 1: holomorphic 1-forms and the Riemann matrix, the Strebel
-differential and its foliation, the quad mesh read off the foliation, and whether a hex mesh with that quad
-boundary exists. Without IN it runs on the embedded default input, a genus-2 surface the project generates.
+differential and its foliation (meridian leaves; on a surface that does not bound a solid, 0 on a_i and 1 on b_i
+of the tree-cotree basis, with a warning in the report), the quad mesh read off that foliation (from the Strebel
+step's h and *h: the forms are not computed again), and whether a hex mesh with that quad boundary exists.
+Without IN it runs on the embedded default input, a genus-2 surface the project generates.
 
 Writes OUTDIR/<name>-foliation.vtp, <name>-quads.vtu and .vtp, <name>-report.json (all figures of every step)
 and PNG pictures (<name>-oneform.png, <name>-quads.png; they need an X display: xvfb-run -a on headless

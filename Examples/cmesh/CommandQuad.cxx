@@ -1,10 +1,13 @@
 // cmesh quad: quad mesh of a closed surface from the foliation of an orientable Strebel differential
-// (vtkQuadFromFoliation).
+// (vtkStrebelDifferential for the class, then vtkQuadFromFoliation on its output).
 #include "CommandLine.h"
+#include "PipelineSteps.h"
 #include "SurfaceInput.h"
 
 #include "QuadMeshing.h"
+#include "StrebelDifferential.h"
 #include "vtkQuadFromFoliation.h"
+#include "vtkStrebelDifferential.h"
 
 #include "cmMeshIO.h"
 
@@ -13,56 +16,44 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <iostream>
 #include <map>
-#include <sstream>
 
 namespace
 {
 
-const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] [--class P1,P2,...] [--even-leaves]
-                 [-o OUT.vtu|OUT.vtp] [--edges-out EDGES.vtp] [--no-hausdorff] [--json]
+const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] [--class meridians|longitudes|P1,...,P2g]
+                 [--tree-cotree] [--even-leaves] [--sweepable] [-o OUT.vtu|OUT.vtp] [--edges-out EDGES.vtp]
+                 [--no-hausdorff] [--json]
 
 Builds a quad mesh of a closed oriented triangle surface of genus >= 1 from the foliation of the Strebel
-differential (omega)^2, omega = -*h + i h, h harmonic with integer periods: integer grid map of the natural
-coordinate, then the integer iso-lines. Singular vertices sit exactly at the zeros of omega (valence 8 for a
-simple zero).
+differential (omega)^2, omega = -*h + i h, h harmonic with integer periods: vtkStrebelDifferential computes h
+and *h for the class, then vtkQuadFromFoliation builds the integer grid map of the natural coordinate from them
+and reads the quads off its integer iso-lines. Singular vertices sit exactly at the zeros of omega (valence 8
+for a simple zero).
 
   IN                 surface (.vtp .vtu .vtk .stl .obj .ply .off .m)
   --size H           target quad edge length (input units)
   --target-quads N   target number of quads (default 1000; ignored with --size)
-  --class P1,...     the class c: 2g integer periods of h on a_1..a_g, b_1..b_g (default 0 on a_i, 1 on b_i)
+  --class C          the class c of h, as in cmesh strebel: meridians (default: c = 0 on the loops that bound
+                     inside the solid the surface encloses, 1 on each b_i, so every leaf is a meridian-type
+                     loop -- what hex sweeping needs), longitudes (the complementary choice), or 2g integer
+                     periods P1,...,P2g on a_1..a_g, b_1..b_g of the solid-adapted basis (of the tree-cotree
+                     basis when the surface does not bound a solid). Without --class, a surface that does not
+                     bound a solid (self-intersecting) falls back to 0 on a_i, 1 on b_i of the tree-cotree
+                     canonical basis, with a warning on stderr and in the JSON; --class meridians fails there.
+  --tree-cotree      periods on the tree-cotree canonical basis of cmesh oneform (with --class P1,...,P2g, or
+                     alone for 0 on a_i, 1 on b_i: the default before meridians)
   --even-leaves      an even number of quad edges on every leaf loop
+  --sweepable        genus 1: 4k quad edges on every leaf loop and a twist of a multiple of k once around (what
+                     the hex sweep needs); reports leaf_edges, rows, twist
   -o OUT             write the quad mesh (.vtu or .vtp; point data Valence, Singular; cell data CylinderId)
   --edges-out F      write the quad edges with their red/blue Color (0 along leaves, 1 across)
   --no-hausdorff     skip the Hausdorff distance
   --json             print one JSON object with every figure on stdout
 
 Exit codes: 0 success, 2 bad input, 1 internal error.)";
-
-std::vector<int> ParseClass(const std::string& text)
-{
-  std::vector<int> periods;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ','))
-  {
-    try
-    {
-      size_t used = 0;
-      periods.push_back(std::stoi(item, &used));
-      if (used != item.size())
-      {
-        throw std::invalid_argument(item);
-      }
-    }
-    catch (const std::exception&)
-    {
-      throw cmesh::BadInput("--class must be a comma-separated list of integers, got '" + text + "'");
-    }
-  }
-  return periods;
-}
 
 double Field(vtkPolyData* data, const char* name)
 {
@@ -88,9 +79,58 @@ int RunQuad(const cmesh::Arguments& args)
     throw cmesh::BadInput("expected one input surface (see cmesh quad --help)");
   }
   cmesh::SurfaceInput input = cmesh::ReadValidSurface(args.Positional[0]);
+
+  // The foliation: vtkStrebelDifferential's h and *h for the class (no picture needed here).
+  const auto strebelStart = std::chrono::steady_clock::now();
+  vtkNew<vtkStrebelDifferential> strebel;
+  cmesh::ErrorCapture strebelErrors(strebel);
+  strebel->SetInputData(input.Surface);
+  strebel->SetLeavesPerUnit(0);
+  const bool classGiven = args.Has("--class");
+  if (args.Has("--tree-cotree"))
+  {
+    const int g = input.Report.Summary.Genus();
+    if (!classGiven)
+    {
+      // The old default: 0 on a_i, 1 on b_i of the tree-cotree canonical basis.
+      strebel->SetCohomologyClassToExplicitPeriods();
+      strebel->SetNumberOfPeriods(2 * std::max(g, 0));
+      for (int i = 0; i < g; ++i)
+      {
+        strebel->SetPeriod(g + i, 1.0);
+      }
+    }
+    else
+    {
+      cmesh::SetStrebelClass(strebel, args.Get("--class"));
+      if (strebel->GetCohomologyClass() != vtkStrebelDifferential::EXPLICIT_PERIODS)
+      {
+        throw cmesh::BadInput("--tree-cotree takes explicit periods (--class P1,...,P2g) or no --class: the " +
+          args.Get("--class") + " class is defined by the solid, not by the tree-cotree basis");
+      }
+    }
+    strebel->AdaptCyclesToSolidOff();
+  }
+  else
+  {
+    cmesh::SetStrebelClass(strebel, args.Get("--class", "meridians"));
+    strebel->SetFallBackToTreeCotree(!classGiven);
+  }
+  strebel->Update();
+  const cm::StrebelResult* foliation = strebel->GetResult();
+  if (!foliation)
+  {
+    cmesh::ThrowFilterFailure(args.Positional[0], strebelErrors, strebel->GetInvalidInput());
+  }
+  for (const std::string& warning : foliation->Warnings)
+  {
+    std::cerr << "cmesh quad: warning: " << warning << "\n";
+  }
+  const double strebelMs = cmesh::MillisecondsSince(strebelStart);
+
   vtkNew<vtkQuadFromFoliation> filter;
   cmesh::ErrorCapture errors(filter);
-  filter->SetInputData(input.Surface);
+  filter->SetInputData(strebel->GetOutput(0));
   if (args.Has("--size"))
   {
     const double size = args.GetDouble("--size", 0.0);
@@ -109,11 +149,8 @@ int RunQuad(const cmesh::Arguments& args)
     }
     filter->SetTargetQuadCount(n);
   }
-  if (args.Has("--class"))
-  {
-    filter->SetClassPeriods(ParseClass(args.Get("--class")));
-  }
   filter->SetEvenLeaves(args.Has("--even-leaves"));
+  filter->SetSweepable(args.Has("--sweepable"));
   filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
   filter->Update();
   const cm::QuadMeshingResult* result = filter->GetResult();
@@ -125,6 +162,10 @@ int RunQuad(const cmesh::Arguments& args)
       throw cmesh::BadInput(message);
     }
     throw std::runtime_error(message);
+  }
+  if (!errors.Text().empty())
+  {
+    std::cerr << "cmesh quad: warning: " << errors.Text() << "\n";
   }
   vtkPolyData* quads = filter->GetOutput(0);
   if (args.Has("-o"))
@@ -196,7 +237,26 @@ int RunQuad(const cmesh::Arguments& args)
     json["untangled_regions"] = result->Map.UntangledRegions;
     json["refined_faces"] = result->RefinedFaces;
     json["even_leaves"] = args.Has("--even-leaves");
+    json["sweepable"] = args.Has("--sweepable");
+    if (args.Has("--sweepable"))
+    {
+      json["leaf_edges"] = result->Map.LeafEdges;
+      json["rows"] = result->Map.Rows;
+      json["twist"] = result->Map.Twist;
+    }
+    std::vector<int> periods(foliation->Periods.data(), foliation->Periods.data() + foliation->Periods.size());
+    json["class"] = { { "name", cmesh::ClassLabel(foliation->Class) }, { "periods", periods },
+      { "cycle_basis", foliation->CycleBasis }, { "bounds_solid", foliation->BoundsSolid },
+      { "fallback", strebel->GetFellBackToTreeCotree() } };
+    if (!foliation->SolidError.empty())
+    {
+      json["class"]["solid_error"] = foliation->SolidError;
+    }
+    json["cylinder_count"] = foliation->Cylinders.size();
+    json["strebel_warnings"] = foliation->Warnings;
+    json["foliation_source"] = filter->GetUsedInputFoliation() ? "strebel" : "computed";
     json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
+      { "strebel", strebelMs }, { "strebel_forms", foliation->FormsMs }, { "strebel_solid", foliation->SolidMs },
       { "forms", filter->GetFormsMs() }, { "grid_map", filter->GetGridMapMs() },
       { "extraction", filter->GetExtractionMs() }, { "quality", filter->GetQualityMs() }, { "total", totalMs } };
     cmesh::PrintJson(json);
@@ -205,6 +265,18 @@ int RunQuad(const cmesh::Arguments& args)
   {
     std::cout << args.Positional[0] << ": " << quads->GetNumberOfCells() << " quads, " << quads->GetNumberOfPoints()
               << " vertices, " << singular.size() << " singular vertices\n";
+    std::cout << "class " << cmesh::ClassLabel(foliation->Class) << " (" << foliation->CycleBasis
+              << " basis), periods";
+    for (int i = 0; i < foliation->Periods.size(); ++i)
+    {
+      std::cout << " " << foliation->Periods[i];
+    }
+    std::cout << ", " << foliation->Cylinders.size() << " cylinders\n";
+    if (args.Has("--sweepable"))
+    {
+      std::cout << "sweepable: " << result->Map.LeafEdges << " edges per leaf loop, " << result->Map.Rows
+                << " rows, twist " << result->Map.Twist << "\n";
+    }
     std::cout << "closed manifold " << (result->Check.ClosedManifold ? "yes" : "no") << ", colorable "
               << (result->Check.Colorable ? "yes" : "no") << ", Gauss-Bonnet residual "
               << result->Check.GaussBonnetResidual << "\n";
@@ -219,7 +291,8 @@ int RunQuad(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "quad", "quad mesh from the Strebel foliation", Usage,
-  { "-o", "--size", "--target-quads", "--class", "--edges-out" }, { "--json", "--even-leaves", "--no-hausdorff" },
+  { "-o", "--size", "--target-quads", "--class", "--edges-out" },
+  { "--json", "--even-leaves", "--sweepable", "--tree-cotree", "--no-hausdorff" },
   RunQuad });
 
 } // namespace

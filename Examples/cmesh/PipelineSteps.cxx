@@ -24,6 +24,7 @@
 
 #include <iostream>
 #include <map>
+#include <sstream>
 
 namespace cmesh
 {
@@ -56,6 +57,53 @@ void Write(vtkPolyData* data, const std::string& path, Json& files)
 }
 
 } // namespace
+
+void SetStrebelClass(vtkStrebelDifferential* strebel, const std::string& text)
+{
+  if (text == "meridians")
+  {
+    strebel->SetCohomologyClassToMeridians();
+    return;
+  }
+  if (text == "longitudes")
+  {
+    strebel->SetCohomologyClassToLongitudes();
+    return;
+  }
+  std::vector<double> periods;
+  std::stringstream stream(text);
+  std::string token;
+  while (std::getline(stream, token, ','))
+  {
+    size_t used = 0;
+    double value = 0.0;
+    try
+    {
+      value = std::stod(token, &used);
+    }
+    catch (const std::exception&)
+    {
+      used = 0;
+    }
+    if (token.empty() || used != token.size())
+    {
+      throw BadInput("--class must be meridians, longitudes or comma-separated integer periods p1,...,p2g, got '" +
+        text + "'");
+    }
+    periods.push_back(value);
+  }
+  strebel->SetCohomologyClassToExplicitPeriods();
+  strebel->SetNumberOfPeriods(static_cast<int>(periods.size()));
+  for (size_t i = 0; i < periods.size(); ++i)
+  {
+    strebel->SetPeriod(static_cast<int>(i), periods[i]);
+  }
+}
+
+const char* ClassLabel(cm::StrebelClass c)
+{
+  return c == cm::StrebelClass::Meridians ? "meridians" : c == cm::StrebelClass::Longitudes ? "longitudes" : "explicit";
+}
 
 Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const PipelineOptions& options)
 {
@@ -95,12 +143,14 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   report["timings_ms"]["oneform"] = MillisecondsSince(clock);
   Write(oneForm->GetOutput(0), prefix + "-oneform.vtp", files);
 
-  // 2. Strebel differential (meridian leaves where the surface bounds a solid) and its foliation.
+  // 2. Strebel differential (meridian leaves where the surface bounds a solid, else the same periods on the
+  // tree-cotree basis) and its foliation.
   Progress(options, "Strebel differential and foliation");
   clock = std::chrono::steady_clock::now();
   vtkNew<vtkStrebelDifferential> strebel;
   ErrorCapture strebelErrors(strebel);
   strebel->SetInputData(surface);
+  strebel->FallBackToTreeCotreeOn();
   strebel->Update();
   const cm::StrebelResult* foliation = strebel->GetResult();
   if (!foliation)
@@ -114,6 +164,7 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   }
   report["steps"]["strebel"] = { { "class", foliation->CycleBasis == "solid" ? "meridians" : "tree-cotree periods" },
     { "periods", std::vector<int>(foliation->Periods.data(), foliation->Periods.data() + foliation->Periods.size()) },
+    { "cycle_basis", foliation->CycleBasis }, { "fallback", strebel->GetFellBackToTreeCotree() },
     { "bounds_solid", foliation->BoundsSolid }, { "zeros", foliation->Zeros.size() }, { "cylinders", cylinders },
     { "continuity_error", foliation->ContinuityError }, { "total_area", foliation->TotalArea },
     { "warnings", foliation->Warnings } };
@@ -121,12 +172,12 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   Write(strebel->GetOutput(0), prefix + "-foliation.vtp", files);
   Write(strebel->GetOutput(2), prefix + "-foliation-leaves.vtp", files);
 
-  // 3. Quad mesh from the foliation.
+  // 3. Quad mesh from the foliation of step 2 (its h and *h: no forms computed again).
   Progress(options, "quad mesh from the foliation");
   clock = std::chrono::steady_clock::now();
   vtkNew<vtkQuadFromFoliation> quad;
   ErrorCapture quadErrors(quad);
-  quad->SetInputData(surface);
+  quad->SetInputData(strebel->GetOutput(0));
   if (options.TargetEdgeLength > 0.0)
   {
     quad->SetTargetEdgeLength(options.TargetEdgeLength);
@@ -163,7 +214,8 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     { "min_scaled_jacobian", FieldValue(quadMesh, "MinScaledJacobian") },
     { "mean_scaled_jacobian", FieldValue(quadMesh, "MeanScaledJacobian") },
     { "folded_quads", static_cast<int>(FieldValue(quadMesh, "FoldedQuads")) },
-    { "hausdorff_relative", FieldValue(quadMesh, "HausdorffRelative") } };
+    { "hausdorff_relative", FieldValue(quadMesh, "HausdorffRelative") },
+    { "foliation_source", quad->GetUsedInputFoliation() ? "strebel" : "computed" } };
   report["timings_ms"]["quad"] = MillisecondsSince(clock);
   Write(quadMesh, prefix + "-quads.vtu", files);
   Write(quadMesh, prefix + "-quads.vtp", files);

@@ -3,9 +3,12 @@
 
 #include "CommandLine.h"
 
+#include "StrebelDifferential.h"
+
 #include <string>
 
 class vtkPolyData;
+class vtkStrebelDifferential;
 
 namespace cmesh
 {
@@ -17,6 +20,13 @@ struct PipelineOptions
   bool Pictures = true;
   bool Progress = false; // one line per step on stderr
 };
+
+/// The class of `--class` (cmesh quad): "meridians", "longitudes" or comma-separated integer periods p1,...,p2g;
+/// throws BadInput for anything else.
+void SetStrebelClass(vtkStrebelDifferential* strebel, const std::string& text);
+
+/// "meridians", "longitudes" or "explicit" (cmesh links the filter modules, not the Strebel math library).
+const char* ClassLabel(cm::StrebelClass c);
 
 /// Runs forms → foliation → quads → hex verdict on `surface`, writing `prefix`-*.vtp/.vtu/.png; returns the
 /// report {"steps": {...}, "timings_ms": {...}}. Throws BadInput for an unusable surface.

@@ -17,6 +17,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -118,6 +119,7 @@ int vtkStrebelDifferential::RequestData(
   vtkPolyData* cyclesOutput = vtkPolyData::GetData(outputVector, 3);
   this->Genus = -1;
   this->NumberOfCylinders = -1;
+  this->FellBackToTreeCotree = false;
   this->InvalidInput = true; // until the input has passed every check
   this->Result.reset();
   this->Summary.reset();
@@ -152,8 +154,48 @@ int vtkStrebelDifferential::RequestData(
   options.LeavesPerUnit = this->LeavesPerUnit;
   options.CriticalLevelTolerance = this->CriticalLevelTolerance;
   options.Progress = [this](double fraction) { this->UpdateProgress(0.05 + 0.85 * fraction); };
+  // The fallback without a solid: the class's periods as explicit periods on the adapted basis, which the core
+  // takes on the solid-adapted basis when there is one (then exactly the meridians/longitudes class) and on the
+  // tree-cotree canonical basis otherwise, in one run.
+  const cm::StrebelClass requested = options.Class;
+  const int genus = report.Summary.Genus();
+  const bool fallback = this->FallBackToTreeCotree && requested != cm::StrebelClass::Explicit && genus >= 1;
+  if (fallback)
+  {
+    options.Class = cm::StrebelClass::Explicit;
+    options.AdaptCyclesToSolid = true;
+    options.Periods.assign(2 * genus, 0.0);
+    for (int i = 0; i < genus; ++i)
+    {
+      options.Periods[requested == cm::StrebelClass::Meridians ? genus + i : i] = 1.0;
+    }
+  }
   auto result = std::make_unique<cm::StrebelResult>();
   const cm::StrebelStatus status = cm::ComputeStrebelDifferential(mesh, *report.Topology, options, *result, error);
+  if (status == cm::StrebelStatus::Ok && fallback)
+  {
+    if (result->CycleBasis == "solid")
+    {
+      result->Class = requested;
+    }
+    else
+    {
+      // Say which class was asked for instead of the core's note about explicit periods.
+      const bool meridians = requested == cm::StrebelClass::Meridians;
+      auto& warnings = result->Warnings;
+      warnings.erase(std::remove_if(warnings.begin(), warnings.end(),
+                       [&](const std::string& w) {
+                         return !result->SolidError.empty() && w.find(result->SolidError) != std::string::npos;
+                       }),
+        warnings.end());
+      warnings.insert(warnings.begin(),
+        "the surface does not bound a solid (" + result->SolidError + "), so there is no " +
+          (meridians ? "meridians class: fell back to the periods 0 on a_i, 1 on b_i"
+                     : "longitudes class: fell back to the periods 1 on a_i, 0 on b_i") +
+          " of the tree-cotree canonical basis");
+      this->FellBackToTreeCotree = true;
+    }
+  }
   if (status != cm::StrebelStatus::Ok)
   {
     this->InvalidInput = status == cm::StrebelStatus::InvalidInput;
@@ -248,6 +290,17 @@ int vtkStrebelDifferential::RequestData(
   cm::SetFieldValue(fd, "ContinuityError", result->ContinuityError);
   cm::SetFieldValue(fd, "PeriodError", result->PeriodError);
   cm::SetFieldValue(fd, "ClosednessError", result->ClosednessError);
+  // The foliation itself, exactly: h and *h per edge of cm::MeshTopology (lexicographic (low, high) point ids,
+  // oriented low → high), read by vtkQuadFromFoliation instead of recomputing the forms.
+  const int numEdges = topology.NumberOfEdges();
+  for (const auto& [name, cochain] : { std::make_pair("FoliationH", &result->H),
+         std::make_pair("FoliationStarH", &result->StarH) })
+  {
+    auto array = DoubleArray(name);
+    array->SetNumberOfTuples(cochain->size() == numEdges ? numEdges : 0);
+    std::copy(cochain->data(), cochain->data() + array->GetNumberOfTuples(), array->GetPointer(0));
+    fd->AddArray(array);
+  }
 
   // Output 1: the critical graph.
   {
@@ -358,6 +411,7 @@ void vtkStrebelDifferential::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "HodgeStar: " << (this->HodgeStar == GALERKIN ? "Galerkin" : "Symmetrized") << "\n";
   os << indent << "AdaptCyclesToSolid: " << (this->AdaptCyclesToSolid ? "On" : "Off") << "\n";
+  os << indent << "FallBackToTreeCotree: " << (this->FallBackToTreeCotree ? "On" : "Off") << "\n";
   os << indent << "CriticalLevelTolerance: " << this->CriticalLevelTolerance << "\n";
   os << indent << "LeavesPerUnit: " << this->LeavesPerUnit << "\n";
   os << indent << "Genus: " << this->Genus << "\n";

@@ -23,7 +23,13 @@
  * `CriticalValues`, `NumberOfCylinders`, `CylinderHeights`, `CylinderCircumferences`, `CylinderAreas`,
  * `CylinderStarPeriods` (|∮ *h| on each core leaf), `CylinderCoreCrossings` (per cylinder, 2g tuples: how often
  * a_1..a_g, b_1..b_g cross its core leaf towards increasing s), `TotalArea` (lengths × Scale, areas × Scale², in the |Φ|
- * metric), `MergedCriticalLevels`, `ContinuityError`, `PeriodError`, `ClosednessError`.
+ * metric), `MergedCriticalLevels`, `ContinuityError`, `PeriodError`, `ClosednessError`, and the foliation itself,
+ * exactly, as edge cochains: `FoliationH` (h = Im ω) and `FoliationStarH` (*h; Re ω = −*h), one double per edge.
+ * Edge order (canonical, it depends only on the triangle connectivity, as cm::MeshTopology numbers edges): every
+ * unordered pair {p, q} of point ids joined by a side of a polygon is one edge, oriented from the lower id to the
+ * higher one, and the edges are sorted lexicographically by (lower id, higher id); the value on an edge is the
+ * integral of the form from its lower-id end to its higher-id end. vtkQuadFromFoliation builds its quads from these
+ * arrays (and `Zeros`) instead of recomputing the forms.
  * Output 1: the critical graph — critical horizontal trajectories from zero to zero — as polylines (cell data
  * `Level`, `CriticalValue`, `StartZero`, `EndZero`; point data `LeafCoordinate`).
  * Output 2: a picture of the two foliations: horizontal leaves at s = (j + ½)/n, n = LeavesPerUnit, and vertical
@@ -34,7 +40,8 @@
  * vtkHolomorphicOneForm's output 1.
  *
  * Errors (empty outputs, RequestData returns 0): invalid surface, genus 0, wrong number of periods, non-integer
- * or zero class, meridians/longitudes on a surface that does not bound a solid (self-intersecting).
+ * or zero class, meridians/longitudes on a surface that does not bound a solid (self-intersecting) unless
+ * FallBackToTreeCotree is on.
  * See Documentation/StrebelDifferential.md.
  */
 #ifndef vtkStrebelDifferential_h
@@ -124,6 +131,17 @@ public:
   ///@}
 
   ///@{
+  /// MERIDIANS or LONGITUDES on a surface that does not bound a solid (self-intersecting, loops that cannot be
+  /// pushed off, inconsistent linking numbers): off (default) fails with the reason; on uses the same periods
+  /// (0 on a_i and 1 on b_i, resp. 1 on a_i and 0 on b_i) on the tree-cotree canonical basis of
+  /// vtkHolomorphicOneForm instead, with a warning (StrebelClass "explicit", CycleBasis "tree-cotree"). One run
+  /// either way: when the surface bounds a solid the result is exactly that of the class.
+  vtkSetMacro(FallBackToTreeCotree, vtkTypeBool);
+  vtkGetMacro(FallBackToTreeCotree, vtkTypeBool);
+  vtkBooleanMacro(FallBackToTreeCotree, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Critical levels closer than their zeros' resolution (the variation of s over the zeros' 1-rings, summed, ×
   /// this factor) form one thick critical level, so that a saddle connection split by the discretization does not
   /// become a spurious sliver cylinder. 0: the exact cylinders of the piecewise-linear leaf coordinate. Default 1.
@@ -141,6 +159,9 @@ public:
   /// The genus found by the last successful update (or -1), and its number of cylinders (or -1).
   vtkGetMacro(Genus, int);
   vtkGetMacro(NumberOfCylinders, int);
+
+  /// Whether the last successful update used the tree-cotree fallback (FallBackToTreeCotree).
+  vtkGetMacro(FellBackToTreeCotree, bool);
 
   /// Whether the last update failed because of its input (invalid surface, genus 0, bad class, no solid for
   /// meridians/longitudes) rather than a numerical failure.
@@ -165,6 +186,8 @@ protected:
   double Scale = 1.0;
   int HodgeStar = SYMMETRIZED;
   vtkTypeBool AdaptCyclesToSolid = 1;
+  vtkTypeBool FallBackToTreeCotree = 0;
+  bool FellBackToTreeCotree = false;
   double CriticalLevelTolerance = 1.0;
   int LeavesPerUnit = 16;
   int Genus = -1;

@@ -1,5 +1,7 @@
 #include "vtkQuadFromFoliation.h"
 
+#include "CotanOperators.h"
+#include "HomologyBasis.h"
 #include "MeshValidation.h"
 #include "QuadMeshing.h"
 #include "SurfaceDistance.h"
@@ -19,6 +21,9 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <chrono>
@@ -50,6 +55,8 @@ void vtkQuadFromFoliation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "TargetQuadCount: " << this->TargetQuadCount << "\n";
   os << indent << "EvenLeaves: " << this->EvenLeaves << "\n";
+  os << indent << "Sweepable: " << this->Sweepable << "\n";
+  os << indent << "UseInputFoliation: " << this->UseInputFoliation << "\n";
   os << indent << "ComputeHausdorff: " << this->ComputeHausdorff << "\n";
   os << indent << "ClassPeriods:";
   for (int p : this->ClassPeriods)
@@ -82,6 +89,152 @@ vtkSmartPointer<vtkIntArray> IntArray(const char* name, vtkIdType tuples, int co
   return array;
 }
 
+// The foliation vtkStrebelDifferential puts on its output 0 (field data FoliationH, FoliationStarH, Zeros,
+// Periods, CycleBasis).
+struct InputFoliation
+{
+  Eigen::VectorXd H, StarH;
+  std::vector<cm::Zero> Zeros;
+  std::vector<int> Periods; // empty when the input has none
+  std::string CycleBasis;
+};
+
+// True when `input` carries FoliationH and FoliationStarH that fit `topology`: one value per edge (canonical order:
+// lexicographic (lower, higher) point ids, oriented low → high, as cm::MeshTopology numbers them) and closed on
+// every face. False otherwise, with `why` set when the arrays are there but do not fit this mesh.
+bool ReadInputFoliation(vtkPolyData* input, const cm::MeshTopology& topology, int genus, InputFoliation& foliation,
+  std::string& why)
+{
+  vtkFieldData* fd = input->GetFieldData();
+  vtkDataArray* h = fd ? fd->GetArray("FoliationH") : nullptr;
+  vtkDataArray* star = fd ? fd->GetArray("FoliationStarH") : nullptr;
+  if (!h && !star)
+  {
+    return false;
+  }
+  if (!h || !star)
+  {
+    why = std::string("the input has ") + (h ? "FoliationH but no FoliationStarH" : "FoliationStarH but no FoliationH");
+    return false;
+  }
+  const int numEdges = topology.NumberOfEdges();
+  if (h->GetNumberOfComponents() != 1 || star->GetNumberOfComponents() != 1 || h->GetNumberOfTuples() != numEdges ||
+    star->GetNumberOfTuples() != numEdges)
+  {
+    why = "FoliationH and FoliationStarH have " + std::to_string(h->GetNumberOfValues()) + " and " +
+      std::to_string(star->GetNumberOfValues()) + " values but the input has " + std::to_string(numEdges) +
+      " edges";
+    return false;
+  }
+  Eigen::MatrixXd forms(numEdges, 2);
+  for (int e = 0; e < numEdges; ++e)
+  {
+    forms(e, 0) = h->GetComponent(e, 0);
+    forms(e, 1) = star->GetComponent(e, 0);
+  }
+  const double scale = forms.cwiseAbs().maxCoeff();
+  if (!forms.allFinite() || !(scale > 0.0))
+  {
+    why = "FoliationH or FoliationStarH is zero or not finite";
+    return false;
+  }
+  // Same edge count but another connectivity (or order) would give forms that are not closed.
+  const double circulation = cm::MaxFaceCirculation(topology, forms).maxCoeff() / scale;
+  if (!(circulation <= 1e-8))
+  {
+    why = "FoliationH and FoliationStarH are not closed on the input's faces (relative circulation " +
+      std::to_string(circulation) + "): they belong to another connectivity or edge order";
+    return false;
+  }
+  foliation.H = forms.col(0);
+  foliation.StarH = forms.col(1);
+  const int numVertices = topology.NumberOfVertices();
+  foliation.Zeros.clear();
+  vtkDataArray* zeros = fd->GetArray("Zeros");
+  vtkDataArray* zeroOrder = input->GetPointData()->GetArray("ZeroOrder");
+  if (zeros && zeros->GetNumberOfComponents() >= 2)
+  {
+    for (vtkIdType i = 0; i < zeros->GetNumberOfTuples(); ++i)
+    {
+      foliation.Zeros.push_back(
+        { static_cast<int>(zeros->GetComponent(i, 0)), static_cast<int>(zeros->GetComponent(i, 1)) });
+    }
+  }
+  else if (zeroOrder && zeroOrder->GetNumberOfTuples() == numVertices)
+  {
+    for (int v = 0; v < numVertices; ++v)
+    {
+      const int order = static_cast<int>(zeroOrder->GetComponent(v, 0));
+      if (order != 0)
+      {
+        foliation.Zeros.push_back({ v, order });
+      }
+    }
+  }
+  else
+  {
+    foliation.Zeros = cm::ZerosOfForm(topology, foliation.H);
+  }
+  for (const cm::Zero& z : foliation.Zeros)
+  {
+    if (z.Vertex < 0 || z.Vertex >= numVertices)
+    {
+      why = "the input's Zeros name vertex " + std::to_string(z.Vertex) + ", but it has " +
+        std::to_string(numVertices) + " points";
+      return false;
+    }
+  }
+  foliation.Periods.clear();
+  vtkDataArray* periods = fd->GetArray("Periods");
+  if (periods && periods->GetNumberOfValues() == 2 * genus)
+  {
+    for (vtkIdType i = 0; i < periods->GetNumberOfValues(); ++i)
+    {
+      foliation.Periods.push_back(static_cast<int>(std::lround(periods->GetComponent(i, 0))));
+    }
+  }
+  auto* basis = vtkStringArray::SafeDownCast(fd->GetAbstractArray("CycleBasis"));
+  foliation.CycleBasis = basis && basis->GetNumberOfValues() > 0 ? basis->GetValue(0) : "unknown";
+  return true;
+}
+
+// Genus 1: the discrete harmonic 1-forms are exactly the span of h and *h (*h is a combination of the harmonic
+// basis of the forms h came from), so [du dv] P⁻¹, with P their periods on fresh tree-cotree generator loops, is the
+// harmonic basis dual to those loops: given to the grid map it corrects the rounded periods without any Laplacian
+// solve, as when the filter computes the forms itself. Returns false (and leaves `forms` alone) when it cannot.
+bool TorusHarmonicBasis(const cm::SurfaceMesh& mesh, const cm::MeshTopology& topology, const Eigen::VectorXd& du,
+  const Eigen::VectorXd& dv, cm::HolomorphicForms& forms)
+{
+  cm::HomologyGenerators generators = cm::TreeCotreeGenerators(topology, mesh.Points);
+  if (generators.Loops.size() != 2)
+  {
+    return false;
+  }
+  Eigen::MatrixXd uv(du.size(), 2);
+  uv.col(0) = du;
+  uv.col(1) = dv;
+  Eigen::Matrix2d periods;
+  for (int k = 0; k < 2; ++k)
+  {
+    cm::Chain chain;
+    std::string error;
+    if (!cm::ChainOfClosedWalk(topology, generators.Loops[k], chain, error))
+    {
+      return false;
+    }
+    periods.row(k) = cm::Periods(chain, uv).transpose();
+  }
+  const double size = periods.cwiseAbs().maxCoeff();
+  if (!(std::abs(periods.determinant()) > 1e-9 * size * size))
+  {
+    return false;
+  }
+  forms.Genus = 1;
+  forms.Generators = std::move(generators);
+  forms.Harmonic = uv * periods.inverse(); // ∮_{γ_j} column i = (P P⁻¹)_ji = δ_ji
+  return true;
+}
+
 } // namespace
 
 int vtkQuadFromFoliation::RequestData(
@@ -91,6 +244,7 @@ int vtkQuadFromFoliation::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* edgesOutput = vtkPolyData::GetData(outputVector, 1);
   this->InvalidInput = true;
+  this->UsedInputFoliation = false;
   this->Result.reset();
 
   cm::SurfaceMesh mesh;
@@ -107,12 +261,33 @@ int vtkQuadFromFoliation::RequestData(
                      "orientable Strebel differential (genus 0 is not supported yet)");
     return 0;
   }
-  if (!this->ClassPeriods.empty() && static_cast<int>(this->ClassPeriods.size()) != 2 * report.Summary.Genus())
+  const int g = report.Summary.Genus();
+  const cm::MeshTopology& topology = *report.Topology;
+  const auto formsStart = std::chrono::steady_clock::now();
+  InputFoliation foliation;
+  std::string why;
+  const bool fromInput = this->UseInputFoliation && ReadInputFoliation(input, topology, g, foliation, why);
+  if (!why.empty())
+  {
+    vtkWarningMacro(<< "vtkQuadFromFoliation: " << why << "; computing the foliation instead");
+  }
+  if (!fromInput && !this->ClassPeriods.empty() && static_cast<int>(this->ClassPeriods.size()) != 2 * g)
   {
     vtkErrorMacro(<< "vtkQuadFromFoliation: ClassPeriods has " << this->ClassPeriods.size()
-                  << " entries; a genus-" << report.Summary.Genus() << " surface needs "
-                  << 2 * report.Summary.Genus());
+                  << " entries; a genus-" << g << " surface needs " << 2 * g);
     return 0;
+  }
+  if (this->Sweepable && g != 1)
+  {
+    vtkErrorMacro(<< "vtkQuadFromFoliation: Sweepable needs a genus-1 surface (a solid torus to sweep), this one "
+                     "has genus "
+                  << g);
+    return 0;
+  }
+  if (fromInput && !this->ClassPeriods.empty())
+  {
+    vtkWarningMacro(<< "vtkQuadFromFoliation: ClassPeriods is ignored: the input carries the foliation of "
+                       "vtkStrebelDifferential (turn UseInputFoliation off to compute the class instead)");
   }
   this->InvalidInput = false;
   this->UpdateProgress(0.05);
@@ -121,13 +296,35 @@ int vtkQuadFromFoliation::RequestData(
   options.TargetEdgeLength = this->TargetEdgeLength;
   options.TargetQuadCount = this->TargetQuadCount;
   options.EvenLeaves = this->EvenLeaves;
+  options.Sweepable = this->Sweepable;
   options.ClassPeriods = this->ClassPeriods;
   auto result = std::make_unique<cm::QuadMeshingResult>();
-  if (!cm::QuadMeshFromSurface(mesh, *report.Topology, options, *result, error))
+  if (fromInput)
+  {
+    // The grid map straight from du = −*h, dv = h and the zeros: no holomorphic forms, no factorization for them.
+    const Eigen::VectorXd du = -foliation.StarH, dv = foliation.H;
+    result->H = std::move(foliation.H);
+    result->StarH = std::move(foliation.StarH);
+    result->ClassPeriods = foliation.Periods;
+    if (g == 1)
+    {
+      TorusHarmonicBasis(mesh, topology, du, dv, result->Forms);
+    }
+    result->FormsMs = MillisecondsSince(formsStart);
+    const bool ok = cm::QuadMeshFromForms(mesh, topology, du, dv, foliation.Zeros, options, *result, error);
+    result->Forms = cm::HolomorphicForms(); // only a borrowed harmonic basis, not computed forms: keep none
+    if (!ok)
+    {
+      vtkErrorMacro(<< "vtkQuadFromFoliation: " << error);
+      return 0;
+    }
+  }
+  else if (!cm::QuadMeshFromSurface(mesh, topology, options, *result, error))
   {
     vtkErrorMacro(<< "vtkQuadFromFoliation: " << error);
     return 0;
   }
+  this->UsedInputFoliation = fromInput;
   this->FormsMs = result->FormsMs;
   this->GridMapMs = result->GridMapMs;
   this->ExtractionMs = result->ExtractionMs;
@@ -281,7 +478,7 @@ int vtkQuadFromFoliation::RequestData(
   output->ShallowCopy(quadMesh);
   vtkFieldData* fd = output->GetFieldData();
   const cm::QuadMeshCheck& check = result->Check;
-  cm::SetFieldValue(fd, "Genus", report.Summary.Genus());
+  cm::SetFieldValue(fd, "Genus", g);
   cm::SetFieldValue(fd, "QuadCount", static_cast<int>(numQuads));
   std::vector<double> counts;
   for (const auto& [k, n] : singularCounts)
@@ -305,12 +502,26 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldValue(fd, "OversizedQuads", oversized);
   cm::SetFieldArray(fd, "GridScale", 2, { result->Map.ScaleU, result->Map.ScaleV });
   std::vector<double> classPeriods;
-  const int g = report.Summary.Genus();
-  for (int i = 0; i < 2 * g; ++i)
+  if (fromInput)
   {
-    classPeriods.push_back(result->ClassPeriods.empty() ? (i < g ? 0.0 : 1.0) : result->ClassPeriods[i]);
+    classPeriods.assign(result->ClassPeriods.begin(), result->ClassPeriods.end());
+  }
+  else
+  {
+    for (int i = 0; i < 2 * g; ++i)
+    {
+      classPeriods.push_back(result->ClassPeriods.empty() ? (i < g ? 0.0 : 1.0) : result->ClassPeriods[i]);
+    }
   }
   cm::SetFieldArray(fd, "ClassPeriods", 1, classPeriods);
+  cm::SetFieldString(fd, "CycleBasis", fromInput ? foliation.CycleBasis : std::string("tree-cotree"));
+  cm::SetFieldString(fd, "FoliationSource", fromInput ? "strebel" : "computed");
+  if (this->Sweepable)
+  {
+    cm::SetFieldValue(fd, "LeafEdges", static_cast<int>(result->Map.LeafEdges));
+    cm::SetFieldValue(fd, "Rows", static_cast<int>(result->Map.Rows));
+    cm::SetFieldValue(fd, "Twist", static_cast<int>(result->Map.Twist));
+  }
 
   // Output 1: the edges with their colour.
   vtkNew<vtkCellArray> lines;

@@ -1,0 +1,102 @@
+# --- cmesh quad: vtkStrebelDifferential (the class) → vtkQuadFromFoliation on its output --------------------------
+set(quad_dir "${CMAKE_CURRENT_BINARY_DIR}/quad")
+file(MAKE_DIRECTORY "${quad_dir}")
+cm_add_cli_test(cli.quad.make_torus EXIT 0
+  ARGS generate --genus 1 --resolution 30 -o "${quad_dir}/torus.vtp"
+  LABELS quad)
+set_tests_properties(cli.quad.make_torus PROPERTIES FIXTURES_SETUP quad_torus)
+
+# Genus 1: no singular vertex, every invariant; the class comes from the solid the torus bounds.
+cm_add_cli_test(cli.quad.torus_meridians EXIT 0 JSON
+  ARGS quad "${quad_dir}/torus.vtp" --class meridians --target-quads 500 --json -o "${quad_dir}/meridians.vtu"
+  JSON_EQUAL class.name=meridians class.cycle_basis=solid class.bounds_solid=true class.fallback=false
+    class.periods.0=0 class.periods.1=1 foliation_source=strebel singular_vertices=[] zeros=[]
+    gauss_bonnet_residual=0 closed_manifold=true colorable=true folded_quads=0 cylinder_count=1
+  STDERR_NOT "warning"
+  LABELS quad)
+cm_add_cli_test(cli.quad.torus_longitudes EXIT 0 JSON
+  ARGS quad "${quad_dir}/torus.vtp" --class longitudes --target-quads 500 --json
+  JSON_EQUAL class.name=longitudes class.cycle_basis=solid class.periods.0=1 class.periods.1=0
+    foliation_source=strebel singular_vertices=[] gauss_bonnet_residual=0 closed_manifold=true colorable=true
+    folded_quads=0
+  LABELS quad)
+# Without --class: meridians (what hex sweeping needs).
+cm_add_cli_test(cli.quad.torus_default_class EXIT 0 JSON
+  ARGS quad "${quad_dir}/torus.vtp" --target-quads 500 --json
+  JSON_EQUAL class.name=meridians class.cycle_basis=solid class.fallback=false foliation_source=strebel
+    singular_vertices=[] sweepable=false
+  STDOUT_NOT "leaf_edges"
+  LABELS quad)
+cm_add_cli_test(cli.quad.torus_text EXIT 0
+  ARGS quad "${quad_dir}/torus.vtp" --class longitudes --target-quads 300
+  STDOUT "torus\\.vtp: [0-9]+ quads, [0-9]+ vertices, 0 singular vertices\n"
+    "class longitudes \\(solid basis\\), periods 1 0, 1 cylinders\n" "closed manifold yes, colorable yes"
+  LABELS quad)
+# The tree-cotree class of cmesh oneform (the default before meridians) and explicit periods on it.
+cm_add_cli_test(cli.quad.torus_tree_cotree EXIT 0 JSON
+  ARGS quad "${quad_dir}/torus.vtp" --tree-cotree --target-quads 500 --json
+  JSON_EQUAL class.name=explicit class.cycle_basis=tree-cotree class.periods.0=0 class.periods.1=1
+    foliation_source=strebel singular_vertices=[] gauss_bonnet_residual=0
+  LABELS quad)
+cm_add_cli_test(cli.quad.torus_explicit EXIT 0 JSON
+  ARGS quad "${quad_dir}/torus.vtp" --class 1,1 --target-quads 500 --json
+  JSON_EQUAL class.name=explicit class.cycle_basis=solid class.periods.0=1 class.periods.1=1
+    singular_vertices=[] gauss_bonnet_residual=0 closed_manifold=true colorable=true folded_quads=0
+  LABELS quad)
+# Sweepable (the hex sweep's rounding): 4k edges per leaf loop, reported.
+cm_add_cli_test(cli.quad.torus_sweepable EXIT 0 JSON
+  ARGS quad "${quad_dir}/torus.vtp" --sweepable --target-quads 500 --json
+  JSON_EQUAL sweepable=true class.name=meridians singular_vertices=[] gauss_bonnet_residual=0
+  STDOUT "\"leaf_edges\": [1-9][0-9]*,\n" "\"rows\": [1-9][0-9]*,\n" "\"twist\": [0-9]+"
+  LABELS quad)
+cm_add_cli_test(cli.quad.tree_cotree_needs_periods EXIT 2
+  ARGS quad "${quad_dir}/torus.vtp" --tree-cotree --class meridians
+  STDERR "--tree-cotree takes explicit periods" STDOUT_NOT "."
+  LABELS quad)
+cm_add_cli_test(cli.quad.bad_class EXIT 2
+  ARGS quad "${quad_dir}/torus.vtp" --class 0,x
+  STDERR "--class must be meridians, longitudes or comma-separated integer periods" STDOUT_NOT "."
+  LABELS quad)
+cm_add_cli_test(cli.quad.wrong_period_count EXIT 2
+  ARGS quad "${quad_dir}/torus.vtp" --class 0,1,1
+  STDERR "needs 2 periods" STDOUT_NOT "."
+  LABELS quad)
+set_tests_properties(cli.quad.torus_meridians cli.quad.torus_longitudes cli.quad.torus_default_class
+  cli.quad.torus_text cli.quad.torus_tree_cotree cli.quad.torus_explicit cli.quad.torus_sweepable
+  cli.quad.tree_cotree_needs_periods cli.quad.bad_class cli.quad.wrong_period_count
+  PROPERTIES FIXTURES_REQUIRED quad_torus)
+
+# An immersed torus (does not bound a solid): the default class falls back to the tree-cotree periods, with a
+# warning on stderr and in the JSON; an explicit --class meridians is an input error.
+cm_add_cli_test(cli.quad.no_solid_falls_back EXIT 0 JSON
+  ARGS quad "${local}/lemniscate_tube.obj" --target-quads 300 --json
+  JSON_EQUAL class.name=explicit class.cycle_basis=tree-cotree class.fallback=true class.bounds_solid=false
+    foliation_source=strebel singular_vertices=[] gauss_bonnet_residual=0 closed_manifold=true colorable=true
+  STDOUT "\"strebel_warnings\": .\n *\"the surface does not bound a solid"
+  STDERR "warning: the surface does not bound a solid \\(the surface intersects itself"
+  LABELS quad)
+cm_add_cli_test(cli.quad.no_solid_meridians EXIT 2
+  ARGS quad "${local}/lemniscate_tube.obj" --class meridians
+  STDERR "the meridians class needs the solid the surface bounds" STDOUT_NOT "."
+  LABELS quad)
+cm_add_cli_test(cli.quad.genus_zero EXIT 2
+  ARGS quad "${local}/tetra.m"
+  STDERR "genus 0" STDOUT_NOT "."
+  LABELS quad)
+cm_add_cli_test(cli.quad.help EXIT 0
+  ARGS quad --help
+  STDOUT "^usage: cmesh quad IN \\[--size H \\| --target-quads N\\] \\[--class meridians\\|longitudes\\|P1,...,P2g\\]"
+  LABELS quad)
+
+# The shared genus-2 "eight": singular vertices exactly at the zeros (valence 8).
+cm_add_cli_test(cli.quad.shared.eight EXIT 0 JSON
+  REQUIRES "${shared}/g2_eight_gu.obj"
+  ARGS quad "${shared}/g2_eight_gu.obj" --target-quads 2000 --no-hausdorff --json
+  JSON_EQUAL class.name=meridians class.cycle_basis=solid foliation_source=strebel genus=2
+    valence_histogram.8=2 gauss_bonnet_residual=0 closed_manifold=true colorable=true folded_quads=0
+  LABELS quad)
+cm_add_cli_test(cli.quad.shared.eight_sweepable EXIT 2
+  REQUIRES "${shared}/g2_eight_gu.obj"
+  ARGS quad "${shared}/g2_eight_gu.obj" --sweepable
+  STDERR "Sweepable needs a genus-1 surface" STDOUT_NOT "."
+  LABELS quad)
