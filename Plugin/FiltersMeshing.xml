@@ -3,9 +3,11 @@
     <SourceProxy name="QuadFromFoliation" class="vtkQuadFromFoliation" label="Quad From Foliation">
       <Documentation short_help="Structured quad mesh read off the foliation of an orientable Strebel differential."
         long_help="Integer grid map of the natural coordinate of omega^2, then the integer iso-lines; singular vertices only at the zeros of omega.">
-        Output 0: the quad mesh (point data Valence, Singular; cell data CylinderId; field data singular counts,
-        Gauss-Bonnet residual, scaled Jacobian, folded quads, Hausdorff distance). Output 1: the quad edges with
-        their red/blue Color.
+        Input: preferably the output of vtkStrebelDifferential, whose foliation (FoliationH, FoliationStarH,
+        Zeros) is then used as is; any other closed surface gets the default tree-cotree class. Output 0: the quad
+        mesh (point data Valence, Singular; cell data CylinderId; field data singular counts, Gauss-Bonnet
+        residual, scaled Jacobian, folded quads, Hausdorff distance, FoliationSource). Output 1: the quad edges
+        with their red/blue Color.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -29,12 +31,58 @@
         <BooleanDomain name="bool"/>
         <Documentation>An even number of quad edges on every leaf loop (hex meshes need even meridians).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Sweepable" command="SetSweepable" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Genus 1: 4k quad edges on every leaf loop and a twist of a multiple of k once around, so that
+        the quads can be swept into a hex mesh (field data LeafEdges, Rows, Twist). Implies EvenLeaves.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseInputFoliation" command="SetUseInputFoliation" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Build the quads from the foliation the input carries (FoliationH, FoliationStarH and Zeros of
+        vtkStrebelDifferential) instead of computing holomorphic forms; off: always compute them (field data
+        FoliationSource says which).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ComputeHausdorff" command="SetComputeHausdorff" number_of_elements="1"
         default_values="1">
         <BooleanDomain name="bool"/>
       </IntVectorProperty>
       <OutputPort name="Quads" index="0"/>
       <OutputPort name="Edges" index="1"/>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="HexSweep" class="vtkHexSweep" label="Hex Sweep">
+      <Documentation short_help="Hex mesh of a solid torus: the O-grid meridian disk swept through the quad rows."
+        long_help="Input: a sweepable quad torus (Quad From Foliation with the Meridians class and Sweepable on).">
+        The input's quads run along meridians with 4k edges each and twist by a multiple of k once around. The
+        O-grid disk (k x k block, rings out to the boundary) is swept one hex layer per quad row; interior vertices
+        come from the discrete harmonic map of the grid and local untangling. Output: hexahedra whose boundary is
+        the input quad mesh exactly (cell data ScaledJacobian, Layer, DiskQuad; field data min/mean scaled
+        Jacobian, InvertedHexes, BoundaryMatchesInput, Volume).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <IntVectorProperty name="Rings" command="SetRings" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Rings of quads between the O-grid's inner block and the boundary; 0 chooses about k/2.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="UntangleTarget" command="SetUntangleTarget" number_of_elements="1"
+        default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Hexes whose smallest corner scaled Jacobian is below this get their interior vertices moved.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UntangleSweeps" command="SetUntangleSweeps" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="0"/>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>

@@ -4,7 +4,7 @@
 #include "HexExistence.h"
 #include "LinkingNumbers.h"
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -721,13 +721,44 @@ HexSweepStatus SweepHexMesh(
     }
     Eigen::SparseMatrix<double> laplacian(numInterior, numInterior);
     laplacian.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
+    // Conjugate gradients with an incomplete Cholesky preconditioner: a direct factorization of this periodic 3D
+    // grid Laplacian fills in badly (tens of seconds at 100k vertices), while CG needs a few hundred cheap steps.
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+      Eigen::IncompleteCholesky<double>>
+      solver;
+    solver.setTolerance(1e-10);
+    solver.setMaxIterations(10000);
+    solver.compute(laplacian);
     if (solver.info() != Eigen::Success)
     {
-      error = "the harmonic placement's Laplacian could not be factored";
+      error = "the harmonic placement's Laplacian could not be preconditioned";
       return HexSweepStatus::Failed;
     }
-    const Eigen::MatrixXd x = solver.solve(rhs);
+    // Start from each interior vertex's layer at the mean of its boundary loop (a cheap, good first guess).
+    Eigen::MatrixXd x(numInterior, 3);
+    for (int j = 0; j < s.Rows; ++j)
+    {
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (int p = 0; p < s.LeafEdges; ++p)
+      {
+        centre += quads.Points[s.Vertex(j, p)];
+      }
+      centre /= static_cast<double>(s.LeafEdges);
+      for (int i = 0; i < interiorPerLayer; ++i)
+      {
+        x.row(j * interiorPerLayer + i) = centre.transpose();
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      const Eigen::VectorXd column = solver.solveWithGuess(rhs.col(c), x.col(c));
+      if (solver.info() != Eigen::Success)
+      {
+        error = "the harmonic placement did not converge";
+        return HexSweepStatus::Failed;
+      }
+      x.col(c) = column;
+    }
     for (int i = 0; i < numInterior; ++i)
     {
       mesh.Points[numPoints + i] = x.row(i).transpose();
@@ -773,6 +804,148 @@ HexSweepStatus SweepHexMesh(
       corners[mesh.Hexes[h][c]].push_back({ h, c });
     }
   }
+  // Reference edge length per vertex, from the harmonic placement: steps and thresholds are measured against it,
+  // not against the moving neighbourhood (which would let a vertex run away).
+  std::vector<double> reference(mesh.Points.size(), 0.0);
+  for (size_t v = numPoints; v < mesh.Points.size(); ++v)
+  {
+    for (int w : neighbours[v])
+    {
+      reference[v] += (mesh.Points[w] - mesh.Points[v]).norm();
+    }
+    reference[v] /= static_cast<double>(std::max<size_t>(1, neighbours[v].size()));
+  }
+  // The smallest corner scaled Jacobian of the hexes at v.
+  auto localMinimum = [&](int v) {
+    double smallest = 1.0;
+    for (const auto& hc : corners[v])
+    {
+      smallest = std::min(smallest, HexMinCornerScaledJacobian(mesh, hc.first));
+    }
+    return smallest;
+  };
+
+  // Phase 1, untangling (Knupp): minimise Σ max(0, β − α_c)² over the corner determinants α_c at each interior
+  // vertex of an inverted hex, β = 0.05 × (the vertex's mean edge length)³, with the analytic gradient
+  // ∂α/∂(neighbour i) = e_j × e_k (cyclic) and ∂α/∂(corner) = −Σ of those, and a backtracking step.
+  auto untangleObjective = [&](int v, double beta, Eigen::Vector3d* gradient) {
+    double total = 0.0;
+    if (gradient)
+    {
+      gradient->setZero();
+    }
+    for (const auto& [h, c] : corners[v])
+    {
+      for (int cc = 0; cc < 8; ++cc)
+      {
+        const auto& hex = mesh.Hexes[h];
+        const int corner = hex[cc];
+        const int n[3] = { hex[CornerNeighbours[cc][0]], hex[CornerNeighbours[cc][1]], hex[CornerNeighbours[cc][2]] };
+        if (corner != v && n[0] != v && n[1] != v && n[2] != v)
+        {
+          continue;
+        }
+        const Eigen::Vector3d e[3] = { mesh.Points[n[0]] - mesh.Points[corner], mesh.Points[n[1]] - mesh.Points[corner],
+          mesh.Points[n[2]] - mesh.Points[corner] };
+        const double alpha = e[0].dot(e[1].cross(e[2]));
+        const double shortfall = beta - alpha;
+        if (shortfall <= 0.0)
+        {
+          continue;
+        }
+        total += shortfall * shortfall;
+        if (gradient)
+        {
+          Eigen::Vector3d dAlpha = Eigen::Vector3d::Zero();
+          for (int i = 0; i < 3; ++i)
+          {
+            const Eigen::Vector3d d = e[(i + 1) % 3].cross(e[(i + 2) % 3]);
+            if (n[i] == v)
+            {
+              dAlpha += d;
+            }
+            if (corner == v)
+            {
+              dAlpha -= d;
+            }
+          }
+          *gradient -= 2.0 * shortfall * dAlpha;
+        }
+      }
+    }
+    return total;
+  };
+  // Only the hexes around the vertices moved in the last sweep can change: recheck just those.
+  std::vector<int> candidates(mesh.Hexes.size());
+  std::iota(candidates.begin(), candidates.end(), 0);
+  for (int sweep = 0; sweep < 10 * options.UntangleSweeps && !candidates.empty(); ++sweep)
+  {
+    std::vector<int> active;
+    for (int h : candidates)
+    {
+      if (HexMinCornerScaledJacobian(mesh, h) <= 0.0)
+      {
+        for (int v : mesh.Hexes[h])
+        {
+          if (v >= numPoints)
+          {
+            active.push_back(v);
+            for (int w : neighbours[v])
+            {
+              if (w >= numPoints)
+              {
+                active.push_back(w);
+              }
+            }
+          }
+        }
+      }
+    }
+    std::sort(active.begin(), active.end());
+    active.erase(std::unique(active.begin(), active.end()), active.end());
+    candidates.clear();
+    for (int v : active)
+    {
+      for (const auto& hc : corners[v])
+      {
+        candidates.push_back(hc.first);
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    ++result.UntangleSweeps;
+    bool moved = false;
+    for (int v : active)
+    {
+      const double length = reference[v];
+      const double beta = 0.05 * length * length * length;
+      Eigen::Vector3d gradient;
+      const double before = untangleObjective(v, beta, &gradient);
+      const double norm = gradient.norm();
+      if (before <= 0.0 || !(norm > 0.0))
+      {
+        continue;
+      }
+      const Eigen::Vector3d origin = mesh.Points[v];
+      // Gauss–Newton-like first step (objective / |gradient|), capped at half an edge length.
+      double step = std::min(0.5 * length, 2.0 * before / norm);
+      for (int attempt = 0; attempt < 20; ++attempt, step *= 0.5)
+      {
+        mesh.Points[v] = origin - step * gradient / norm;
+        if (untangleObjective(v, beta, nullptr) < (1.0 - 1e-9) * before)
+        {
+          moved = true;
+          break;
+        }
+        mesh.Points[v] = origin;
+      }
+    }
+    if (!moved)
+    {
+      break;
+    }
+  }
+
   auto localObjective = [&](int v) {
     double total = 0.0;
     for (const auto& [h, c] : corners[v])
@@ -785,11 +958,14 @@ HexSweepStatus SweepHexMesh(
     }
     return total;
   };
+  // Phase 2, quality: the same descent on the scaled-Jacobian shortfall below the target (numerical gradient).
   std::vector<char> touched(mesh.Points.size(), 0);
-  for (int sweep = 0; sweep < options.UntangleSweeps; ++sweep)
+  candidates.resize(mesh.Hexes.size());
+  std::iota(candidates.begin(), candidates.end(), 0);
+  for (int sweep = 0; sweep < options.UntangleSweeps && !candidates.empty(); ++sweep)
   {
     std::vector<int> active;
-    for (int h = 0; h < static_cast<int>(mesh.Hexes.size()); ++h)
+    for (int h : candidates)
     {
       if (HexMinCornerScaledJacobian(mesh, h) < options.UntangleTarget)
       {
@@ -808,7 +984,17 @@ HexSweepStatus SweepHexMesh(
     {
       break;
     }
-    result.UntangleSweeps = sweep + 1;
+    candidates.clear();
+    for (int v : active)
+    {
+      for (const auto& hc : corners[v])
+      {
+        candidates.push_back(hc.first);
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    ++result.UntangleSweeps;
     bool moved = false;
     for (int v : active)
     {
@@ -819,12 +1005,8 @@ HexSweepStatus SweepHexMesh(
       }
       // Numerical gradient (the objective is cheap and local).
       const Eigen::Vector3d origin = mesh.Points[v];
-      double scale = 0.0;
-      for (int w : neighbours[v])
-      {
-        scale += (mesh.Points[w] - origin).norm();
-      }
-      scale /= static_cast<double>(neighbours[v].size());
+      const double scale = reference[v];
+      const double worstBefore = localMinimum(v);
       const double hstep = 1e-4 * scale;
       Eigen::Vector3d gradient;
       for (int a = 0; a < 3; ++a)
@@ -841,11 +1023,12 @@ HexSweepStatus SweepHexMesh(
       {
         continue;
       }
-      double step = 0.5 * scale;
+      double step = 0.25 * scale;
       for (int attempt = 0; attempt < 12; ++attempt, step *= 0.5)
       {
         mesh.Points[v] = origin - step * gradient / norm;
-        if (localObjective(v) < before)
+        // Accept only moves that lower the penalty without making the worst hex at v worse.
+        if (localObjective(v) < before && localMinimum(v) >= std::min(worstBefore, options.UntangleTarget))
         {
           moved = true;
           if (!touched[v])

@@ -259,6 +259,8 @@ if (CM_PYTHON_DIR)
   set_tests_properties(cli.render.oneform_genus2 PROPERTIES LABELS "cli;rendering" SKIP_RETURN_CODE 77)
 endif ()
 include("${CMAKE_CURRENT_SOURCE_DIR}/QuadAnalysis.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/QuadCommand.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/HexCommand.cmake")
 
 # --- cmesh pipeline: the main job on its embedded default input ------------------------------------------------
 cm_add_cli_test(cli.pipeline.default EXIT 0 JSON

@@ -58,4 +58,14 @@ analysis = QuadMeshAnalysis(Input=quads)
 analysis.UpdatePipeline()
 a = servermanager.Fetch(analysis)
 assert a.GetFieldData().GetArray("GaussBonnetResidual").GetValue(0) == 0
+# Strebel (meridians) -> sweepable quads -> hex sweep: the boundary of the hexes is the quad mesh.
+sweepable = QuadFromFoliation(Input=strebel, TargetQuadCount=600, Sweepable=1, ComputeHausdorff=0)
+hexes = HexSweep(Input=sweepable)
+hexes.UpdatePipeline()
+h = servermanager.Fetch(hexes)
+hfd = h.GetFieldData()
+assert h.GetNumberOfCells() > 0 and h.GetCellType(0) == 12, h.GetNumberOfCells()  # VTK_HEXAHEDRON
+assert hfd.GetArray("BoundaryMatchesInput").GetValue(0) == 1
+assert hfd.GetArray("InvertedHexes").GetValue(0) == 0
+assert hfd.GetArray("MinScaledJacobian").GetValue(0) > 0.5, hfd.GetArray("MinScaledJacobian").GetValue(0)
 print("ok")

@@ -13,3 +13,18 @@ cm_add_gtest(cmHexSweepTests
   SOURCES TestHexSweep.cxx
   LIBRARIES ConformalMeshingSweepMath ConformalMeshingMeshingMath ConformalMeshingStrebelMath
   LABELS meshing)
+
+cm_add_gtest(cmHexSweepFilterTests
+  SOURCES TestHexSweepFilter.cxx
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::FiltersTopology ConformalMeshing::IO
+    ConformalMeshing::Common ConformalMeshing::Sources ConformalMeshingSweepMath ConformalMeshingMeshingMath
+    ConformalMeshingStrebelMath VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeometry VTK::IOGeometry
+  LABELS meshing)
+
+# vtkStrebelDifferential → vtkQuadFromFoliation: quads from the Strebel output's FoliationH / FoliationStarH.
+cm_add_gtest(cmStrebelToQuadsTests
+  SOURCES TestStrebelToQuads.cxx
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::FiltersConformal ConformalMeshing::Sources
+    ConformalMeshing::Common ConformalMeshingMeshingMath ConformalMeshingStrebelMath VTK::CommonCore
+    VTK::CommonDataModel
+  LABELS meshing)

@@ -1,0 +1,194 @@
+// cmesh hex: hex mesh of the solid torus a genus-1 surface bounds — one-form → Strebel differential (Meridians)
+// → sweepable quads → sweep of the O-grid meridian disk (DESIGN.md §4.7).
+#include "CommandLine.h"
+#include "SurfaceInput.h"
+
+#include "HexSweep.h"
+#include "QuadMeshing.h"
+#include "StrebelDifferential.h"
+#include "cmMeshIO.h"
+#include "vtkHexSweep.h"
+#include "vtkQuadFromFoliation.h"
+#include "vtkStrebelDifferential.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <chrono>
+#include <iostream>
+
+namespace
+{
+
+const char* const Usage = R"(usage: cmesh hex IN [--size H | --target-quads N] [-o OUT.vtu] [--quads-out Q.vtp] [--json]
+
+Hex mesh of the solid torus bounded by a closed oriented genus-1 triangle surface: the Strebel differential
+whose leaves are meridians, a sweepable quad mesh of its foliation (4k edges per meridian, a twist of a multiple
+of k), and the O-grid meridian disk swept through the quad rows, interior vertices placed by a discrete harmonic
+map and untangled. The hex mesh's boundary is the quad mesh, vertex for vertex.
+
+  --size H           target quad edge length (input units)
+  --target-quads N   target number of boundary quads (default 2000)
+  --rings R          rings of the O-grid between its inner block and the boundary (default about k/2)
+  -o OUT             write the hex mesh (.vtu, .vtk, .msh, .exo)
+  --quads-out Q      write the boundary quad mesh (.vtp, .vtu, ...)
+  --json             print the report as JSON
+Exit 2 on bad input: not genus 1, a surface that bounds no solid, or quads that cannot be swept.
+)";
+
+double Field(vtkDataObject* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array ? array->GetComponent(0, 0) : 0.0;
+}
+
+int RunHex(const cmesh::Arguments& args)
+{
+  const auto start = std::chrono::steady_clock::now();
+  if (args.Positional.size() != 1)
+  {
+    throw cmesh::BadInput("expected one input surface (see cmesh hex --help)");
+  }
+  const std::string& name = args.Positional[0];
+  cmesh::SurfaceInput input = cmesh::ReadValidSurface(name);
+  if (input.Report.Topology && input.Report.Topology->Genus() != 1)
+  {
+    throw cmesh::BadInput("'" + name + "': the surface has genus " + std::to_string(input.Report.Topology->Genus()) +
+      "; cmesh hex sweeps solid tori (genus 1) only");
+  }
+
+  // Strebel differential with meridian leaves.
+  auto stepStart = std::chrono::steady_clock::now();
+  vtkNew<vtkStrebelDifferential> strebel;
+  cmesh::ErrorCapture strebelErrors(strebel);
+  strebel->SetInputData(input.Surface);
+  strebel->SetCohomologyClassToMeridians();
+  strebel->SetLeavesPerUnit(0);
+  strebel->Update();
+  if (!strebel->GetResult())
+  {
+    cmesh::ThrowFilterFailure(name, strebelErrors, strebel->GetInvalidInput());
+  }
+  const double strebelMs = cmesh::MillisecondsSince(stepStart);
+
+  // Sweepable quads of its foliation.
+  stepStart = std::chrono::steady_clock::now();
+  vtkNew<vtkQuadFromFoliation> quadFilter;
+  cmesh::ErrorCapture quadErrors(quadFilter);
+  quadFilter->SetInputConnection(strebel->GetOutputPort(0));
+  if (args.Has("--size"))
+  {
+    const double size = args.GetDouble("--size", 0.0);
+    if (!(size > 0.0))
+    {
+      throw cmesh::BadInput("--size must be positive");
+    }
+    quadFilter->SetTargetEdgeLength(size);
+  }
+  else
+  {
+    const int n = args.GetInt("--target-quads", 2000);
+    if (n < 1)
+    {
+      throw cmesh::BadInput("--target-quads must be at least 1");
+    }
+    quadFilter->SetTargetQuadCount(n);
+  }
+  quadFilter->SetSweepable(true);
+  quadFilter->SetComputeHausdorff(false);
+  quadFilter->Update();
+  if (!quadFilter->GetResult())
+  {
+    cmesh::ThrowFilterFailure(name, quadErrors, quadFilter->GetInvalidInput());
+  }
+  vtkPolyData* quads = quadFilter->GetOutput(0);
+  const double quadsMs = cmesh::MillisecondsSince(stepStart);
+
+  // The sweep.
+  stepStart = std::chrono::steady_clock::now();
+  vtkNew<vtkHexSweep> sweep;
+  cmesh::ErrorCapture sweepErrors(sweep);
+  sweep->SetInputConnection(quadFilter->GetOutputPort(0));
+  if (args.Has("--rings"))
+  {
+    const int rings = args.GetInt("--rings", 0);
+    if (rings < 1)
+    {
+      throw cmesh::BadInput("--rings must be at least 1");
+    }
+    sweep->SetRings(rings);
+  }
+  sweep->Update();
+  const cm::HexSweepResult* result = sweep->GetResult();
+  if (!result)
+  {
+    cmesh::ThrowFilterFailure(name, sweepErrors, sweep->GetInvalidInput());
+  }
+  vtkUnstructuredGrid* hexes = sweep->GetOutput();
+  const double sweepMs = cmesh::MillisecondsSince(stepStart);
+
+  for (const auto& [option, data] : { std::pair<const char*, vtkDataObject*>{ "-o", hexes },
+         std::pair<const char*, vtkDataObject*>{ "--quads-out", quads } })
+  {
+    if (args.Has(option))
+    {
+      std::string error;
+      if (!cm::WriteMeshFile(data, args.Get(option), error))
+      {
+        throw cmesh::BadInput(error);
+      }
+    }
+  }
+
+  const double surfaceVolume = cm::EnclosedVolume(input.Mesh);
+  const double totalMs = cmesh::MillisecondsSince(start);
+  if (args.Has("--json"))
+  {
+    cmesh::Json json = input.SummaryJson();
+    json["hexes"] = hexes->GetNumberOfCells();
+    json["vertices"] = hexes->GetNumberOfPoints();
+    json["boundary_quads"] = quads->GetNumberOfCells();
+    json["boundary_matches_input"] = result->BoundaryMatchesInput;
+    json["inverted"] = static_cast<int>(Field(hexes, "InvertedHexes"));
+    json["min_scaled_jacobian"] = Field(hexes, "MinScaledJacobian");
+    json["mean_scaled_jacobian"] = Field(hexes, "MeanScaledJacobian");
+    json["tets"] = 0; // the placement is the structured harmonic map; no helper tet mesh is built
+    json["meridian_edges"] = result->Structure.LeafEdges;
+    json["rows"] = result->Structure.Rows;
+    json["twist"] = result->Structure.Twist;
+    json["block_size"] = result->BlockSize;
+    json["rings"] = result->Rings;
+    json["inverted_before_untangling"] = result->InvertedBeforeUntangling;
+    json["untangled_vertices"] = result->UntangledVertices;
+    json["volume"] = result->Volume;
+    json["surface_volume"] = surfaceVolume;
+    json["volume_relative_error"] = surfaceVolume != 0.0 ? (result->Volume - surfaceVolume) / surfaceVolume : 0.0;
+    json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
+      { "strebel", strebelMs }, { "quads", quadsMs }, { "sweep", sweepMs },
+      { "sweep_structure", result->StructureMs }, { "sweep_placement", result->PlacementMs },
+      { "sweep_untangle", result->UntangleMs }, { "total", totalMs } };
+    cmesh::PrintJson(json);
+  }
+  else
+  {
+    std::cout << name << ": " << hexes->GetNumberOfCells() << " hexes, " << hexes->GetNumberOfPoints()
+              << " vertices, boundary " << quads->GetNumberOfCells() << " quads ("
+              << (result->BoundaryMatchesInput ? "matches" : "DOES NOT match") << " the quad mesh)\n";
+    std::cout << "meridians of " << result->Structure.LeafEdges << " edges, " << result->Structure.Rows
+              << " rows, twist " << result->Structure.Twist << "; O-grid block " << result->BlockSize << " x "
+              << result->BlockSize << ", " << result->Rings << " rings\n";
+    std::cout << "scaled Jacobian min " << Field(hexes, "MinScaledJacobian") << " mean "
+              << Field(hexes, "MeanScaledJacobian") << ", inverted " << Field(hexes, "InvertedHexes")
+              << "; volume " << result->Volume << " (surface encloses " << surfaceVolume << ")\n";
+    std::cout << "time " << totalMs << " ms\n";
+  }
+  return cmesh::ExitOk;
+}
+
+const cmesh::CommandRegistrar registrar({ "hex", "hex mesh of a solid torus by sweeping", Usage,
+  { "-o", "--size", "--target-quads", "--rings", "--quads-out" }, { "--json" }, RunHex });
+
+} // namespace

@@ -1,0 +1,60 @@
+# --- cmesh hex: Strebel (Meridians) → sweepable quads → vtkHexSweep -----------------------------------------------
+set(hex_dir "${CMAKE_CURRENT_BINARY_DIR}/hex")
+file(MAKE_DIRECTORY "${hex_dir}")
+cm_add_cli_test(cli.hex.make_torus EXIT 0
+  ARGS generate --genus 1 --resolution 30 -o "${hex_dir}/torus.vtp"
+  LABELS hex)
+set_tests_properties(cli.hex.make_torus PROPERTIES FIXTURES_SETUP hex_torus)
+cm_add_cli_test(cli.hex.make_genus2 EXIT 0
+  ARGS generate --genus 2 --resolution 30 -o "${hex_dir}/genus2.vtp"
+  LABELS hex)
+set_tests_properties(cli.hex.make_genus2 PROPERTIES FIXTURES_SETUP hex_genus2)
+
+# The whole chain on a generated torus: the boundary is the quad mesh, no inverted hex.
+cm_add_cli_test(cli.hex.torus EXIT 0 JSON
+  ARGS hex "${hex_dir}/torus.vtp" --target-quads 1500 --json -o "${hex_dir}/torus_hex.vtu"
+    --quads-out "${hex_dir}/torus_quads.vtp"
+  JSON_EQUAL boundary_matches_input=true inverted=0
+  STDOUT "\"hexes\": [1-9]" "\"min_scaled_jacobian\": 0\\.[5-9]" "\"meridian_edges\": [0-9]+"
+  LABELS hex)
+set_tests_properties(cli.hex.torus PROPERTIES FIXTURES_REQUIRED hex_torus FIXTURES_SETUP hex_torus_mesh)
+# The written hex mesh reads back and converts to Gmsh.
+cm_add_cli_test(cli.hex.torus_to_msh EXIT 0
+  ARGS convert "${hex_dir}/torus_hex.vtu" "${hex_dir}/torus_hex.msh"
+  STDOUT "torus_hex\\.msh: [0-9]+ points, [0-9]+ cells"
+  LABELS hex)
+set_tests_properties(cli.hex.torus_to_msh PROPERTIES FIXTURES_REQUIRED hex_torus_mesh)
+cm_add_cli_test(cli.hex.torus_text EXIT 0
+  ARGS hex "${hex_dir}/torus.vtp" --target-quads 800
+  STDOUT "hexes" "matches the quad mesh" "inverted 0"
+  LABELS hex)
+set_tests_properties(cli.hex.torus_text PROPERTIES FIXTURES_REQUIRED hex_torus)
+
+# Bad input: genus 2, a surface file that is not closed, no input.
+cm_add_cli_test(cli.hex.genus2 EXIT 2
+  ARGS hex "${hex_dir}/genus2.vtp"
+  STDERR "genus 2" "solid tori \\(genus 1\\)"
+  LABELS hex)
+set_tests_properties(cli.hex.genus2 PROPERTIES FIXTURES_REQUIRED hex_genus2)
+cm_add_cli_test(cli.hex.open_surface EXIT 2
+  ARGS hex "${CMAKE_CURRENT_SOURCE_DIR}/Data/open_square.obj"
+  STDERR "open_square.obj"
+  LABELS hex)
+cm_add_cli_test(cli.hex.no_input EXIT 2
+  ARGS hex
+  STDERR "expected one input surface"
+  LABELS hex)
+
+# The shared genus-1 meshes.
+cm_add_cli_test(cli.hex.torus_gu EXIT 0 JSON
+  ARGS hex "${CM_SHARED_DATA_DIR}/g1_torus_gu.obj" --target-quads 4000 --json
+  JSON_EQUAL boundary_matches_input=true inverted=0
+  STDOUT "\"mean_scaled_jacobian\": 0\\.[7-9]"
+  REQUIRES "${CM_SHARED_DATA_DIR}/g1_torus_gu.obj"
+  LABELS hex)
+cm_add_cli_test(cli.hex.kitten EXIT 0 JSON
+  ARGS hex "${CM_SHARED_DATA_DIR}/g1_kitten.obj" --target-quads 5000 --json
+  JSON_EQUAL boundary_matches_input=true inverted=0
+  STDOUT "\"mean_scaled_jacobian\": 0\\.[7-9]"
+  REQUIRES "${CM_SHARED_DATA_DIR}/g1_kitten.obj"
+  LABELS hex)
