@@ -15,6 +15,7 @@
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <chrono>
@@ -23,12 +24,13 @@
 namespace
 {
 
-const char* const Usage = R"(usage: cmesh hex IN [--size H | --target-quads N] [-o OUT.vtu] [--quads-out Q.vtp] [--json]
+const char* const Usage = R"(usage: cmesh hex IN [--size H | --target-quads N] [--rings R] [-o OUT.vtu] [--quads-out Q.vtp] [--json]
 
 Hex mesh of the solid torus bounded by a closed oriented genus-1 triangle surface: the Strebel differential
 whose leaves are meridians, a sweepable quad mesh of its foliation (4k edges per meridian, a twist of a multiple
 of k), and the O-grid meridian disk swept through the quad rows, interior vertices placed by a discrete harmonic
-map and untangled. The hex mesh's boundary is the quad mesh, vertex for vertex.
+map and untangled. The hex mesh's boundary is the quad mesh, vertex for vertex. A closed quad surface as input
+(e.g. written by --quads-out or cmesh quad --sweepable) is swept as it is.
 
   --size H           target quad edge length (input units)
   --target-quads N   target number of boundary quads (default 2000)
@@ -53,65 +55,88 @@ int RunHex(const cmesh::Arguments& args)
     throw cmesh::BadInput("expected one input surface (see cmesh hex --help)");
   }
   const std::string& name = args.Positional[0];
-  cmesh::SurfaceInput input = cmesh::ReadValidSurface(name);
+  // Triangles (the whole chain) or quads (swept as they are), validated as such.
+  cmesh::SurfaceInput input = cmesh::ReadSurface(name);
+  const cm::FaceList& faces = input.Mesh.Faces;
+  bool quadInput = faces.Size() > 0;
+  for (int f = 0; f < faces.Size() && quadInput; ++f)
+  {
+    quadInput = faces.Degree(f) == 4;
+  }
+  cm::ValidationOptions validation;
+  validation.Faces = quadInput ? cm::RequiredFaces::Quads : cm::RequiredFaces::Triangles;
+  input.Report = cm::ValidateSurface(input.Mesh, validation);
+  if (input.Report.HasErrors())
+  {
+    throw cmesh::BadInput("'" + name + "' is not a valid input: " + input.Report.ErrorMessage());
+  }
   if (input.Report.Topology && input.Report.Topology->Genus() != 1)
   {
     throw cmesh::BadInput("'" + name + "': the surface has genus " + std::to_string(input.Report.Topology->Genus()) +
       "; cmesh hex sweeps solid tori (genus 1) only");
   }
 
-  // Strebel differential with meridian leaves.
-  auto stepStart = std::chrono::steady_clock::now();
+  // A triangle surface goes through the Strebel differential with meridian leaves and its sweepable quads; a quad
+  // surface is swept as it is.
+  double strebelMs = 0.0, quadsMs = 0.0;
   vtkNew<vtkStrebelDifferential> strebel;
-  cmesh::ErrorCapture strebelErrors(strebel);
-  strebel->SetInputData(input.Surface);
-  strebel->SetCohomologyClassToMeridians();
-  strebel->SetLeavesPerUnit(0);
-  strebel->Update();
-  if (!strebel->GetResult())
-  {
-    cmesh::ThrowFilterFailure(name, strebelErrors, strebel->GetInvalidInput());
-  }
-  const double strebelMs = cmesh::MillisecondsSince(stepStart);
-
-  // Sweepable quads of its foliation.
-  stepStart = std::chrono::steady_clock::now();
   vtkNew<vtkQuadFromFoliation> quadFilter;
-  cmesh::ErrorCapture quadErrors(quadFilter);
-  quadFilter->SetInputConnection(strebel->GetOutputPort(0));
-  if (args.Has("--size"))
+  vtkSmartPointer<vtkPolyData> quads = input.Surface;
+  if (!quadInput)
   {
-    const double size = args.GetDouble("--size", 0.0);
-    if (!(size > 0.0))
+    auto stepStart = std::chrono::steady_clock::now();
+    cmesh::ErrorCapture strebelErrors(strebel);
+    strebel->SetInputData(input.Surface);
+    strebel->SetCohomologyClassToMeridians();
+    strebel->SetLeavesPerUnit(0);
+    strebel->Update();
+    if (!strebel->GetResult())
     {
-      throw cmesh::BadInput("--size must be positive");
+      cmesh::ThrowFilterFailure(name, strebelErrors, strebel->GetInvalidInput());
     }
-    quadFilter->SetTargetEdgeLength(size);
-  }
-  else
-  {
-    const int n = args.GetInt("--target-quads", 2000);
-    if (n < 1)
+    strebelMs = cmesh::MillisecondsSince(stepStart);
+
+    stepStart = std::chrono::steady_clock::now();
+    cmesh::ErrorCapture quadErrors(quadFilter);
+    quadFilter->SetInputConnection(strebel->GetOutputPort(0));
+    if (args.Has("--size"))
     {
-      throw cmesh::BadInput("--target-quads must be at least 1");
+      const double size = args.GetDouble("--size", 0.0);
+      if (!(size > 0.0))
+      {
+        throw cmesh::BadInput("--size must be positive");
+      }
+      quadFilter->SetTargetEdgeLength(size);
     }
-    quadFilter->SetTargetQuadCount(n);
+    else
+    {
+      const int n = args.GetInt("--target-quads", 2000);
+      if (n < 1)
+      {
+        throw cmesh::BadInput("--target-quads must be at least 1");
+      }
+      quadFilter->SetTargetQuadCount(n);
+    }
+    quadFilter->SetSweepable(true);
+    quadFilter->SetComputeHausdorff(false);
+    quadFilter->Update();
+    if (!quadFilter->GetResult())
+    {
+      cmesh::ThrowFilterFailure(name, quadErrors, quadFilter->GetInvalidInput());
+    }
+    quads = quadFilter->GetOutput(0);
+    quadsMs = cmesh::MillisecondsSince(stepStart);
   }
-  quadFilter->SetSweepable(true);
-  quadFilter->SetComputeHausdorff(false);
-  quadFilter->Update();
-  if (!quadFilter->GetResult())
+  else if (args.Has("--size") || args.Has("--target-quads"))
   {
-    cmesh::ThrowFilterFailure(name, quadErrors, quadFilter->GetInvalidInput());
+    throw cmesh::BadInput("'" + name + "' is already a quad mesh: --size and --target-quads do not apply");
   }
-  vtkPolyData* quads = quadFilter->GetOutput(0);
-  const double quadsMs = cmesh::MillisecondsSince(stepStart);
 
   // The sweep.
-  stepStart = std::chrono::steady_clock::now();
+  const auto stepStart = std::chrono::steady_clock::now();
   vtkNew<vtkHexSweep> sweep;
   cmesh::ErrorCapture sweepErrors(sweep);
-  sweep->SetInputConnection(quadFilter->GetOutputPort(0));
+  sweep->SetInputData(quads);
   if (args.Has("--rings"))
   {
     const int rings = args.GetInt("--rings", 0);
@@ -148,6 +173,7 @@ int RunHex(const cmesh::Arguments& args)
   if (args.Has("--json"))
   {
     cmesh::Json json = input.SummaryJson();
+    json["input_kind"] = quadInput ? "quads" : "triangles";
     json["hexes"] = hexes->GetNumberOfCells();
     json["vertices"] = hexes->GetNumberOfPoints();
     json["boundary_quads"] = quads->GetNumberOfCells();

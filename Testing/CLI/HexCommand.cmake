@@ -58,3 +58,23 @@ cm_add_cli_test(cli.hex.kitten EXIT 0 JSON
   STDOUT "\"mean_scaled_jacobian\": 0\\.[7-9]"
   REQUIRES "${CM_SHARED_DATA_DIR}/g1_kitten.obj"
   LABELS hex)
+
+# Quad input is swept as it is: the sweepable quads written above give the same hex count; odd meridians are
+# rejected with the hex-existence verdict; a self-intersecting torus has no meridians.
+cm_add_cli_test(cli.hex.quads_input EXIT 0 JSON
+  ARGS hex "${hex_dir}/torus_quads.vtp" --json
+  JSON_EQUAL input_kind=quads boundary_matches_input=true inverted=0
+  LABELS hex)
+set_tests_properties(cli.hex.quads_input PROPERTIES FIXTURES_REQUIRED hex_torus_mesh)
+cm_add_cli_test(cli.hex.odd_meridians EXIT 2
+  ARGS hex "${CMAKE_CURRENT_SOURCE_DIR}/Data/odd_meridian_torus.obj"
+  STDERR "7 edges, not a multiple of 4" "sweepable option" "no hex mesh has this boundary" "odd cycle of 7 edges"
+  LABELS hex)
+cm_add_cli_test(cli.hex.quads_with_size EXIT 2
+  ARGS hex "${CMAKE_CURRENT_SOURCE_DIR}/Data/odd_meridian_torus.obj" --target-quads 100
+  STDERR "already a quad mesh"
+  LABELS hex)
+cm_add_cli_test(cli.hex.no_solid EXIT 2
+  ARGS hex "${CMAKE_CURRENT_SOURCE_DIR}/Data/lemniscate_tube.obj"
+  STDERR "lemniscate_tube.obj"
+  LABELS hex)
