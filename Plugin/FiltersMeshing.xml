@@ -58,7 +58,8 @@
         long_help="Input: a sweepable quad torus (Quad From Foliation with the Meridians class and Sweepable on).">
         The input's quads run along meridians with 4k edges each and twist by a multiple of k once around. The
         O-grid disk (k x k block, rings out to the boundary) is swept one hex layer per quad row; interior vertices
-        come from the discrete harmonic map of the grid and local untangling. Output: hexahedra whose boundary is
+        come from the volumetric harmonic map of a TetGen tetrahedralization (or the grid's own harmonic map), then
+        untangling and guarded smoothing. Output: hexahedra whose boundary is
         the input quad mesh exactly (cell data ScaledJacobian, Layer, DiskQuad; field data min/mean scaled
         Jacobian, InvertedHexes, BoundaryMatchesInput, Volume).
       </Documentation>
@@ -71,6 +72,22 @@
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
       </InputProperty>
+      <IntVectorProperty name="Placement" command="SetPlacement" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Volumetric harmonic (TetGen)"/>
+          <Entry value="1" text="Grid harmonic"/>
+        </EnumerationDomain>
+        <Documentation>Volumetric: TetGen tetrahedralization of the solid and the harmonic map onto the solid
+        cylinder, grid points mapped back (DESIGN.md 4.7). Grid: the structured grid's own harmonic map.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="TetGenSwitches" command="SetTetGenSwitches" number_of_elements="1"
+        default_values="pYq1.5Q">
+        <Documentation>TetGen switches of the volumetric placement; must contain p and Y.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1"
+        default_values="10">
+        <IntRangeDomain name="range" min="0"/>
+      </IntVectorProperty>
       <IntVectorProperty name="Rings" command="SetRings" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Rings of quads between the O-grid's inner block and the boundary; 0 chooses about k/2.</Documentation>

@@ -28,13 +28,16 @@ const char* const Usage = R"(usage: cmesh hex IN [--size H | --target-quads N] [
 
 Hex mesh of the solid torus bounded by a closed oriented genus-1 triangle surface: the Strebel differential
 whose leaves are meridians, a sweepable quad mesh of its foliation (4k edges per meridian, a twist of a multiple
-of k), and the O-grid meridian disk swept through the quad rows, interior vertices placed by a discrete harmonic
-map and untangled. The hex mesh's boundary is the quad mesh, vertex for vertex. A closed quad surface as input
+of k), and the O-grid meridian disk swept through the quad rows, interior vertices placed by the volumetric
+harmonic map of a TetGen tetrahedralization, then untangled and smoothed. The hex mesh's boundary is the quad mesh, vertex for vertex. A closed quad surface as input
 (e.g. written by --quads-out or cmesh quad --sweepable) is swept as it is.
 
   --size H           target quad edge length (input units)
   --target-quads N   target number of boundary quads (default 2000)
   --rings R          rings of the O-grid between its inner block and the boundary (default about k/2)
+  --placement P      volumetric (default: TetGen tetrahedralization and the volumetric harmonic map onto the
+                     solid cylinder, DESIGN.md 4.7) or grid (harmonic map of the structured grid, no tetrahedra)
+  --tetgen SW        TetGen switches of the volumetric placement (default pYq1.5Q; must keep p and Y)
   -o OUT             write the hex mesh (.vtu, .vtk, .msh, .exo)
   --quads-out Q      write the boundary quad mesh (.vtp, .vtu, ...)
   --json             print the report as JSON
@@ -137,6 +140,19 @@ int RunHex(const cmesh::Arguments& args)
   vtkNew<vtkHexSweep> sweep;
   cmesh::ErrorCapture sweepErrors(sweep);
   sweep->SetInputData(quads);
+  const std::string placement = args.Get("--placement", "volumetric");
+  if (placement == "grid")
+  {
+    sweep->SetPlacementToGridHarmonic();
+  }
+  else if (placement != "volumetric")
+  {
+    throw cmesh::BadInput("--placement must be volumetric or grid, got '" + placement + "'");
+  }
+  if (args.Has("--tetgen"))
+  {
+    sweep->SetTetGenSwitches(args.Get("--tetgen").c_str());
+  }
   if (args.Has("--rings"))
   {
     const int rings = args.GetInt("--rings", 0);
@@ -181,7 +197,9 @@ int RunHex(const cmesh::Arguments& args)
     json["inverted"] = static_cast<int>(Field(hexes, "InvertedHexes"));
     json["min_scaled_jacobian"] = Field(hexes, "MinScaledJacobian");
     json["mean_scaled_jacobian"] = Field(hexes, "MeanScaledJacobian");
-    json["tets"] = 0; // the placement is the structured harmonic map; no helper tet mesh is built
+    json["tets"] = result->Tetrahedra;
+    json["tet_points"] = result->TetPoints;
+    json["not_located"] = result->NotLocated;
     json["meridian_edges"] = result->Structure.LeafEdges;
     json["rows"] = result->Structure.Rows;
     json["twist"] = result->Structure.Twist;
@@ -195,7 +213,8 @@ int RunHex(const cmesh::Arguments& args)
     json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
       { "strebel", strebelMs }, { "quads", quadsMs }, { "sweep", sweepMs },
       { "sweep_structure", result->StructureMs }, { "sweep_placement", result->PlacementMs },
-      { "sweep_untangle", result->UntangleMs }, { "total", totalMs } };
+      { "sweep_untangle", result->UntangleMs }, { "tetgen", result->TetGenMs },
+      { "harmonic_map", result->HarmonicMapMs }, { "locate", result->LocateMs }, { "total", totalMs } };
     cmesh::PrintJson(json);
   }
   else
@@ -215,6 +234,6 @@ int RunHex(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "hex", "hex mesh of a solid torus by sweeping", Usage,
-  { "-o", "--size", "--target-quads", "--rings", "--quads-out" }, { "--json" }, RunHex });
+  { "-o", "--size", "--target-quads", "--rings", "--quads-out", "--placement", "--tetgen" }, { "--json" }, RunHex });
 
 } // namespace

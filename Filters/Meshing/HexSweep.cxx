@@ -3,12 +3,18 @@
 #include "DomainGeometry.h"
 #include "HexExistence.h"
 #include "LinkingNumbers.h"
+#include "Z2Homology.h"
 
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/LU>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <chrono>
+#include <complex>
+#include <functional>
+#include <limits>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -232,6 +238,509 @@ double CornerPenalty(const Eigen::Matrix3d& frame, double target)
   const double scaled = frame.determinant() / lengths;
   const double shortfall = std::max(0.0, target - scaled);
   return shortfall * shortfall;
+}
+
+
+// The volumetric harmonic map of DESIGN.md §4.7 on a TetGen tetrahedralization of the solid: a circle-valued
+// harmonic angle θ (boundary: row j ↦ j/N) and a disk coordinate z (boundary: position p ↦ e^{2πip/M}, the
+// conformal U coordinate along the leaf), both cotan-harmonic inside; z is a section of the flat bundle whose
+// holonomy around the longitude is the twist ρ = e^{−2πiT/M} (a quarter-turn power). Each hex node (disk node d,
+// layer j) is the preimage of (ξ_d, j/N), ξ_d the node's position in the unit-disk O-grid, found by point location
+// among the tetrahedra's images and barycentric interpolation.
+struct VolumetricStatistics
+{
+  int Tetrahedra = 0, TetPoints = 0, NotLocated = 0;
+  double TetGenMs = 0.0, SolveMs = 0.0, LocateMs = 0.0;
+};
+
+bool VolumetricHarmonicPlacement(const SurfaceMesh& quads, const SweepStructure& s, const OGrid& disk,
+  const std::function<int(int, int)>& node, int numPoints, const std::string& switches, HexMesh& mesh,
+  std::vector<char>& placed, VolumetricStatistics& stats, std::string& error)
+{
+  auto clock = std::chrono::steady_clock::now();
+  TetrahedralMesh tets;
+  try
+  {
+    tets = TetrahedralizeDomain(quads, switches);
+  }
+  catch (const std::exception& e)
+  {
+    error = std::string("TetGen could not tetrahedralize the solid: ") + e.what();
+    return false;
+  }
+  stats.TetGenMs = MillisecondsSince(clock);
+  clock = std::chrono::steady_clock::now();
+  const int numTetPoints = static_cast<int>(tets.Points.size());
+  stats.Tetrahedra = static_cast<int>(tets.Tetrahedra.size());
+  stats.TetPoints = numTetPoints;
+  const int m = s.LeafEdges, rows = s.Rows;
+
+  // Boundary data per tet point: row and position of its quad vertex (−1 for interior points).
+  std::vector<int> rowOf(numTetPoints, -1), positionOf(numTetPoints, -1);
+  for (int j = 0; j < rows; ++j)
+  {
+    for (int p = 0; p < m; ++p)
+    {
+      const int q = tets.SurfaceVertex[s.Vertex(j, p)];
+      rowOf[q] = j;
+      positionOf[q] = p;
+    }
+  }
+  std::vector<int> tetPointOfQuadVertex = tets.SurfaceVertex;
+
+  // Edges and triangles of the tetrahedra.
+  std::unordered_map<std::uint64_t, int> edgeId;
+  std::vector<std::array<int, 2>> edges;
+  auto edgeOf = [&](int a, int b) {
+    const auto [it, inserted] = edgeId.emplace(EdgeKey(a, b), static_cast<int>(edges.size()));
+    if (inserted)
+    {
+      edges.push_back({ std::min(a, b), std::max(a, b) });
+    }
+    return it->second;
+  };
+  std::map<std::array<int, 3>, int> triangleId;
+  std::vector<std::array<int, 3>> triangleEdges; // edges ab, bc, ac of the sorted triangle a < b < c
+  for (const auto& t : tets.Tetrahedra)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      std::array<int, 3> tri{ t[(i + 1) % 4], t[(i + 2) % 4], t[(i + 3) % 4] };
+      std::sort(tri.begin(), tri.end());
+      if (triangleId.emplace(tri, static_cast<int>(triangleEdges.size())).second)
+      {
+        triangleEdges.push_back({ edgeOf(tri[0], tri[1]), edgeOf(tri[1], tri[2]), edgeOf(tri[0], tri[2]) });
+      }
+    }
+  }
+  const int numEdges = static_cast<int>(edges.size());
+
+  // The integer jump n(e) (low → high) of θ: on surface edges from the rows (±1 across the seam), 0 on a tree
+  // reaching every interior point, the rest by closure around triangles (θ is then d of a circle-valued function).
+  const int unknownJump = std::numeric_limits<int>::min();
+  std::vector<int> jump(numEdges, unknownJump);
+  auto rowValue = [&](int q) { return static_cast<double>(rowOf[q]) / rows; };
+  {
+    std::vector<std::array<int, 3>> surfaceTriangles;
+    for (int f = 0; f < quads.NumberOfFaces(); ++f)
+    {
+      AppendFaceTriangles(quads, f, surfaceTriangles);
+    }
+    for (const auto& tri : surfaceTriangles)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        const int a = tetPointOfQuadVertex[tri[i]], b = tetPointOfQuadVertex[tri[(i + 1) % 3]];
+        const auto it = edgeId.find(EdgeKey(a, b));
+        if (it == edgeId.end())
+        {
+          error = "the tetrahedralization lost a surface edge";
+          return false;
+        }
+        const auto& e = edges[it->second];
+        jump[it->second] = -static_cast<int>(std::lround(rowValue(e[1]) - rowValue(e[0])));
+      }
+    }
+  }
+  std::vector<std::vector<int>> pointEdges(numTetPoints);
+  for (int e = 0; e < numEdges; ++e)
+  {
+    pointEdges[edges[e][0]].push_back(e);
+    pointEdges[edges[e][1]].push_back(e);
+  }
+  {
+    std::vector<char> reached(numTetPoints, 0);
+    std::vector<int> queue;
+    for (int q = 0; q < numTetPoints; ++q)
+    {
+      if (rowOf[q] >= 0)
+      {
+        reached[q] = 1;
+        queue.push_back(q);
+      }
+    }
+    for (size_t head = 0; head < queue.size(); ++head)
+    {
+      const int q = queue[head];
+      for (int e : pointEdges[q])
+      {
+        const int other = edges[e][0] == q ? edges[e][1] : edges[e][0];
+        if (!reached[other])
+        {
+          reached[other] = 1;
+          jump[e] = 0;
+          queue.push_back(other);
+        }
+      }
+    }
+  }
+  {
+    std::vector<std::vector<int>> edgeTriangles(numEdges);
+    for (int t = 0; t < static_cast<int>(triangleEdges.size()); ++t)
+    {
+      for (int e : triangleEdges[t])
+      {
+        edgeTriangles[e].push_back(t);
+      }
+    }
+    std::vector<int> queue(triangleEdges.size());
+    std::iota(queue.begin(), queue.end(), 0);
+    for (size_t head = 0; head < queue.size(); ++head)
+    {
+      const auto& te = triangleEdges[queue[head]];
+      int unknown = -1, known = 0;
+      for (int i = 0; i < 3; ++i)
+      {
+        if (jump[te[i]] == unknownJump)
+        {
+          unknown = i;
+        }
+        else
+        {
+          ++known;
+        }
+      }
+      if (known != 2)
+      {
+        continue;
+      }
+      // n_ab + n_bc − n_ac = 0.
+      const int e = te[unknown];
+      jump[e] = unknown == 2 ? jump[te[0]] + jump[te[1]] : unknown == 0 ? jump[te[2]] - jump[te[1]] : jump[te[2]] - jump[te[0]];
+      for (int t : edgeTriangles[e])
+      {
+        queue.push_back(t);
+      }
+    }
+    for (int e = 0; e < numEdges; ++e)
+    {
+      if (jump[e] == unknownJump)
+      {
+        error = "the angle's jumps could not be extended into the solid (edge " + std::to_string(e) + ")";
+        return false;
+      }
+    }
+    for (const auto& te : triangleEdges)
+    {
+      if (jump[te[0]] + jump[te[1]] - jump[te[2]] != 0)
+      {
+        error = "the boundary angle does not extend into the solid: its leaves are not meridians of this solid";
+        return false;
+      }
+    }
+  }
+
+  // Cotan weights of the tetrahedra (edge ab: |cd| cot of the dihedral angle at cd, / 6), floored at a small
+  // positive value so that the maximum principle holds.
+  std::vector<double> weight(numEdges, 0.0);
+  for (const auto& t : tets.Tetrahedra)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        int others[2], o = 0;
+        for (int k = 0; k < 4; ++k)
+        {
+          if (k != i && k != j)
+          {
+            others[o++] = t[k];
+          }
+        }
+        const Eigen::Vector3d c = tets.Points[others[0]], d = tets.Points[others[1]];
+        const Eigen::Vector3d u = (d - c).normalized();
+        Eigen::Vector3d pa = tets.Points[t[i]] - c, pb = tets.Points[t[j]] - c;
+        pa -= pa.dot(u) * u;
+        pb -= pb.dot(u) * u;
+        const double sine = pa.cross(pb).norm();
+        if (sine > 0.0)
+        {
+          weight[edgeOf(t[i], t[j])] += (d - c).norm() * pa.dot(pb) / sine / 6.0;
+        }
+      }
+    }
+  }
+  double meanWeight = 0.0;
+  for (double w : weight)
+  {
+    meanWeight += std::abs(w);
+  }
+  meanWeight /= std::max(1, numEdges);
+  for (double& w : weight)
+  {
+    w = std::max(w, 1e-3 * meanWeight);
+  }
+
+  // θ and z: interior unknowns, boundary fixed. z_j seen from i is ρ^{n(i→j)} z_j.
+  std::vector<int> unknownIndex(numTetPoints, -1);
+  int numUnknowns = 0;
+  for (int q = 0; q < numTetPoints; ++q)
+  {
+    if (rowOf[q] < 0)
+    {
+      unknownIndex[q] = numUnknowns++;
+    }
+  }
+  const int quarterTurns = ((s.Twist / (m / 4)) % 4 + 4) % 4;
+  const std::complex<double> rho = std::pow(std::complex<double>(0.0, -1.0), quarterTurns);
+  auto rhoPower = [&](int n) {
+    std::complex<double> r(1.0, 0.0);
+    const std::complex<double> base = n >= 0 ? rho : std::conj(rho);
+    for (int k = 0; k < std::abs(n); ++k)
+    {
+      r *= base;
+    }
+    return r;
+  };
+  std::vector<double> theta(numTetPoints, 0.0);
+  std::vector<std::complex<double>> z(numTetPoints, 0.0);
+  for (int q = 0; q < numTetPoints; ++q)
+  {
+    if (rowOf[q] >= 0)
+    {
+      theta[q] = rowValue(q);
+      z[q] = std::polar(1.0, 2.0 * M_PI * positionOf[q] / m);
+    }
+  }
+  if (numUnknowns > 0)
+  {
+    std::vector<Eigen::Triplet<double>> realTriplets;
+    std::vector<Eigen::Triplet<std::complex<double>>> complexTriplets;
+    Eigen::VectorXd thetaRhs = Eigen::VectorXd::Zero(numUnknowns);
+    Eigen::VectorXcd zRhs = Eigen::VectorXcd::Zero(numUnknowns);
+    for (int e = 0; e < numEdges; ++e)
+    {
+      const int a = edges[e][0], b = edges[e][1];
+      const double w = weight[e];
+      // From a to b the jump is n, from b to a −n.
+      for (int side = 0; side < 2; ++side)
+      {
+        const int i = side == 0 ? a : b, j = side == 0 ? b : a;
+        const int n = side == 0 ? jump[e] : -jump[e];
+        if (unknownIndex[i] < 0)
+        {
+          continue;
+        }
+        const int row = unknownIndex[i];
+        realTriplets.emplace_back(row, row, w);
+        complexTriplets.emplace_back(row, row, w);
+        thetaRhs[row] += w * n;
+        if (unknownIndex[j] >= 0)
+        {
+          realTriplets.emplace_back(row, unknownIndex[j], -w);
+          complexTriplets.emplace_back(row, unknownIndex[j], -w * rhoPower(n));
+        }
+        else
+        {
+          thetaRhs[row] += w * theta[j];
+          zRhs[row] += w * rhoPower(n) * z[j];
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> A(numUnknowns, numUnknowns);
+    A.setFromTriplets(realTriplets.begin(), realTriplets.end());
+    Eigen::SparseMatrix<std::complex<double>> B(numUnknowns, numUnknowns);
+    B.setFromTriplets(complexTriplets.begin(), complexTriplets.end());
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> realSolver;
+    realSolver.setTolerance(1e-10);
+    realSolver.compute(A);
+    const Eigen::VectorXd thetaInterior = realSolver.solve(thetaRhs);
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<std::complex<double>>, Eigen::Lower | Eigen::Upper> complexSolver;
+    complexSolver.setTolerance(1e-10);
+    complexSolver.compute(B);
+    const Eigen::VectorXcd zInterior = complexSolver.solve(zRhs);
+    if (realSolver.info() != Eigen::Success || complexSolver.info() != Eigen::Success)
+    {
+      error = "the volumetric harmonic map did not converge";
+      return false;
+    }
+    for (int q = 0; q < numTetPoints; ++q)
+    {
+      if (unknownIndex[q] >= 0)
+      {
+        theta[q] = thetaInterior[unknownIndex[q]];
+        z[q] = zInterior[unknownIndex[q]];
+      }
+    }
+  }
+  stats.SolveMs = MillisecondsSince(clock);
+  clock = std::chrono::steady_clock::now();
+
+  // O-grid reference positions ξ_d in the unit disk: the Tutte map of the disk graph, boundary at e^{2πip/M}.
+  const int numDisk = disk.Nodes();
+  std::vector<std::complex<double>> xi(numDisk, 0.0);
+  {
+    std::vector<std::vector<int>> adjacent(numDisk);
+    for (const auto& q : disk.Quads())
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        adjacent[q[i]].push_back(q[(i + 1) % 4]);
+        adjacent[q[(i + 1) % 4]].push_back(q[i]);
+      }
+    }
+    std::vector<int> index(numDisk, -1);
+    int free = 0;
+    for (int d = 0; d < numDisk; ++d)
+    {
+      if (disk.IsBoundary(d))
+      {
+        xi[d] = std::polar(1.0, 2.0 * M_PI * disk.BoundaryPosition(d) / m);
+      }
+      else
+      {
+        index[d] = free++;
+      }
+    }
+    std::vector<Eigen::Triplet<double>> triplets;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(free, 2);
+    for (int d = 0; d < numDisk; ++d)
+    {
+      if (index[d] < 0)
+      {
+        continue;
+      }
+      std::sort(adjacent[d].begin(), adjacent[d].end());
+      adjacent[d].erase(std::unique(adjacent[d].begin(), adjacent[d].end()), adjacent[d].end());
+      triplets.emplace_back(index[d], index[d], static_cast<double>(adjacent[d].size()));
+      for (int w : adjacent[d])
+      {
+        if (index[w] >= 0)
+        {
+          triplets.emplace_back(index[d], index[w], -1.0);
+        }
+        else
+        {
+          rhs(index[d], 0) += xi[w].real();
+          rhs(index[d], 1) += xi[w].imag();
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> L(free, free);
+    L.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
+    const Eigen::MatrixXd x = solver.solve(rhs);
+    for (int d = 0; d < numDisk; ++d)
+    {
+      if (index[d] >= 0)
+      {
+        xi[d] = { x(index[d], 0), x(index[d], 1) };
+      }
+    }
+  }
+
+  // Images of the tetrahedra in (Re z, Im z, θ), lifted to the frame of their first vertex, binned in a grid.
+  struct Image
+  {
+    Eigen::Matrix3d Inverse; // barycentric λ1..λ3 of (p − p0)
+    Eigen::Vector3d Origin, Low, High;
+  };
+  const int numTets = static_cast<int>(tets.Tetrahedra.size());
+  std::vector<Image> images(numTets);
+  const int cellsPerAxis = std::max(4, static_cast<int>(std::cbrt(static_cast<double>(numTets) / 4.0)));
+  const Eigen::Vector3d gridLow(-1.05, -1.05, -0.5), gridHigh(1.05, 1.05, 1.5);
+  const Eigen::Vector3d cellSize = (gridHigh - gridLow) / cellsPerAxis;
+  std::vector<std::vector<int>> buckets(static_cast<size_t>(cellsPerAxis) * cellsPerAxis * cellsPerAxis);
+  auto cellOf = [&](const Eigen::Vector3d& p, int axis) {
+    return std::clamp(static_cast<int>(std::floor((p[axis] - gridLow[axis]) / cellSize[axis])), 0, cellsPerAxis - 1);
+  };
+  for (int t = 0; t < numTets; ++t)
+  {
+    const auto& tet = tets.Tetrahedra[t];
+    Eigen::Vector3d corner[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      int n = 0;
+      if (k > 0)
+      {
+        const int e = edgeId.at(EdgeKey(tet[0], tet[k]));
+        n = edges[e][0] == tet[0] ? jump[e] : -jump[e];
+      }
+      const std::complex<double> zk = rhoPower(n) * z[tet[k]];
+      corner[k] = Eigen::Vector3d(zk.real(), zk.imag(), theta[tet[k]] + n);
+    }
+    Image& image = images[t];
+    image.Origin = corner[0];
+    Eigen::Matrix3d frame;
+    for (int k = 1; k < 4; ++k)
+    {
+      frame.col(k - 1) = corner[k] - corner[0];
+    }
+    image.Inverse = frame.inverse();
+    image.Low = image.High = corner[0];
+    for (int k = 1; k < 4; ++k)
+    {
+      image.Low = image.Low.cwiseMin(corner[k]);
+      image.High = image.High.cwiseMax(corner[k]);
+    }
+    if (!image.Inverse.allFinite())
+    {
+      continue;
+    }
+    for (int a = cellOf(image.Low, 0); a <= cellOf(image.High, 0); ++a)
+    {
+      for (int b = cellOf(image.Low, 1); b <= cellOf(image.High, 1); ++b)
+      {
+        for (int c = cellOf(image.Low, 2); c <= cellOf(image.High, 2); ++c)
+        {
+          buckets[(static_cast<size_t>(c) * cellsPerAxis + b) * cellsPerAxis + a].push_back(t);
+        }
+      }
+    }
+  }
+  // Preimage of (ξ, θ): the tetrahedron whose image contains it (or comes closest), barycentric interpolation.
+  auto locate = [&](std::complex<double> target, double level, Eigen::Vector3d& position) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (int lift = -1; lift <= 1; ++lift)
+    {
+      const std::complex<double> zt = rhoPower(lift) * target;
+      const Eigen::Vector3d p(zt.real(), zt.imag(), level + lift);
+      if (p[2] < gridLow[2] || p[2] > gridHigh[2])
+      {
+        continue;
+      }
+      for (int t : buckets[(static_cast<size_t>(cellOf(p, 2)) * cellsPerAxis + cellOf(p, 1)) * cellsPerAxis +
+             cellOf(p, 0)])
+      {
+        const Image& image = images[t];
+        if ((p.array() < image.Low.array() - 1e-12).any() || (p.array() > image.High.array() + 1e-12).any())
+        {
+          continue;
+        }
+        const Eigen::Vector3d l = image.Inverse * (p - image.Origin);
+        const double smallest = std::min({ 1.0 - l.sum(), l[0], l[1], l[2] });
+        if (smallest > best)
+        {
+          best = smallest;
+          const auto& tet = tets.Tetrahedra[t];
+          position = (1.0 - l.sum()) * tets.Points[tet[0]] + l[0] * tets.Points[tet[1]] + l[1] * tets.Points[tet[2]] +
+            l[2] * tets.Points[tet[3]];
+        }
+      }
+    }
+    return best >= -1e-9;
+  };
+  for (int j = 0; j < rows; ++j)
+  {
+    for (int d = 0; d < numDisk; ++d)
+    {
+      const int v = node(d, j);
+      if (v < numPoints)
+      {
+        continue; // boundary: the quad vertex itself
+      }
+      Eigen::Vector3d position;
+      if (!locate(xi[d], static_cast<double>(j) / rows, position))
+      {
+        ++stats.NotLocated; // placed by the grid-harmonic map of the rest
+        continue;
+      }
+      mesh.Points[v] = position;
+      placed[v] = 1;
+    }
+  }
+  stats.LocateMs = MillisecondsSince(clock);
+  return true;
 }
 
 } // namespace
@@ -604,6 +1113,13 @@ HexSweepStatus SweepHexMesh(
     error = e.what();
     return HexSweepStatus::InvalidInput;
   }
+  if (options.Placement == HexSweepPlacement::VolumetricHarmonic &&
+    (options.TetGenSwitches.find('p') == std::string::npos || options.TetGenSwitches.find('Y') == std::string::npos))
+  {
+    error = "the TetGen switches '" + options.TetGenSwitches +
+      "' must contain p (a piecewise linear complex) and Y (keep the boundary quads' triangles)";
+    return HexSweepStatus::InvalidInput;
+  }
   if (!ReadSweepStructure(quads, options.PushOffFraction, result.Structure, error))
   {
     // Say whether any hex mesh exists at all (Erickson 2014): then only the quads' structure is the problem.
@@ -700,18 +1216,47 @@ HexSweepStatus SweepHexMesh(
       list.erase(std::unique(list.begin(), list.end()), list.end());
     }
   }
+  // The volumetric map first (DESIGN.md §4.7); the grid-harmonic map places whatever it did not.
+  std::vector<char> placed(mesh.Points.size(), 0);
+  std::fill(placed.begin(), placed.begin() + numPoints, 1);
+  if (options.Placement == HexSweepPlacement::VolumetricHarmonic)
+  {
+    VolumetricStatistics stats;
+    if (!VolumetricHarmonicPlacement(quads, s, disk, node, numPoints, options.TetGenSwitches, mesh, placed, stats,
+          error))
+    {
+      return HexSweepStatus::Failed;
+    }
+    result.Tetrahedra = stats.Tetrahedra;
+    result.TetPoints = stats.TetPoints;
+    result.NotLocated = stats.NotLocated;
+    result.TetGenMs = stats.TetGenMs;
+    result.HarmonicMapMs = stats.SolveMs;
+    result.LocateMs = stats.LocateMs;
+  }
+  std::vector<int> freeIndex(mesh.Points.size(), -1), freeVertices;
+  for (size_t v = numPoints; v < mesh.Points.size(); ++v)
+  {
+    if (!placed[v])
+    {
+      freeIndex[v] = static_cast<int>(freeVertices.size());
+      freeVertices.push_back(static_cast<int>(v));
+    }
+  }
+  const int numFree = static_cast<int>(freeVertices.size());
+  if (numFree > 0)
   {
     std::vector<Eigen::Triplet<double>> triplets;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(numInterior, 3);
-    for (int i = 0; i < numInterior; ++i)
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(numFree, 3);
+    for (int i = 0; i < numFree; ++i)
     {
-      const int v = numPoints + i;
+      const int v = freeVertices[i];
       triplets.emplace_back(i, i, static_cast<double>(neighbours[v].size()));
       for (int w : neighbours[v])
       {
-        if (w >= numPoints)
+        if (freeIndex[w] >= 0)
         {
-          triplets.emplace_back(i, w - numPoints, -1.0);
+          triplets.emplace_back(i, freeIndex[w], -1.0);
         }
         else
         {
@@ -719,7 +1264,7 @@ HexSweepStatus SweepHexMesh(
         }
       }
     }
-    Eigen::SparseMatrix<double> laplacian(numInterior, numInterior);
+    Eigen::SparseMatrix<double> laplacian(numFree, numFree);
     laplacian.setFromTriplets(triplets.begin(), triplets.end());
     // Conjugate gradients with an incomplete Cholesky preconditioner: a direct factorization of this periodic 3D
     // grid Laplacian fills in badly (tens of seconds at 100k vertices), while CG needs a few hundred cheap steps.
@@ -735,7 +1280,7 @@ HexSweepStatus SweepHexMesh(
       return HexSweepStatus::Failed;
     }
     // Start from each interior vertex's layer at the mean of its boundary loop (a cheap, good first guess).
-    Eigen::MatrixXd x(numInterior, 3);
+    Eigen::MatrixXd x(numFree, 3);
     for (int j = 0; j < s.Rows; ++j)
     {
       Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -746,7 +1291,11 @@ HexSweepStatus SweepHexMesh(
       centre /= static_cast<double>(s.LeafEdges);
       for (int i = 0; i < interiorPerLayer; ++i)
       {
-        x.row(j * interiorPerLayer + i) = centre.transpose();
+        const int v = numPoints + j * interiorPerLayer + i;
+        if (freeIndex[v] >= 0)
+        {
+          x.row(freeIndex[v]) = centre.transpose();
+        }
       }
     }
     for (int c = 0; c < 3; ++c)
@@ -759,9 +1308,9 @@ HexSweepStatus SweepHexMesh(
       }
       x.col(c) = column;
     }
-    for (int i = 0; i < numInterior; ++i)
+    for (int i = 0; i < numFree; ++i)
     {
-      mesh.Points[numPoints + i] = x.row(i).transpose();
+      mesh.Points[freeVertices[i]] = x.row(i).transpose();
     }
   }
   // Orientation: the disk's counter-clockwise order times the row direction may describe negative cells.
@@ -958,6 +1507,38 @@ HexSweepStatus SweepHexMesh(
     }
     return total;
   };
+  // Smart Laplacian smoothing: move each interior vertex halfway to the mean of its grid neighbours when that
+  // does not lower the worst scaled Jacobian of its hexes (the grid-harmonic placement is the fixed point; the
+  // guard keeps the volumetric placement's good behaviour in concave cross-sections).
+  for (int iteration = 0; iteration < options.SmoothingIterations; ++iteration)
+  {
+    int accepted = 0;
+    for (size_t v = numPoints; v < mesh.Points.size(); ++v)
+    {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (int w : neighbours[v])
+      {
+        mean += mesh.Points[w];
+      }
+      mean /= static_cast<double>(neighbours[v].size());
+      const Eigen::Vector3d origin = mesh.Points[v];
+      const double before = localMinimum(static_cast<int>(v));
+      mesh.Points[v] = 0.5 * (origin + mean);
+      if (localMinimum(static_cast<int>(v)) >= before)
+      {
+        ++accepted;
+      }
+      else
+      {
+        mesh.Points[v] = origin;
+      }
+    }
+    if (accepted == 0)
+    {
+      break;
+    }
+  }
+
   // Phase 2, quality: the same descent on the scaled-Jacobian shortfall below the target (numerical gradient).
   std::vector<char> touched(mesh.Points.size(), 0);
   candidates.resize(mesh.Hexes.size());

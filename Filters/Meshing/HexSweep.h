@@ -40,14 +40,32 @@ struct SweepStructure
   int Vertex(int row, int position) const { return this->GridVertex[row * this->LeafEdges + position]; }
 };
 
+/// How the interior vertices are placed before untangling.
+enum class HexSweepPlacement
+{
+  /// DESIGN.md §4.7: a TetGen tetrahedralization of the solid, the volumetric harmonic map onto D × S¹
+  /// (circle-valued angle θ and a disk coordinate z with the twist as holonomy), grid points mapped back by
+  /// barycentric interpolation. Stays inside non-convex cross-sections.
+  VolumetricHarmonic = 0,
+  /// The discrete harmonic map of the structured hex grid itself (every interior vertex the mean of its grid
+  /// neighbours); no tetrahedra. Fast, but bridges concave cross-sections.
+  GridHarmonic = 1,
+};
+
 struct HexSweepOptions
 {
+  HexSweepPlacement Placement = HexSweepPlacement::VolumetricHarmonic;
+  /// TetGen switches of the volumetric placement; must preserve the boundary ("Y").
+  std::string TetGenSwitches = "pYq1.5Q";
   /// Rings of quads between the O-grid's inner k × k block and the boundary loop; 0 chooses about 0.45 k
   /// (at least 1), for which the harmonic placement gives nearly square disk quads.
   int Rings = 0;
   /// Untangling: at most this many sweeps over the vertices of hexes with a corner scaled Jacobian below
   /// UntangleTarget.
   int UntangleSweeps = 100;
+  /// Guarded Laplacian smoothing passes after untangling (a vertex moves halfway to its neighbours' mean only if
+  /// the worst scaled Jacobian of its hexes does not drop).
+  int SmoothingIterations = 10;
   double UntangleTarget = 0.2;
   /// Push-off distance for the linking numbers that identify the meridians (fraction of the shortest edge).
   double PushOffFraction = 0.05;
@@ -78,6 +96,10 @@ struct HexSweepResult
   double Volume = 0.0, QuadSurfaceVolume = 0.0;
   /// When the input is rejected: 1 / 0 the hex-existence verdict of the quads (CheckHexExistence), −1 unknown.
   int AdmitsHexMesh = -1;
+  /// Volumetric placement: tetrahedra and points of the TetGen mesh, hex vertices whose preimage was not found
+  /// (they keep the grid-harmonic position), and its timings (inside PlacementMs).
+  int Tetrahedra = 0, TetPoints = 0, NotLocated = 0;
+  double TetGenMs = 0.0, HarmonicMapMs = 0.0, LocateMs = 0.0;
   double StructureMs = 0.0, PlacementMs = 0.0, UntangleMs = 0.0;
 };
 

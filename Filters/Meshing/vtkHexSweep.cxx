@@ -25,12 +25,23 @@
 
 vtkStandardNewMacro(vtkHexSweep);
 
-vtkHexSweep::vtkHexSweep() = default;
-vtkHexSweep::~vtkHexSweep() = default;
+vtkHexSweep::vtkHexSweep()
+{
+  this->SetTetGenSwitches("pYq1.5Q");
+}
+
+vtkHexSweep::~vtkHexSweep()
+{
+  this->SetTetGenSwitches(nullptr);
+}
 
 void vtkHexSweep::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Placement: " << (this->Placement == GRID_HARMONIC ? "grid harmonic" : "volumetric harmonic")
+     << "\n";
+  os << indent << "TetGenSwitches: " << (this->TetGenSwitches ? this->TetGenSwitches : "(none)") << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "Rings: " << this->Rings << "\n";
   os << indent << "UntangleTarget: " << this->UntangleTarget << "\n";
   os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
@@ -59,6 +70,13 @@ int vtkHexSweep::RequestData(
     return 0;
   }
   cm::HexSweepOptions options;
+  options.Placement = this->Placement == GRID_HARMONIC ? cm::HexSweepPlacement::GridHarmonic
+                                                      : cm::HexSweepPlacement::VolumetricHarmonic;
+  if (this->TetGenSwitches)
+  {
+    options.TetGenSwitches = this->TetGenSwitches;
+  }
+  options.SmoothingIterations = this->SmoothingIterations;
   options.Rings = this->Rings;
   options.UntangleTarget = this->UntangleTarget;
   options.UntangleSweeps = this->UntangleSweeps;
@@ -151,6 +169,9 @@ int vtkHexSweep::RequestData(
   cm::SetFieldValue(fd, "Rings", result->Rings);
   cm::SetFieldValue(fd, "InvertedBeforeUntangling", result->InvertedBeforeUntangling);
   cm::SetFieldValue(fd, "UntangledVertices", result->UntangledVertices);
+  cm::SetFieldValue(fd, "Tetrahedra", result->Tetrahedra);
+  cm::SetFieldValue(fd, "TetPoints", result->TetPoints);
+  cm::SetFieldValue(fd, "NotLocated", result->NotLocated);
   this->Result = std::move(result);
   return 1;
 }

@@ -9,15 +9,19 @@
  *
  * The meridian disk is an O-grid (inner k × k block, Rings rings of 4k quads out to the boundary loop), swept
  * with one hex layer per quad row; the quarter-turn symmetry of the O-grid absorbs the twist. Interior vertices
- * are placed by the discrete harmonic map of the structured grid with the boundary fixed, then untangled
- * locally (boundary fixed). See Documentation/HexSweep.md and Filters/Meshing/HexSweep.h.
+ * are placed by the volumetric harmonic map of a TetGen tetrahedralization of the solid onto D × S¹ (DESIGN.md
+ * §4.7; Placement VOLUMETRIC_HARMONIC, the default) or by the discrete harmonic map of the structured grid
+ * (GRID_HARMONIC), then untangled and smoothed with the boundary fixed. See Documentation/HexSweep.md and
+ * Filters/Meshing/HexSweep.h.
  *
  * Output: a vtkUnstructuredGrid of VTK_HEXAHEDRON cells whose first points are the input's points (same ids,
  * same coordinates), with cell data `ScaledJacobian` (vtkMeshQuality), `Layer` (the quad row swept) and
  * `DiskQuad`; point data `OnBoundary`; field data `HexCount`, `MinScaledJacobian`, `MeanScaledJacobian`,
  * `InvertedHexes` (scaled Jacobian ≤ 0), `BoundaryMatchesInput` (its boundary faces are exactly the input quads),
  * `Volume`, `QuadSurfaceVolume` (enclosed by the input's bilinear quads), `LeafEdges`, `Rows`, `Twist`,
- * `BlockSize`, `Rings`, `InvertedBeforeUntangling`, `UntangledVertices`.
+ * `BlockSize`, `Rings`, `InvertedBeforeUntangling`, `UntangledVertices`, `Tetrahedra` and `TetPoints` (of the
+ * helper tet mesh, 0 for GRID_HARMONIC), `NotLocated` (hex vertices the volumetric map could not place, left to
+ * the grid map).
  *
  * Errors (empty output, RequestData returns 0): input that is not a closed manifold quad surface, genus ≠ 1,
  * valences ≠ 4, no meridian family, meridians whose edge count is not a multiple of 4 or a twist that is not a
@@ -44,6 +48,33 @@ public:
   static vtkHexSweep* New();
   vtkTypeMacro(vtkHexSweep, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum PlacementMethod
+  {
+    VOLUMETRIC_HARMONIC = 0,
+    GRID_HARMONIC = 1,
+  };
+
+  ///@{
+  /// How interior vertices are placed before untangling (default VOLUMETRIC_HARMONIC).
+  vtkSetClampMacro(Placement, int, VOLUMETRIC_HARMONIC, GRID_HARMONIC);
+  vtkGetMacro(Placement, int);
+  void SetPlacementToVolumetricHarmonic() { this->SetPlacement(VOLUMETRIC_HARMONIC); }
+  void SetPlacementToGridHarmonic() { this->SetPlacement(GRID_HARMONIC); }
+  ///@}
+
+  ///@{
+  /// TetGen switches of the volumetric placement (default "pYq1.5Q"); they must keep the boundary ("Y"). "q"
+  /// sets the radius-edge quality bound, "a" a volume bound.
+  vtkSetStringMacro(TetGenSwitches);
+  vtkGetStringMacro(TetGenSwitches);
+  ///@}
+
+  ///@{
+  /// Guarded Laplacian smoothing passes after untangling (default 10; 0 disables).
+  vtkSetClampMacro(SmoothingIterations, int, 0, VTK_INT_MAX);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
 
   ///@{
   /// Rings of quads between the O-grid's inner block and the boundary; 0 (default) chooses about 0.45 k.
@@ -75,6 +106,9 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  int Placement = VOLUMETRIC_HARMONIC;
+  char* TetGenSwitches = nullptr;
+  int SmoothingIterations = 10;
   int Rings = 0;
   double UntangleTarget = 0.2;
   int UntangleSweeps = 100;

@@ -15,7 +15,8 @@ cm_add_cli_test(cli.hex.torus EXIT 0 JSON
   ARGS hex "${hex_dir}/torus.vtp" --target-quads 1500 --json -o "${hex_dir}/torus_hex.vtu"
     --quads-out "${hex_dir}/torus_quads.vtp"
   JSON_EQUAL boundary_matches_input=true inverted=0
-  STDOUT "\"hexes\": [1-9]" "\"min_scaled_jacobian\": 0\\.[5-9]" "\"meridian_edges\": [0-9]+"
+  STDOUT "\"hexes\": [1-9]" "\"min_scaled_jacobian\": 0\\.[5-9]" "\"meridian_edges\": [0-9]+" "\"tets\": [1-9]"
+    "\"not_located\": 0"
   LABELS hex)
 set_tests_properties(cli.hex.torus PROPERTIES FIXTURES_REQUIRED hex_torus FIXTURES_SETUP hex_torus_mesh)
 # The written hex mesh reads back and converts to Gmsh.
@@ -78,3 +79,20 @@ cm_add_cli_test(cli.hex.no_solid EXIT 2
   ARGS hex "${CMAKE_CURRENT_SOURCE_DIR}/Data/lemniscate_tube.obj"
   STDERR "lemniscate_tube.obj"
   LABELS hex)
+
+# The grid placement needs no tetrahedra; TetGen switches that would move the boundary are refused.
+cm_add_cli_test(cli.hex.grid_placement EXIT 0 JSON
+  ARGS hex "${hex_dir}/torus_quads.vtp" --placement grid --json
+  JSON_EQUAL tets=0 boundary_matches_input=true inverted=0
+  LABELS hex)
+set_tests_properties(cli.hex.grid_placement PROPERTIES FIXTURES_REQUIRED hex_torus_mesh)
+cm_add_cli_test(cli.hex.bad_tetgen_switches EXIT 2
+  ARGS hex "${hex_dir}/torus_quads.vtp" --tetgen pq1.2
+  STDERR "must contain p .* and Y"
+  LABELS hex)
+set_tests_properties(cli.hex.bad_tetgen_switches PROPERTIES FIXTURES_REQUIRED hex_torus_mesh)
+cm_add_cli_test(cli.hex.bad_placement EXIT 2
+  ARGS hex "${hex_dir}/torus_quads.vtp" --placement tets
+  STDERR "--placement must be volumetric or grid"
+  LABELS hex)
+set_tests_properties(cli.hex.bad_placement PROPERTIES FIXTURES_REQUIRED hex_torus_mesh)

@@ -53,11 +53,11 @@ cm::SurfaceMesh TorusGrid(double R, double r, int m, int n, int twist = 0, bool 
 }
 
 cm::HexSweepResult Sweep(const cm::SurfaceMesh& quads, cm::HexSweepStatus expected = cm::HexSweepStatus::Ok,
-  std::string* message = nullptr)
+  std::string* message = nullptr, const cm::HexSweepOptions& options = {})
 {
   cm::HexSweepResult result;
   std::string error;
-  const cm::HexSweepStatus status = cm::SweepHexMesh(quads, {}, result, error);
+  const cm::HexSweepStatus status = cm::SweepHexMesh(quads, options, result, error);
   EXPECT_EQ(static_cast<int>(status), static_cast<int>(expected)) << error;
   if (message)
   {
@@ -175,6 +175,26 @@ TEST(HexSweep, AnalyticTorusGrid)
   EXPECT_EQ(result.BlockSize, 6);
   EXPECT_EQ(result.DiskQuads, 36 + result.Rings * 24);
   EXPECT_EQ(static_cast<int>(result.Mesh.Hexes.size()), 64 * result.DiskQuads);
+}
+
+// Both placements (TetGen volumetric harmonic map, the default, and the structured grid's own harmonic map) meet
+// the invariants on the analytic torus; the volumetric one used a tetrahedralization and located every vertex.
+TEST(HexSweep, BothPlacementsOnTorusGrid)
+{
+  const cm::SurfaceMesh quads = TorusGrid(2.0, 0.7, 24, 64);
+  for (const auto placement : { cm::HexSweepPlacement::VolumetricHarmonic, cm::HexSweepPlacement::GridHarmonic })
+  {
+    cm::HexSweepOptions options;
+    options.Placement = placement;
+    const cm::HexSweepResult result = Sweep(quads, cm::HexSweepStatus::Ok, nullptr, options);
+    const bool volumetric = placement == cm::HexSweepPlacement::VolumetricHarmonic;
+    EXPECT_TRUE(result.BoundaryMatchesInput);
+    EXPECT_EQ(result.Inverted, 0);
+    EXPECT_GE(result.MinCornerScaledJacobian, 0.5) << (volumetric ? "volumetric" : "grid");
+    EXPECT_EQ(result.Tetrahedra > 0, volumetric);
+    EXPECT_EQ(result.NotLocated, 0);
+    EXPECT_NEAR(result.Volume, result.QuadSurfaceVolume, 1e-10 * result.QuadSurfaceVolume);
+  }
 }
 
 TEST(HexSweep, TwistedTorusGridClosesAfterQuarterTurns)

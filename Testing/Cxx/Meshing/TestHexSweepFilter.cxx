@@ -149,25 +149,13 @@ TEST(HexSweepFilter, Kitten)
 {
   CM_REQUIRE_SHARED_FILE(path, "g1_kitten.obj");
   const cm::SurfaceMesh surface = ReadShared(path);
-  vtkSmartPointer<vtkPolyData> quads = SweepableQuads(surface, 5000);
-  // The volume is checked by DISABLED_KittenVolume below (a limit of the kitten's quad mesh, not of the sweep).
-  const Figures f = SweepAndCheck(quads, surface, "kitten", false);
+  // About 13000 quads: the quad mesh must resolve enough of the ears for the volume to be within 2% (|ω| at the
+  // ear tips is 0.035 of its RMS; at 5000 quads the quads enclose 3.5% less, at 10000 2.1% less).
+  vtkSmartPointer<vtkPolyData> quads = SweepableQuads(surface, 13000);
+  const Figures f = SweepAndCheck(quads, surface, "kitten");
   EXPECT_EQ(f.Inverted, 0);
   EXPECT_GT(f.MinScaledJacobian, 0.0);
   EXPECT_GE(f.MeanScaledJacobian, 0.7);
-}
-
-// Known failure (issue 5): the hexes fill the solid bounded by the quads exactly (checked above to 1e-9), but on
-// the kitten the quad mesh itself misses most of the ears and paws — |ω| at the ear tips is 0.035 of its RMS, so
-// a pure ω² grid puts each ear inside a few quads (see QuadFromFoliation.KittenGenus1) — and encloses 3.5% less
-// than the triangle surface at 5000 quads (2.1% at 10000, where 9 boundary hexes on nearly flat quad corners
-// invert). Needs cone singularities in the quad mesh, beyond DESIGN.md §4.5.
-TEST(HexSweepFilter, DISABLED_KittenVolume)
-{
-  CM_REQUIRE_SHARED_FILE(path, "g1_kitten.obj");
-  const cm::SurfaceMesh surface = ReadShared(path);
-  vtkSmartPointer<vtkPolyData> quads = SweepableQuads(surface, 5000);
-  SweepAndCheck(quads, surface, "kitten", true);
 }
 
 TEST(HexSweepFilter, TorusGu)
