@@ -72,6 +72,20 @@
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
       </InputProperty>
+      <InputProperty name="Tetrahedra" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>Optional tetrahedral mesh of the solid (its boundary: the quads split into triangles), used
+        instead of TetGen's.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
       <IntVectorProperty name="Placement" command="SetPlacement" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Volumetric harmonic (TetGen)"/>

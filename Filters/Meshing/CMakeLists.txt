@@ -8,7 +8,7 @@ install(TARGETS ConformalMeshingMeshingMath EXPORT ConformalMeshing ARCHIVE DEST
 # The hex sweep of solid tori (uses the linking numbers and the hex-existence check of Filters/Topology).
 add_library(ConformalMeshingSweepMath STATIC HexSweep.cxx)
 target_include_directories(ConformalMeshingSweepMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-target_link_libraries(ConformalMeshingSweepMath PUBLIC ConformalMeshing::Core PRIVATE ConformalMeshingTopologyMath)
+target_link_libraries(ConformalMeshingSweepMath PUBLIC ConformalMeshing::Core ConformalMeshingTopologyMath)
 install(TARGETS ConformalMeshingSweepMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(ConformalMeshing::FiltersMeshing

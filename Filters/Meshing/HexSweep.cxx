@@ -254,21 +254,30 @@ struct VolumetricStatistics
 };
 
 bool VolumetricHarmonicPlacement(const SurfaceMesh& quads, const SweepStructure& s, const OGrid& disk,
-  const std::function<int(int, int)>& node, int numPoints, const std::string& switches, HexMesh& mesh,
-  std::vector<char>& placed, VolumetricStatistics& stats, std::string& error)
+  const std::function<int(int, int)>& node, int numPoints, const TetrahedralMesh* given, const std::string& switches,
+  HexMesh& mesh, std::vector<char>& placed, VolumetricStatistics& stats, std::string& error)
 {
   auto clock = std::chrono::steady_clock::now();
-  TetrahedralMesh tets;
-  try
+  TetrahedralMesh ownTets;
+  if (!given)
   {
-    tets = TetrahedralizeDomain(quads, switches);
+    try
+    {
+      ownTets = TetrahedralizeDomain(quads, switches);
+    }
+    catch (const std::exception& e)
+    {
+      error = std::string("TetGen could not tetrahedralize the solid: ") + e.what();
+      return false;
+    }
+    stats.TetGenMs = MillisecondsSince(clock);
   }
-  catch (const std::exception& e)
+  const TetrahedralMesh& tets = given ? *given : ownTets;
+  if (static_cast<int>(tets.SurfaceVertex.size()) != quads.NumberOfPoints())
   {
-    error = std::string("TetGen could not tetrahedralize the solid: ") + e.what();
+    error = "the tetrahedral mesh does not say where each quad vertex is";
     return false;
   }
-  stats.TetGenMs = MillisecondsSince(clock);
   clock = std::chrono::steady_clock::now();
   const int numTetPoints = static_cast<int>(tets.Points.size());
   stats.Tetrahedra = static_cast<int>(tets.Tetrahedra.size());
@@ -286,7 +295,6 @@ bool VolumetricHarmonicPlacement(const SurfaceMesh& quads, const SweepStructure&
       positionOf[q] = p;
     }
   }
-  std::vector<int> tetPointOfQuadVertex = tets.SurfaceVertex;
 
   // Edges and triangles of the tetrahedra.
   std::unordered_map<std::uint64_t, int> edgeId;
@@ -301,16 +309,20 @@ bool VolumetricHarmonicPlacement(const SurfaceMesh& quads, const SweepStructure&
   };
   std::map<std::array<int, 3>, int> triangleId;
   std::vector<std::array<int, 3>> triangleEdges; // edges ab, bc, ac of the sorted triangle a < b < c
+  std::vector<int> triangleUses;                 // tetrahedra containing the triangle
   for (const auto& t : tets.Tetrahedra)
   {
     for (int i = 0; i < 4; ++i)
     {
       std::array<int, 3> tri{ t[(i + 1) % 4], t[(i + 2) % 4], t[(i + 3) % 4] };
       std::sort(tri.begin(), tri.end());
-      if (triangleId.emplace(tri, static_cast<int>(triangleEdges.size())).second)
+      const auto [it, inserted] = triangleId.emplace(tri, static_cast<int>(triangleEdges.size()));
+      if (inserted)
       {
         triangleEdges.push_back({ edgeOf(tri[0], tri[1]), edgeOf(tri[1], tri[2]), edgeOf(tri[0], tri[2]) });
+        triangleUses.push_back(0);
       }
+      ++triangleUses[it->second];
     }
   }
   const int numEdges = static_cast<int>(edges.size());
@@ -321,25 +333,35 @@ bool VolumetricHarmonicPlacement(const SurfaceMesh& quads, const SweepStructure&
   std::vector<int> jump(numEdges, unknownJump);
   auto rowValue = [&](int q) { return static_cast<double>(rowOf[q]) / rows; };
   {
-    std::vector<std::array<int, 3>> surfaceTriangles;
-    for (int f = 0; f < quads.NumberOfFaces(); ++f)
+    // The boundary triangles (faces of exactly one tetrahedron) must be the quads split in two.
+    int boundaryTriangles = 0;
+    for (const auto& [tri, id] : triangleId)
     {
-      AppendFaceTriangles(quads, f, surfaceTriangles);
-    }
-    for (const auto& tri : surfaceTriangles)
-    {
+      if (triangleUses[id] != 1)
+      {
+        continue;
+      }
+      ++boundaryTriangles;
       for (int i = 0; i < 3; ++i)
       {
-        const int a = tetPointOfQuadVertex[tri[i]], b = tetPointOfQuadVertex[tri[(i + 1) % 3]];
-        const auto it = edgeId.find(EdgeKey(a, b));
-        if (it == edgeId.end())
+        if (rowOf[tri[i]] < 0)
         {
-          error = "the tetrahedralization lost a surface edge";
+          error = "the tetrahedral mesh's boundary has a point that is not a quad vertex (" +
+            std::to_string(tets.Points[tri[i]].x()) + ", " + std::to_string(tets.Points[tri[i]].y()) + ", " +
+            std::to_string(tets.Points[tri[i]].z()) + ")";
           return false;
         }
-        const auto& e = edges[it->second];
-        jump[it->second] = -static_cast<int>(std::lround(rowValue(e[1]) - rowValue(e[0])));
       }
+      for (int e : triangleEdges[id])
+      {
+        jump[e] = -static_cast<int>(std::lround(rowValue(edges[e][1]) - rowValue(edges[e][0])));
+      }
+    }
+    if (boundaryTriangles != 2 * quads.NumberOfFaces())
+    {
+      error = "the tetrahedral mesh's boundary has " + std::to_string(boundaryTriangles) +
+        " triangles, not the " + std::to_string(2 * quads.NumberOfFaces()) + " of the quads split in two";
+      return false;
     }
   }
   std::vector<std::vector<int>> pointEdges(numTetPoints);
@@ -1113,7 +1135,7 @@ HexSweepStatus SweepHexMesh(
     error = e.what();
     return HexSweepStatus::InvalidInput;
   }
-  if (options.Placement == HexSweepPlacement::VolumetricHarmonic &&
+  if (options.Placement == HexSweepPlacement::VolumetricHarmonic && !options.Tetrahedra &&
     (options.TetGenSwitches.find('p') == std::string::npos || options.TetGenSwitches.find('Y') == std::string::npos))
   {
     error = "the TetGen switches '" + options.TetGenSwitches +
@@ -1222,7 +1244,8 @@ HexSweepStatus SweepHexMesh(
   if (options.Placement == HexSweepPlacement::VolumetricHarmonic)
   {
     VolumetricStatistics stats;
-    if (!VolumetricHarmonicPlacement(quads, s, disk, node, numPoints, options.TetGenSwitches, mesh, placed, stats,
+    if (!VolumetricHarmonicPlacement(quads, s, disk, node, numPoints, options.Tetrahedra, options.TetGenSwitches, mesh,
+          placed, stats,
           error))
     {
       return HexSweepStatus::Failed;

@@ -18,6 +18,7 @@
 #pragma once
 
 #include "SurfaceMesh.h"
+#include "Z2Homology.h" // TetrahedralMesh
 
 #include <Eigen/Core>
 
@@ -57,6 +58,9 @@ struct HexSweepOptions
   HexSweepPlacement Placement = HexSweepPlacement::VolumetricHarmonic;
   /// TetGen switches of the volumetric placement; must preserve the boundary ("Y").
   std::string TetGenSwitches = "pYq1.5Q";
+  /// A tetrahedral mesh of the solid to use instead of TetGen's (not owned; nullptr: tetrahedralize). Its
+  /// boundary must be the quads split into triangles, SurfaceVertex giving the tet point of each quad vertex.
+  const TetrahedralMesh* Tetrahedra = nullptr;
   /// Rings of quads between the O-grid's inner k × k block and the boundary loop; 0 chooses about 0.45 k
   /// (at least 1), for which the harmonic placement gives nearly square disk quads.
   int Rings = 0;

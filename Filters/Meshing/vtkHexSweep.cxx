@@ -18,15 +18,21 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkMath.h>
+#include <vtkStaticPointLocator.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <cmath>
+#include <array>
+#include <map>
 
 vtkStandardNewMacro(vtkHexSweep);
 
 vtkHexSweep::vtkHexSweep()
 {
+  this->SetNumberOfInputPorts(2);
   this->SetTetGenSwitches("pYq1.5Q");
 }
 
@@ -48,11 +54,87 @@ void vtkHexSweep::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InvalidInput: " << this->InvalidInput << "\n";
 }
 
-int vtkHexSweep::FillInputPortInformation(int, vtkInformation* info)
+int vtkHexSweep::FillInputPortInformation(int port, vtkInformation* info)
 {
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   return 1;
 }
+
+namespace
+{
+
+// The optional tetrahedral mesh as the core's TetrahedralMesh: tetrahedra only, and a point at exactly each quad
+// vertex's coordinates.
+bool ToTetrahedralMesh(vtkUnstructuredGrid* grid, const cm::SurfaceMesh& quads, cm::TetrahedralMesh& tets,
+  std::string& error)
+{
+  const vtkIdType numPoints = grid->GetNumberOfPoints();
+  if (numPoints == 0 || grid->GetNumberOfCells() == 0)
+  {
+    error = "the tetrahedral mesh (input 1) is empty";
+    return false;
+  }
+  tets.Points.resize(numPoints);
+  std::map<std::array<double, 3>, int> byCoordinates;
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    double x[3];
+    grid->GetPoint(i, x);
+    tets.Points[i] = Eigen::Vector3d(x[0], x[1], x[2]);
+    byCoordinates.emplace(std::array<double, 3>{ x[0], x[1], x[2] }, static_cast<int>(i));
+  }
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) != VTK_TETRA)
+    {
+      error = "cell " + std::to_string(c) + " of the tetrahedral mesh (input 1) is not a tetrahedron";
+      return false;
+    }
+    const vtkIdType* ids = nullptr;
+    vtkIdType n = 0;
+    grid->GetCellPoints(c, n, ids);
+    tets.Tetrahedra.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]),
+      static_cast<int>(ids[3]) });
+  }
+  // Exact coordinates first; else the closest point within 1e-6 of the diagonal (a mesh stored in float).
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(grid);
+  locator->BuildLocator();
+  const double tolerance = 1e-6 * std::sqrt(grid->GetLength2());
+  tets.SurfaceVertex.resize(quads.NumberOfPoints());
+  for (int v = 0; v < quads.NumberOfPoints(); ++v)
+  {
+    const Eigen::Vector3d& p = quads.Points[v];
+    auto it = byCoordinates.find({ p.x(), p.y(), p.z() });
+    if (it == byCoordinates.end())
+    {
+      double x[3] = { p.x(), p.y(), p.z() }, y[3];
+      const vtkIdType closest = locator->FindClosestPoint(x);
+      if (closest >= 0)
+      {
+        grid->GetPoint(closest, y);
+        if (std::sqrt(vtkMath::Distance2BetweenPoints(x, y)) <= tolerance)
+        {
+          tets.SurfaceVertex[v] = static_cast<int>(closest);
+          continue;
+        }
+      }
+      error = "the tetrahedral mesh (input 1) has no point at quad vertex " + std::to_string(v) + " (" +
+        std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")";
+      return false;
+    }
+    tets.SurfaceVertex[v] = it->second;
+  }
+  return true;
+}
+
+} // namespace
 
 int vtkHexSweep::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -80,6 +162,17 @@ int vtkHexSweep::RequestData(
   options.Rings = this->Rings;
   options.UntangleTarget = this->UntangleTarget;
   options.UntangleSweeps = this->UntangleSweeps;
+  cm::TetrahedralMesh given;
+  if (vtkUnstructuredGrid* tetInput = vtkUnstructuredGrid::GetData(inputVector[1]))
+  {
+    if (!ToTetrahedralMesh(tetInput, quads, given, error))
+    {
+      vtkErrorMacro(<< "vtkHexSweep: " << error);
+      return 0;
+    }
+    options.Tetrahedra = &given;
+    options.Placement = cm::HexSweepPlacement::VolumetricHarmonic;
+  }
   auto result = std::make_unique<cm::HexSweepResult>();
   const cm::HexSweepStatus status = cm::SweepHexMesh(quads, options, *result, error);
   if (status != cm::HexSweepStatus::Ok)

@@ -14,6 +14,10 @@
  * (GRID_HARMONIC), then untangled and smoothed with the boundary fixed. See Documentation/HexSweep.md and
  * Filters/Meshing/HexSweep.h.
  *
+ * Optional input 1: a tetrahedral mesh of the solid (vtkUnstructuredGrid of VTK_TETRA) whose boundary is the quads
+ * split into triangles, with a point at exactly each quad vertex; used by the volumetric placement instead of
+ * TetGen's.
+ *
  * Output: a vtkUnstructuredGrid of VTK_HEXAHEDRON cells whose first points are the input's points (same ids,
  * same coordinates), with cell data `ScaledJacobian` (vtkMeshQuality), `Layer` (the quad row swept) and
  * `DiskQuad`; point data `OnBoundary`; field data `HexCount`, `MinScaledJacobian`, `MeanScaledJacobian`,
@@ -89,6 +93,12 @@ public:
   vtkGetMacro(UntangleTarget, double);
   vtkSetClampMacro(UntangleSweeps, int, 0, VTK_INT_MAX);
   vtkGetMacro(UntangleSweeps, int);
+  ///@}
+
+  ///@{
+  /// The optional tetrahedral mesh of the solid (input port 1).
+  void SetTetrahedraConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetTetrahedraData(vtkDataObject* data) { this->SetInputData(1, data); }
   ///@}
 
   /// Whether the last update failed because of its input rather than a numerical failure.

@@ -12,6 +12,9 @@
 #include "cmMeshIO.h"
 #include "vtkHexExistenceCheck.h"
 #include "vtkHexSweep.h"
+#include "Z2Homology.h"
+
+#include <vtkPoints.h>
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -200,4 +203,54 @@ TEST(HexSweepFilter, RejectsOddMeridiansWithVerdict)
   EXPECT_EQ(sweep->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_NE(errors.Messages.find("7 edges, not a multiple of 4"), std::string::npos) << errors.Messages;
   EXPECT_NE(errors.Messages.find("odd cycle"), std::string::npos) << errors.Messages;
+}
+
+// A tetrahedral mesh given as input 1 is used instead of TetGen's; one that does not fit the quads is refused.
+TEST(HexSweepFilter, GivenTetrahedralMesh)
+{
+  const cm::SurfaceMesh surface = cmtest::TorusOfRevolution(2.0, 0.7, 120, 48);
+  vtkSmartPointer<vtkPolyData> quads = SweepableQuads(surface, 1500);
+  cm::SurfaceMesh quadMesh;
+  std::string error;
+  ASSERT_TRUE(cm::FromPolyData(quads, quadMesh, error)) << error;
+  const cm::TetrahedralMesh tets = cm::TetrahedralizeDomain(quadMesh, "pYq1.3Q");
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  for (const auto& p : tets.Points)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  grid->SetPoints(points);
+  for (const auto& t : tets.Tetrahedra)
+  {
+    const vtkIdType ids[4] = { t[0], t[1], t[2], t[3] };
+    grid->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  vtkNew<vtkHexSweep> sweep;
+  cmtest::ErrorCatcher errors(sweep);
+  sweep->SetInputData(quads);
+  sweep->SetTetrahedraData(grid);
+  sweep->Update();
+  ASSERT_NE(sweep->GetResult(), nullptr) << errors.Messages;
+  vtkUnstructuredGrid* hexes = sweep->GetOutput();
+  EXPECT_EQ(Field(hexes, "Tetrahedra"), static_cast<double>(tets.Tetrahedra.size()));
+  EXPECT_EQ(Field(hexes, "NotLocated"), 0.0);
+  EXPECT_EQ(Field(hexes, "BoundaryMatchesInput"), 1.0);
+  EXPECT_EQ(Field(hexes, "InvertedHexes"), 0.0);
+  EXPECT_GE(Field(hexes, "MinScaledJacobian"), 0.5);
+
+  // Moved points: the tet mesh no longer has the quad vertices.
+  vtkNew<vtkPoints> moved;
+  for (const auto& p : tets.Points)
+  {
+    moved->InsertNextPoint(p.x() + 1e-3, p.y(), p.z());
+  }
+  grid->SetPoints(moved);
+  vtkNew<vtkHexSweep> refused;
+  cmtest::ErrorCatcher refusal(refused);
+  refused->SetInputData(quads);
+  refused->SetTetrahedraData(grid);
+  refused->Update();
+  EXPECT_EQ(refused->GetResult(), nullptr);
+  EXPECT_NE(refusal.Messages.find("has no point at quad vertex"), std::string::npos) << refusal.Messages;
 }
