@@ -122,9 +122,11 @@ Figures SweepAndCheck(
   boundary->Update();
   EXPECT_EQ(boundary->GetOutput()->GetNumberOfCells(), quads->GetNumberOfCells());
   vtkNew<vtkHexExistenceCheck> check;
-  check->SetInputData(quads);
+  check->SetInputConnection(boundary->GetOutputPort());
   check->Update();
   EXPECT_EQ(check->GetAdmitsHexMesh(), 1);
+  EXPECT_EQ(Field(check->GetOutput(), "QuadCount"), static_cast<double>(quads->GetNumberOfCells()));
+  EXPECT_EQ(Field(check->GetOutput(), "TotalGenus"), 1.0);
 
   const Figures figures{ Field(hexes, "MinScaledJacobian"), Field(hexes, "MeanScaledJacobian"),
     static_cast<int>(Field(hexes, "InvertedHexes")) };
