@@ -1,6 +1,7 @@
 // cmesh strebel: the orientable Strebel differential Φ = ω² of a closed surface — closed leaves, zeros, critical
 // graph and cylinders (vtkStrebelDifferential).
 #include "CommandLine.h"
+#include "PipelineSteps.h"
 #include "SurfaceInput.h"
 
 #include "StrebelDifferential.h"
@@ -44,55 +45,6 @@ leaves cut the surface into, with their heights and circumferences in the |Phi| 
 
 Exit codes: 0 success, 2 bad input, 1 internal error.)";
 
-// The class's name (cmesh links only the filter module, not the Strebel math library).
-const char* ClassName(cm::StrebelClass c)
-{
-  return c == cm::StrebelClass::Meridians ? "meridians" : c == cm::StrebelClass::Longitudes ? "longitudes" : "explicit";
-}
-
-// "meridians", "longitudes" or comma-separated numbers.
-void ParseClass(const std::string& text, vtkStrebelDifferential* filter)
-{
-  if (text == "meridians")
-  {
-    filter->SetCohomologyClassToMeridians();
-    return;
-  }
-  if (text == "longitudes")
-  {
-    filter->SetCohomologyClassToLongitudes();
-    return;
-  }
-  std::vector<double> periods;
-  std::stringstream stream(text);
-  std::string token;
-  while (std::getline(stream, token, ','))
-  {
-    size_t used = 0;
-    double value = 0.0;
-    try
-    {
-      value = std::stod(token, &used);
-    }
-    catch (const std::exception&)
-    {
-      used = 0;
-    }
-    if (token.empty() || used != token.size())
-    {
-      throw cmesh::BadInput("--class must be meridians, longitudes or comma-separated integer periods "
-                            "p1,...,p2g, got '" + text + "'");
-    }
-    periods.push_back(value);
-  }
-  filter->SetCohomologyClassToExplicitPeriods();
-  filter->SetNumberOfPeriods(static_cast<int>(periods.size()));
-  for (size_t i = 0; i < periods.size(); ++i)
-  {
-    filter->SetPeriod(static_cast<int>(i), periods[i]);
-  }
-}
-
 void Write(vtkPolyData* data, const std::string& path)
 {
   std::string error;
@@ -135,7 +87,7 @@ int RunStrebel(const cmesh::Arguments& args)
   vtkNew<vtkStrebelDifferential> filter;
   cmesh::ErrorCapture errors(filter);
   filter->SetInputData(input.Surface);
-  ParseClass(args.Get("--class", "meridians"), filter);
+  cmesh::SetStrebelClass(filter, args.Get("--class", "meridians"));
   filter->SetScale(scale);
   filter->SetLeavesPerUnit(leaves);
   filter->SetCriticalLevelTolerance(tolerance);
@@ -181,7 +133,7 @@ int RunStrebel(const cmesh::Arguments& args)
     cmesh::Json json = input.SummaryJson();
     json["command"] = "strebel";
     json["mode"] = "orientable";
-    json["class"] = { { "name", ClassName(result->Class) }, { "periods", periods },
+    json["class"] = { { "name", cmesh::ClassLabel(result->Class) }, { "periods", periods },
       { "cycle_basis", result->CycleBasis }, { "bounds_solid", result->BoundsSolid },
       { "a_cycles", result->ACycles }, { "b_cycles", result->BCycles } };
     if (!result->SolidError.empty())
@@ -212,7 +164,7 @@ int RunStrebel(const cmesh::Arguments& args)
   {
     std::cout << args.Positional[0] << ": " << input.Report.Summary.Vertices << " vertices, "
               << input.Report.Summary.Faces << " faces, genus " << g << "\n";
-    std::cout << "class " << ClassName(result->Class) << ", periods on a1..a" << g << ", b1..b" << g
+    std::cout << "class " << cmesh::ClassLabel(result->Class) << ", periods on a1..a" << g << ", b1..b" << g
               << " (" << result->CycleBasis << " basis):";
     for (int p : periods)
     {

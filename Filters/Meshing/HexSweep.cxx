@@ -1376,6 +1376,20 @@ HexSweepStatus SweepHexMesh(
       corners[mesh.Hexes[h][c]].push_back({ h, c });
     }
   }
+  // The hexes at any of `vertices`, sorted, once each: the only ones whose quality a move of them changes.
+  auto HexesAround = [&](const std::vector<int>& vertices) {
+    std::vector<int> hexes;
+    for (int v : vertices)
+    {
+      for (const auto& hc : corners[v])
+      {
+        hexes.push_back(hc.first);
+      }
+    }
+    std::sort(hexes.begin(), hexes.end());
+    hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
+    return hexes;
+  };
   // Reference edge length per vertex, from the harmonic placement: steps and thresholds are measured against it,
   // not against the moving neighbourhood (which would let a vertex run away).
   std::vector<double> reference(mesh.Points.size(), 0.0);
@@ -1475,16 +1489,7 @@ HexSweepStatus SweepHexMesh(
     }
     std::sort(active.begin(), active.end());
     active.erase(std::unique(active.begin(), active.end()), active.end());
-    candidates.clear();
-    for (int v : active)
-    {
-      for (const auto& hc : corners[v])
-      {
-        candidates.push_back(hc.first);
-      }
-    }
-    std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    candidates = HexesAround(active);
     ++result.UntangleSweeps;
     bool moved = false;
     for (int v : active)
@@ -1588,16 +1593,7 @@ HexSweepStatus SweepHexMesh(
     {
       break;
     }
-    candidates.clear();
-    for (int v : active)
-    {
-      for (const auto& hc : corners[v])
-      {
-        candidates.push_back(hc.first);
-      }
-    }
-    std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    candidates = HexesAround(active);
     ++result.UntangleSweeps;
     bool moved = false;
     for (int v : active)

@@ -3,8 +3,7 @@
 #include "HexSweep.h"
 #include "MeshValidation.h"
 #include "QuadMeshing.h"
-#include "SharedData.h"
-#include "StrebelDifferential.h"
+#include "StrebelQuads.h"
 #include "TestSurfaces.h"
 
 #include <gtest/gtest.h>
@@ -112,39 +111,6 @@ void ExpectValidConnectedHexes(const cm::HexMesh& mesh)
     }
   }
   EXPECT_EQ(reached, mesh.Hexes.size()) << "the hex mesh is not connected";
-}
-
-// The whole chain on a triangle surface: Strebel (Meridians) → sweepable quads.
-cm::QuadMeshingResult SweepableQuads(const cm::SurfaceMesh& surface, double targetQuads)
-{
-  const cm::ValidationReport report = cm::ValidateSurface(surface);
-  EXPECT_FALSE(report.HasErrors()) << report.ErrorMessage();
-  cm::StrebelOptions strebelOptions;
-  strebelOptions.LeavesPerUnit = 0;
-  cm::StrebelResult strebel;
-  std::string error;
-  EXPECT_EQ(cm::ComputeStrebelDifferential(surface, *report.Topology, strebelOptions, strebel, error),
-    cm::StrebelStatus::Ok)
-    << error;
-  cm::QuadMeshingOptions options;
-  options.TargetQuadCount = targetQuads;
-  options.Sweepable = true;
-  cm::QuadMeshingResult quads;
-  EXPECT_TRUE(cm::QuadMeshFromForms(
-    surface, *report.Topology, -strebel.StarH, strebel.H, strebel.Zeros, options, quads, error))
-    << error;
-  return quads;
-}
-
-cm::SurfaceMesh ToSurface(const cm::QuadMesh& quads)
-{
-  cm::SurfaceMesh mesh;
-  mesh.Points = quads.Points;
-  for (const auto& q : quads.Quads)
-  {
-    mesh.Faces.Add(q.begin(), q.end());
-  }
-  return mesh;
 }
 
 } // namespace
@@ -260,11 +226,11 @@ TEST(HexSweep, WholeChainOnTorusOfRevolution)
 {
   const double R = 2.0, r = 0.7;
   const cm::SurfaceMesh surface = cmtest::TorusOfRevolution(R, r, 120, 48);
-  const cm::QuadMeshingResult quads = SweepableQuads(surface, 3000);
+  const cm::QuadMeshingResult quads = cmtest::StrebelQuads(surface, 3000, true);
   ASSERT_TRUE(quads.Check.ClosedManifold);
   EXPECT_EQ(quads.Map.LeafEdges % 4, 0);
   EXPECT_EQ(quads.Map.Twist % (quads.Map.LeafEdges / 4), 0);
-  const cm::SurfaceMesh quadSurface = ToSurface(quads.Quads);
+  const cm::SurfaceMesh quadSurface = cmtest::QuadSurface(quads.Quads);
   const cm::HexSweepResult result = Sweep(quadSurface);
   EXPECT_EQ(result.Structure.LeafEdges, quads.Map.LeafEdges);
   EXPECT_EQ(result.Structure.Rows, quads.Map.Rows);

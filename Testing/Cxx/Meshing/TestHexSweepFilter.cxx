@@ -5,7 +5,7 @@
 #include "MeshValidation.h"
 #include "QuadMeshing.h"
 #include "SharedData.h"
-#include "StrebelDifferential.h"
+#include "StrebelQuads.h"
 #include "TestSurfaces.h"
 #include "VTKTestUtilities.h"
 #include "cmMeshConversion.h"
@@ -41,29 +41,7 @@ double Field(vtkDataObject* data, const char* name)
 // Strebel (Meridians) → sweepable quads of `surface`, as a vtkPolyData of quads.
 vtkSmartPointer<vtkPolyData> SweepableQuads(const cm::SurfaceMesh& surface, double targetQuads)
 {
-  const cm::ValidationReport report = cm::ValidateSurface(surface);
-  EXPECT_FALSE(report.HasErrors()) << report.ErrorMessage();
-  cm::StrebelOptions strebelOptions;
-  strebelOptions.LeavesPerUnit = 0;
-  cm::StrebelResult strebel;
-  std::string error;
-  EXPECT_EQ(cm::ComputeStrebelDifferential(surface, *report.Topology, strebelOptions, strebel, error),
-    cm::StrebelStatus::Ok)
-    << error;
-  cm::QuadMeshingOptions options;
-  options.TargetQuadCount = targetQuads;
-  options.Sweepable = true;
-  cm::QuadMeshingResult quads;
-  EXPECT_TRUE(cm::QuadMeshFromForms(
-    surface, *report.Topology, -strebel.StarH, strebel.H, strebel.Zeros, options, quads, error))
-    << error;
-  cm::SurfaceMesh mesh;
-  mesh.Points = quads.Quads.Points;
-  for (const auto& q : quads.Quads.Quads)
-  {
-    mesh.Faces.Add(q.begin(), q.end());
-  }
-  return cm::ToPolyData(mesh);
+  return cm::ToPolyData(cmtest::QuadSurface(cmtest::StrebelQuads(surface, targetQuads, true).Quads));
 }
 
 cm::SurfaceMesh ReadShared(const std::string& path)
