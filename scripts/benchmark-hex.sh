@@ -26,9 +26,9 @@ while i < len(text):
     runs.append(obj)
 best = min(runs, key=lambda r: r["timings_ms"]["total"])
 t = best["timings_ms"]
-print("%-16s %5d quads %6d hexes  total %7.1f ms  strebel %6.1f  quads %6.1f  sweep %6.1f (structure %5.1f placement %6.1f untangle %6.1f)  min/mean SJ %.3f/%.3f  inverted %d  volume error %+.2f%%" % (
+print("%-16s %5d quads %6d hexes  total %7.1f ms  strebel %6.1f  quads %6.1f  sweep %6.1f (structure %5.1f placement %6.1f [tetgen %5.1f] untangle %6.1f)  min/mean SJ %.3f/%.3f  inverted %d  volume error %+.2f%%" % (
     sys.argv[1], best["boundary_quads"], best["hexes"], t["total"], t["strebel"], t["quads"], t["sweep"],
-    t["sweep_structure"], t["sweep_placement"], t["sweep_untangle"], best["min_scaled_jacobian"],
+    t["sweep_structure"], t["sweep_placement"], t["tetgen"], t["sweep_untangle"], best["min_scaled_jacobian"],
     best["mean_scaled_jacobian"], best["inverted"], 100 * best["volume_relative_error"]))
 ' "$(basename "$input")"
 done
