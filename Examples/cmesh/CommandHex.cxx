@@ -10,6 +10,9 @@
 #include "vtkHexSweep.h"
 #include "vtkQuadFromFoliation.h"
 #include "vtkStrebelDifferential.h"
+#ifdef CM_HAVE_RENDERING
+#include "Pictures.h"
+#endif
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -40,6 +43,9 @@ harmonic map of a TetGen tetrahedralization, then untangled and smoothed. The he
   --tetgen SW        TetGen switches of the volumetric placement (default pYq1.5Q; must keep p and Y)
   -o OUT             write the hex mesh (.vtu, .vtk, .msh, .exo)
   --quads-out Q      write the boundary quad mesh (.vtp, .vtu, ...)
+  --png F.png        picture: the hexes clipped by a plane through the centre (whole cells), faces coloured by
+                     their scaled Jacobian (red 0, blue 1), edges drawn (needs an X display: xvfb-run -a)
+  --png-size WxH     size of the picture in pixels (default 800x600)
   --json             print the report as JSON
 Exit 2 on bad input: not genus 1, a surface that bounds no solid, or quads that cannot be swept.
 )";
@@ -183,6 +189,23 @@ int RunHex(const cmesh::Arguments& args)
       }
     }
   }
+  if (args.Has("--png-size") && !args.Has("--png"))
+  {
+    throw cmesh::BadInput("--png-size needs --png");
+  }
+  if (args.Has("--png"))
+  {
+#ifdef CM_HAVE_RENDERING
+    const std::array<int, 2> size = cmesh::ParsePictureSize(args.Get("--png-size", "800x600"));
+    if (!cmesh::HaveDisplay())
+    {
+      throw cmesh::BadInput("--png needs an X display (DISPLAY is unset): run under xvfb-run -a");
+    }
+    cmesh::RenderHexPicture(hexes, args.Get("--png"), size[0], size[1]);
+#else
+    throw cmesh::BadInput("--png: this cmesh was built without VTK rendering");
+#endif
+  }
 
   const double surfaceVolume = cm::EnclosedVolume(input.Mesh);
   const double totalMs = cmesh::MillisecondsSince(start);
@@ -234,6 +257,7 @@ int RunHex(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "hex", "hex mesh of a solid torus by sweeping", Usage,
-  { "-o", "--size", "--target-quads", "--rings", "--quads-out", "--placement", "--tetgen" }, { "--json" }, RunHex });
+  { "-o", "--size", "--target-quads", "--rings", "--quads-out", "--placement", "--tetgen", "--png",
+    "--png-size" }, { "--json" }, RunHex });
 
 } // namespace

@@ -7,6 +7,9 @@
 #include "vtkHexExistenceCheck.h"
 
 #include "cmMeshIO.h"
+#ifdef CM_HAVE_RENDERING
+#include "Pictures.h"
+#endif
 
 #include <vtkExecutive.h>
 #include <vtkNew.h>
@@ -18,6 +21,7 @@ namespace
 {
 
 const char* const Usage = R"(usage: cmesh hexcheck QUADS [--method linking|homology|both] [--json] [-o OUT.vtp]
+                       [--png F.png [--png-size WxH]]
                        [--no-self-intersection-check] [--no-tetgen-check] [--tetgen SWITCHES]
 
 Decides whether the closed quad surface QUADS (one or more closed, oriented, embedded components bounding a
@@ -32,6 +36,10 @@ TetGen tetrahedralization; an odd one is reported as the witness.
   --json                        print one JSON object on stdout
   -o OUT.vtp                    write the surface with the verdict and per-vertex/per-quad arrays to OUT.vtp
                                 and the handle loops (polylines) to OUT_handles.vtp
+  --png F.png                   picture: the quad surface semi-transparent, the handle loops as blue tubes, the
+                                witness (odd bounding cycle) as a red tube with its vertices as red spheres
+                                (needs an X display: xvfb-run -a on headless machines)
+  --png-size WxH                size of the picture in pixels (default 800x600)
   --no-self-intersection-check  skip the self-intersection test (linking method only)
   --no-tetgen-check             skip TetGen's own self-intersection detection before tetrahedralizing
                                 (homology method; it is slow on large flat patches, but TetGen cannot recover
@@ -155,6 +163,24 @@ int RunHexCheck(const cmesh::Arguments& args)
     }
     written = { out, handles };
   }
+  if (args.Has("--png-size") && !args.Has("--png"))
+  {
+    throw cmesh::BadInput("--png-size needs --png");
+  }
+  if (args.Has("--png"))
+  {
+#ifdef CM_HAVE_RENDERING
+    const std::array<int, 2> size = cmesh::ParsePictureSize(args.Get("--png-size", "800x600"));
+    if (!cmesh::HaveDisplay())
+    {
+      throw cmesh::BadInput("--png needs an X display (DISPLAY is unset): run under xvfb-run -a");
+    }
+    cmesh::RenderHandlesPicture(check->GetOutput(0), check->GetOutput(1), args.Get("--png"), size[0], size[1]);
+    written.push_back(args.Get("--png"));
+#else
+    throw cmesh::BadInput("--png: this cmesh was built without VTK rendering");
+#endif
+  }
 
   const int witness = result->Witness;
   const double totalMs = cmesh::MillisecondsSince(start);
@@ -257,13 +283,19 @@ int RunHexCheck(const cmesh::Arguments& args)
   }
   if (!written.empty())
   {
-    std::cout << "wrote " << written[0] << " and " << written[1] << "\n";
+    std::cout << "wrote";
+    for (size_t i = 0; i < written.size(); ++i)
+    {
+      std::cout << (i == 0 ? " " : i + 1 == written.size() ? " and " : ", ") << written[i];
+    }
+    std::cout << "\n";
   }
   std::cout << "time              " << totalMs << " ms\n";
   return cmesh::ExitOk;
 }
 
 const cmesh::CommandRegistrar registrar({ "hexcheck", "does a boundary quad mesh admit a hex mesh (Erickson 2014)",
-  Usage, { "-o", "--method", "--tetgen" }, { "--json", "--no-self-intersection-check", "--no-tetgen-check" }, RunHexCheck });
+  Usage, { "-o", "--method", "--tetgen", "--png", "--png-size" },
+  { "--json", "--no-self-intersection-check", "--no-tetgen-check" }, RunHexCheck });
 
 } // namespace

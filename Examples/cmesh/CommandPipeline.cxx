@@ -23,13 +23,18 @@ const char* const Usage = R"(usage: cmesh pipeline [IN] [--size H | --target-qua
 Runs the whole chain on a closed surface of genus >= 1: holomorphic 1-forms and the Riemann matrix, the Strebel
 differential and its foliation (meridian leaves; on a surface that does not bound a solid, 0 on a_i and 1 on b_i
 of the tree-cotree basis, with a warning in the report), the quad mesh read off that foliation (from the Strebel
-step's h and *h: the forms are not computed again), and whether a hex mesh with that quad boundary exists.
-Without IN it runs on the embedded default input, a genus-2 surface the project generates.
+step's h and *h: the forms are not computed again), whether a hex mesh with that quad boundary exists, and, when
+the surface bounds a solid torus (genus 1), the hex mesh swept from the quads (vtkHexSweep; the quad mesh is then
+made sweepable: 4k edges per meridian, a twist of a multiple of k). Without IN it runs on the embedded default
+input, a genus-2 surface the project generates.
 
-Writes OUTDIR/<name>-foliation.vtp, <name>-quads.vtu and .vtp, <name>-report.json (all figures of every step)
-and PNG pictures (<name>-oneform.png, <name>-quads.png; they need an X display: xvfb-run -a on headless
-machines, or --no-pictures). OUTDIR defaults to ./out. A progress line per step goes to stderr when it is a
-terminal; --quiet silences it.)";
+Writes OUTDIR/<name>-oneform.vtp, <name>-foliation.vtp, <name>-foliation-leaves.vtp, <name>-quads.vtu and .vtp,
+<name>-hex.vtu (solid tori), <name>-report.json (all figures of every step; steps.hex.made is false with a
+reason when no hex mesh is made) and PNG pictures: <name>-foliation.png, <name>-quads.png, <name>-handles.png
+(handle loops and the witness of the hex-existence check) and <name>-hex.png (the hex mesh clipped through its
+centre, coloured by scaled Jacobian). Pictures need an X display: xvfb-run -a on headless machines, or
+--no-pictures. OUTDIR defaults to ./out. A progress line per step goes to stderr when it is a terminal; --quiet
+silences it.)";
 
 int RunPipeline(const cmesh::Arguments& args)
 {
@@ -78,7 +83,7 @@ int RunPipeline(const cmesh::Arguments& args)
   return cmesh::ExitOk;
 }
 
-const cmesh::CommandRegistrar registrar({ "pipeline", "the whole chain: forms, foliation, quads, hex verdict", Usage,
-  { "-o", "--size", "--target-quads" }, { "--quiet", "--no-pictures" }, RunPipeline });
+const cmesh::CommandRegistrar registrar({ "pipeline", "the whole chain: forms, foliation, quads, hex verdict, hex mesh",
+  Usage, { "-o", "--size", "--target-quads" }, { "--quiet", "--no-pictures" }, RunPipeline });
 
 } // namespace

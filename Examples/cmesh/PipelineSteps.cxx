@@ -1,12 +1,15 @@
 #include "PipelineSteps.h"
 
+#include "HexExistence.h"
+#include "HexSweep.h"
 #include "HolomorphicForms.h"
 #include "QuadMeshing.h"
-#include "SurfaceInput.h"
-#include "cmMeshIO.h"
-#include "HexExistence.h"
 #include "StrebelDifferential.h"
+#include "SurfaceInput.h"
+#include "cmMeshConversion.h"
+#include "cmMeshIO.h"
 #include "vtkHexExistenceCheck.h"
+#include "vtkHexSweep.h"
 #include "vtkHolomorphicOneForm.h"
 #include "vtkQuadFromFoliation.h"
 #include "vtkStrebelDifferential.h"
@@ -21,9 +24,12 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
 
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 namespace cmesh
@@ -40,13 +46,13 @@ void Progress(const PipelineOptions& options, const std::string& step)
   }
 }
 
-double FieldValue(vtkPolyData* data, const char* name)
+double FieldValue(vtkDataObject* data, const char* name)
 {
   vtkDataArray* array = data->GetFieldData()->GetArray(name);
   return array ? array->GetComponent(0, 0) : 0.0;
 }
 
-void Write(vtkPolyData* data, const std::string& path, Json& files)
+void Write(vtkDataObject* data, const std::string& path, Json& files)
 {
   std::string error;
   if (!cm::WriteMeshFile(data, path, error))
@@ -172,22 +178,42 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   Write(strebel->GetOutput(0), prefix + "-foliation.vtp", files);
   Write(strebel->GetOutput(2), prefix + "-foliation-leaves.vtp", files);
 
-  // 3. Quad mesh from the foliation of step 2 (its h and *h: no forms computed again).
+  // 3. Quad mesh from the foliation of step 2 (its h and *h: no forms computed again). On a surface bounding a
+  // solid torus (genus 1, meridian leaves) the quad mesh is made sweepable (4k edges per meridian, a twist of a
+  // multiple of k), so that the one quad mesh is at once the pipeline's quad output, the input of the hex-existence
+  // check and the boundary of the hex mesh of step 5. If that rounding fails, the plain quad mesh is made instead
+  // and step 5 says why there is no hex mesh.
   Progress(options, "quad mesh from the foliation");
   clock = std::chrono::steady_clock::now();
-  vtkNew<vtkQuadFromFoliation> quad;
-  ErrorCapture quadErrors(quad);
-  quad->SetInputData(strebel->GetOutput(0));
-  if (options.TargetEdgeLength > 0.0)
+  const bool solidTorus = forms->Genus == 1 && foliation->BoundsSolid && foliation->CycleBasis == "solid" &&
+    foliation->Class == cm::StrebelClass::Meridians;
+  vtkSmartPointer<vtkQuadFromFoliation> quad;
+  std::unique_ptr<ErrorCapture> quadErrors;
+  auto makeQuads = [&](bool sweepable) {
+    quad = vtkSmartPointer<vtkQuadFromFoliation>::New();
+    quadErrors = std::make_unique<ErrorCapture>(quad);
+    quad->SetInputData(strebel->GetOutput(0));
+    if (options.TargetEdgeLength > 0.0)
+    {
+      quad->SetTargetEdgeLength(options.TargetEdgeLength);
+    }
+    quad->SetTargetQuadCount(options.TargetQuadCount);
+    quad->SetSweepable(sweepable);
+    quad->Update();
+    return quad->GetResult() != nullptr;
+  };
+  bool sweepable = solidTorus;
+  std::string sweepableError;
+  if (!makeQuads(sweepable) && sweepable)
   {
-    quad->SetTargetEdgeLength(options.TargetEdgeLength);
+    sweepableError = quadErrors->Text();
+    sweepable = false;
+    makeQuads(false);
   }
-  quad->SetTargetQuadCount(options.TargetQuadCount);
-  quad->Update();
   const cm::QuadMeshingResult* quads = quad->GetResult();
   if (!quads)
   {
-    throw std::runtime_error("quad mesh: " + quadErrors.Text());
+    throw std::runtime_error("quad mesh: " + quadErrors->Text());
   }
   vtkPolyData* quadMesh = quad->GetOutput(0);
   std::map<int, int> histogram;
@@ -215,7 +241,11 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     { "mean_scaled_jacobian", FieldValue(quadMesh, "MeanScaledJacobian") },
     { "folded_quads", static_cast<int>(FieldValue(quadMesh, "FoldedQuads")) },
     { "hausdorff_relative", FieldValue(quadMesh, "HausdorffRelative") },
-    { "foliation_source", quad->GetUsedInputFoliation() ? "strebel" : "computed" } };
+    { "foliation_source", quad->GetUsedInputFoliation() ? "strebel" : "computed" }, { "sweepable", sweepable } };
+  if (!sweepableError.empty())
+  {
+    report["steps"]["quad"]["sweepable_error"] = sweepableError;
+  }
   report["timings_ms"]["quad"] = MillisecondsSince(clock);
   Write(quadMesh, prefix + "-quads.vtu", files);
   Write(quadMesh, prefix + "-quads.vtp", files);
@@ -245,8 +275,72 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     report["steps"]["hexcheck"] = { { "error", hexCheckErrors.Text() } };
   }
   report["timings_ms"]["hexcheck"] = MillisecondsSince(clock);
-  report["steps"]["hex"] = { { "made", false },
-    { "why", "the hex sweep (vtkHexSweep) is not implemented yet" } };
+
+  // 5. Hex mesh of the solid torus by sweeping the O-grid meridian disk through the quad rows (vtkHexSweep; its
+  // boundary is the quad mesh of step 3, vertex for vertex).
+  vtkSmartPointer<vtkUnstructuredGrid> hexMesh;
+  Json hexStep = { { "made", false } };
+  if (forms->Genus != 1)
+  {
+    hexStep["reason"] = "hex sweeping needs genus 1";
+  }
+  else if (!solidTorus)
+  {
+    hexStep["reason"] = "the surface bounds no solid";
+    if (!foliation->SolidError.empty())
+    {
+      hexStep["detail"] = foliation->SolidError;
+    }
+  }
+  else if (!sweepable)
+  {
+    hexStep["reason"] = "the quad mesh could not be made sweepable";
+    hexStep["detail"] = sweepableError;
+  }
+  else
+  {
+    Progress(options, "hex mesh by sweeping");
+    clock = std::chrono::steady_clock::now();
+    vtkNew<vtkHexSweep> sweep;
+    ErrorCapture sweepErrors(sweep);
+    sweep->SetInputData(quadMesh);
+    sweep->Update();
+    const double sweepMs = MillisecondsSince(clock);
+    const cm::HexSweepResult* swept = sweep->GetResult();
+    if (!swept)
+    {
+      hexStep["reason"] = "the hex sweep failed";
+      hexStep["detail"] = sweepErrors.Text();
+    }
+    else
+    {
+      hexMesh = sweep->GetOutput();
+      cm::SurfaceMesh mesh;
+      std::string error;
+      const double surfaceVolume = cm::FromPolyData(surface, mesh, error) ? cm::EnclosedVolume(mesh) : 0.0;
+      hexStep = { { "made", true }, { "hexes", hexMesh->GetNumberOfCells() },
+        { "vertices", hexMesh->GetNumberOfPoints() }, { "boundary_quads", quadMesh->GetNumberOfCells() },
+        { "boundary_matches_input", swept->BoundaryMatchesInput },
+        { "inverted", static_cast<int>(FieldValue(hexMesh, "InvertedHexes")) },
+        { "min_scaled_jacobian", FieldValue(hexMesh, "MinScaledJacobian") },
+        { "mean_scaled_jacobian", FieldValue(hexMesh, "MeanScaledJacobian") }, { "tets", swept->Tetrahedra },
+        { "tet_points", swept->TetPoints }, { "not_located", swept->NotLocated },
+        { "meridian_edges", swept->Structure.LeafEdges }, { "rows", swept->Structure.Rows },
+        { "twist", swept->Structure.Twist }, { "block_size", swept->BlockSize }, { "rings", swept->Rings },
+        { "inverted_before_untangling", swept->InvertedBeforeUntangling },
+        { "untangled_vertices", swept->UntangledVertices }, { "volume", swept->Volume },
+        { "surface_volume", surfaceVolume },
+        { "volume_relative_error", surfaceVolume != 0.0 ? (swept->Volume - surfaceVolume) / surfaceVolume : 0.0 },
+        { "timings_ms",
+          { { "sweep", sweepMs }, { "sweep_structure", swept->StructureMs },
+            { "sweep_placement", swept->PlacementMs }, { "sweep_untangle", swept->UntangleMs },
+            { "tetgen", swept->TetGenMs }, { "harmonic_map", swept->HarmonicMapMs },
+            { "locate", swept->LocateMs } } } };
+      Write(hexMesh, prefix + "-hex.vtu", files);
+    }
+    report["timings_ms"]["hex"] = MillisecondsSince(clock);
+  }
+  report["steps"]["hex"] = hexStep;
 
   // Pictures of each step.
   if (options.Pictures)
@@ -259,6 +353,7 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     else
     {
       Progress(options, "pictures");
+      clock = std::chrono::steady_clock::now();
       std::vector<PictureLayer> layers(1);
       layers[0].Data = quadMesh;
       layers[0].Color = { 0.92, 0.9, 0.8 };
@@ -295,6 +390,20 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
       foliationLayers[2].TubeRadius = 0.003;
       RenderPicture(foliationLayers, prefix + "-foliation.png");
       pictures.push_back(prefix + "-foliation.png");
+
+      // The hex-existence check: handle loops and the witness (an odd cycle bounding inside), if any.
+      if (verdict)
+      {
+        RenderHandlesPicture(hexCheck->GetOutput(0), hexCheck->GetOutput(1), prefix + "-handles.png");
+        pictures.push_back(prefix + "-handles.png");
+      }
+      // The hex mesh, clipped through its centre to show the meridian disks' O-grids.
+      if (hexMesh)
+      {
+        RenderHexPicture(hexMesh, prefix + "-hex.png");
+        pictures.push_back(prefix + "-hex.png");
+      }
+      report["timings_ms"]["pictures"] = MillisecondsSince(clock);
     }
 #else
     report["pictures_skipped"] = "cmesh was built without VTK rendering";

@@ -28,8 +28,11 @@ void SetStrebelClass(vtkStrebelDifferential* strebel, const std::string& text);
 /// "meridians", "longitudes" or "explicit" (cmesh links the filter modules, not the Strebel math library).
 const char* ClassLabel(cm::StrebelClass c);
 
-/// Runs forms → foliation → quads → hex verdict on `surface`, writing `prefix`-*.vtp/.vtu/.png; returns the
-/// report {"steps": {...}, "timings_ms": {...}}. Throws BadInput for an unusable surface.
+/// Runs forms → foliation → quads → hex verdict → hex mesh on `surface`, writing `prefix`-*.vtp/.vtu/.png; returns
+/// the report {"steps": {...}, "timings_ms": {...}}. The hex mesh (vtkHexSweep, `prefix`-hex.vtu) is made when the
+/// surface bounds a solid torus (genus 1, meridian Strebel class); then the quad step itself is sweepable, so the
+/// hex mesh's boundary is the reported quad mesh. Otherwise steps.hex is {made: false, reason}. Throws BadInput for
+/// an unusable surface.
 Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const PipelineOptions& options);
 
 } // namespace cmesh

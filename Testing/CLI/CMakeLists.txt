@@ -261,6 +261,7 @@ endif ()
 include("${CMAKE_CURRENT_SOURCE_DIR}/QuadAnalysis.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/QuadCommand.cmake")
 include("${CMAKE_CURRENT_SOURCE_DIR}/HexCommand.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/PipelineHex.cmake")
 
 # --- cmesh pipeline: the main job on its embedded default input ------------------------------------------------
 cm_add_cli_test(cli.pipeline.default EXIT 0 JSON
