@@ -6,10 +6,14 @@
 
 #include "cmMeshIO.h"
 #include "vtkGenusSurfaceSource.h"
+#ifdef CM_HAVE_RENDERING
+#include "Pictures.h"
+#endif
 
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -19,6 +23,7 @@ namespace
 {
 
 const char* const Usage = R"(usage: cmesh pipeline [IN] [--size H | --target-quads N] [-o OUTDIR] [--quiet] [--no-pictures]
+                     [--png-size WxH]
 
 Runs the whole chain on a closed surface of genus >= 1: holomorphic 1-forms and the Riemann matrix, the Strebel
 differential and its foliation (meridian leaves; on a surface that does not bound a solid, 0 on a_i and 1 on b_i
@@ -33,7 +38,7 @@ Writes OUTDIR/<name>-oneform.vtp, <name>-foliation.vtp, <name>-foliation-leaves.
 reason when no hex mesh is made) and PNG pictures: <name>-foliation.png, <name>-quads.png, <name>-handles.png
 (handle loops and the witness of the hex-existence check) and <name>-hex.png (the hex mesh clipped through its
 centre, coloured by scaled Jacobian). Pictures need an X display: xvfb-run -a on headless machines, or
---no-pictures. OUTDIR defaults to ./out. A progress line per step goes to stderr when it is a terminal; --quiet
+--no-pictures; --png-size sets their size (default 800x600). OUTDIR defaults to ./out. A progress line per step goes to stderr when it is a terminal; --quiet
 silences it.)";
 
 int RunPipeline(const cmesh::Arguments& args)
@@ -54,6 +59,16 @@ int RunPipeline(const cmesh::Arguments& args)
   options.TargetEdgeLength = args.GetDouble("--size", 0.0);
   options.TargetQuadCount = args.GetInt("--target-quads", 2000);
   options.Pictures = !args.Has("--no-pictures");
+  if (args.Has("--png-size"))
+  {
+#ifdef CM_HAVE_RENDERING
+    const std::array<int, 2> size = cmesh::ParsePictureSize(args.Get("--png-size"));
+    options.PictureWidth = size[0];
+    options.PictureHeight = size[1];
+#else
+    throw cmesh::BadInput("--png-size: this cmesh was built without rendering");
+#endif
+  }
   options.Progress = !args.Has("--quiet") && isatty(STDERR_FILENO);
 
   cmesh::SurfaceInput input;
@@ -84,6 +99,6 @@ int RunPipeline(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "pipeline", "the whole chain: forms, foliation, quads, hex verdict, hex mesh",
-  Usage, { "-o", "--size", "--target-quads" }, { "--quiet", "--no-pictures" }, RunPipeline });
+  Usage, { "-o", "--size", "--target-quads", "--png-size" }, { "--quiet", "--no-pictures" }, RunPipeline });
 
 } // namespace

@@ -374,7 +374,7 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
       marks.SphereRadius = 0.012;
       marks.Color = { 0.85, 0.1, 0.1 };
       layers.push_back(marks);
-      RenderPicture(layers, prefix + "-quads.png");
+      RenderPicture(layers, prefix + "-quads.png", options.PictureWidth, options.PictureHeight);
       pictures.push_back(prefix + "-quads.png");
 
       // The foliation: horizontal leaves (blue) and vertical trajectories (grey) over the surface, the critical
@@ -388,19 +388,20 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
       foliationLayers[2].Data = strebel->GetOutput(1);
       foliationLayers[2].Color = { 0.85, 0.1, 0.1 };
       foliationLayers[2].TubeRadius = 0.003;
-      RenderPicture(foliationLayers, prefix + "-foliation.png");
+      RenderPicture(foliationLayers, prefix + "-foliation.png", options.PictureWidth, options.PictureHeight);
       pictures.push_back(prefix + "-foliation.png");
 
       // The hex-existence check: handle loops and the witness (an odd cycle bounding inside), if any.
       if (verdict)
       {
-        RenderHandlesPicture(hexCheck->GetOutput(0), hexCheck->GetOutput(1), prefix + "-handles.png");
+        RenderHandlesPicture(hexCheck->GetOutput(0), hexCheck->GetOutput(1), prefix + "-handles.png",
+          options.PictureWidth, options.PictureHeight);
         pictures.push_back(prefix + "-handles.png");
       }
       // The hex mesh, clipped through its centre to show the meridian disks' O-grids.
       if (hexMesh)
       {
-        RenderHexPicture(hexMesh, prefix + "-hex.png");
+        RenderHexPicture(hexMesh, prefix + "-hex.png", options.PictureWidth, options.PictureHeight);
         pictures.push_back(prefix + "-hex.png");
       }
       report["timings_ms"]["pictures"] = MillisecondsSince(clock);

@@ -64,7 +64,7 @@ cm_add_cli_test(cli.hexcheck.bad_png_size EXIT 2
 # give 0, a sub-pixel change of the camera 0, while the same torus with 850 instead of 800 target quads gives 7;
 # 2 allows rendering noise only.
 if (CM_PYTHON_DIR)
-  foreach (case IN ITEMS hex-torus handles-triangle-tube)
+  foreach (case IN ITEMS hex-torus handles-triangle-tube quads-genus2 foliation-genus2)
     string(REPLACE "-" "_" test_name "${case}")
     add_test(NAME cli.render.${test_name}
       COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/Testing/Python/render_and_compare.py"

@@ -3,7 +3,8 @@ BASELINES/CASE.png (vtkImageDifference, thresholded error at most THRESHOLD, def
 when there is no X display.
 
 Cases: oneform-genus2 (cmesh oneform --png), hex-torus (cmesh hex --png: the clipped hex mesh of a generated
-torus), handles-triangle-tube (cmesh hexcheck --png: the witness of Mitchell's triangular tube). To refresh a
+torus), handles-triangle-tube (cmesh hexcheck --png: the witness of Mitchell's triangular tube), quads-genus2 and
+foliation-genus2 (cmesh pipeline's quad-mesh and foliation pictures of a generated genus-2 surface). To refresh a
 baseline after an intended change, inspect OUTDIR/CASE.png and copy it to BASELINES/CASE.png."""
 import os
 import subprocess
@@ -32,6 +33,15 @@ elif case == "handles-triangle-tube":
     quads = os.path.join(here, "..", "Cxx", "Topology", "Data", "triangle_tube.obj")
     subprocess.run([cmesh, "hexcheck", quads, "--png", picture, "--png-size", "400x300"], check=True,
                    stdout=subprocess.DEVNULL)
+elif case in ("quads-genus2", "foliation-genus2"):
+    # The pipeline's quad-mesh (singular vertices by valence) and foliation (leaves, trajectories, critical graph)
+    # pictures of a generated genus-2 surface.
+    surface = os.path.join(outdir, "genus2-pipeline.vtp")
+    subprocess.run([cmesh, "generate", "--genus", "2", "--resolution", "30", "-o", surface], check=True)
+    folder = os.path.join(outdir, "pipeline-genus2")
+    subprocess.run([cmesh, "pipeline", surface, "--target-quads", "600", "-o", folder, "--quiet", "--png-size",
+                    "400x300"], check=True, stdout=subprocess.DEVNULL)
+    picture = os.path.join(folder, "genus2-pipeline-" + case.split("-")[0] + ".png")
 else:
     print("unknown case " + case)
     sys.exit(1)
