@@ -727,14 +727,67 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
   {
     tree.col(c) = TreeIntegral(topology, corrected.col(c), parentEdge, order);
   }
+  // Each zero goes to the nearest integer point; with SeparateZeros, to the nearest one at least two grid steps
+  // (L1) from every zero placed before it, modulo the period lattice: two zeros one step apart could be joined by
+  // two distinct quad edges (one on each sheet of their cones), which no polygon mesh can represent. The plain
+  // rounding is kept when no candidate is free.
   result.ZeroShift.assign(zeros.size(), { 0.0, 0.0 });
+  std::vector<std::array<long long, 2>> lattice{ { 0, 0 } };
+  for (const auto& g : result.GeneratorPeriods)
+  {
+    const size_t count = lattice.size();
+    for (size_t i = 0; i < count; ++i)
+    {
+      lattice.push_back({ lattice[i][0] + g[0], lattice[i][1] + g[1] });
+      lattice.push_back({ lattice[i][0] - g[0], lattice[i][1] - g[1] });
+    }
+    if (lattice.size() > 729)
+    {
+      break; // enough translates for the nearby images
+    }
+  }
+  std::vector<std::array<long long, 2>> placedZeros{ { 0, 0 } };
   for (size_t k = 1; k < zeros.size(); ++k)
   {
-    for (int c = 0; c < 2; ++c)
+    const double px = tree(zeros[k].Vertex, 0), py = tree(zeros[k].Vertex, 1);
+    std::vector<std::pair<double, std::array<long long, 2>>> candidates;
+    for (int a = -1; a <= 1; ++a)
     {
-      const double p = tree(zeros[k].Vertex, c);
-      result.ZeroShift[k][c] = std::round(p) - p;
+      for (int b = -1; b <= 1; ++b)
+      {
+        const std::array<long long, 2> c{ std::llround(px) + a, std::llround(py) + b };
+        candidates.push_back({ std::hypot(c[0] - px, c[1] - py), c });
+      }
     }
+    std::stable_sort(candidates.begin(), candidates.end(),
+      [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::array<long long, 2> chosen = candidates.front().second;
+    for (const auto& [distance, c] : candidates)
+    {
+      if (!options.SeparateZeros)
+      {
+        break;
+      }
+      bool free = true;
+      for (const auto& other : placedZeros)
+      {
+        for (const auto& l : lattice)
+        {
+          const long long dx = c[0] - other[0] + l[0], dy = c[1] - other[1] + l[1];
+          if (std::llabs(dx) + std::llabs(dy) <= 1)
+          {
+            free = false;
+          }
+        }
+      }
+      if (free)
+      {
+        chosen = c;
+        break;
+      }
+    }
+    placedZeros.push_back(chosen);
+    result.ZeroShift[k] = { static_cast<double>(chosen[0]) - px, static_cast<double>(chosen[1]) - py };
   }
 
   // Rigid disks around the zeros: multi-source Dijkstra in the grid metric |(dU, dV)|.

@@ -48,6 +48,11 @@ struct IntegerGridMapOptions
   /// accumulated once around) that is a multiple of k: a whole number of quarter turns of the leaf loop.
   /// Implies EvenLeaves.
   bool Sweepable = false;
+  /// Place every zero at least two grid steps (L1, modulo the periods) from the zeros placed before it, moving it
+  /// to a nearby integer point if needed: two zeros one step apart can be joined by two distinct quad edges (one
+  /// on each sheet of their cones), which a polygon mesh cannot represent. QuadMeshFromForms retries with it when a
+  /// quad mesh is not a closed manifold.
+  bool SeparateZeros = false;
   /// Radius of the rigid disk around each zero, in grid units (at most 0.35 × the grid distance between the two
   /// closest zeros). The one-ring of a zero is always rigid.
   double ZeroDiskRadius = 1.0;

@@ -333,26 +333,18 @@ std::array<double, 2> GridScales(const QuadMeshingOptions& options, double surfa
   return GridScalesForQuadCount(formArea, target);
 }
 
-bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
-  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
-  QuadMeshingResult& result, std::string& error)
+namespace
 {
-  if (!(options.TargetEdgeLength > 0.0) && !(options.TargetQuadCount >= 1.0))
-  {
-    error = "give a positive target edge length or a target quad count of at least 1";
-    return false;
-  }
+
+// The grid map at the given scales, refined around zeros where it folds, and its quads.
+bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
+  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
+  const std::array<double, 2>& scales, bool separateZeros, QuadMeshingResult& result, std::string& error)
+{
   auto start = std::chrono::steady_clock::now();
-  result.Zeros = zeros;
-  result.SurfaceArea = SurfaceArea(mesh);
-  result.FormArea = FormWedgeArea(topology, du, dv);
-  if (!(result.FormArea > 0.0))
-  {
-    error = "the foliation forms have no positive area (∫ du ∧ dv = " + std::to_string(result.FormArea) + ")";
-    return false;
-  }
-  const auto scales = GridScales(options, result.SurfaceArea, result.FormArea);
+  result.RefinedFaces = 0;
   IntegerGridMapOptions mapOptions;
+  mapOptions.SeparateZeros = separateZeros;
   mapOptions.ScaleU = scales[0];
   mapOptions.ScaleV = scales[1];
   mapOptions.EvenLeaves = options.EvenLeaves;
@@ -431,6 +423,76 @@ bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, co
   result.Check = CheckQuadMesh(result.Quads);
   result.ExtractionMs = MillisecondsSince(start);
   return true;
+}
+
+} // namespace
+
+bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
+  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
+  QuadMeshingResult& result, std::string& error)
+{
+  if (!(options.TargetEdgeLength > 0.0) && !(options.TargetQuadCount >= 1.0))
+  {
+    error = "give a positive target edge length or a target quad count of at least 1";
+    return false;
+  }
+  result.Zeros = zeros;
+  result.SurfaceArea = SurfaceArea(mesh);
+  result.FormArea = FormWedgeArea(topology, du, dv);
+  if (!(result.FormArea > 0.0))
+  {
+    error = "the foliation forms have no positive area (∫ du ∧ dv = " + std::to_string(result.FormArea) + ")";
+    return false;
+  }
+  const auto scales = GridScales(options, result.SurfaceArea, result.FormArea);
+  // The rounding of the periods and of the zeros' positions depends on the scale; where it leaves a fold the
+  // untangling cannot remove, or a quad mesh that is not a closed manifold, a slightly different ScaleU (within
+  // the ±10% of the target quad count; ScaleV stays an integer) rounds differently.
+  std::string firstError;
+  double totalGridMapMs = 0.0, totalExtractionMs = 0.0;
+  // (ScaleU factor, ScaleV step): a step of ScaleV keeps the quad count through ScaleU.
+  // Each scale is tried as it is, then with the zeros kept apart (IntegerGridMapOptions::SeparateZeros).
+  const std::array<std::pair<double, int>, 7> attempts{ { { 1.0, 0 }, { 1.04, 0 }, { 0.96, 0 }, { 1.0, 1 },
+    { 1.0, -1 }, { 1.08, 0 }, { 0.92, 0 } } };
+  for (int attempt = 0; attempt < 2 * static_cast<int>(attempts.size()); ++attempt)
+  {
+    const auto [factor, step] = attempts[attempt / 2];
+    const bool separate = attempt % 2 == 1;
+    if (scales[1] + step < 1.0 || (separate && zeros.size() < 2))
+    {
+      continue;
+    }
+    const double scaleV = scales[1] + step;
+    std::string attemptError;
+    const bool made = QuadMeshAtScales(mesh, topology, du, dv, zeros, options,
+      { scales[0] * factor * scales[1] / scaleV, scaleV }, separate, result, attemptError);
+    totalGridMapMs += result.GridMapMs;
+    totalExtractionMs += result.ExtractionMs;
+    if (made && result.Check.ClosedManifold)
+    {
+      result.ScaleFactor = factor * scales[1] / scaleV;
+      result.SeparatedZeros = separate;
+      result.GridMapMs = totalGridMapMs;
+      result.ExtractionMs = totalExtractionMs;
+      return true;
+    }
+    if (firstError.empty())
+    {
+      firstError = made ? "the quads are not a closed manifold" : attemptError;
+    }
+  }
+  // Report the first attempt's outcome.
+  const bool made = QuadMeshAtScales(mesh, topology, du, dv, zeros, options, scales, false, result, error);
+  result.ScaleFactor = 1.0;
+  if (!made)
+  {
+    error = firstError;
+    if (zeros.size() >= 2)
+    {
+      error += " (at this resolution some zeros of ω may be closer than two quad edges; more quads help)";
+    }
+  }
+  return made;
 }
 
 bool QuadMeshFromSurface(const SurfaceMesh& mesh, const MeshTopology& topology, const QuadMeshingOptions& options,

@@ -48,6 +48,12 @@ struct QuadMeshingResult
   int RefinedFaces = 0;
   QuadMesh Quads;
   QuadMeshCheck Check;
+  /// The factor applied to the grid's ScaleU: 1, or that of the first retry (ScaleU × 1.04, × 0.96, ScaleV ± 1
+  /// with ScaleU keeping the quad count, ScaleU × 1.08, × 0.92) for which the map untangled and the quads form a
+  /// closed manifold (the rounding of periods and zeros depends on the scales).
+  double ScaleFactor = 1.0;
+  /// Whether that attempt kept the zeros two grid steps apart (IntegerGridMapOptions::SeparateZeros).
+  bool SeparatedZeros = false;
   double FormsMs = 0.0, GridMapMs = 0.0, ExtractionMs = 0.0;
 };
 

@@ -489,6 +489,15 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldArray(fd, "SingularVertexCounts", 2, counts);
   cm::SetFieldValue(fd, "GaussBonnetResidual", check.GaussBonnetResidual);
   cm::SetFieldValue(fd, "ClosedManifold", check.ClosedManifold ? 1 : 0);
+  cm::SetFieldValue(fd, "ScaleFactor", result->ScaleFactor);
+  cm::SetFieldValue(fd, "SeparatedZeros", result->SeparatedZeros ? 1 : 0);
+  if (!check.ClosedManifold)
+  {
+    vtkWarningMacro(<< "vtkQuadFromFoliation: the quads are not a closed manifold (" << check.NonManifoldEdges
+                    << " non-manifold and " << check.BoundaryEdges
+                    << " boundary edges): two zeros of omega are about one quad edge apart at this resolution; "
+                       "more quads (a larger TargetQuadCount) separate them");
+  }
   cm::SetFieldValue(fd, "Colorable", check.Colorable ? 1 : 0);
   cm::SetFieldValue(fd, "MinScaledJacobian", minJacobian);
   cm::SetFieldValue(fd, "MeanScaledJacobian", meanJacobian);

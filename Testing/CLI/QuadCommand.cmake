@@ -100,3 +100,13 @@ cm_add_cli_test(cli.quad.shared.eight_sweepable EXIT 2
   ARGS quad "${shared}/g2_eight_gu.obj" --sweepable
   STDERR "Sweepable needs a genus-1 surface" STDOUT_NOT "."
   LABELS quad)
+
+# Genus 3 with the (default) meridian class: two zeros of ω lie about one quad edge apart at the first rounding;
+# the retry that keeps zeros two grid steps apart (IntegerGridMapOptions::SeparateZeros) gives a closed manifold.
+cm_add_cli_test(cli.quad.shared.three_holes_meridians EXIT 0 JSON
+  REQUIRES "${shared}/g3_3holes_2k.obj"
+  ARGS quad "${shared}/g3_3holes_2k.obj" --target-quads 3000 --no-hausdorff --json
+  JSON_EQUAL closed_manifold=true colorable=true gauss_bonnet_residual=0 folded_quads=0 class.name=meridians
+    valence_histogram.8=4
+  STDERR_NOT "warning"
+  LABELS quad)
