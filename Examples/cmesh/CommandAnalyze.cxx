@@ -161,7 +161,8 @@ int RunAnalyze(const cmesh::Arguments& args)
       {
         zeros.push_back({ { "vertex", z.Vertex }, { "order", z.Order }, { "refined", z.Refined },
           { "offset", { z.Offset.real(), z.Offset.imag() } },
-          { "distance_to_singular", z.GraphDistanceToSingular } });
+          { "distance_to_singular", z.GraphDistanceToSingular }, { "cluster", z.Cluster },
+          { "conditioning", Number(z.Conditioning) } });
       }
       cmesh::Json candidates = cmesh::Json::object();
       for (size_t i = 0; i < aj.CandidateNames.size(); ++i)
@@ -171,7 +172,10 @@ int RunAnalyze(const cmesh::Arguments& args)
       json["abel_jacobi_residual"] = aj.Residual;
       json["abel_jacobi"] = { { "residual", aj.Residual }, { "vertex_residual", aj.VertexResidual },
         { "distance", aj.Distance }, { "shortest_lattice_vector", aj.ShortestLatticeVector },
-        { "form", aj.FormName }, { "zeros", zeros }, { "candidates", candidates } };
+        { "form", aj.FormName }, { "zeros", zeros }, { "candidates", candidates },
+        { "translation_surface", aj.TranslationSurface }, { "subdivision", aj.Subdivision },
+        { "grading_radius", aj.GradingRadius }, { "solver_vertices", aj.SolverVertices },
+        { "solver_triangles", aj.SolverTriangles } };
     }
     else
     {

@@ -22,6 +22,7 @@
 #include <complex>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cm
@@ -32,17 +33,39 @@ struct QuadAnalysisOptions
   /// Compute the Abel–Jacobi residual (closed, connected, genus ≥ 1 only).
   bool ComputeAbelJacobi = true;
   /// Which holomorphic form φ: -1 (default) picks among the candidates ζ_i, ζ_i ± ζ_j, ζ_i ± iζ_j the one whose
-  /// zeros are simple and farthest (in the quad graph) from the singular vertices and from each other; k ≥ 0 uses
+  /// zeros are all located, far (in the quad graph) from the singular vertices and well conditioned; k ≥ 0 uses
   /// candidate k (0..g-1 are ζ_1..ζ_g).
   int Form = -1;
-  /// Locate each zero of φ inside a flat chart of its vertex's neighbourhood (polynomial fit of the forms), and
-  /// integrate ζ to it; off: zeros at the vertices found by the sign-change index.
+  /// Locate the zeros of φ (found by the argument principle on the medial cells) inside flat charts of their
+  /// neighbourhood (polynomial fits of the forms) and integrate ζ to them; off: zeros at their cells' vertices.
   bool RefineZeros = true;
-  /// Radius (in quad rings) of the chart used for the sub-vertex location, and the degree of the fitted
-  /// polynomials f(z) in φ = f(z) dz.
+  /// Radius (in quad rings) of the chart used for the sub-vertex location (zeros closer than this are located
+  /// together), and the degree of the fitted polynomials f(z) in φ = f(z) dz.
   int ChartRings = 2;
   int FitDegree = 3;
   HodgeStarEstimate HodgeStar = HodgeStarEstimate::Symmetrized;
+  /// The holomorphic forms of M_Q are solved on a triangulation of the unit squares (the flat cone metric, exact
+  /// cotan weights), not on the quad graph itself: every quad is split Subdivision × Subdivision, every small
+  /// square along a diagonal, and, with GradeCones, the triangles near each cone point of angle > 2π (valence
+  /// k > 4) within GradingRadius are bisected (newest-vertex bisection) until their hypotenuse is at most
+  /// max(GradingMinimumSize, (√2 / Subdivision)(r / GradingRadius)^γ), r the distance to the cone,
+  /// γ = 1 − 0.8 · 4/k. The forms of the flat metric behave like z^(4/k − 1) dz at a cone: on a uniform grid the
+  /// error they cause is first order everywhere (a dipole at each cone), graded meshes restore second order.
+  /// Subdivision 1 without grading is the plain quad graph with unit edge weights. Lengths are in quad edges;
+  /// GradingRadius 0 (default) is max(4, 0.075 √quads), a fixed fraction of the surface under refinement.
+  int Subdivision = 2;
+  /// Subdivision is lowered (down to 1) while quads × Subdivision² exceeds this.
+  int MaximumSolverQuads = 400000;
+  bool GradeCones = true;
+  double GradingRadius = 0.0;
+  double GradingMinimumSize = 1.0 / 256.0;
+  /// Replaces D_Q = Σ (k − 4) v by this divisor (vertex, multiplicity); its degree must be 4(2g − 2) so that
+  /// D − 4(φ) has degree 0. For negative controls: a divisor with one point moved is not a quad-mesh divisor.
+  std::vector<std::pair<int, int>> Divisor;
+  /// Canonical homology basis a_1..a_g, b_1..b_g as closed vertex walks along quad edges (e.g. a coarser mesh's
+  /// AbelJacobiResult::Cycles through RefineWalks): the same basis ζ_1..ζ_g, hence the same candidate forms, on
+  /// a refined mesh. Empty: tree-cotree on the quad mesh, reduced to a symplectic basis.
+  std::vector<std::vector<int>> CanonicalCycles;
 };
 
 /// IMR 2017 (seed 003, eq. 17) for one connected face region with boundary.
@@ -66,11 +89,17 @@ struct BoundaryRegionResult
 
 struct ZeroLocation
 {
-  int Vertex = -1;   // vertex found by the sign-change index
+  int Vertex = -1;   // vertex of the cell found by the argument principle, or the chart centre when located
   int Order = 0;
   bool Refined = false;          // located in a flat chart (else at the vertex)
   std::complex<double> Offset{}; // position relative to the vertex in the chart (quad edge = 1)
   int GraphDistanceToSingular = -1; // quad-graph distance from Vertex to the nearest irregular vertex
+  /// Zeros within ChartRings edges of each other form a cluster, located together in one chart (index of the
+  /// cluster's first zero).
+  int Cluster = -1;
+  /// max |φ| over the mesh / max |f| on the unit circle around the cluster (φ = f dz in the chart; for a simple
+  /// zero ≈ max|f| / |f'(z0)|): how far the located zeros move per relative error of φ. Infinity when not located.
+  double Conditioning = 0.0;
 };
 
 struct AbelJacobiResult
@@ -97,6 +126,19 @@ struct AbelJacobiResult
   std::vector<std::string> CandidateNames;
   Eigen::MatrixXcd Omega;
   double SymmetryError = 0.0;
+  /// Size of the triangulation the forms were solved on (QuadAnalysisOptions::Subdivision, GradeCones).
+  /// Subdivision and GradingRadius used (after QuadAnalysisOptions::MaximumSolverQuads and the automatic radius).
+  int Subdivision = 1;
+  double GradingRadius = 0.0;
+  int SolverVertices = 0;
+  int SolverTriangles = 0;
+  /// The canonical basis used (closed vertex walks along quad edges): a_1..a_g, b_1..b_g.
+  std::vector<std::vector<int>> Cycles;
+  /// The quads are glued by translations only (trivial holonomy; true for vtkQuadFromFoliation's meshes): the
+  /// quad charts' dz is then a global holomorphic 1-form with divisor D_Q / 4. In genus 2 the hyperelliptic
+  /// involution of M_Q is then an automorphism of the quad mesh (z ↦ −z + c), and any computation that respects
+  /// it gives μ(D_Q − 4(φ)) = 0 to rounding, whatever the discretization error.
+  bool TranslationSurface = false;
 };
 
 struct QuadMeshAnalysisResult
@@ -131,12 +173,21 @@ bool AnalyzeQuadMesh(const SurfaceMesh& mesh, const QuadAnalysisOptions& options
   std::string& error);
 
 /// Each quad split into 2×2 (edge midpoints and face centroids added): the same quad-mesh surface M_Q, finer.
+/// The vertices keep their ids; the midpoint of edge e (MeshTopology numbering of `quads`) is vertex V + e.
 SurfaceMesh RefineQuads(const SurfaceMesh& quads);
+
+/// Closed vertex walks of `quads` as walks of RefineQuads(quads) (every edge through its midpoint).
+std::vector<std::vector<int>> RefineWalks(const SurfaceMesh& quads, const std::vector<std::vector<int>>& walks);
 
 /// μ reduced modulo Z^g + Ω Z^g: returns the distance to the nearest lattice point in the metric
 /// ‖z‖² = z* (Im Ω)⁻¹ z and writes the reduced vector.
 double LatticeDistance(const Eigen::MatrixXcd& omega, const Eigen::VectorXcd& mu, Eigen::VectorXcd* reduced);
-/// Length of the shortest non-zero vector of Z^g + Ω Z^g in the same metric (enumerated over small coefficients).
+/// Length of the shortest non-zero vector of Z^g + Ω Z^g in the same metric (exact: LLL reduction and
+/// Fincke–Pohst enumeration).
 double ShortestLatticeVector(const Eigen::MatrixXcd& omega);
+
+/// dz of the quad charts as an edge cochain (oriented from lower to higher vertex id; each value ±1 or ±i), when
+/// the quads of this closed connected mesh are glued by translations (trivial holonomy); empty otherwise.
+Eigen::VectorXcd TranslationForm(const MeshTopology& topology);
 
 } // namespace cm

@@ -27,6 +27,10 @@ void vtkQuadMeshAnalysis::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RefineZeros: " << (this->RefineZeros ? "On" : "Off") << "\n";
   os << indent << "ChartRings: " << this->ChartRings << "\n";
   os << indent << "FitDegree: " << this->FitDegree << "\n";
+  os << indent << "Subdivision: " << this->Subdivision << "\n";
+  os << indent << "GradeCones: " << (this->GradeCones ? "On" : "Off") << "\n";
+  os << indent << "GradingRadius: " << this->GradingRadius << "\n";
+  os << indent << "GradingMinimumSize: " << this->GradingMinimumSize << "\n";
   os << indent << "GaussBonnetResidual: " << this->GaussBonnetResidual << "\n";
   os << indent << "Colorable: " << this->Colorable << "\n";
   os << indent << "Bipartite: " << this->Bipartite << "\n";
@@ -88,6 +92,10 @@ int vtkQuadMeshAnalysis::RequestData(
   options.RefineZeros = this->RefineZeros != 0;
   options.ChartRings = this->ChartRings;
   options.FitDegree = this->FitDegree;
+  options.Subdivision = this->Subdivision;
+  options.GradeCones = this->GradeCones != 0;
+  options.GradingRadius = this->GradingRadius;
+  options.GradingMinimumSize = this->GradingMinimumSize;
   auto result = std::make_unique<cm::QuadMeshAnalysisResult>();
   try
   {
@@ -157,6 +165,8 @@ int vtkQuadMeshAnalysis::RequestData(
       reduced.push_back(aj.Reduced(i).imag());
     }
     cm::SetFieldArray(fd, "AbelJacobiReduced", 2, reduced);
+    cm::SetFieldValue(fd, "AbelJacobiSolverVertices", aj.SolverVertices);
+    cm::SetFieldValue(fd, "AbelJacobiTranslationSurface", aj.TranslationSurface ? 1 : 0);
     cm::SetFieldString(fd, "AbelJacobiStatus", "computed");
     this->AbelJacobiResidual = aj.Residual;
   }

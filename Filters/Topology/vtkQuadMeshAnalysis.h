@@ -15,7 +15,9 @@
  *    boundary loops, predicted −4χ + Σ(2 − n_c), found Σ_int(k − 4), Σ_bd(q − n_c), holds 0/1),
  *    and for closed connected meshes of genus ≥ 1 `AbelJacobiResidual` (|μ(D_Q − 4(φ))| in J(M_Q) relative to
  *    the shortest lattice vector), `AbelJacobiVertexResidual` (zeros of φ at vertices), `AbelJacobiForm`,
- *    `AbelJacobiReduced` (g tuples (re, im)); `AbelJacobiStatus` says why it was not computed otherwise.
+ *    `AbelJacobiReduced` (g tuples (re, im)), `AbelJacobiSolverVertices` (size of the triangulation the forms
+ *    were solved on), `AbelJacobiTranslationSurface` (1 when the quads are glued by translations, as
+ *    vtkQuadFromFoliation's are); `AbelJacobiStatus` says why it was not computed otherwise.
  *
  * Errors (RequestData returns 0, empty output): non-quad faces, non-manifold, non-orientable or inconsistently
  * oriented input, non-finite coordinates, degenerate quads.
@@ -71,6 +73,23 @@ public:
   ///@}
 
   ///@{
+  /// The holomorphic forms of the quad-mesh metric are solved on the unit squares split Subdivision ×
+  /// Subdivision (default 2) and triangulated, with the triangles near every cone point of valence > 4 bisected
+  /// toward it (GradeCones, default on) within GradingRadius quad edges (0, the default: max(4, 0.075 √quads))
+  /// down to GradingMinimumSize (default 1/256). Subdivision 1 without grading is the plain quad graph with unit
+  /// weights (first-order accurate next to cones; see Documentation/QuadMeshAnalysis.md).
+  vtkSetClampMacro(Subdivision, int, 1, 16);
+  vtkGetMacro(Subdivision, int);
+  vtkSetMacro(GradeCones, vtkTypeBool);
+  vtkGetMacro(GradeCones, vtkTypeBool);
+  vtkBooleanMacro(GradeCones, vtkTypeBool);
+  vtkSetClampMacro(GradingRadius, double, 0.0, 1000.0);
+  vtkGetMacro(GradingRadius, double);
+  vtkSetClampMacro(GradingMinimumSize, double, 1e-6, 1.0);
+  vtkGetMacro(GradingMinimumSize, double);
+  ///@}
+
+  ///@{
   /// Results of the last successful update.
   vtkGetMacro(GaussBonnetResidual, int);
   vtkGetMacro(Colorable, int);
@@ -98,6 +117,10 @@ protected:
   vtkTypeBool RefineZeros = 1;
   int ChartRings = 2;
   int FitDegree = 3;
+  int Subdivision = 2;
+  vtkTypeBool GradeCones = 1;
+  double GradingRadius = 0.0;
+  double GradingMinimumSize = 1.0 / 256.0;
   int GaussBonnetResidual = 0;
   int Colorable = 0;
   int Bipartite = 0;

@@ -1,5 +1,6 @@
 # Quad-mesh analysis (DESIGN.md §4.9): hand-made quad meshes with known valences, the IMR 2017 boundary formula,
-# and the Abel–Jacobi residual on the quad meshes vtkQuadFromFoliation produces.
+# the Abel–Jacobi residual on generated square-tiled surfaces (pure math) and on the quad meshes
+# vtkQuadFromFoliation produces from generated asymmetric surfaces (and shared data when present).
 cm_add_gtest(cmQuadAnalysisTests
   SOURCES TestQuadMeshAnalysis.cxx
   LIBRARIES ConformalMeshingTopologyMath
@@ -8,5 +9,6 @@ cm_add_gtest(cmQuadAnalysisTests
 cm_add_gtest(cmQuadAnalysisFilterTests
   SOURCES TestQuadMeshAnalysisFilter.cxx
   LIBRARIES ConformalMeshing::FiltersTopology ConformalMeshing::FiltersMeshing ConformalMeshing::IO
-    ConformalMeshing::Common ConformalMeshingTopologyMath VTK::CommonCore VTK::CommonDataModel
+    ConformalMeshing::Sources ConformalMeshing::Common ConformalMeshingTopologyMath VTK::CommonCore
+    VTK::CommonDataModel
   LABELS analysis)

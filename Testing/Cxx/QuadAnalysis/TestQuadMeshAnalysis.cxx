@@ -1,11 +1,14 @@
 // cm::AnalyzeQuadMesh on hand-made quad meshes: valences, curvature, Gauss–Bonnet, colorability, bipartiteness,
-// the IMR 2017 formula on planar faces with boundary, and the Abel–Jacobi residual of a flat torus.
+// the IMR 2017 formula on planar faces with boundary, the Abel–Jacobi residual of a flat torus and of square-tiled
+// surfaces of genus 3 (accuracy, convergence, negative controls), and the exact lattice reduction.
 #include "QuadMeshAnalysis.h"
+#include "QuadTestMeshes.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 
 namespace
@@ -379,4 +382,249 @@ TEST(QuadMeshAnalysis, RefinementKeepsTheSurface)
   const cm::QuadMeshAnalysisResult r = Analyze(fine);
   EXPECT_EQ(r.ValenceHistogram, (std::map<int, int>{ { 3, 8 }, { 4, 18 } }));
   ExpectGaussBonnet(r);
+}
+
+// --- Abel–Jacobi residual on generated translation surfaces (no files needed) -----------------------------------
+//
+// A square-tiled surface is a quad mesh whose quads are glued by translations, like the meshes vtkQuadFromFoliation
+// makes; the two genus-3 origamis below lie in the stratum H(1,1,1,1) (four cones of angle 4π, valence 8, as for
+// a foliation of genus 3 with simple zeros). `Asymmetric*` has no automorphism, `Hyperelliptic*` has the involution
+// z ↦ −z (8 fixed points) and so behaves like every genus-2 mesh: its residual vanishes by symmetry.
+
+namespace
+{
+
+const std::vector<int> AsymmetricRight = { 2, 3, 9, 7, 8, 4, 5, 1, 6, 0 };
+const std::vector<int> AsymmetricTop = { 2, 0, 4, 6, 5, 1, 7, 3, 9, 8 };
+const std::vector<int> HyperellipticRight = { 3, 2, 1, 7, 6, 0, 8, 5, 4 };
+const std::vector<int> HyperellipticTop = { 7, 2, 3, 4, 8, 1, 5, 0, 6 };
+
+cm::QuadMeshAnalysisResult AnalyzeWith(const cm::SurfaceMesh& mesh, const cm::QuadAnalysisOptions& options)
+{
+  cm::QuadMeshAnalysisResult result;
+  std::string error;
+  EXPECT_TRUE(cm::AnalyzeQuadMesh(mesh, options, result, error)) << error;
+  EXPECT_TRUE(result.AbelJacobi.Computed) << result.AbelJacobi.Reason;
+  return result;
+}
+
+// Integer symmetric g × g matrix with entries in −spread..spread (deterministic).
+Eigen::MatrixXd IntegerSymmetric(int g, int spread, int seed)
+{
+  Eigen::MatrixXd b(g, g);
+  for (int i = 0; i < g; ++i)
+  {
+    for (int j = i; j < g; ++j)
+    {
+      b(i, j) = b(j, i) = static_cast<double>((seed * 7 + i * 5 + j * 3) % (2 * spread + 1) - spread);
+    }
+  }
+  return b;
+}
+
+// A Riemann matrix: Ω = X + iY with Y = AAᵀ + 0.3 I (positive definite).
+Eigen::MatrixXcd RiemannMatrix(int g, int seed)
+{
+  Eigen::MatrixXd a(g, g), x(g, g);
+  for (int i = 0; i < g; ++i)
+  {
+    for (int j = 0; j < g; ++j)
+    {
+      a(i, j) = std::sin(1.3 * (i + 1) * (j + 2) + seed);
+      x(i, j) = 0.4 * std::cos(0.7 * (i + j + 1) + seed);
+    }
+  }
+  const Eigen::MatrixXd y = a * a.transpose() + 0.3 * Eigen::MatrixXd::Identity(g, g);
+  const Eigen::MatrixXd xs = 0.5 * (x + x.transpose());
+  return xs.cast<std::complex<double>>() + std::complex<double>(0.0, 1.0) * y.cast<std::complex<double>>();
+}
+
+double Norm(const Eigen::MatrixXcd& omega, const Eigen::VectorXcd& z)
+{
+  const Eigen::MatrixXd yinv = omega.imag().inverse();
+  const Eigen::VectorXd re = z.real(), im = z.imag();
+  return std::sqrt(re.dot(yinv * re) + im.dot(yinv * im));
+}
+
+// Brute force over all coefficient vectors in a box.
+double ShortestByEnumeration(const Eigen::MatrixXcd& omega, int bound)
+{
+  const int g = static_cast<int>(omega.rows());
+  const int base = 2 * bound + 1;
+  long long count = 1;
+  for (int i = 0; i < 2 * g; ++i)
+  {
+    count *= base;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (long long code = 1; code < count; ++code)
+  {
+    long long c = code;
+    Eigen::VectorXcd z = Eigen::VectorXcd::Zero(g);
+    bool zero = true;
+    for (int i = 0; i < 2 * g; ++i)
+    {
+      const double coefficient = static_cast<double>(c % base - bound);
+      c /= base;
+      zero = zero && coefficient == 0.0;
+      z += coefficient * (i < g ? Eigen::VectorXcd::Unit(g, i) : Eigen::VectorXcd(omega.col(i - g)));
+    }
+    if (!zero)
+    {
+      best = std::min(best, Norm(omega, z));
+    }
+  }
+  return best;
+}
+
+} // namespace
+
+// LLL + enumeration: the shortest lattice vector and the nearest lattice point are exact and do not depend on the
+// basis. Ω and Ω + B (B integer symmetric) span the same lattice; a box enumeration in the skewed basis (the
+// previous method, |c| ≤ 3) misses short vectors once B is large.
+TEST(QuadMeshAnalysis, LatticeReductionIsExactAndIndependentOfTheBasis)
+{
+  for (int g = 1; g <= 4; ++g)
+  {
+    for (int seed = 0; seed < 3; ++seed)
+    {
+      const Eigen::MatrixXcd omega = RiemannMatrix(g, seed);
+      const double shortest = cm::ShortestLatticeVector(omega);
+      if (g <= 2)
+      {
+        EXPECT_NEAR(shortest, ShortestByEnumeration(omega, g == 1 ? 12 : 5), 1e-12) << "g " << g;
+      }
+      const Eigen::MatrixXcd skewed = omega + IntegerSymmetric(g, 6, seed).cast<std::complex<double>>();
+      EXPECT_NEAR(cm::ShortestLatticeVector(skewed), shortest, 1e-10 * shortest) << "g " << g;
+      // A lattice point plus a small offset: the distance is the offset's length, the reduced vector the offset.
+      Eigen::VectorXcd offset(g), point = Eigen::VectorXcd::Zero(g);
+      for (int i = 0; i < g; ++i)
+      {
+        offset(i) = std::complex<double>(0.013 * (i + 1), -0.007 * (2 - i)) * shortest;
+        point += double(3 * i - 4) * Eigen::VectorXcd::Unit(g, i) + double(5 - 2 * i) * Eigen::VectorXcd(skewed.col(i));
+      }
+      Eigen::VectorXcd reduced;
+      EXPECT_NEAR(cm::LatticeDistance(omega, point + offset, &reduced), Norm(omega, offset), 1e-10);
+      EXPECT_LT((reduced - offset).cwiseAbs().maxCoeff(), 1e-10);
+      EXPECT_NEAR(cm::LatticeDistance(skewed, point + offset, nullptr), Norm(omega, offset), 1e-10);
+    }
+  }
+}
+
+TEST(QuadMeshAnalysis, TranslationFormOfTorusAndOrigamiButNotOfTheCube)
+{
+  const cm::SurfaceMesh torus = TorusGrid(8, 6);
+  const cm::MeshTopology torusTopology(torus.NumberOfPoints(), torus.Faces);
+  const Eigen::VectorXcd dz = cm::TranslationForm(torusTopology);
+  ASSERT_EQ(dz.size(), torusTopology.NumberOfEdges());
+  for (int f = 0; f < torus.NumberOfFaces(); ++f)
+  {
+    std::complex<double> circulation = 0.0;
+    for (int c = 0; c < 4; ++c)
+    {
+      circulation += double(torusTopology.FaceEdgeSign(f, c)) * dz(torusTopology.FaceEdge(f, c));
+    }
+    EXPECT_EQ(circulation, std::complex<double>(0.0, 0.0)); // closed, and every value is ±1 or ±i
+  }
+  const cm::SurfaceMesh cube = Cube();
+  EXPECT_EQ(cm::TranslationForm(cm::MeshTopology(cube.NumberOfPoints(), cube.Faces)).size(), 0); // holonomy
+  const cm::SurfaceMesh origami = cmtest::Origami(AsymmetricRight, AsymmetricTop, 4);
+  const cm::QuadMeshAnalysisResult r = AnalyzeWith(origami, {});
+  EXPECT_EQ(r.Genus, 3);
+  EXPECT_EQ(r.ValenceHistogram, (std::map<int, int>{ { 4, 10 * 16 - 8 }, { 8, 4 } }));
+  EXPECT_TRUE(r.AbelJacobi.TranslationSurface);
+}
+
+// The hyperelliptic involution σ (σ*dz = −dz) maps the configuration onto itself and acts by −1 on all forms,
+// so μ(p) + μ(σp) is the same for every p and the residual vanishes to rounding whatever the discretization
+// error: such meshes (all genus-2 meshes of the pipeline) do not test accuracy.
+TEST(QuadMeshAnalysis, AbelJacobiResidualVanishesBySymmetryOnAHyperellipticOrigami)
+{
+  const cm::SurfaceMesh mesh = cmtest::Origami(HyperellipticRight, HyperellipticTop, 16);
+  EXPECT_EQ(cmtest::CountAutomorphisms(mesh, -1.0), 1);
+  const cm::QuadMeshAnalysisResult r = AnalyzeWith(mesh, {});
+  EXPECT_EQ(r.Genus, 3);
+  EXPECT_LT(r.AbelJacobi.Residual, 1e-10);
+}
+
+// The asymmetric origami (no automorphism) measures the discretization error itself: with the graded solver
+// mesh the residual is ~1e-3 at 2560 quads and shrinks under 2×2 refinement (same basis, same φ); on the plain
+// quad graph (the previous method: unit weights, first order next to the cones) it is more than ten times larger.
+TEST(QuadMeshAnalysis, AbelJacobiResidualOnAnAsymmetricOrigamiShrinksUnderRefinement)
+{
+  const cm::SurfaceMesh coarse = cmtest::Origami(AsymmetricRight, AsymmetricTop, 16);
+  for (std::complex<double> factor : { std::complex<double>(1, 0), std::complex<double>(-1, 0),
+         std::complex<double>(0, 1), std::complex<double>(0, -1) })
+  {
+    EXPECT_EQ(cmtest::CountAutomorphisms(coarse, factor), 0) << factor;
+  }
+  const cm::QuadMeshAnalysisResult r0 = AnalyzeWith(coarse, {});
+  ASSERT_GE(r0.Faces, 2000);
+  EXPECT_LT(r0.AbelJacobi.Residual, 2e-3);
+  EXPECT_GT(r0.AbelJacobi.Residual, 1e-6); // a genuine discretization error, not a symmetric cancellation
+  for (const cm::ZeroLocation& z : r0.AbelJacobi.Zeros)
+  {
+    EXPECT_TRUE(z.Refined);
+    EXPECT_EQ(z.Order, 1);
+  }
+  cm::QuadAnalysisOptions same;
+  same.Form = r0.AbelJacobi.FormIndex;
+  same.CanonicalCycles = cm::RefineWalks(coarse, r0.AbelJacobi.Cycles);
+  const cm::QuadMeshAnalysisResult r1 = AnalyzeWith(cm::RefineQuads(coarse), same);
+  EXPECT_EQ(r1.AbelJacobi.FormName, r0.AbelJacobi.FormName);
+  EXPECT_LT(r1.AbelJacobi.Residual, 0.7 * r0.AbelJacobi.Residual);
+  // Same period matrix to discretization error (the basis follows the refinement).
+  EXPECT_LT((r1.AbelJacobi.Omega - r0.AbelJacobi.Omega).cwiseAbs().maxCoeff(), 1e-3);
+
+  cm::QuadAnalysisOptions plain;
+  plain.Subdivision = 1;
+  plain.GradeCones = false;
+  const cm::QuadMeshAnalysisResult p0 = AnalyzeWith(coarse, plain);
+  EXPECT_EQ(p0.AbelJacobi.SolverVertices, r0.Vertices);
+  EXPECT_GT(p0.AbelJacobi.Residual, 10.0 * r0.AbelJacobi.Residual);
+}
+
+// Negative controls: a divisor that is not a quad-mesh divisor. Moving one unit of multiplicity from a cone c to
+// a neighbour w changes μ by μ(w) − μ(c), which is never a lattice vector: w − c principal would be a meromorphic
+// function of degree 1, impossible in genus ≥ 1 (the Abel–Jacobi map is injective). Moving the whole cone by one
+// edge changes it by 4(μ(w) − μ(c)), a non-zero vector shorter than the shortest lattice vector here.
+TEST(QuadMeshAnalysis, AbelJacobiResidualOfAMovedDivisorPointIsLarge)
+{
+  const cm::SurfaceMesh mesh = cmtest::Origami(AsymmetricRight, AsymmetricTop, 16);
+  const cm::QuadMeshAnalysisResult r = AnalyzeWith(mesh, {});
+  const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  std::vector<std::pair<int, int>> divisor;
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    if (r.Valence[v] != 4)
+    {
+      divisor.push_back({ v, r.Valence[v] - 4 });
+    }
+  }
+  ASSERT_EQ(divisor.size(), 4u);
+  const int cone = divisor[0].first;
+  const auto& ends = topology.EdgeVertices(topology.VertexEdge(cone, 0));
+  const int neighbour = ends[0] == cone ? ends[1] : ends[0];
+
+  cm::QuadAnalysisOptions options;
+  options.Divisor = divisor; // the mesh's own divisor: same as the default
+  EXPECT_NEAR(AnalyzeWith(mesh, options).AbelJacobi.Residual, r.AbelJacobi.Residual, 1e-12);
+
+  options.Divisor = divisor;
+  options.Divisor[0].second -= 1;
+  options.Divisor.push_back({ neighbour, 1 });
+  const double oneUnit = AnalyzeWith(mesh, options).AbelJacobi.Residual;
+  EXPECT_GT(oneUnit, 0.05);
+  EXPECT_GT(oneUnit, 50.0 * r.AbelJacobi.Residual);
+
+  options.Divisor = divisor;
+  options.Divisor[0].first = neighbour;
+  EXPECT_GT(AnalyzeWith(mesh, options).AbelJacobi.Residual, 0.05);
+
+  options.Divisor = { { cone, 3 } };
+  cm::QuadMeshAnalysisResult wrong;
+  std::string error;
+  ASSERT_TRUE(cm::AnalyzeQuadMesh(mesh, options, wrong, error));
+  EXPECT_FALSE(wrong.AbelJacobi.Computed);
+  EXPECT_NE(wrong.AbelJacobi.Reason.find("degree 3"), std::string::npos) << wrong.AbelJacobi.Reason;
 }
