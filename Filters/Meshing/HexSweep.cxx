@@ -226,8 +226,8 @@ Eigen::Matrix3d CornerFrame(const HexMesh& mesh, int hex, int corner)
   return frame;
 }
 
-// Untangling objective of one corner: a smooth penalty on corner scaled Jacobians below `target`, plus a weak
-// pull of the edge lengths towards their mean (keeps the optimisation from collapsing the corner).
+// Quality objective of one corner: the squared shortfall of its scaled Jacobian below `target` (a degenerate corner
+// costs a large constant).
 double CornerPenalty(const Eigen::Matrix3d& frame, double target)
 {
   const double lengths = frame.col(0).norm() * frame.col(1).norm() * frame.col(2).norm();
@@ -964,16 +964,13 @@ bool ReadSweepStructure(
     return false;
   }
   const std::vector<int>* meridian = nullptr;
-  const std::vector<int>* longitude = nullptr;
   if (lkFirstSecond == 0 && lkSecondFirst != 0)
   {
     meridian = &first;
-    longitude = &second;
   }
   else if (lkSecondFirst == 0 && lkFirstSecond != 0)
   {
     meridian = &second;
-    longitude = &first;
   }
   else
   {
@@ -990,7 +987,6 @@ bool ReadSweepStructure(
       " edges, not a multiple of 4: make the quads with the sweepable option (vtkQuadFromFoliation::Sweepable)";
     return false;
   }
-  (void)longitude;
 
   // Rows: row 0 is the meridian loop; row 1 across the quads on one side, then straight on.
   std::vector<std::vector<int>> rows{ *meridian };

@@ -11,10 +11,10 @@
 // singular. The O-grid is symmetric under a quarter turn, so the same disk swept through the N rows closes up
 // after the twist: one hex layer per quad row, the hex mesh's boundary is the input quad mesh face for face.
 //
-// Interior vertices are placed by the discrete harmonic (elliptic grid generation) map of the structured grid with
-// the boundary fixed — every interior vertex the mean of its grid neighbours — which in each disk slice is a
-// Tutte-type embedding; a local untangling pass then moves interior vertices of hexes whose corner Jacobians are
-// not positive (boundary fixed). Pure C++ (Eigen), no VTK.
+// Interior vertices are placed by the volumetric harmonic map of a TetGen tetrahedralization of the solid onto
+// D × S¹ (a circle-valued angle and a disk coordinate whose holonomy is the twist; grid points mapped back by
+// barycentric interpolation), or by the discrete harmonic map of the structured grid itself; then untangled
+// (Knupp) and smoothed with a guard, boundary fixed. Pure C++ (Eigen; TetGen through Filters/Topology), no VTK.
 #pragma once
 
 #include "SurfaceMesh.h"

@@ -18,7 +18,7 @@ namespace
 
 // Structured quad torus of revolution: M points around the tube (meridians), N around the z axis; after one turn
 // around z the meridian index shifts by `twist`, and the quads are outward oriented.
-cm::SurfaceMesh TorusGrid(double R, double r, int m, int n, int twist = 0, bool meridianRows = true)
+cm::SurfaceMesh TorusGrid(double R, double r, int m, int n, int twist = 0)
 {
   cm::SurfaceMesh mesh;
   for (int j = 0; j < n; ++j)
@@ -47,7 +47,6 @@ cm::SurfaceMesh TorusGrid(double R, double r, int m, int n, int twist = 0, bool 
       mesh.Faces.Add({ id(j, p), id(j + 1, p), id(j + 1, p + 1), id(j, p + 1) });
     }
   }
-  (void)meridianRows;
   return mesh;
 }
 
