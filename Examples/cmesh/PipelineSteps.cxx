@@ -157,6 +157,7 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   ErrorCapture strebelErrors(strebel);
   strebel->SetInputData(surface);
   strebel->FallBackToTreeCotreeOn();
+  strebel->SetPrecomputedForms(forms); // same surface, default star and cycles: no second factorization
   strebel->Update();
   const cm::StrebelResult* foliation = strebel->GetResult();
   if (!foliation)
@@ -171,6 +172,7 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   report["steps"]["strebel"] = { { "class", foliation->CycleBasis == "solid" ? "meridians" : "tree-cotree periods" },
     { "periods", std::vector<int>(foliation->Periods.data(), foliation->Periods.data() + foliation->Periods.size()) },
     { "cycle_basis", foliation->CycleBasis }, { "fallback", strebel->GetFellBackToTreeCotree() },
+    { "reused_forms", foliation->ReusedForms },
     { "bounds_solid", foliation->BoundsSolid }, { "zeros", foliation->Zeros.size() }, { "cylinders", cylinders },
     { "continuity_error", foliation->ContinuityError }, { "total_area", foliation->TotalArea },
     { "warnings", foliation->Warnings } };

@@ -250,11 +250,15 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
   auto clock = std::chrono::steady_clock::now();
   HolomorphicFormsOptions formOptions;
   formOptions.HodgeStar = options.HodgeStar;
-  HolomorphicForms forms;
-  if (!ComputeHolomorphicForms(mesh, topology, formOptions, forms, error))
+  HolomorphicForms computed;
+  const bool reuse = options.Forms && options.Forms->Genus == genus &&
+    options.Forms->Harmonic.rows() == topology.NumberOfEdges() && options.Forms->Harmonic.cols() == n;
+  if (!reuse && !ComputeHolomorphicForms(mesh, topology, formOptions, computed, error))
   {
     return StrebelStatus::Failed;
   }
+  const HolomorphicForms& forms = reuse ? *options.Forms : computed;
+  result.ReusedForms = reuse;
   result.FormsMs = Since(clock);
   progress(0.4);
 

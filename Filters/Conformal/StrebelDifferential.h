@@ -52,6 +52,10 @@ struct StrebelOptions
   /// the |Φ| metric are reported × Scale, areas × Scale². Must be positive.
   double Scale = 1.0;
   HodgeStarEstimate HodgeStar = HodgeStarEstimate::Symmetrized;
+  /// Holomorphic forms of this mesh already computed with the same HodgeStar and the default canonical cycles
+  /// (e.g. vtkHolomorphicOneForm's); not owned. They replace the forms step (its factorization) when their genus
+  /// and edge count fit the mesh; otherwise the forms are computed.
+  const HolomorphicForms* Forms = nullptr;
   /// Use the canonical basis adapted to the solid (a_i bound inside, b_i outside) for explicit periods too; when
   /// the surface does not bound a solid, explicit periods fall back to the tree-cotree canonical basis (with a
   /// warning). Meridians and longitudes always need the solid.
@@ -135,6 +139,8 @@ struct StrebelResult
   std::vector<std::string> Warnings;
   /// Milliseconds: holomorphic forms, solid analysis (linking numbers), class and leaf coordinate, cylinders,
   /// picture.
+  /// Whether StrebelOptions::Forms was used instead of computing the forms.
+  bool ReusedForms = false;
   double FormsMs = 0.0, SolidMs = 0.0, ClassMs = 0.0, CylindersMs = 0.0, PictureMs = 0.0;
 };
 

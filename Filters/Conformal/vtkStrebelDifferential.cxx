@@ -150,6 +150,7 @@ int vtkStrebelDifferential::RequestData(
   }
   options.Scale = this->Scale;
   options.HodgeStar = static_cast<cm::HodgeStarEstimate>(this->HodgeStar);
+  options.Forms = this->PrecomputedForms;
   options.AdaptCyclesToSolid = this->AdaptCyclesToSolid != 0;
   options.LeavesPerUnit = this->LeavesPerUnit;
   options.CriticalLevelTolerance = this->CriticalLevelTolerance;

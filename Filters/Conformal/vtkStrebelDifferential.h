@@ -56,6 +56,7 @@
 
 namespace cm
 {
+struct HolomorphicForms;
 struct StrebelResult;
 struct SurfaceSummary;
 }
@@ -172,6 +173,14 @@ public:
   const cm::StrebelResult* GetResult() const { return this->Result.get(); }
   /// Counts of the last input that passed validation (null before).
   const cm::SurfaceSummary* GetInputSummary() const { return this->Summary.get(); }
+  /// Holomorphic forms of the same input computed upstream with the same HodgeStar (e.g.
+  /// vtkHolomorphicOneForm::GetResult() with its default cycles), used instead of computing them again (one
+  /// factorization less); not owned: they must outlive the updates. Ignored when they do not fit the input.
+  void SetPrecomputedForms(const cm::HolomorphicForms* forms)
+  {
+    this->PrecomputedForms = forms;
+    this->Modified();
+  }
 #endif
 
 protected:
@@ -195,6 +204,7 @@ protected:
   bool InvalidInput = false;
   std::unique_ptr<cm::StrebelResult> Result;
   std::unique_ptr<cm::SurfaceSummary> Summary;
+  const cm::HolomorphicForms* PrecomputedForms = nullptr;
 
 private:
   vtkStrebelDifferential(const vtkStrebelDifferential&) = delete;

@@ -266,7 +266,7 @@ include("${CMAKE_CURRENT_SOURCE_DIR}/PipelineHex.cmake")
 # --- cmesh pipeline: the main job on its embedded default input ------------------------------------------------
 cm_add_cli_test(cli.pipeline.default EXIT 0 JSON
   ARGS pipeline -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline" --no-pictures --quiet
-  JSON_EQUAL steps.oneform.genus=2 steps.quad.gauss_bonnet_residual=0 steps.quad.closed_manifold=true
+  JSON_EQUAL steps.oneform.genus=2 steps.strebel.reused_forms=true steps.quad.gauss_bonnet_residual=0 steps.quad.closed_manifold=true
     steps.quad.colorable=true steps.quad.folded_quads=0 steps.quad.valence_histogram.8=2
     steps.strebel.class=meridians steps.strebel.bounds_solid=true steps.strebel.zeros=2
     steps.hexcheck.quads=2052 steps.hexcheck.colorable=true steps.hex.made=false)

@@ -442,3 +442,32 @@ TEST(StrebelDifferential, SelfIntersectingSurfacesDoNotBoundASolid)
   EXPECT_EQ(spindle.Error.find("Method=Homology"), std::string::npos) << spindle.Error;
   std::cout << "immersed: " << meridians.Error << "\nspindle: " << spindle.Error << "\n";
 }
+
+// Forms computed upstream (as vtkHolomorphicOneForm's, handed on by cmesh pipeline) give exactly the foliation the
+// Strebel step computes itself, without its factorization; forms of another mesh are not used.
+TEST(StrebelDifferential, PrecomputedFormsGiveTheSameFoliation)
+{
+  const cm::SurfaceMesh mesh = cmtest::TorusOfRevolution(3.0, 1.0, 60, 24);
+  const cm::ValidationReport report = cm::ValidateSurface(mesh);
+  ASSERT_FALSE(report.HasErrors()) << report.ErrorMessage();
+  cm::HolomorphicForms forms;
+  std::string error;
+  ASSERT_TRUE(cm::ComputeHolomorphicForms(mesh, *report.Topology, {}, forms, error)) << error;
+
+  cm::StrebelOptions options;
+  options.LeavesPerUnit = 0;
+  const StrebelRun own = Compute(mesh, options);
+  options.Forms = &forms;
+  const StrebelRun reused = Compute(mesh, options);
+  ASSERT_EQ(own.Status, cm::StrebelStatus::Ok) << own.Error;
+  ASSERT_EQ(reused.Status, cm::StrebelStatus::Ok) << reused.Error;
+  EXPECT_FALSE(own.Result.ReusedForms);
+  EXPECT_TRUE(reused.Result.ReusedForms);
+  EXPECT_EQ((own.Result.H - reused.Result.H).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((own.Result.StarH - reused.Result.StarH).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(own.Result.Periods, reused.Result.Periods);
+
+  const StrebelRun other = Compute(cmtest::TorusOfRevolution(3.0, 1.0, 40, 16), options);
+  ASSERT_EQ(other.Status, cm::StrebelStatus::Ok) << other.Error;
+  EXPECT_FALSE(other.Result.ReusedForms);
+}
