@@ -53,6 +53,16 @@ struct IntegerGridMapOptions
   /// on each sheet of their cones), which a polygon mesh cannot represent. QuadMeshFromForms retries with it when a
   /// quad mesh is not a closed manifold.
   bool SeparateZeros = false;
+  /// Area balancing β in [0, 1]: 0 keeps the natural coordinate of ω (quads are unit squares of the |ω| metric, so
+  /// their size on the surface is 1/(Scale |ω|) and they grow large where |ω| is small, e.g. on protrusions); 1
+  /// deforms the map towards quads of equal surface area by as-rigid-as-possible iterations (the quads are then
+  /// no longer conformal and their rows no longer exactly the leaves, but the periods, the zeros, the rigid disks
+  /// and so the valences, the quad count and sweepability are unchanged). Between: target quad sizes
+  /// (1/|ω|)^{1−β}. The change is d of a function and never folds a chart (steps are halved to avoid it).
+  double AreaBalance = 0.0;
+  /// Largest number of local-global iterations of the area balancing (it stops earlier when the energy decreases
+  /// by less than 0.1%).
+  int AreaBalanceIterations = 100;
   /// Radius of the rigid disk around each zero, in grid units (at most 0.35 × the grid distance between the two
   /// closest zeros). The one-ring of a zero is always rigid.
   double ZeroDiskRadius = 1.0;
@@ -108,7 +118,11 @@ struct IntegerGridMap
   int DiskVertices = 0;
   /// ‖c‖ / ‖N du, N dv‖ in the cotan norm: the relative size of the correction.
   double RelativeCorrection = 0.0;
-  double FactorizationMs = 0.0, SolveMs = 0.0;
+  /// Area balancing (IntegerGridMapOptions::AreaBalance > 0): iterations done and, before and after, the largest
+  /// |log| of a face's grid area per unit surface area relative to the mean (0: all quads the same size).
+  int AreaBalanceIterations = 0;
+  double AreaDistortionBefore = 0.0, AreaDistortionAfter = 0.0;
+  double FactorizationMs = 0.0, SolveMs = 0.0, AreaBalanceMs = 0.0;
 };
 
 /// Chooses (ScaleU, ScaleV) for about `targetQuads` quads on a surface where ∫ du ∧ dv = `formArea` (> 0):

@@ -349,6 +349,7 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
   mapOptions.ScaleV = scales[1];
   mapOptions.EvenLeaves = options.EvenLeaves;
   mapOptions.Sweepable = options.Sweepable;
+  mapOptions.AreaBalance = options.AreaBalance;
   if (result.Forms.Genus > 0 && result.Forms.Harmonic.rows() == topology.NumberOfEdges())
   {
     mapOptions.Generators = &result.Forms.Generators; // from QuadMeshFromSurface: reuse the harmonic basis

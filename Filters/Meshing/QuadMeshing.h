@@ -28,6 +28,9 @@ struct QuadMeshingOptions
   /// Genus 1: leaf loops of 4k edges and a twist of a multiple of k edges (IntegerGridMapOptions::Sweepable),
   /// what vtkHexSweep needs.
   bool Sweepable = false;
+  /// Area balancing β in [0, 1] (IntegerGridMapOptions::AreaBalance): 0 keeps the natural coordinate of ω, 1 makes
+  /// the quads about equally large on the surface.
+  double AreaBalance = 0.0;
   /// Integer periods of h on a_1..a_g, b_1..b_g; empty: 0 on the a_i, 1 on the b_i.
   std::vector<int> ClassPeriods;
   HodgeStarEstimate HodgeStar = HodgeStarEstimate::Symmetrized;

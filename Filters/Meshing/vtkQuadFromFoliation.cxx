@@ -56,6 +56,7 @@ void vtkQuadFromFoliation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetQuadCount: " << this->TargetQuadCount << "\n";
   os << indent << "EvenLeaves: " << this->EvenLeaves << "\n";
   os << indent << "Sweepable: " << this->Sweepable << "\n";
+  os << indent << "AreaBalance: " << this->AreaBalance << "\n";
   os << indent << "UseInputFoliation: " << this->UseInputFoliation << "\n";
   os << indent << "ComputeHausdorff: " << this->ComputeHausdorff << "\n";
   os << indent << "ClassPeriods:";
@@ -297,6 +298,7 @@ int vtkQuadFromFoliation::RequestData(
   options.TargetQuadCount = this->TargetQuadCount;
   options.EvenLeaves = this->EvenLeaves;
   options.Sweepable = this->Sweepable;
+  options.AreaBalance = this->AreaBalance;
   options.ClassPeriods = this->ClassPeriods;
   auto result = std::make_unique<cm::QuadMeshingResult>();
   if (fromInput)
@@ -525,6 +527,13 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldArray(fd, "ClassPeriods", 1, classPeriods);
   cm::SetFieldString(fd, "CycleBasis", fromInput ? foliation.CycleBasis : std::string("tree-cotree"));
   cm::SetFieldString(fd, "FoliationSource", fromInput ? "strebel" : "computed");
+  if (this->AreaBalance > 0.0)
+  {
+    cm::SetFieldValue(fd, "AreaBalance", this->AreaBalance);
+    cm::SetFieldValue(fd, "AreaBalanceIterations", result->Map.AreaBalanceIterations);
+    cm::SetFieldValue(fd, "AreaDistortionBefore", result->Map.AreaDistortionBefore);
+    cm::SetFieldValue(fd, "AreaDistortionAfter", result->Map.AreaDistortionAfter);
+  }
   if (this->Sweepable)
   {
     cm::SetFieldValue(fd, "LeafEdges", static_cast<int>(result->Map.LeafEdges));

@@ -86,6 +86,16 @@ public:
   ///@}
 
   ///@{
+  /// Area balancing in [0, 1] (default 0; cm::IntegerGridMapOptions::AreaBalance). 0: the quads are the unit
+  /// squares of the natural coordinate of ω, so their size on the surface is proportional to 1/|ω| and they
+  /// grow large where |ω| is small (protrusions such as the ears of a kitten). 1: the grid map is deformed, as
+  /// rigidly as possible, towards quads of equal surface area; the valences, zeros, quad count and periods (so
+  /// Sweepable) are unchanged, the quads are no longer conformal. Field data AreaDistortionBefore/After.
+  vtkSetClampMacro(AreaBalance, double, 0.0, 1.0);
+  vtkGetMacro(AreaBalance, double);
+  ///@}
+
+  ///@{
   /// Use the foliation the input carries (vtkStrebelDifferential's FoliationH, FoliationStarH and Zeros) when
   /// it fits the input's edges (default on); off: always compute the forms (ClassPeriods).
   vtkSetMacro(UseInputFoliation, bool);
@@ -136,6 +146,7 @@ protected:
   int TargetQuadCount = 1000;
   bool EvenLeaves = false;
   bool Sweepable = false;
+  double AreaBalance = 0.0;
   bool UseInputFoliation = true;
   bool ComputeHausdorff = true;
   bool InvalidInput = false;
