@@ -36,6 +36,14 @@
         <Documentation>Genus 1: 4k quad edges on every leaf loop and a twist of a multiple of k once around, so that
         the quads can be swept into a hex mesh (field data LeafEdges, Rows, Twist). Implies EvenLeaves.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="AreaBalance" command="SetAreaBalance" number_of_elements="1"
+        default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>0: quads are the unit squares of the natural coordinate of omega (conformal; their size on the
+        surface grows where |omega| is small, e.g. on protrusions). 1: the grid map is deformed, as rigidly as
+        possible and without folds, towards quads of equal surface area; valences, zeros, quad count and
+        sweepability are kept (field data AreaDistortionBefore/After).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseInputFoliation" command="SetUseInputFoliation" number_of_elements="1"
         default_values="1">
         <BooleanDomain name="bool"/>

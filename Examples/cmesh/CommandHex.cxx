@@ -1,6 +1,7 @@
 // cmesh hex: hex mesh of the solid torus a genus-1 surface bounds — one-form → Strebel differential (Meridians)
 // → sweepable quads → sweep of the O-grid meridian disk (DESIGN.md §4.7).
 #include "CommandLine.h"
+#include "PipelineSteps.h"
 #include "SurfaceInput.h"
 
 #include "HexSweep.h"
@@ -27,7 +28,8 @@
 namespace
 {
 
-const char* const Usage = R"(usage: cmesh hex IN [--size H | --target-quads N] [--rings R] [-o OUT.vtu] [--quads-out Q.vtp] [--json]
+const char* const Usage = R"(usage: cmesh hex IN [--size H | --target-quads N] [--area-balance B] [--rings R] [-o OUT.vtu]
+                [--quads-out Q.vtp] [--json]
 
 Hex mesh of the solid torus bounded by a closed oriented genus-1 triangle surface: the Strebel differential
 whose leaves are meridians, a sweepable quad mesh of its foliation (4k edges per meridian, a twist of a multiple
@@ -37,6 +39,8 @@ harmonic map of a TetGen tetrahedralization, then untangled and smoothed. The he
 
   --size H           target quad edge length (input units)
   --target-quads N   target number of boundary quads (default 2000)
+  --area-balance B   B in [0, 1] (default 0): deform the quads' grid map towards quads of equal surface area
+                     (as cmesh quad --area-balance; keeps the quads sweepable)
   --rings R          rings of the O-grid between its inner block and the boundary (default about k/2)
   --placement P      volumetric (default: TetGen tetrahedralization and the volumetric harmonic map onto the
                      solid cylinder, DESIGN.md 4.7) or grid (harmonic map of the structured grid, no tetrahedra)
@@ -127,6 +131,7 @@ int RunHex(const cmesh::Arguments& args)
       quadFilter->SetTargetQuadCount(n);
     }
     quadFilter->SetSweepable(true);
+    quadFilter->SetAreaBalance(cmesh::AreaBalanceArgument(args));
     quadFilter->SetComputeHausdorff(false);
     quadFilter->Update();
     if (!quadFilter->GetResult())
@@ -136,9 +141,10 @@ int RunHex(const cmesh::Arguments& args)
     quads = quadFilter->GetOutput(0);
     quadsMs = cmesh::MillisecondsSince(stepStart);
   }
-  else if (args.Has("--size") || args.Has("--target-quads"))
+  else if (args.Has("--size") || args.Has("--target-quads") || args.Has("--area-balance"))
   {
-    throw cmesh::BadInput("'" + name + "' is already a quad mesh: --size and --target-quads do not apply");
+    throw cmesh::BadInput(
+      "'" + name + "' is already a quad mesh: --size, --target-quads and --area-balance do not apply");
   }
 
   // The sweep.
@@ -257,7 +263,7 @@ int RunHex(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "hex", "hex mesh of a solid torus by sweeping", Usage,
-  { "-o", "--size", "--target-quads", "--rings", "--quads-out", "--placement", "--tetgen", "--png",
-    "--png-size" }, { "--json" }, RunHex });
+  { "-o", "--size", "--target-quads", "--area-balance", "--rings", "--quads-out", "--placement", "--tetgen",
+    "--png", "--png-size" }, { "--json" }, RunHex });
 
 } // namespace

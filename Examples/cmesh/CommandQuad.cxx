@@ -24,7 +24,8 @@ namespace
 {
 
 const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] [--class meridians|longitudes|P1,...,P2g]
-                 [--tree-cotree] [--even-leaves] [--sweepable] [-o OUT.vtu|OUT.vtp] [--edges-out EDGES.vtp]
+                 [--tree-cotree] [--even-leaves] [--sweepable] [--area-balance B] [-o OUT.vtu|OUT.vtp]
+                 [--edges-out EDGES.vtp]
                  [--no-hausdorff] [--json]
 
 Builds a quad mesh of a closed oriented triangle surface of genus >= 1 from the foliation of the Strebel
@@ -48,6 +49,11 @@ for a simple zero).
   --even-leaves      an even number of quad edges on every leaf loop
   --sweepable        genus 1: 4k quad edges on every leaf loop and a twist of a multiple of k once around (what
                      the hex sweep needs); reports leaf_edges, rows, twist
+  --area-balance B   B in [0, 1] (default 0): 0 keeps the natural coordinate of omega (conformal quads whose
+                     size on the surface is proportional to 1/|omega|: large on protrusions where |omega| is
+                     small, e.g. ears); 1 deforms the grid map, as rigidly as possible and without folds,
+                     towards quads of equal surface area (same valences, zeros, quad count and periods; the
+                     quads are no longer conformal). Reports area_distortion before and after
   -o OUT             write the quad mesh (.vtu or .vtp; point data Valence, Singular; cell data CylinderId)
   --edges-out F      write the quad edges with their red/blue Color (0 along leaves, 1 across)
   --no-hausdorff     skip the Hausdorff distance
@@ -151,6 +157,8 @@ int RunQuad(const cmesh::Arguments& args)
   }
   filter->SetEvenLeaves(args.Has("--even-leaves"));
   filter->SetSweepable(args.Has("--sweepable"));
+  const double areaBalance = cmesh::AreaBalanceArgument(args);
+  filter->SetAreaBalance(areaBalance);
   filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
   filter->Update();
   const cm::QuadMeshingResult* result = filter->GetResult();
@@ -244,6 +252,12 @@ int RunQuad(const cmesh::Arguments& args)
       json["rows"] = result->Map.Rows;
       json["twist"] = result->Map.Twist;
     }
+    if (areaBalance > 0.0)
+    {
+      json["area_balance"] = { { "balance", areaBalance }, { "iterations", result->Map.AreaBalanceIterations },
+        { "distortion_before", result->Map.AreaDistortionBefore },
+        { "distortion_after", result->Map.AreaDistortionAfter }, { "ms", result->Map.AreaBalanceMs } };
+    }
     std::vector<int> periods(foliation->Periods.data(), foliation->Periods.data() + foliation->Periods.size());
     json["class"] = { { "name", cmesh::ClassLabel(foliation->Class) }, { "periods", periods },
       { "cycle_basis", foliation->CycleBasis }, { "bounds_solid", foliation->BoundsSolid },
@@ -291,7 +305,7 @@ int RunQuad(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "quad", "quad mesh from the Strebel foliation", Usage,
-  { "-o", "--size", "--target-quads", "--class", "--edges-out" },
+  { "-o", "--size", "--target-quads", "--class", "--edges-out", "--area-balance" },
   { "--json", "--even-leaves", "--sweepable", "--tree-cotree", "--no-hausdorff" },
   RunQuad });
 

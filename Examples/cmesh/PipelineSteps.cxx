@@ -106,6 +106,16 @@ void SetStrebelClass(vtkStrebelDifferential* strebel, const std::string& text)
   }
 }
 
+double AreaBalanceArgument(const Arguments& args)
+{
+  const double balance = args.GetDouble("--area-balance", 0.0);
+  if (!(balance >= 0.0 && balance <= 1.0))
+  {
+    throw BadInput("--area-balance must be between 0 and 1");
+  }
+  return balance;
+}
+
 const char* ClassLabel(cm::StrebelClass c)
 {
   return c == cm::StrebelClass::Meridians ? "meridians" : c == cm::StrebelClass::Longitudes ? "longitudes" : "explicit";

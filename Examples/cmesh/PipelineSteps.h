@@ -26,6 +26,9 @@ struct PipelineOptions
 /// throws BadInput for anything else.
 void SetStrebelClass(vtkStrebelDifferential* strebel, const std::string& text);
 
+/// The value of `--area-balance` (cmesh quad, cmesh hex): 0 when absent; throws BadInput outside [0, 1].
+double AreaBalanceArgument(const Arguments& args);
+
 /// "meridians", "longitudes" or "explicit" (cmesh links the filter modules, not the Strebel math library).
 const char* ClassLabel(cm::StrebelClass c);
 
