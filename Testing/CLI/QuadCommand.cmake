@@ -61,9 +61,21 @@ cm_add_cli_test(cli.quad.wrong_period_count EXIT 2
   ARGS quad "${quad_dir}/torus.vtp" --class 0,1,1
   STDERR "needs 2 periods" STDOUT_NOT "."
   LABELS quad)
+# Area balancing: the same regular grid (no singular vertex, same sweepable lattice), reported.
+cm_add_cli_test(cli.quad.torus_area_balance EXIT 0 JSON
+  ARGS quad "${quad_dir}/torus.vtp" --area-balance 1 --sweepable --target-quads 500 --json
+  JSON_EQUAL area_balance.balance=1.0 singular_vertices=[] gauss_bonnet_residual=0 closed_manifold=true
+    colorable=true folded_quads=0 sweepable=true
+  STDOUT "\"distortion_after\": [0-9.e+-]+,\n *\"distortion_before\": [0-9.e+-]+,\n *\"iterations\": [1-9]"
+  LABELS quad)
+cm_add_cli_test(cli.quad.bad_area_balance EXIT 2
+  ARGS quad "${quad_dir}/torus.vtp" --area-balance 1.5
+  STDERR "--area-balance must be between 0 and 1" STDOUT_NOT "."
+  LABELS quad)
 set_tests_properties(cli.quad.torus_meridians cli.quad.torus_longitudes cli.quad.torus_default_class
   cli.quad.torus_text cli.quad.torus_tree_cotree cli.quad.torus_explicit cli.quad.torus_sweepable
-  cli.quad.tree_cotree_needs_periods cli.quad.bad_class cli.quad.wrong_period_count
+  cli.quad.tree_cotree_needs_periods cli.quad.bad_class cli.quad.wrong_period_count cli.quad.torus_area_balance
+  cli.quad.bad_area_balance
   PROPERTIES FIXTURES_REQUIRED quad_torus)
 
 # An immersed torus (does not bound a solid): the default class falls back to the tree-cotree periods, with a

@@ -58,6 +58,13 @@ analysis = QuadMeshAnalysis(Input=quads)
 analysis.UpdatePipeline()
 a = servermanager.Fetch(analysis)
 assert a.GetFieldData().GetArray("GaussBonnetResidual").GetValue(0) == 0
+# Area balancing: the same grid (quad count, valences), quads closer to equal surface area.
+balanced = QuadFromFoliation(Input=strebel, TargetQuadCount=400, AreaBalance=1.0, ComputeHausdorff=0)
+balanced.UpdatePipeline()
+b = servermanager.Fetch(balanced)
+bfd = b.GetFieldData()
+assert bfd.GetArray("AreaDistortionAfter").GetValue(0) < bfd.GetArray("AreaDistortionBefore").GetValue(0)
+assert bfd.GetArray("ClosedManifold").GetValue(0) == 1 and bfd.GetArray("FoldedQuads").GetValue(0) == 0
 # Strebel (meridians) -> sweepable quads -> hex sweep: the boundary of the hexes is the quad mesh.
 sweepable = QuadFromFoliation(Input=strebel, TargetQuadCount=600, Sweepable=1, ComputeHausdorff=0)
 hexes = HexSweep(Input=sweepable)

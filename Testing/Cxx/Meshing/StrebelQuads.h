@@ -13,7 +13,8 @@
 namespace cmtest
 {
 
-inline cm::QuadMeshingResult StrebelQuads(const cm::SurfaceMesh& surface, double targetQuads, bool sweepable)
+inline cm::QuadMeshingResult StrebelQuads(
+  const cm::SurfaceMesh& surface, double targetQuads, bool sweepable, double areaBalance = 0.0)
 {
   const cm::ValidationReport report = cm::ValidateSurface(surface);
   EXPECT_FALSE(report.HasErrors()) << report.ErrorMessage();
@@ -27,6 +28,7 @@ inline cm::QuadMeshingResult StrebelQuads(const cm::SurfaceMesh& surface, double
   cm::QuadMeshingOptions options;
   options.TargetQuadCount = targetQuads;
   options.Sweepable = sweepable;
+  options.AreaBalance = areaBalance;
   cm::QuadMeshingResult quads;
   EXPECT_TRUE(cm::QuadMeshFromForms(
     surface, *report.Topology, -strebel.StarH, strebel.H, strebel.Zeros, options, quads, error))

@@ -39,9 +39,10 @@ double Field(vtkDataObject* data, const char* name)
 }
 
 // Strebel (Meridians) → sweepable quads of `surface`, as a vtkPolyData of quads.
-vtkSmartPointer<vtkPolyData> SweepableQuads(const cm::SurfaceMesh& surface, double targetQuads)
+vtkSmartPointer<vtkPolyData> SweepableQuads(
+  const cm::SurfaceMesh& surface, double targetQuads, double areaBalance = 0.0)
 {
-  return cm::ToPolyData(cmtest::QuadSurface(cmtest::StrebelQuads(surface, targetQuads, true).Quads));
+  return cm::ToPolyData(cmtest::QuadSurface(cmtest::StrebelQuads(surface, targetQuads, true, areaBalance).Quads));
 }
 
 cm::SurfaceMesh ReadShared(const std::string& path)
@@ -63,7 +64,7 @@ struct Figures
 
 // Runs vtkHexSweep and checks every invariant that does not depend on the surface.
 Figures SweepAndCheck(
-  vtkPolyData* quads, const cm::SurfaceMesh& surface, const char* name, bool checkSurfaceVolume = true)
+  vtkPolyData* quads, const cm::SurfaceMesh& surface, const char* name, double volumeTolerance = 0.02)
 {
   vtkNew<vtkHexSweep> sweep;
   cmtest::ErrorCatcher errors(sweep);
@@ -85,14 +86,11 @@ Figures SweepAndCheck(
     hexes->GetPoint(v, b);
     EXPECT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) << "point " << v;
   }
-  // Volume: exactly the solid bounded by the bilinear quads, within 2% of the input surface's.
+  // Volume: exactly the solid bounded by the bilinear quads, within 2% (volumeTolerance) of the input surface's.
   const double volume = Field(hexes, "Volume");
   EXPECT_NEAR(volume, Field(hexes, "QuadSurfaceVolume"), 1e-9 * volume);
   const double surfaceVolume = cm::EnclosedVolume(surface);
-  if (checkSurfaceVolume)
-  {
-    EXPECT_NEAR(volume, surfaceVolume, 0.02 * surfaceVolume) << name;
-  }
+  EXPECT_NEAR(volume, surfaceVolume, volumeTolerance * surfaceVolume) << name;
 
   // The boundary of the hex mesh, extracted by VTK, is a closed quad surface that admits a hex mesh.
   vtkNew<vtkDataSetSurfaceFilter> boundary;
@@ -136,6 +134,19 @@ TEST(HexSweepFilter, Kitten)
   // ear tips is 0.035 of its RMS; at 5000 quads the quads enclose 3.5% less, at 10000 2.1% less).
   vtkSmartPointer<vtkPolyData> quads = SweepableQuads(surface, 13000);
   const Figures f = SweepAndCheck(quads, surface, "kitten");
+  EXPECT_EQ(f.Inverted, 0);
+  EXPECT_GT(f.MinScaledJacobian, 0.0);
+  EXPECT_GE(f.MeanScaledJacobian, 0.7);
+}
+
+// Area-balanced quads resolve the ears at 5000 quads (0.45 % less volume, against 3.5 % with the conformal
+// quads), and they sweep as well: the balancing keeps the sweepable lattice.
+TEST(HexSweepFilter, KittenAreaBalanced)
+{
+  CM_REQUIRE_SHARED_FILE(path, "g1_kitten.obj");
+  const cm::SurfaceMesh surface = ReadShared(path);
+  vtkSmartPointer<vtkPolyData> quads = SweepableQuads(surface, 5000, 1.0);
+  const Figures f = SweepAndCheck(quads, surface, "kitten, area-balanced quads", 0.01);
   EXPECT_EQ(f.Inverted, 0);
   EXPECT_GT(f.MinScaledJacobian, 0.0);
   EXPECT_GE(f.MeanScaledJacobian, 0.7);

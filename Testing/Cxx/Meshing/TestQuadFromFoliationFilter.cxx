@@ -93,13 +93,51 @@ void CheckQuadMesh(vtkQuadFromFoliation* filter, int genus)
 
 } // namespace
 
-// Known limitation of the pure omega^2 grid map, kept disabled with its tolerance unchanged (the measurement is
-// right; the quad mesh is not). On a torus every class c gives a complex multiple of the one holomorphic form, and
-// on the kitten |omega| falls to 0.035 x its RMS at the ear tip (0.46, 0.75, 0.21): the quads there are ~29 target
-// edges wide and cut the ear off. At 1.5 % of the diagonal: 4224 quads, Hausdorff input->quads 5.93 % (at
-// (0.488, 0.697, 0.204)), quads->input 3.96 %, largest quad diagonal 17.5 % of the diagonal, 50 quads wider than 5
-// target edges. Even at a 0.25 % target (153k quads) the distance is still 2.65 %. Meeting 0.5 % at this size needs
-// a grid map that is not a pure translation (cone singularities placed where |omega| is small), outside DESIGN 4.5.
+// On the kitten |omega| falls to 0.035 x its RMS at the ear tip (0.46, 0.75, 0.21). With the natural coordinate of
+// omega (AreaBalance 0) the quads there are ~29 target edges wide and cut the ear off: at 1.5 % of the diagonal,
+// 4224 quads, Hausdorff 5.93 % (input -> quads, at (0.488, 0.697, 0.204)), largest quad diagonal 17.5 %.
+// Area balancing (as-rigid-as-possible, same lattice) brings this to 0.70 %, largest quad diagonal 5.7 %: the
+// ears still get quads about twice the target size (their area ratio is 0.26 of the target) because every leaf
+// loop has the same 44 edges, from the 0.17-long loops round the tail to the 1.37-long ones round the head.
+TEST(QuadFromFoliation, KittenAreaBalanced)
+{
+  CM_REQUIRE_SHARED_FILE(path, "g1_kitten.obj");
+  auto surface = Read(path);
+  const double diagonal = Diagonal(surface);
+  double hausdorff[2];
+  for (int balanced = 0; balanced < 2; ++balanced)
+  {
+    vtkNew<vtkQuadFromFoliation> filter;
+    filter->SetInputData(surface);
+    filter->SetTargetEdgeLength(0.015 * diagonal);
+    filter->SetAreaBalance(balanced);
+    filter->Update();
+    CheckQuadMesh(filter, 1);
+    vtkPolyData* quads = filter->GetOutput(0);
+    hausdorff[balanced] = Field(quads, "HausdorffRelative");
+    std::cout << "kitten, area balance " << balanced << ": " << quads->GetNumberOfCells()
+              << " quads, min/mean scaled Jacobian " << Field(quads, "MinScaledJacobian") << " / "
+              << Field(quads, "MeanScaledJacobian") << ", Hausdorff " << hausdorff[balanced]
+              << ", largest quad diagonal " << Field(quads, "MaxQuadDiameterRelative") << ", grid map "
+              << filter->GetGridMapMs() << " ms\n";
+    EXPECT_EQ(filter->GetResult()->Zeros.size(), 0u);
+    EXPECT_NEAR(quads->GetNumberOfCells(), 4224, 0.1 * 4224);
+    if (balanced)
+    {
+      EXPECT_EQ(Field(quads, "AreaBalance"), 1.0);
+      EXPECT_LT(Field(quads, "AreaDistortionAfter"), 0.5 * Field(quads, "AreaDistortionBefore"));
+      EXPECT_LT(Field(quads, "MaxQuadDiameterRelative"), 0.075);
+    }
+  }
+  EXPECT_GT(hausdorff[0], 0.05); // the ears are cut off by the conformal quads
+  EXPECT_LT(hausdorff[1], 0.01);
+}
+
+// The requirement of issue 4, kept disabled with its tolerance unchanged (the measurement is right; the quad mesh
+// is not good enough): Hausdorff <= 0.5 % at a 1.5 % edge with zero singular vertices. Area balancing gets 0.70 %
+// (above). A singularity-free grid gives every leaf loop the same number of edges, so the long loops round the
+// kitten's head get quads about 2x the target there; meeting 0.5 % at this size needs singular vertices (cones)
+// where the surface is most curved, which a genus-1 Strebel quad mesh must not have.
 TEST(QuadFromFoliation, DISABLED_KittenGenus1)
 {
   CM_REQUIRE_SHARED_FILE(path, "g1_kitten.obj");
@@ -108,13 +146,12 @@ TEST(QuadFromFoliation, DISABLED_KittenGenus1)
   filter->SetInputData(surface);
   const double diagonal = Diagonal(surface);
   filter->SetTargetEdgeLength(0.015 * diagonal);
+  filter->SetAreaBalance(1.0);
   filter->Update();
   CheckQuadMesh(filter, 1);
   vtkPolyData* quads = filter->GetOutput(0);
-  std::cout << "kitten: " << quads->GetNumberOfCells() << " quads, min/mean scaled Jacobian "
-            << Field(quads, "MinScaledJacobian") << " / " << Field(quads, "MeanScaledJacobian") << ", Hausdorff "
-            << Field(quads, "HausdorffRelative") << ", forms " << filter->GetFormsMs() << " ms, grid map "
-            << filter->GetGridMapMs() << " ms, extraction " << filter->GetExtractionMs() << " ms\n";
+  std::cout << "kitten: " << quads->GetNumberOfCells() << " quads, Hausdorff " << Field(quads, "HausdorffRelative")
+            << "\n";
   EXPECT_EQ(filter->GetResult()->Zeros.size(), 0u);
   EXPECT_LE(Field(quads, "HausdorffRelative"), 0.005);
 }
@@ -153,6 +190,38 @@ TEST_P(HigherGenus, SingularitiesAtTheZeros)
             << " zeros, min/mean scaled Jacobian " << Field(quads, "MinScaledJacobian") << " / "
             << Field(quads, "MeanScaledJacobian") << ", Hausdorff " << Field(quads, "HausdorffRelative") << "\n";
   EXPECT_NEAR(quads->GetNumberOfCells(), 3000.0, 300.0);
+}
+
+// Area balancing moves every vertex but the rigid disks round the zeros: the singularities, their valences and the
+// quad count stay those of the natural coordinate.
+TEST_P(HigherGenus, AreaBalanceKeepsTheZeros)
+{
+  CM_REQUIRE_SHARED_FILE(path, GetParam().first);
+  auto surface = Read(path);
+  long long quadCount[2] = { 0, 0 };
+  double hausdorff[2] = { 0.0, 0.0 };
+  std::vector<cm::Zero> zeros[2];
+  for (int balanced = 0; balanced < 2; ++balanced)
+  {
+    vtkNew<vtkQuadFromFoliation> filter;
+    filter->SetInputData(surface);
+    filter->SetTargetQuadCount(3000);
+    filter->SetAreaBalance(balanced);
+    filter->Update();
+    ASSERT_NE(filter->GetResult(), nullptr) << GetParam().first;
+    CheckQuadMesh(filter, GetParam().second);
+    quadCount[balanced] = filter->GetOutput(0)->GetNumberOfCells();
+    hausdorff[balanced] = Field(filter->GetOutput(0), "HausdorffRelative");
+    zeros[balanced] = filter->GetResult()->Zeros;
+  }
+  std::cout << GetParam().first << ": Hausdorff " << hausdorff[0] << " -> " << hausdorff[1] << " balanced\n";
+  EXPECT_EQ(quadCount[1], quadCount[0]);
+  ASSERT_EQ(zeros[1].size(), zeros[0].size());
+  for (size_t k = 0; k < zeros[0].size(); ++k)
+  {
+    EXPECT_EQ(zeros[1][k].Vertex, zeros[0][k].Vertex);
+    EXPECT_EQ(zeros[1][k].Order, zeros[0][k].Order);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shared, HigherGenus,

@@ -121,6 +121,78 @@ TEST(TorusQuads, EvenLeavesAndTargetEdgeLength)
   EXPECT_TRUE(result.Check.Colorable);
 }
 
+// Area balancing (IntegerGridMapOptions::AreaBalance) on a torus of revolution. The conformal quads have surface
+// size ∝ ρ = R + r cos θ (the distance to the axis) in both directions, so their areas vary by
+// ((R + r)/(R − r))². Every grid loop around the axis has the same number M of edges, so along those loops the
+// edge length 2πρ/M cannot change; across them the balanced map is free, and the as-rigid-as-possible
+// optimum spaces the loops evenly in arc length. The quad areas then vary only by (R + r)/(R − r). Everything
+// combinatorial (the lattice, the quad count, the valences) is that of the conformal grid.
+TEST(AreaBalance, TorusOfRevolutionAreasVaryLinearlyInRho)
+{
+  const double R = 2.0, r = 0.7;
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(R, r, 120, 60, 0.2);
+  cm::QuadMeshingOptions options;
+  options.TargetQuadCount = 1500;
+  const cm::QuadMeshingResult conformal = Mesh(torus, options);
+  options.AreaBalance = 1.0;
+  const cm::QuadMeshingResult balanced = Mesh(torus, options);
+
+  auto areaSpread = [](const cm::QuadMesh& quads) {
+    double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
+    for (const auto& q : quads.Quads)
+    {
+      const Eigen::Vector3d d1 = quads.Points[q[2]] - quads.Points[q[0]];
+      const Eigen::Vector3d d2 = quads.Points[q[3]] - quads.Points[q[1]];
+      const double area = 0.5 * d1.cross(d2).norm();
+      smallest = std::min(smallest, area);
+      largest = std::max(largest, area);
+    }
+    return largest / smallest;
+  };
+  const double before = areaSpread(conformal.Quads), after = areaSpread(balanced.Quads);
+  std::cout << "area spread conformal " << before << " (analytic " << std::pow((R + r) / (R - r), 2)
+            << "), balanced " << after << " (analytic " << (R + r) / (R - r) << "), " << balanced.Map.AreaBalanceIterations
+            << " iterations, distortion " << balanced.Map.AreaDistortionBefore << " -> "
+            << balanced.Map.AreaDistortionAfter << ", " << balanced.Map.AreaBalanceMs << " ms\n";
+  EXPECT_NEAR(before, std::pow((R + r) / (R - r), 2), 0.05 * std::pow((R + r) / (R - r), 2));
+  EXPECT_NEAR(after, (R + r) / (R - r), 0.05 * (R + r) / (R - r));
+  EXPECT_LT(balanced.Map.AreaDistortionAfter, 0.6 * balanced.Map.AreaDistortionBefore);
+  EXPECT_GT(balanced.Map.AreaBalanceIterations, 0);
+
+  // Same lattice, same quad count, still a fold-free regular grid.
+  EXPECT_EQ(balanced.Map.GeneratorPeriods, conformal.Map.GeneratorPeriods);
+  EXPECT_EQ(balanced.Map.GridArea, conformal.Map.GridArea);
+  EXPECT_EQ(static_cast<long long>(balanced.Quads.Quads.size()), balanced.Map.GridArea);
+  EXPECT_EQ(balanced.Map.InvertedFaces, 0);
+  EXPECT_TRUE(balanced.Check.ClosedManifold);
+  EXPECT_TRUE(balanced.Check.Colorable);
+  EXPECT_EQ(balanced.Check.GaussBonnetResidual, 0);
+  for (int k : balanced.Quads.Valence)
+  {
+    ASSERT_EQ(k, 4);
+  }
+}
+
+// Balancing keeps the sweepable rounding: the same edges per leaf, rows and twist.
+TEST(AreaBalance, KeepsTheSweepableLattice)
+{
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(2.0, 0.7, 90, 45, 0.2);
+  cm::QuadMeshingOptions options;
+  options.TargetQuadCount = 900;
+  options.Sweepable = true;
+  const cm::QuadMeshingResult conformal = Mesh(torus, options);
+  options.AreaBalance = 0.5;
+  const cm::QuadMeshingResult balanced = Mesh(torus, options);
+  EXPECT_EQ(balanced.Map.LeafEdges % 4, 0);
+  EXPECT_EQ(balanced.Map.LeafEdges, conformal.Map.LeafEdges);
+  EXPECT_EQ(balanced.Map.Rows, conformal.Map.Rows);
+  EXPECT_EQ(balanced.Map.Twist, conformal.Map.Twist);
+  EXPECT_EQ(balanced.Map.InvertedFaces, 0);
+  EXPECT_TRUE(balanced.Check.ClosedManifold);
+  // Half-way balancing changes less than full balancing would, but does reduce the spread.
+  EXPECT_LT(balanced.Map.AreaDistortionAfter, balanced.Map.AreaDistortionBefore);
+}
+
 TEST(IntegerGridMap, ScalesForQuadCount)
 {
   const auto s = cm::GridScalesForQuadCount(2.0, 800.0);
