@@ -22,8 +22,8 @@
 namespace
 {
 
-const char* const Usage = R"(usage: cmesh pipeline [IN] [--size H | --target-quads N] [-o OUTDIR] [--quiet] [--no-pictures]
-                     [--png-size WxH]
+const char* const Usage = R"(usage: cmesh pipeline [IN] [--size H | --target-quads N] [--area-balance B] [-o OUTDIR] [--quiet]
+                     [--no-pictures] [--png-size WxH]
 
 Runs the whole chain on a closed surface of genus >= 1: holomorphic 1-forms and the Riemann matrix, the Strebel
 differential and its foliation (meridian leaves; on a surface that does not bound a solid, 0 on a_i and 1 on b_i
@@ -31,7 +31,8 @@ of the tree-cotree basis, with a warning in the report), the quad mesh read off 
 step's h and *h: the forms are not computed again), whether a hex mesh with that quad boundary exists, and, when
 the surface bounds a solid torus (genus 1), the hex mesh swept from the quads (vtkHexSweep; the quad mesh is then
 made sweepable: 4k edges per meridian, a twist of a multiple of k). Without IN it runs on the embedded default
-input, a genus-2 surface the project generates.
+input, a genus-2 surface the project generates. --area-balance B (0 to 1, default 0) evens out the quads' sizes
+on the surface (as cmesh quad --area-balance).
 
 Writes OUTDIR/<name>-oneform.vtp, <name>-foliation.vtp, <name>-foliation-leaves.vtp, <name>-quads.vtu and .vtp,
 <name>-hex.vtu (solid tori), <name>-report.json (all figures of every step; steps.hex.made is false with a
@@ -58,6 +59,7 @@ int RunPipeline(const cmesh::Arguments& args)
   cmesh::PipelineOptions options;
   options.TargetEdgeLength = args.GetDouble("--size", 0.0);
   options.TargetQuadCount = args.GetInt("--target-quads", 2000);
+  options.AreaBalance = cmesh::AreaBalanceArgument(args);
   options.Pictures = !args.Has("--no-pictures");
   if (args.Has("--png-size"))
   {
@@ -99,6 +101,6 @@ int RunPipeline(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "pipeline", "the whole chain: forms, foliation, quads, hex verdict, hex mesh",
-  Usage, { "-o", "--size", "--target-quads", "--png-size" }, { "--quiet", "--no-pictures" }, RunPipeline });
+  Usage, { "-o", "--size", "--target-quads", "--area-balance", "--png-size" }, { "--quiet", "--no-pictures" }, RunPipeline });
 
 } // namespace

@@ -211,6 +211,7 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     }
     quad->SetTargetQuadCount(options.TargetQuadCount);
     quad->SetSweepable(sweepable);
+    quad->SetAreaBalance(options.AreaBalance);
     quad->Update();
     return quad->GetResult() != nullptr;
   };
@@ -253,7 +254,8 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     { "mean_scaled_jacobian", FieldValue(quadMesh, "MeanScaledJacobian") },
     { "folded_quads", static_cast<int>(FieldValue(quadMesh, "FoldedQuads")) },
     { "hausdorff_relative", FieldValue(quadMesh, "HausdorffRelative") },
-    { "foliation_source", quad->GetUsedInputFoliation() ? "strebel" : "computed" }, { "sweepable", sweepable } };
+    { "foliation_source", quad->GetUsedInputFoliation() ? "strebel" : "computed" }, { "sweepable", sweepable },
+    { "area_balance", options.AreaBalance } };
   if (!sweepableError.empty())
   {
     report["steps"]["quad"]["sweepable_error"] = sweepableError;

@@ -17,6 +17,7 @@ struct PipelineOptions
 {
   double TargetEdgeLength = 0.0; // 0: use TargetQuadCount
   int TargetQuadCount = 2000;
+  double AreaBalance = 0.0; // vtkQuadFromFoliation::AreaBalance of the quad step
   bool Pictures = true;
   int PictureWidth = 800, PictureHeight = 600;
   bool Progress = false; // one line per step on stderr

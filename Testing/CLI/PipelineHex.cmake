@@ -17,7 +17,15 @@ cm_add_cli_test(cli.pipeline_hex.torus EXIT 0 JSON
   STDOUT "\"hex\": {" "-hex\\.vtu\"" "\"min_scaled_jacobian\": 0\\.[4-9]" "\"sweep_placement\": "
   STDOUT_NOT "\"reason\": \"hex"
   LABELS hex)
-set_tests_properties(cli.pipeline_hex.torus PROPERTIES FIXTURES_REQUIRED pipeline_hex_torus)
+# Area-balanced quads are still sweepable and swept.
+cm_add_cli_test(cli.pipeline_hex.torus_area_balance EXIT 0 JSON
+  ARGS pipeline "${pipeline_hex_dir}/torus.vtp" --target-quads 800 --area-balance 1 -o "${pipeline_hex_dir}/balanced"
+    --no-pictures --quiet
+  JSON_EQUAL steps.quad.sweepable=true steps.quad.area_balance=1.0 steps.quad.closed_manifold=true
+    steps.quad.folded_quads=0 steps.hex.made=true steps.hex.boundary_matches_input=true steps.hex.inverted=0
+  LABELS hex)
+set_tests_properties(cli.pipeline_hex.torus cli.pipeline_hex.torus_area_balance PROPERTIES
+  FIXTURES_REQUIRED pipeline_hex_torus)
 
 # The figures of the hex step agree with the quad step and with the .vtu it wrote.
 if (CM_PYTHON_DIR)
