@@ -291,6 +291,12 @@ int RunQuad(const cmesh::Arguments& args)
       std::cout << "sweepable: " << result->Map.LeafEdges << " edges per leaf loop, " << result->Map.Rows
                 << " rows, twist " << result->Map.Twist << "\n";
     }
+    if (areaBalance > 0.0)
+    {
+      std::cout << "area balance " << areaBalance << ": " << result->Map.AreaBalanceIterations
+                << " iterations, area distortion " << result->Map.AreaDistortionBefore << " -> "
+                << result->Map.AreaDistortionAfter << "\n";
+    }
     std::cout << "closed manifold " << (result->Check.ClosedManifold ? "yes" : "no") << ", colorable "
               << (result->Check.Colorable ? "yes" : "no") << ", Gauss-Bonnet residual "
               << result->Check.GaussBonnetResidual << "\n";

@@ -68,6 +68,11 @@ cm_add_cli_test(cli.quad.torus_area_balance EXIT 0 JSON
     colorable=true folded_quads=0 sweepable=true
   STDOUT "\"distortion_after\": [0-9.e+-]+,\n *\"distortion_before\": [0-9.e+-]+,\n *\"iterations\": [1-9]"
   LABELS quad)
+cm_add_cli_test(cli.quad.torus_area_balance_text EXIT 0
+  ARGS quad "${quad_dir}/torus.vtp" --area-balance 0.5 --target-quads 300
+  STDOUT "area balance 0\\.5: [1-9][0-9]* iterations, area distortion [0-9.e+-]+ -> [0-9.e+-]+\n"
+    "closed manifold yes, colorable yes"
+  LABELS quad)
 cm_add_cli_test(cli.quad.bad_area_balance EXIT 2
   ARGS quad "${quad_dir}/torus.vtp" --area-balance 1.5
   STDERR "--area-balance must be between 0 and 1" STDOUT_NOT "."
@@ -75,7 +80,7 @@ cm_add_cli_test(cli.quad.bad_area_balance EXIT 2
 set_tests_properties(cli.quad.torus_meridians cli.quad.torus_longitudes cli.quad.torus_default_class
   cli.quad.torus_text cli.quad.torus_tree_cotree cli.quad.torus_explicit cli.quad.torus_sweepable
   cli.quad.tree_cotree_needs_periods cli.quad.bad_class cli.quad.wrong_period_count cli.quad.torus_area_balance
-  cli.quad.bad_area_balance
+  cli.quad.torus_area_balance_text cli.quad.bad_area_balance
   PROPERTIES FIXTURES_REQUIRED quad_torus)
 
 # An immersed torus (does not bound a solid): the default class falls back to the tree-cotree periods, with a
