@@ -513,30 +513,30 @@ int UntangleFolds(const MeshTopology& topology, const std::vector<Eigen::Vector3
   return static_cast<int>(folded.size());
 }
 
-// The grid's area per unit surface area on face f under the cochain `map` (its chart area over the triangle's).
-double ChartAreaRatio(const MeshTopology& topology, const Eigen::MatrixXd& map, double surfaceArea, int f)
+// Signed area of face f's chart under the cochain `map`, in grid units².
+double ChartArea(const MeshTopology& topology, const Eigen::MatrixXd& map, int f)
 {
   const int e01 = topology.FaceEdge(f, 0), e20 = topology.FaceEdge(f, 2);
   const double s01 = topology.FaceEdgeSign(f, 0), s20 = topology.FaceEdgeSign(f, 2);
   const Eigen::Vector2d g1 = s01 * map.row(e01).transpose(), g2 = -s20 * map.row(e20).transpose();
-  return 0.5 * (g1.x() * g2.y() - g1.y() * g2.x()) / surfaceArea;
+  return 0.5 * (g1.x() * g2.y() - g1.y() * g2.x());
 }
 
-// Largest |log(r_f / r̄)| over the faces, r_f = ChartAreaRatio and r̄ = total chart area / total surface area: 0
-// when every quad covers the same surface area.
+// Largest |log(r_f / r̄)| over the faces, r_f the chart area per unit surface area of face f and r̄ = total chart
+// area / total surface area: 0 when every quad covers the same surface area.
 double AreaDistortion(const MeshTopology& topology, const Eigen::MatrixXd& map, const std::vector<double>& areas)
 {
   double chart = 0.0, surface = 0.0;
   for (int f = 0; f < topology.NumberOfFaces(); ++f)
   {
-    chart += ChartAreaRatio(topology, map, 1.0, f);
+    chart += ChartArea(topology, map, f);
     surface += areas[f];
   }
   const double mean = chart / surface;
   double worst = 0.0;
   for (int f = 0; f < topology.NumberOfFaces(); ++f)
   {
-    const double r = ChartAreaRatio(topology, map, areas[f], f);
+    const double r = ChartArea(topology, map, f) / areas[f];
     worst = std::max(worst, r > 0.0 ? std::abs(std::log(r / mean)) : std::numeric_limits<double>::infinity());
   }
   return worst;

@@ -119,7 +119,8 @@ struct IntegerGridMap
   /// ‖c‖ / ‖N du, N dv‖ in the cotan norm: the relative size of the correction.
   double RelativeCorrection = 0.0;
   /// Area balancing (IntegerGridMapOptions::AreaBalance > 0): iterations done and, before and after, the largest
-  /// |log| of a face's grid area per unit surface area relative to the mean (0: all quads the same size).
+  /// |log| of a face's grid area per unit surface area relative to the mean (0: all quads the same size). All 0
+  /// when the map still folds after the untangling (then it is not balanced; QuadMeshFromForms retries).
   int AreaBalanceIterations = 0;
   double AreaDistortionBefore = 0.0, AreaDistortionAfter = 0.0;
   double FactorizationMs = 0.0, SolveMs = 0.0, AreaBalanceMs = 0.0;
