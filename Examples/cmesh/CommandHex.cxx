@@ -68,6 +68,8 @@ int RunHex(const cmesh::Arguments& args)
     throw cmesh::BadInput("expected one input surface (see cmesh hex --help)");
   }
   const std::string& name = args.Positional[0];
+  std::array<int, 2> pictureSize{};
+  const bool picture = cmesh::PictureRequested(args, pictureSize);
   // Triangles (the whole chain) or quads (swept as they are), validated as such.
   cmesh::SurfaceInput input = cmesh::ReadSurface(name);
   const cm::FaceList& faces = input.Mesh.Faces;
@@ -195,21 +197,10 @@ int RunHex(const cmesh::Arguments& args)
       }
     }
   }
-  if (args.Has("--png-size") && !args.Has("--png"))
-  {
-    throw cmesh::BadInput("--png-size needs --png");
-  }
-  if (args.Has("--png"))
+  if (picture)
   {
 #ifdef CM_HAVE_RENDERING
-    const std::array<int, 2> size = cmesh::ParsePictureSize(args.Get("--png-size", "800x600"));
-    if (!cmesh::HaveDisplay())
-    {
-      throw cmesh::BadInput("--png needs an X display (DISPLAY is unset): run under xvfb-run -a");
-    }
-    cmesh::RenderHexPicture(hexes, args.Get("--png"), size[0], size[1]);
-#else
-    throw cmesh::BadInput("--png: this cmesh was built without VTK rendering");
+    cmesh::RenderHexPicture(hexes, args.Get("--png"), pictureSize[0], pictureSize[1]);
 #endif
   }
 

@@ -105,6 +105,8 @@ int RunHexCheck(const cmesh::Arguments& args)
     throw cmesh::BadInput("expects one input file, got " + std::to_string(args.Positional.size()));
   }
   const std::string path = args.Positional[0];
+  std::array<int, 2> pictureSize{};
+  const bool picture = cmesh::PictureRequested(args, pictureSize);
   const std::string method = args.Get("--method", "linking");
   vtkNew<vtkHexExistenceCheck> check;
   if (method == "linking")
@@ -163,22 +165,12 @@ int RunHexCheck(const cmesh::Arguments& args)
     }
     written = { out, handles };
   }
-  if (args.Has("--png-size") && !args.Has("--png"))
-  {
-    throw cmesh::BadInput("--png-size needs --png");
-  }
-  if (args.Has("--png"))
+  if (picture)
   {
 #ifdef CM_HAVE_RENDERING
-    const std::array<int, 2> size = cmesh::ParsePictureSize(args.Get("--png-size", "800x600"));
-    if (!cmesh::HaveDisplay())
-    {
-      throw cmesh::BadInput("--png needs an X display (DISPLAY is unset): run under xvfb-run -a");
-    }
-    cmesh::RenderHandlesPicture(check->GetOutput(0), check->GetOutput(1), args.Get("--png"), size[0], size[1]);
+    cmesh::RenderHandlesPicture(
+      check->GetOutput(0), check->GetOutput(1), args.Get("--png"), pictureSize[0], pictureSize[1]);
     written.push_back(args.Get("--png"));
-#else
-    throw cmesh::BadInput("--png: this cmesh was built without VTK rendering");
 #endif
   }
 

@@ -1,4 +1,7 @@
 #include "CommandLine.h"
+#ifdef CM_HAVE_RENDERING
+#include "Pictures.h"
+#endif
 
 #include <iostream>
 
@@ -121,6 +124,29 @@ double MillisecondsSince(std::chrono::steady_clock::time_point start)
 void PrintJson(const Json& object)
 {
   std::cout << object.dump(2) << std::endl;
+}
+
+bool PictureRequested(const Arguments& args, std::array<int, 2>& size)
+{
+  if (!args.Has("--png"))
+  {
+    if (args.Has("--png-size"))
+    {
+      throw BadInput("--png-size needs --png");
+    }
+    return false;
+  }
+#ifdef CM_HAVE_RENDERING
+  size = ParsePictureSize(args.Get("--png-size", "800x600"));
+  if (!HaveDisplay())
+  {
+    throw BadInput("--png needs an X display (DISPLAY is unset): run under xvfb-run -a");
+  }
+  return true;
+#else
+  (void)size;
+  throw BadInput("--png: this cmesh was built without VTK rendering");
+#endif
 }
 
 } // namespace cmesh

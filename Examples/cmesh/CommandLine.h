@@ -5,6 +5,7 @@
 #include <vtk_nlohmannjson.h>
 #include VTK_NLOHMANN_JSON(json.hpp)
 
+#include <array>
 #include <chrono>
 #include <functional>
 #include <map>
@@ -67,6 +68,11 @@ Arguments ParseArguments(const Command& command, int argc, char* argv[], int fir
 
 /// Milliseconds elapsed since `start`.
 double MillisecondsSince(std::chrono::steady_clock::time_point start);
+
+/// `--png F [--png-size WxH]` of a command: false without --png (--png-size alone is BadInput). With it, throws
+/// BadInput when this cmesh was built without VTK rendering or there is no X display (a render would abort), and
+/// sets `size` (default 800x600). Call it before the work, so that a picture that cannot be made fails fast.
+bool PictureRequested(const Arguments& args, std::array<int, 2>& size);
 
 /// Prints exactly one JSON object on stdout.
 void PrintJson(const Json& object);

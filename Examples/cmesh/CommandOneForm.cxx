@@ -117,6 +117,8 @@ int RunOneForm(const cmesh::Arguments& args)
   {
     throw cmesh::BadInput("expected one input surface (see cmesh oneform --help)");
   }
+  std::array<int, 2> pictureSize{};
+  const bool picture = cmesh::PictureRequested(args, pictureSize);
   // The filter validates the surface itself (once); its InvalidInput flag tells bad input from failure.
   cmesh::SurfaceInput input = cmesh::ReadSurface(args.Positional[0]);
   const std::string star = args.Get("--hodge-star", "symmetrized");
@@ -163,7 +165,7 @@ int RunOneForm(const cmesh::Arguments& args)
     }
     out << cmesh::Json{ { "a", forms->ACycles }, { "b", forms->BCycles } }.dump() << "\n";
   }
-  if (args.Has("--png"))
+  if (picture)
   {
 #ifdef CM_HAVE_RENDERING
     vtkPolyData* cycles = filter->GetOutput(1);
@@ -204,13 +206,7 @@ int RunOneForm(const cmesh::Arguments& args)
     zerosLayer.Color = { 0.05, 0.05, 0.05 };
     zerosLayer.SphereRadius = 0.012;
     layers.push_back(zerosLayer);
-    if (!cmesh::HaveDisplay())
-    {
-      throw cmesh::BadInput("--png needs an X display (DISPLAY is unset): run under xvfb-run -a");
-    }
-    cmesh::RenderPicture(layers, args.Get("--png"));
-#else
-    throw cmesh::BadInput("--png: this cmesh was built without VTK rendering");
+    cmesh::RenderPicture(layers, args.Get("--png"), pictureSize[0], pictureSize[1]);
 #endif
   }
 
