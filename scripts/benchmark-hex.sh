@@ -15,16 +15,10 @@ for f in g1_kitten.obj g1_torus_gu.obj; do
 done
 for input in "${inputs[@]}"; do
   for run in 1 2 3; do "$cmesh" hex "$input" --target-quads 5000 --json; done | /usr/bin/python3 -c '
-import json, sys
-text = sys.stdin.read()
-decoder, runs, i = json.JSONDecoder(), [], 0
-while i < len(text):
-    if text[i].isspace():
-        i += 1
-        continue
-    obj, i = decoder.raw_decode(text, i)
-    runs.append(obj)
-best = min(runs, key=lambda r: r["timings_ms"]["total"])
+import sys
+sys.path.insert(0, "scripts")
+from json_runs import fastest_run
+best = fastest_run()
 t = best["timings_ms"]
 print("%-16s %5d quads %6d hexes  total %7.1f ms  strebel %6.1f  quads %6.1f  sweep %6.1f (structure %5.1f placement %6.1f [tetgen %5.1f] untangle %6.1f)  min/mean SJ %.3f/%.3f  inverted %d  volume error %+.2f%%" % (
     sys.argv[1], best["boundary_quads"], best["hexes"], t["total"], t["strebel"], t["quads"], t["sweep"],

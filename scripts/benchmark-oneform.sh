@@ -14,16 +14,10 @@ for f in g1_kitten.obj g2_eight_gu.obj g4_fertility.off; do
 done
 for input in "${inputs[@]}"; do
   for run in 1 2 3; do "$cmesh" oneform "$input" --json; done | /usr/bin/python3 -c '
-import json, sys
-text = sys.stdin.read()
-decoder, runs, i = json.JSONDecoder(), [], 0
-while i < len(text):
-    if text[i].isspace():
-        i += 1
-        continue
-    obj, i = decoder.raw_decode(text, i)
-    runs.append(obj)
-best = min(runs, key=lambda r: r["timings_ms"]["total"])
+import sys
+sys.path.insert(0, "scripts")
+from json_runs import fastest_run
+best = fastest_run()
 t = best["timings_ms"]
 print("%-28s V=%-7d genus %d  total %7.1f ms  factorization %6.1f  topology %6.1f  solve %6.1f  read %6.1f  total/factorization %.2f" % (
     sys.argv[1], best["vertices"], best["genus"], t["total"], t["factorization"], t["topology"], t["solve"], t["read"], t["total"] / t["factorization"]))
