@@ -3,6 +3,7 @@
 // and vtkHexExistenceCheck accepting the boundary.
 #include "HexSweep.h"
 #include "MeshValidation.h"
+#include "QuadInvariants.h"
 #include "QuadMeshing.h"
 #include "SharedData.h"
 #include "StrebelQuads.h"
@@ -31,12 +32,7 @@
 namespace
 {
 
-double Field(vtkDataObject* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  EXPECT_NE(array, nullptr) << name;
-  return array ? array->GetComponent(0, 0) : std::nan("");
-}
+using cmtest::Field;
 
 // Strebel (Meridians) → sweepable quads of `surface`, as a vtkPolyData of quads.
 vtkSmartPointer<vtkPolyData> SweepableQuads(

@@ -1,4 +1,5 @@
 // vtkQuadFromFoliation on the shared test meshes (genus 1 to 4) and on a generated torus.
+#include "QuadInvariants.h"
 #include "QuadMeshing.h"
 #include "SharedData.h"
 #include "vtkQuadFromFoliation.h"
@@ -20,12 +21,7 @@
 namespace
 {
 
-double Field(vtkPolyData* data, const char* name, int component = 0)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  EXPECT_NE(array, nullptr) << name;
-  return array ? array->GetComponent(0, component) : std::nan("");
-}
+using cmtest::Field;
 
 double Diagonal(vtkPolyData* data)
 {
@@ -40,55 +36,6 @@ vtkSmartPointer<vtkPolyData> Read(const std::string& path)
   vtkSmartPointer<vtkPolyData> surface = cm::ReadSurfaceFile(path, error);
   EXPECT_TRUE(surface) << error;
   return surface;
-}
-
-// The invariants every Strebel quad mesh of a genus-g surface must satisfy (DESIGN.md §4.5).
-void CheckQuadMesh(vtkQuadFromFoliation* filter, int genus)
-{
-  vtkPolyData* quads = filter->GetOutput(0);
-  const cm::QuadMeshingResult* result = filter->GetResult();
-  ASSERT_NE(result, nullptr);
-  ASSERT_GT(quads->GetNumberOfCells(), 0);
-  for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
-  {
-    ASSERT_EQ(quads->GetCellType(c), VTK_QUAD);
-  }
-  EXPECT_EQ(Field(quads, "ClosedManifold"), 1.0);
-  EXPECT_EQ(Field(quads, "Colorable"), 1.0);
-  EXPECT_EQ(Field(quads, "GaussBonnetResidual"), 0.0);
-  EXPECT_EQ(Field(quads, "FoldedQuads"), 0.0);
-  // Singular vertices exactly at the zeros of ω, valence 4 + 4·order; Σ(k − 4) = 8(g − 1).
-  std::map<int, int> zeroOrder;
-  for (const cm::Zero& z : result->Zeros)
-  {
-    zeroOrder[z.Vertex] = z.Order;
-  }
-  int sum = 0, singular = 0;
-  vtkDataArray* valence = quads->GetPointData()->GetArray("Valence");
-  ASSERT_NE(valence, nullptr);
-  for (vtkIdType p = 0; p < quads->GetNumberOfPoints(); ++p)
-  {
-    const int k = static_cast<int>(valence->GetComponent(p, 0));
-    sum += k - 4;
-    const int zero = result->Quads.PointZero[p];
-    if (zero >= 0)
-    {
-      ++singular;
-      EXPECT_EQ(k, 4 + 4 * result->Zeros[zero].Order);
-      const Eigen::Vector3d x(quads->GetPoint(p));
-      EXPECT_LT((x - result->Quads.Points[p]).norm(), 1e-12);
-    }
-    else
-    {
-      EXPECT_EQ(k, 4) << "regular point " << p;
-    }
-  }
-  EXPECT_EQ(singular, static_cast<int>(result->Zeros.size()));
-  EXPECT_EQ(sum, 8 * (genus - 1));
-  // Edge colouring output.
-  vtkPolyData* edges = filter->GetOutput(1);
-  ASSERT_NE(edges->GetCellData()->GetArray("Color"), nullptr);
-  EXPECT_EQ(edges->GetNumberOfCells(), 2 * quads->GetNumberOfCells());
 }
 
 } // namespace
@@ -112,7 +59,7 @@ TEST(QuadFromFoliation, KittenAreaBalanced)
     filter->SetTargetEdgeLength(0.015 * diagonal);
     filter->SetAreaBalance(balanced);
     filter->Update();
-    CheckQuadMesh(filter, 1);
+    cmtest::CheckQuadInvariants(filter, 1);
     vtkPolyData* quads = filter->GetOutput(0);
     hausdorff[balanced] = Field(quads, "HausdorffRelative");
     std::cout << "kitten, area balance " << balanced << ": " << quads->GetNumberOfCells()
@@ -148,7 +95,7 @@ TEST(QuadFromFoliation, DISABLED_KittenGenus1)
   filter->SetTargetEdgeLength(0.015 * diagonal);
   filter->SetAreaBalance(1.0);
   filter->Update();
-  CheckQuadMesh(filter, 1);
+  cmtest::CheckQuadInvariants(filter, 1);
   vtkPolyData* quads = filter->GetOutput(0);
   std::cout << "kitten: " << quads->GetNumberOfCells() << " quads, Hausdorff " << Field(quads, "HausdorffRelative")
             << "\n";
@@ -164,7 +111,7 @@ TEST(QuadFromFoliation, TorusGuGenus1)
   filter->SetInputData(surface);
   filter->SetTargetQuadCount(1200);
   filter->Update();
-  CheckQuadMesh(filter, 1);
+  cmtest::CheckQuadInvariants(filter, 1);
   const double n = filter->GetOutput(0)->GetNumberOfCells();
   std::cout << "torus_gu: " << n << " quads, min scaled Jacobian " << Field(filter->GetOutput(0), "MinScaledJacobian")
             << "\n";
@@ -184,7 +131,7 @@ TEST_P(HigherGenus, SingularitiesAtTheZeros)
   filter->SetTargetQuadCount(3000);
   filter->Update();
   ASSERT_NE(filter->GetResult(), nullptr) << GetParam().first;
-  CheckQuadMesh(filter, GetParam().second);
+  cmtest::CheckQuadInvariants(filter, GetParam().second);
   vtkPolyData* quads = filter->GetOutput(0);
   std::cout << GetParam().first << ": " << quads->GetNumberOfCells() << " quads, " << filter->GetResult()->Zeros.size()
             << " zeros, min/mean scaled Jacobian " << Field(quads, "MinScaledJacobian") << " / "
@@ -209,7 +156,7 @@ TEST_P(HigherGenus, AreaBalanceKeepsTheZeros)
     filter->SetAreaBalance(balanced);
     filter->Update();
     ASSERT_NE(filter->GetResult(), nullptr) << GetParam().first;
-    CheckQuadMesh(filter, GetParam().second);
+    cmtest::CheckQuadInvariants(filter, GetParam().second);
     quadCount[balanced] = filter->GetOutput(0)->GetNumberOfCells();
     hausdorff[balanced] = Field(filter->GetOutput(0), "HausdorffRelative");
     zeros[balanced] = filter->GetResult()->Zeros;

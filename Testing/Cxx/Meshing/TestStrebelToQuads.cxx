@@ -1,5 +1,6 @@
 // vtkStrebelDifferential → vtkQuadFromFoliation: the quad filter builds its grid map from the Strebel output's
 // edge cochains FoliationH / FoliationStarH and Zeros instead of recomputing holomorphic forms.
+#include "QuadInvariants.h"
 #include "QuadMeshing.h"
 #include "StrebelDifferential.h"
 #include "TestSurfaces.h"
@@ -30,13 +31,7 @@ namespace
 {
 
 using cmtest::ErrorCatcher;
-
-double Field(vtkPolyData* data, const char* name, int component = 0)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  EXPECT_NE(array, nullptr) << name;
-  return array ? array->GetComponent(0, component) : std::nan("");
-}
+using cmtest::Field;
 
 std::string FieldString(vtkPolyData* data, const char* name)
 {
@@ -65,40 +60,6 @@ vtkSmartPointer<vtkQuadFromFoliation> Quads(vtkPolyData* input, int targetQuads)
   quads->Update();
   EXPECT_NE(quads->GetResult(), nullptr);
   return quads;
-}
-
-// The invariants of every Strebel quad mesh of a closed genus-g surface (issue 4): closed manifold, colourable,
-// Gauss–Bonnet exact, no folds, singular vertices exactly at the zeros with valence 4 + 4·order, Σ(k − 4) = 8(g − 1).
-void CheckInvariants(vtkQuadFromFoliation* filter, int genus)
-{
-  vtkPolyData* quads = filter->GetOutput(0);
-  const cm::QuadMeshingResult* result = filter->GetResult();
-  ASSERT_NE(result, nullptr);
-  ASSERT_GT(quads->GetNumberOfCells(), 0);
-  EXPECT_EQ(Field(quads, "ClosedManifold"), 1.0);
-  EXPECT_EQ(Field(quads, "Colorable"), 1.0);
-  EXPECT_EQ(Field(quads, "GaussBonnetResidual"), 0.0);
-  EXPECT_EQ(Field(quads, "FoldedQuads"), 0.0);
-  vtkDataArray* valence = quads->GetPointData()->GetArray("Valence");
-  ASSERT_NE(valence, nullptr);
-  int sum = 0, singular = 0;
-  for (vtkIdType p = 0; p < quads->GetNumberOfPoints(); ++p)
-  {
-    const int k = static_cast<int>(valence->GetComponent(p, 0));
-    sum += k - 4;
-    const int zero = result->Quads.PointZero[p];
-    if (zero >= 0)
-    {
-      ++singular;
-      EXPECT_EQ(k, 4 + 4 * result->Zeros[zero].Order);
-    }
-    else
-    {
-      EXPECT_EQ(k, 4) << "regular point " << p;
-    }
-  }
-  EXPECT_EQ(singular, static_cast<int>(result->Zeros.size()));
-  EXPECT_EQ(sum, 8 * (genus - 1));
 }
 
 vtkSmartPointer<vtkPolyData> Torus(int nu, int nv)
@@ -145,7 +106,7 @@ TEST(StrebelToQuads, TorusMeridiansLeavesAreSmallCircles)
   EXPECT_EQ(strebel->GetResult()->CycleBasis, "solid");
   auto filter = Quads(strebel->GetOutput(0), 400);
   ASSERT_NE(filter->GetResult(), nullptr);
-  CheckInvariants(filter, 1);
+  cmtest::CheckQuadInvariants(filter, 1);
   vtkPolyData* quads = filter->GetOutput(0);
   EXPECT_EQ(FieldString(quads, "FoliationSource"), "strebel");
   EXPECT_EQ(FieldString(quads, "CycleBasis"), "solid");
@@ -173,7 +134,7 @@ TEST(StrebelToQuads, TorusLongitudesLeavesAreBigCircles)
   ASSERT_NE(strebel->GetResult(), nullptr);
   auto filter = Quads(strebel->GetOutput(0), 400);
   ASSERT_NE(filter->GetResult(), nullptr);
-  CheckInvariants(filter, 1);
+  cmtest::CheckQuadInvariants(filter, 1);
   EXPECT_EQ(FieldString(filter->GetOutput(0), "FoliationSource"), "strebel");
   double redMin = 0.0, redMax = 0.0, blueMin = 0.0, blueMax = 0.0;
   EdgeAngles(filter, 0, redMin, redMax);
@@ -194,7 +155,7 @@ TEST(StrebelToQuads, Genus2SingularitiesAtTheStrebelZeros)
   auto filter = Quads(strebel->GetOutput(0), 2000);
   const cm::QuadMeshingResult* result = filter->GetResult();
   ASSERT_NE(result, nullptr);
-  CheckInvariants(filter, 2);
+  cmtest::CheckQuadInvariants(filter, 2);
   EXPECT_EQ(FieldString(filter->GetOutput(0), "FoliationSource"), "strebel");
   ASSERT_EQ(result->Zeros.size(), foliation->Zeros.size());
   std::map<int, int> strebelZeros;
@@ -341,7 +302,7 @@ TEST(StrebelToQuads, SameMeshAsComputingTheForms)
     ASSERT_NE(computed->GetResult(), nullptr);
     EXPECT_EQ(FieldString(fed->GetOutput(0), "FoliationSource"), "strebel");
     EXPECT_EQ(FieldString(computed->GetOutput(0), "FoliationSource"), "computed");
-    CheckInvariants(fed, genus);
+    cmtest::CheckQuadInvariants(fed, genus);
     const cm::QuadMesh& a = fed->GetResult()->Quads;
     const cm::QuadMesh& b = computed->GetResult()->Quads;
     ASSERT_EQ(a.Quads.size(), b.Quads.size()) << "genus " << genus;
@@ -376,7 +337,7 @@ TEST(StrebelToQuads, SweepableTorus)
   filter->SweepableOn();
   filter->Update();
   ASSERT_NE(filter->GetResult(), nullptr) << messages.Messages;
-  CheckInvariants(filter, 1);
+  cmtest::CheckQuadInvariants(filter, 1);
   vtkPolyData* quads = filter->GetOutput(0);
   const int leafEdges = static_cast<int>(Field(quads, "LeafEdges"));
   const int rows = static_cast<int>(Field(quads, "Rows"));
@@ -454,7 +415,7 @@ TEST(StrebelToQuads, NoSolidFallsBackToTreeCotree)
   EXPECT_NE(messages.Messages.find("fell back"), std::string::npos);
   auto filter = Quads(strebel->GetOutput(0), 400);
   ASSERT_NE(filter->GetResult(), nullptr);
-  CheckInvariants(filter, 1);
+  cmtest::CheckQuadInvariants(filter, 1);
   EXPECT_EQ(FieldString(filter->GetOutput(0), "FoliationSource"), "strebel");
   EXPECT_EQ(FieldString(filter->GetOutput(0), "CycleBasis"), "tree-cotree");
 
