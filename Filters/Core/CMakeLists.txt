@@ -4,6 +4,7 @@ add_library(ConformalMeshingCore STATIC
   MeshValidation.cxx
   CotanOperators.cxx
   HomologyBasis.cxx
+  IntrinsicTriangulation.cxx
 )
 add_library(ConformalMeshing::Core ALIAS ConformalMeshingCore)
 target_include_directories(ConformalMeshingCore PUBLIC

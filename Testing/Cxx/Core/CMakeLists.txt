@@ -1,4 +1,4 @@
 cm_add_gtest(cmCoreTests
-  SOURCES TestMeshTopology.cxx TestMeshValidation.cxx
+  SOURCES TestMeshTopology.cxx TestMeshValidation.cxx TestIntrinsicTriangulation.cxx
   LIBRARIES ConformalMeshing::Core
   LABELS core)

@@ -1,6 +1,10 @@
 #include "TestSurfaces.h"
+#include "MeshTopology.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <random>
 
 namespace cmtest
@@ -42,6 +46,130 @@ cm::SurfaceMesh Inverted(const cm::SurfaceMesh& mesh, const Eigen::Vector3d& cen
   {
     const Eigen::Vector3d d = p - centre;
     p = centre + d / d.squaredNorm();
+  }
+  return out;
+}
+
+} // namespace cmtest
+
+namespace cmtest
+{
+
+cm::SurfaceMesh TorusWithRandomDiagonals(double R, double r, int nu, int nv, double fraction, unsigned seed)
+{
+  cm::SurfaceMesh mesh = TorusOfRevolution(R, r, nu, nv);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  mesh.Faces = cm::FaceList();
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      if (unit(random) < fraction)
+      {
+        mesh.Faces.Add({ id(i, j), id(i + 1, j), id(i, j + 1) });
+        mesh.Faces.Add({ id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) });
+      }
+      else
+      {
+        mesh.Faces.Add({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+        mesh.Faces.Add({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+      }
+    }
+  }
+  return mesh;
+}
+
+cm::SurfaceMesh FlipRandomEdges(const cm::SurfaceMesh& mesh, double fraction, unsigned seed)
+{
+  const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  std::vector<int> order(topology.NumberOfEdges());
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    order[e] = e;
+  }
+  std::mt19937 random(seed);
+  std::shuffle(order.begin(), order.end(), random);
+  order.resize(static_cast<size_t>(fraction * order.size()));
+  std::vector<std::array<int, 3>> faces(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    faces[f] = cm::Triangle(mesh, f);
+  }
+  std::vector<char> touched(faces.size(), 0);
+  std::map<std::pair<int, int>, int> created;
+  auto normal = [&](int a, int b, int c) {
+    return (mesh.Points[b] - mesh.Points[a]).cross(mesh.Points[c] - mesh.Points[a]);
+  };
+  for (int e : order)
+  {
+    const int left = topology.LeftFace(e), right = topology.RightFace(e);
+    if (left < 0 || right < 0 || touched[left] || touched[right])
+    {
+      continue;
+    }
+    // left traverses i → j, right j → i.
+    const int i = topology.EdgeVertices(e)[0], j = topology.EdgeVertices(e)[1];
+    int k = -1, l = -1;
+    for (int c = 0; c < 3; ++c)
+    {
+      if (faces[left][c] != i && faces[left][c] != j)
+      {
+        k = faces[left][c];
+      }
+      if (faces[right][c] != i && faces[right][c] != j)
+      {
+        l = faces[right][c];
+      }
+    }
+    const std::pair<int, int> key(std::min(k, l), std::max(k, l));
+    if (topology.FindEdge(k, l) >= 0 || created.count(key))
+    {
+      continue;
+    }
+    const Eigen::Vector3d before = normal(i, j, k) + normal(j, i, l);
+    if (normal(k, i, l).dot(before) <= 0.0 || normal(l, j, k).dot(before) <= 0.0)
+    {
+      continue;
+    }
+    faces[left] = { k, i, l };
+    faces[right] = { l, j, k };
+    touched[left] = touched[right] = 1;
+    created.emplace(key, e);
+  }
+  cm::SurfaceMesh out;
+  out.Points = mesh.Points;
+  for (const auto& t : faces)
+  {
+    out.Faces.Add({ t[0], t[1], t[2] });
+  }
+  return out;
+}
+
+cm::SurfaceMesh SplitNearEdges(const cm::SurfaceMesh& mesh, double fraction, double closeness, unsigned seed)
+{
+  cm::SurfaceMesh out;
+  out.Points = mesh.Points;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const std::array<int, 3> t = cm::Triangle(mesh, f);
+    if (!(unit(random) < fraction))
+    {
+      out.Faces.Add({ t[0], t[1], t[2] });
+      continue;
+    }
+    const int side = static_cast<int>(unit(random) * 3.0) % 3;
+    const double along = 0.25 + 0.5 * unit(random);
+    const int a = t[side], b = t[(side + 1) % 3], c = t[(side + 2) % 3];
+    const Eigen::Vector3d onEdge = (1.0 - along) * mesh.Points[a] + along * mesh.Points[b];
+    const int p = out.NumberOfPoints();
+    out.Points.push_back((1.0 - closeness) * onEdge + closeness * mesh.Points[c]);
+    out.Faces.Add({ a, b, p }); // the sliver: angle near π at p
+    out.Faces.Add({ b, c, p });
+    out.Faces.Add({ c, a, p });
   }
   return out;
 }

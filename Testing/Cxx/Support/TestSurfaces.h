@@ -15,3 +15,24 @@ cm::SurfaceMesh TorusOfRevolution(double R, double r, int nu, int nv, double jit
 cm::SurfaceMesh Inverted(const cm::SurfaceMesh& mesh, const Eigen::Vector3d& centre);
 
 } // namespace cmtest
+
+namespace cmtest
+{
+
+/// Torus of revolution grid like TorusOfRevolution, each grid cell split by the diagonal (i, j)–(i+1, j+1) or, for a
+/// random `fraction` of the cells, by the other one. The cells are planar isosceles trapezoids (cocircular), so
+/// this is the same polyhedral surface with the same (Delaunay) cotan Laplacian.
+cm::SurfaceMesh TorusWithRandomDiagonals(double R, double r, int nu, int nv, double fraction, unsigned seed = 7);
+
+/// Flips a random `fraction` of the edges in R³ (each edge of two triangles (i, j, k), (j, i, l) becomes the chord
+/// kl), at most one flip per triangle, only where kl is not already an edge and the new triangles face the way the
+/// old ones did. Grid edges become long chords across parallelograms: obtuse angles, negative cotan weights.
+cm::SurfaceMesh FlipRandomEdges(const cm::SurfaceMesh& mesh, double fraction, unsigned seed = 11);
+
+/// Splits a random `fraction` of the triangles into three at a point of the triangle close to one of its edges:
+/// on that edge (at a random 25–75% of its length) moved `closeness` of the way towards the opposite corner. The
+/// triangle against that edge is a sliver with an angle near π. The points lie on the faces: the same polyhedral
+/// surface.
+cm::SurfaceMesh SplitNearEdges(const cm::SurfaceMesh& mesh, double fraction, double closeness, unsigned seed = 13);
+
+} // namespace cmtest
