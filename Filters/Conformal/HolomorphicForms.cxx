@@ -1,6 +1,7 @@
 #include "HolomorphicForms.h"
 
 #include "CotanOperators.h"
+#include "IntrinsicTriangulation.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -8,6 +9,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
 #include <sstream>
 
 namespace cm
@@ -75,6 +79,38 @@ std::vector<Zero> ZerosOfForm(const MeshTopology& topology, const Eigen::VectorX
   for (int v = 0; v < topology.NumberOfVertices(); ++v)
   {
     if (topology.IsVertexUsed(v) && changes[v] != 2)
+    {
+      zeros.push_back({ v, changes[v] / 2 - 1 });
+    }
+  }
+  return zeros;
+}
+
+std::vector<Zero> ZerosOfForm(const IntrinsicTriangulation& triangulation, const Eigen::VectorXd& form)
+{
+  // Sign of α along halfedge g (from its tail); a zero value counts as increasing along halfedge 2e.
+  auto sign = [&](int g) {
+    const double value = form[IntrinsicTriangulation::Edge(g)];
+    const bool positive = value > 0.0 || (value == 0.0 && (g & 1) == 0);
+    return positive == ((g & 1) == 0) ? 1 : -1;
+  };
+  // At the corner of face f at the tail of h: the outgoing edges h and reversed(prev) are consecutive around it.
+  std::vector<int> changes(triangulation.NumberOfVertices(), 0), corners(triangulation.NumberOfVertices(), 0);
+  for (int f = 0; f < triangulation.NumberOfFaces(); ++f)
+  {
+    int h = triangulation.FaceHalfedge(f);
+    for (int c = 0; c < 3; ++c, h = triangulation.Next(h))
+    {
+      const int previous = triangulation.Next(triangulation.Next(h));
+      const int v = triangulation.Tail(h);
+      ++corners[v];
+      changes[v] += sign(h) != sign(IntrinsicTriangulation::Twin(previous)) ? 1 : 0;
+    }
+  }
+  std::vector<Zero> zeros;
+  for (int v = 0; v < triangulation.NumberOfVertices(); ++v)
+  {
+    if (corners[v] > 0 && changes[v] != 2)
     {
       zeros.push_back({ v, changes[v] / 2 - 1 });
     }
@@ -169,8 +205,46 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
       std::to_string(topology.NumberOfEdges()) + " edges";
     return false;
   }
-  const Eigen::VectorXd weights =
-    options.EdgeWeights.size() != 0 ? options.EdgeWeights : CotanWeights(topology, mesh.Points);
+  // The operators (L, δ, ⟨,⟩) live on the intrinsic Delaunay triangulation when asked for: same vertices, so the
+  // potentials f need no transfer, and closed input cochains transfer exactly (Tθ); h = θ + d f stays on the input
+  // edges, with T h = Tθ + d̃ f harmonic on the intrinsic triangulation.
+  std::unique_ptr<IntrinsicTriangulation> intrinsic;
+  Eigen::VectorXd weights;
+  if (options.IntrinsicDelaunay && options.EdgeWeights.size() == 0)
+  {
+    const auto intrinsicClock = std::chrono::steady_clock::now();
+    try
+    {
+      intrinsic = std::make_unique<IntrinsicTriangulation>(topology, mesh.Points);
+    }
+    catch (const std::invalid_argument& why)
+    {
+      error = std::string("intrinsic Delaunay triangulation: ") + why.what();
+      return false;
+    }
+    const IntrinsicDelaunayReport report = intrinsic->FlipToDelaunay();
+    result.UsedIntrinsicDelaunay = true;
+    result.IntrinsicFlips = report.Flips;
+    result.IntrinsicDelaunayConverged = report.Converged && report.NonDelaunayEdges == 0;
+    weights = intrinsic->CotanWeights();
+    result.IntrinsicMs = Since(intrinsicClock);
+  }
+  else
+  {
+    weights = options.EdgeWeights.size() != 0 ? options.EdgeWeights : CotanWeights(topology, mesh.Points);
+  }
+  const int numOperatorEdges = static_cast<int>(weights.size());
+  auto operatorEdge = [&](int e) {
+    return intrinsic ? intrinsic->EdgeVertices(e) : topology.EdgeVertices(e);
+  };
+  result.MinCotanWeight = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < numOperatorEdges; ++e)
+  {
+    if (!(intrinsic ? intrinsic->IsBoundaryEdge(e) : topology.IsBoundaryEdge(e)))
+    {
+      result.MinCotanWeight = std::min(result.MinCotanWeight, weights[e]);
+    }
+  }
   std::vector<int> unknown(topology.NumberOfVertices(), -1);
   int pinned = -1, numUnknowns = 0;
   for (int v = 0; v < topology.NumberOfVertices(); ++v)
@@ -187,7 +261,9 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
       }
     }
   }
-  const Eigen::SparseMatrix<double> laplacian = ReducedCotanLaplacian(topology, weights, unknown, numUnknowns);
+  const Eigen::SparseMatrix<double> laplacian = intrinsic
+    ? intrinsic->ReducedLaplacian(weights, unknown, numUnknowns)
+    : ReducedCotanLaplacian(topology, weights, unknown, numUnknowns);
   result.TopologyMs = Since(clock);
 
   clock = std::chrono::steady_clock::now();
@@ -200,7 +276,10 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   result.FactorizationMs = Since(clock);
 
   clock = std::chrono::steady_clock::now();
-  const Eigen::MatrixXd divergence = CotanCodifferential(topology, weights, theta);
+  // On the intrinsic triangulation: Tθ, later overwritten by T h = Tθ + d̃ f.
+  Eigen::MatrixXd transferred = intrinsic ? intrinsic->Transfer(theta) : Eigen::MatrixXd();
+  const Eigen::MatrixXd divergence = intrinsic ? intrinsic->Codifferential(weights, transferred)
+                                               : CotanCodifferential(topology, weights, theta);
   Eigen::MatrixXd rhs(numUnknowns, n);
   for (int v = 0; v < topology.NumberOfVertices(); ++v)
   {
@@ -232,7 +311,14 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
     {
       h(e, k) += f[topology.EdgeVertices(e)[1]] - f[topology.EdgeVertices(e)[0]];
     }
+    for (int e = 0; intrinsic && e < numOperatorEdges; ++e)
+    {
+      const auto ev = intrinsic->EdgeVertices(e);
+      transferred(e, k) += f[ev[1]] - f[ev[0]];
+    }
   }
+  // The harmonic forms as cochains of the triangulation that carries the operators.
+  const Eigen::MatrixXd& hOperator = intrinsic ? transferred : h;
 
   // Invariants of harmonic forms: closed on faces, co-closed at vertices.
   {
@@ -245,10 +331,10 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
     {
       divergenceAt.setZero();
       fluxAt.setZero();
-      for (int e = 0; e < topology.NumberOfEdges(); ++e)
+      for (int e = 0; e < numOperatorEdges; ++e)
       {
-        const auto& ev = topology.EdgeVertices(e);
-        const double flow = weights[e] * h(e, k);
+        const auto ev = operatorEdge(e);
+        const double flow = weights[e] * hOperator(e, k);
         divergenceAt[ev[1]] += flow;
         divergenceAt[ev[0]] -= flow;
         fluxAt[ev[0]] += std::abs(flow);
@@ -260,18 +346,20 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
     result.CoclosednessError = worstDivergence / largestFlux;
   }
 
-  // Conjugates: G = W Λᵀ with G_ij = ⟨h_i, h_j⟩ (cotan inner product) and W_ij = ∫ h_i ∧ h_j.
+  // Conjugates: G = W Λᵀ with G_ij = ⟨h_i, h_j⟩ (cotan inner product, on the operators' triangulation) and
+  // W_ij = ∫ h_i ∧ h_j, the integer cup product of the θ from above: topological, the same on either triangulation.
   Eigen::MatrixXd gram(n, n); // entrywise, so no E × 2g temporary is allocated
   for (int a = 0; a < n; ++a)
   {
     for (int b = a; b < n; ++b)
     {
-      gram(a, b) = gram(b, a) = (h.col(a).array() * weights.array() * h.col(b).array()).sum();
+      gram(a, b) = gram(b, a) = (hOperator.col(a).array() * weights.array() * hOperator.col(b).array()).sum();
     }
   }
   // Galerkin estimate Λ₁ᵀ = W⁻¹G; the L² projection of the rotated face gradients gives Λ₂ᵀ = −G⁻¹W = −Λ₁⁻ᵀ.
   // The smooth star has *² = −1, so both agree in the limit; their mean is one Newton step of Λ ↦ ½(Λ − Λ⁻¹)
   // towards the nearest complex structure and cancels the first-order error that breaks *² = −1.
+  result.Gram = gram;
   Eigen::MatrixXd lambdaT = wedge.fullPivLu().solve(gram);
   if (options.HodgeStar == HodgeStarEstimate::Symmetrized)
   {
@@ -311,7 +399,8 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   }
   for (int k = 0; k < genus; ++k)
   {
-    result.Zeros.push_back(ZerosOfForm(topology, result.HolomorphicReal.col(k)));
+    result.Zeros.push_back(intrinsic ? ZerosOfForm(*intrinsic, transferred * x.col(k))
+                                     : ZerosOfForm(topology, result.HolomorphicReal.col(k)));
   }
   result.SolveMs = Since(clock);
   return true;

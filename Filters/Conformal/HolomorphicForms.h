@@ -4,6 +4,7 @@
 #pragma once
 
 #include "HomologyBasis.h"
+#include "IntrinsicTriangulation.h"
 #include "MeshTopology.h"
 #include "SurfaceMesh.h"
 
@@ -36,6 +37,10 @@ struct HolomorphicFormsOptions
   /// Canonical cycles to use (a_1..a_g then b_1..b_g, closed vertex walks with a_i·b_j = δ_ij); empty: compute
   /// them (tree-cotree generators reduced to a symplectic basis).
   std::vector<std::vector<int>> CanonicalCycles;
+  /// Compute the Laplacian, the co-differential and the inner product on the intrinsic Delaunay triangulation of
+  /// the input (edge flips in its own metric, DESIGN.md §4.10): every cotan weight ≥ 0 however badly shaped the
+  /// triangles, the same polyhedral surface. The forms stay cochains on the input edges. Ignored with EdgeWeights.
+  bool IntrinsicDelaunay = true;
 };
 
 struct Zero
@@ -57,6 +62,9 @@ struct HolomorphicForms
   Eigen::MatrixXi CycleCoordinates;
   /// E × 2g harmonic 1-forms h_k (h_k = θ_k + d f_k, θ_k the cochains dual to the generator loops).
   Eigen::MatrixXd Harmonic;
+  /// 2g × 2g G_ij = ⟨h_i, h_j⟩, the cotan inner product (Dirichlet energies) of the harmonic forms, on the
+  /// triangulation the Laplacian was built on.
+  Eigen::MatrixXd Gram;
   /// 2g × 2g Λᵀ of the conjugates: *h_k = Σ_j Λ_kj h_j, i.e. the matrix of conjugates is Harmonic · LambdaT.
   Eigen::MatrixXd LambdaT;
   /// The conjugate *α of the harmonic form α = Harmonic · coefficients (an edge cochain).
@@ -70,15 +78,26 @@ struct HolomorphicForms
   /// max |Ω − Ωᵀ| / max |Ω|, and the smallest eigenvalue of Im Ω (positive by Riemann's relations).
   double SymmetryError = 0.0;
   double ImagMinEigenvalue = 0.0;
-  /// Worst face circulation / worst |h(e)| (closedness) and worst |δh| / worst Σ|w h| at a vertex
-  /// (co-closedness), over all harmonic forms.
+  /// Worst face circulation / worst |h(e)| (closedness, on the input faces) and worst |δh| / worst Σ|w h| at a
+  /// vertex (co-closedness, on the triangulation the Laplacian was built on), over all harmonic forms.
   double ClosednessError = 0.0;
   double CoclosednessError = 0.0;
-  /// Zeros of each ζ_i: vertices with non-zero index, order = (sign changes of Re ζ_i around the vertex)/2 − 1.
+  /// Zeros of each ζ_i: vertices with non-zero index, order = (sign changes of Re ζ_i around the vertex)/2 − 1,
+  /// counted on the triangulation the Laplacian was built on (where the forms are harmonic: with intrinsic
+  /// Delaunay, the sign pattern on the input's slivers says nothing).
   std::vector<std::vector<Zero>> Zeros;
-  /// Milliseconds: topology (tree-cotree, cohomology, cotan weights), factorization, solve (harmonic
+  /// Intrinsic Delaunay: whether it was used, the number of edge flips, whether flipping converged, and the
+  /// smallest cotan weight of an interior edge of the triangulation the Laplacian was built on (≥ 0 up to rounding
+  /// when IntrinsicDelaunay is on; negative weights of the input show up here when it is off).
+  bool UsedIntrinsicDelaunay = false;
+  int IntrinsicFlips = 0;
+  bool IntrinsicDelaunayConverged = true;
+  double MinCotanWeight = 0.0;
+  /// Milliseconds: topology (tree-cotree, cohomology, intrinsic Delaunay flips, cotan weights), factorization, solve (harmonic
   /// projection, conjugates, normalisation, zeros).
   double TopologyMs = 0.0, FactorizationMs = 0.0, SolveMs = 0.0;
+  /// Of TopologyMs: building the intrinsic triangulation and flipping it to Delaunay.
+  double IntrinsicMs = 0.0;
 };
 
 /// Computes the holomorphic forms of a closed, connected, oriented manifold triangle mesh of genus ≥ 1 that passed
@@ -96,5 +115,8 @@ std::complex<double> ReduceToFundamentalDomain(std::complex<double> tau);
 /// Zeros of a real harmonic 1-form (edge cochain): vertices where the signs of α(v→w) change more than twice
 /// around v. Exact ties are broken by vertex id, so the orders always sum to −χ.
 std::vector<Zero> ZerosOfForm(const MeshTopology& topology, const Eigen::VectorXd& form);
+/// The same on an intrinsic triangulation (form: one value per intrinsic edge, along its halfedge 2e; ties
+/// count as increasing along it). Its vertices are the input's, so the zeros are input vertices.
+std::vector<Zero> ZerosOfForm(const IntrinsicTriangulation& triangulation, const Eigen::VectorXd& form);
 
 } // namespace cm
