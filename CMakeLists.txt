@@ -19,6 +19,17 @@ option(BUILD_SHARED_LIBS "Build the VTK modules as shared libraries (needed for 
 option(CM_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CM_BUILD_TESTING "Build the test suites" ON)
 option(CM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# libFuzzer targets (Testing/Fuzz): clang only; every target of the tree gets coverage instrumentation and
+# ASan + UBSan, the fuzz targets link libFuzzer's main. Use a tree of its own (scripts/fuzz.sh: build-fuzz).
+option(CM_ENABLE_FUZZING "Build the libFuzzer targets (clang; instruments the whole build tree)" OFF)
+if (CM_ENABLE_FUZZING)
+  if (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CM_ENABLE_FUZZING needs clang (e.g. CC=clang CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 if (CM_ENABLE_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -26,6 +37,16 @@ endif ()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TetGen REQUIRED)
+# SuiteSparse CHOLMOD for cm::SparseCholesky (supernodal Cholesky); without it SimplicialLDLT is used.
+option(CM_USE_CHOLMOD "Use SuiteSparse CHOLMOD when it is found" ON)
+if (CM_USE_CHOLMOD)
+  find_package(CHOLMOD) # cmake/FindCHOLMOD.cmake: the imported target CHOLMOD::CHOLMOD
+endif ()
+if (TARGET CHOLMOD::CHOLMOD)
+  message(STATUS "ConformalMeshing: sparse Cholesky by CHOLMOD (${CHOLMOD_LIBRARY})")
+else ()
+  message(STATUS "ConformalMeshing: CHOLMOD not used; sparse Cholesky by Eigen's SimplicialLDLT")
+endif ()
 
 # Every VTK module the project's modules, tools and tests use must be listed here.
 find_package(VTK 9.1 REQUIRED

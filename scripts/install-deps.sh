@@ -12,6 +12,10 @@ packages=(
   libpng-dev libx11-dev libglew-dev libgl-dev libjpeg-dev libtiff-dev
   libnetcdf-dev libhdf5-mpi-dev
   libeigen3-dev libtet1.5-dev libgtest-dev libbenchmark-dev
+  # SuiteSparse CHOLMOD for cm::SparseCholesky, with OpenBLAS as the BLAS (with the reference BLAS it is no faster)
+  libsuitesparse-dev libopenblas0-pthread
+  # libFuzzer targets (scripts/fuzz.sh): clang 14 with its sanitizer and fuzzer runtimes
+  clang libclang-rt-14-dev
   gmsh  # only for the test that Gmsh reads our .msh files back
   xvfb xauth
 )

@@ -5,10 +5,15 @@ add_library(ConformalMeshingCore STATIC
   CotanOperators.cxx
   HomologyBasis.cxx
   IntrinsicTriangulation.cxx
+  SparseCholesky.cxx
 )
 add_library(ConformalMeshing::Core ALIAS ConformalMeshingCore)
 target_include_directories(ConformalMeshingCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ConformalMeshing>")
 target_link_libraries(ConformalMeshingCore PUBLIC Eigen3::Eigen)
+if (TARGET CHOLMOD::CHOLMOD) # SparseCholesky: CHOLMOD supernodal, else Eigen's SimplicialLDLT
+  target_link_libraries(ConformalMeshingCore PRIVATE CHOLMOD::CHOLMOD)
+  set_source_files_properties(SparseCholesky.cxx PROPERTIES COMPILE_DEFINITIONS CM_HAVE_CHOLMOD)
+endif ()
 install(TARGETS ConformalMeshingCore EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")

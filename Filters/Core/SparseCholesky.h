@@ -1,0 +1,60 @@
+// Factor a sparse symmetric positive-definite matrix once, solve for many right-hand sides (DESIGN.md §3).
+// With SuiteSparse CHOLMOD found at configure time (CM_HAVE_CHOLMOD) the factorization is CHOLMOD's supernodal
+// Cholesky (through Eigen's CholmodSupport, fast with OpenBLAS); otherwise, or when asked for, Eigen's
+// SimplicialLDLT. Pure C++: Eigen types only, no VTK and no CHOLMOD types in this header.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <memory>
+
+namespace cm
+{
+
+class SparseCholesky
+{
+public:
+  enum class Method
+  {
+    Default,        // CHOLMOD supernodal when available, else SimplicialLDLT
+    Cholmod,        // CHOLMOD supernodal; SimplicialLDLT when this build has no CHOLMOD
+    SimplicialLDLT, // Eigen's SimplicialLDLT
+  };
+
+  explicit SparseCholesky(Method method = Method::Default);
+  /// Factors `matrix` (see Compute).
+  explicit SparseCholesky(const Eigen::SparseMatrix<double>& matrix, Method method = Method::Default);
+  ~SparseCholesky();
+  SparseCholesky(SparseCholesky&&) noexcept;
+  SparseCholesky& operator=(SparseCholesky&&) noexcept;
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+  /// Factors a square symmetric positive-definite matrix (its lower triangle is read). A singular matrix such
+  /// as a closed surface's Laplacian must be made definite first (pin a vertex). Returns ok().
+  bool Compute(const Eigen::SparseMatrix<double>& matrix);
+
+  /// Solves A X = B for every column of B (B must have Rows() rows; throws std::invalid_argument otherwise,
+  /// and std::logic_error when the factorization failed or Compute was not called).
+  Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const;
+
+  /// Success, NumericalIssue (not positive definite), InvalidInput (not square, never computed).
+  Eigen::ComputationInfo Info() const;
+  bool ok() const { return this->Info() == Eigen::Success; }
+  Eigen::Index Rows() const;
+
+  /// The method actually used: Cholmod or SimplicialLDLT.
+  Method UsedMethod() const;
+  /// "cholmod-supernodal" or "simplicial-ldlt".
+  const char* MethodName() const;
+
+  /// Whether this build links CHOLMOD.
+  static bool HaveCholmod();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> State;
+};
+
+} // namespace cm
