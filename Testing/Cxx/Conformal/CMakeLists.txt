@@ -25,3 +25,10 @@ target_include_directories(cmStrebelFilterTests PRIVATE "${CMAKE_SOURCE_DIR}/Fil
 if (NOT "Filters/Topology" IN_LIST CM_SKIP_DIRS)
   target_link_libraries(cmStrebelFilterTests PRIVATE ConformalMeshingTopologyMath)
 endif ()
+
+# Genus 0: the spherical conformal map (core and vtkSphericalConformalMap).
+cm_add_gtest(cmSphericalMapTests
+  SOURCES TestSphericalConformalMap.cxx
+  LIBRARIES ConformalMeshing::FiltersConformal ConformalMeshing::IO ConformalMeshing::Common
+    ConformalMeshing::Sources ConformalMeshingConformalMath VTK::CommonCore VTK::CommonDataModel
+  LABELS conformal)

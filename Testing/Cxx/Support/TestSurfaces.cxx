@@ -55,6 +55,75 @@ cm::SurfaceMesh Inverted(const cm::SurfaceMesh& mesh, const Eigen::Vector3d& cen
 namespace cmtest
 {
 
+cm::SurfaceMesh Icosphere(int n)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  const std::vector<Eigen::Vector3d> corners{ { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t },
+    { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
+  const int faces[20][3] = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 },
+    { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 },
+    { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  // Points shared along edges and corners are merged through a map from their exact barycentric key.
+  cm::SurfaceMesh mesh;
+  std::map<std::array<int, 6>, int> index;
+  auto point = [&](int f, int i, int j) {
+    // Barycentric (n − i − j, i, j) on face f; key: sorted (corner, weight) pairs.
+    std::array<std::pair<int, int>, 3> w{ { { faces[f][0], n - i - j }, { faces[f][1], i }, { faces[f][2], j } } };
+    for (auto& [corner, weight] : w)
+    {
+      corner = weight == 0 ? -1 : corner; // a point on an edge or corner is shared by the neighbouring faces
+    }
+    std::sort(w.begin(), w.end());
+    std::array<int, 6> key{};
+    int k = 0;
+    for (const auto& [corner, weight] : w)
+    {
+      key[k++] = corner;
+      key[k++] = weight;
+    }
+    const auto it = index.find(key);
+    if (it != index.end())
+    {
+      return it->second;
+    }
+    const Eigen::Vector3d x =
+      (n - i - j) * corners[faces[f][0]] + i * corners[faces[f][1]] + j * corners[faces[f][2]];
+    mesh.Points.push_back(x.normalized());
+    index.emplace(key, static_cast<int>(mesh.Points.size()) - 1);
+    return static_cast<int>(mesh.Points.size()) - 1;
+  };
+  for (int f = 0; f < 20; ++f)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i + j < n; ++i)
+      {
+        mesh.Faces.Add({ point(f, i, j), point(f, i + 1, j), point(f, i, j + 1) });
+        if (i + j + 1 < n)
+        {
+          mesh.Faces.Add({ point(f, i + 1, j), point(f, i + 1, j + 1), point(f, i, j + 1) });
+        }
+      }
+    }
+  }
+  return mesh;
+}
+
+cm::SurfaceMesh Ellipsoid(double a, double b, double c, int n)
+{
+  cm::SurfaceMesh mesh = Icosphere(n);
+  for (auto& p : mesh.Points)
+  {
+    p = Eigen::Vector3d(a * p.x(), b * p.y(), c * p.z());
+  }
+  return mesh;
+}
+
+} // namespace cmtest
+
+namespace cmtest
+{
+
 cm::SurfaceMesh TorusWithRandomDiagonals(double R, double r, int nu, int nv, double fraction, unsigned seed)
 {
   cm::SurfaceMesh mesh = TorusOfRevolution(R, r, nu, nv);

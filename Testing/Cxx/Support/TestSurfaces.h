@@ -14,6 +14,13 @@ cm::SurfaceMesh TorusOfRevolution(double R, double r, int nu, int nv, double jit
 /// Sphere inversion x -> c + (x - c) / |x - c|^2 of every point; faces unchanged (so normals flip).
 cm::SurfaceMesh Inverted(const cm::SurfaceMesh& mesh, const Eigen::Vector3d& centre);
 
+/// Unit sphere: an icosahedron with every face split into `n` × `n` triangles (10 n² + 2 vertices), projected
+/// radially onto the sphere, outward oriented.
+cm::SurfaceMesh Icosphere(int n);
+
+/// Ellipsoid x²/a² + y²/b² + z²/c² = 1: the icosphere scaled by (a, b, c).
+cm::SurfaceMesh Ellipsoid(double a, double b, double c, int n);
+
 } // namespace cmtest
 
 namespace cmtest
