@@ -1,9 +1,11 @@
-# Readers VTK lacks (.off, Gu's .m), the extension-dispatching vtkMeshReader and the cmMeshIO helpers.
+# Readers VTK lacks (.off, Gu's .m), strict fast .obj and .ply readers, the extension-dispatching vtkMeshReader and the cmMeshIO helpers.
 vtk_module_add_module(ConformalMeshing::IO
   CLASSES
     vtkGuMeshReader
     vtkMeshReader
     vtkOFFReader
+    vtkStrictOBJReader
+    vtkStrictPLYReader
   NOWRAP_CLASSES
     cmMeshIO
   SOURCES

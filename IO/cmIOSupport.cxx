@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -34,6 +36,63 @@ std::ifstream OpenForReading(const char* fileName)
     throw ReadError{ vtkErrorCode::CannotOpenFileError, "cannot read '" + name + "': cannot open it" };
   }
   return stream;
+}
+
+std::string ReadWholeFile(const char* fileName)
+{
+  std::ifstream stream = OpenForReading(fileName);
+  stream.seekg(0, std::ios::end);
+  const std::streamoff size = stream.tellg();
+  stream.seekg(0, std::ios::beg);
+  std::string content;
+  if (size > 0)
+  {
+    content.resize(static_cast<size_t>(size));
+    stream.read(&content[0], size);
+    content.resize(static_cast<size_t>(stream.gcount()));
+  }
+  if (stream.bad())
+  {
+    throw ReadError{ vtkErrorCode::CannotOpenFileError,
+      "cannot read '" + std::string(fileName) + "': a read error occurred" };
+  }
+  return content;
+}
+
+bool CheckBinarySTLSize(const std::string& path, std::string& error)
+{
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[256];
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const std::streamsize got = in.gcount();
+  bool binary = got == 0;
+  for (std::streamsize i = 0; i < got && !binary; ++i)
+  {
+    const unsigned char c = head[i];
+    binary = !((c >= 0x20 && c < 0x7f) || c == '\n' || c == '\r' || c == '\t');
+  }
+  if (!binary)
+  {
+    return true; // ASCII STL: VTK's parser reads it facet by facet
+  }
+  const std::uintmax_t size = FileSize(path);
+  if (size < 84 || got < 84)
+  {
+    error = "cannot read '" + path + "': a binary STL file needs at least 84 bytes (80-byte header and the "
+      "triangle count), the file has " + std::to_string(size);
+    return false;
+  }
+  const std::uint32_t count = static_cast<std::uint32_t>(head[80]) | (static_cast<std::uint32_t>(head[81]) << 8) |
+    (static_cast<std::uint32_t>(head[82]) << 16) | (static_cast<std::uint32_t>(head[83]) << 24);
+  const unsigned long long needed = 84ULL + 50ULL * count;
+  if (needed > size)
+  {
+    error = "cannot read '" + path + "': the binary STL header declares " + std::to_string(count) +
+      " triangles, which need " + std::to_string(needed) + " bytes, but the file has " + std::to_string(size) +
+      " (truncated file, or not an STL file)";
+    return false;
+  }
+  return true;
 }
 
 std::string LowerExtension(const std::string& path)
@@ -123,6 +182,53 @@ bool ParseDouble(std::string_view token, double& value)
   const char* end = token.data() + token.size();
   const auto result = std::from_chars(token.data(), end, value);
   return result.ec == std::errc() && result.ptr == end;
+}
+
+NumberStatus ParseCoordinate(std::string_view token, double& value)
+{
+  if (!token.empty() && token.front() == '+')
+  {
+    token.remove_prefix(1);
+  }
+  if (token.empty())
+  {
+    return NumberStatus::NotANumber;
+  }
+  const char* end = token.data() + token.size();
+  const auto result = std::from_chars(token.data(), end, value, std::chars_format::general);
+  if (result.ptr != end || (result.ec != std::errc() && result.ec != std::errc::result_out_of_range))
+  {
+    return NumberStatus::NotANumber;
+  }
+  if (result.ec == std::errc::result_out_of_range)
+  {
+    // Overflow or underflow: from_chars leaves `value` alone, strtod tells which (this path is rare).
+    const std::string copy(token);
+    const double parsed = std::strtod(copy.c_str(), nullptr);
+    if (std::isinf(parsed))
+    {
+      return NumberStatus::Overflow;
+    }
+    value = parsed; // 0 or a subnormal
+    return NumberStatus::Ok;
+  }
+  return std::isfinite(value) ? NumberStatus::Ok : NumberStatus::NotFinite;
+}
+
+std::string CoordinateProblem(NumberStatus status)
+{
+  switch (status)
+  {
+    case NumberStatus::Ok:
+      return "is fine";
+    case NumberStatus::NotANumber:
+      return "is not a number";
+    case NumberStatus::NotFinite:
+      return "is not finite (NaN or infinity)";
+    case NumberStatus::Overflow:
+      return "is too large (overflows a double)";
+  }
+  return "is not a number";
 }
 
 bool ParseInteger(std::string_view token, long long& value)

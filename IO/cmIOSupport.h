@@ -35,6 +35,15 @@ std::ifstream OpenForReading(const char* fileName);
 /// "cannot read 'path': file not found" (or "is a directory", "cannot be opened") and returns false.
 bool CheckReadableFile(const std::string& path, std::string& error);
 
+/// The whole content of `fileName`, read in one go for the fast readers; throws ReadError like OpenForReading.
+std::string ReadWholeFile(const char* fileName);
+
+/// Guards vtkSTLReader, which allocates for the triangle count of a binary STL header before reading (a 100-byte
+/// file declaring 4e9 triangles takes minutes and gigabytes): a file that is binary (any byte in its first 256
+/// that is not printable ASCII or a blank, as VTK's detection counts them, or an empty file) must hold its
+/// 80-byte header, the count and 50 bytes per declared triangle. Returns false with `error` set otherwise.
+bool CheckBinarySTLSize(const std::string& path, std::string& error);
+
 /// Size of a regular file in bytes (0 when unknown).
 std::uintmax_t FileSize(const std::string& path);
 
@@ -44,6 +53,22 @@ std::string Quote(std::string_view token);
 /// Strict, locale-independent parsing: the whole token must be the number.
 bool ParseDouble(std::string_view token, double& value);
 bool ParseInteger(std::string_view token, long long& value);
+
+/// Result of parsing a coordinate strictly.
+enum class NumberStatus
+{
+  Ok,
+  NotANumber, // not a decimal floating-point number (the whole token)
+  NotFinite,  // "nan", "inf", "infinity" (any case, any sign)
+  Overflow,   // a number whose magnitude exceeds the largest double (e.g. 1e400)
+};
+
+/// Parses a finite double with std::from_chars (locale-independent, the whole token, an optional leading '+').
+/// Numbers too small for a double (e.g. 1e-400) become 0 with their sign, as IEEE rounding gives.
+NumberStatus ParseCoordinate(std::string_view token, double& value);
+
+/// How a coordinate failed, for messages: "coordinate 'nan' of vertex 3 " + CoordinateProblem(status).
+std::string CoordinateProblem(NumberStatus status);
 
 /// Reads a text file line by line, drops everything from the first of `stopChars` (comments, attributes) and
 /// '\r', splits on blanks and skips lines with no tokens. Line numbers start at 1.

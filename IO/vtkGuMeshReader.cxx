@@ -81,10 +81,11 @@ public:
         double p[3];
         for (int k = 0; k < 3; ++k)
         {
-          if (!cm::io::ParseDouble(tokens[2 + k], p[k]))
+          const cm::io::NumberStatus status = cm::io::ParseCoordinate(tokens[2 + k], p[k]);
+          if (status != cm::io::NumberStatus::Ok)
           {
-            this->Fail("coordinate " + cm::io::Quote(tokens[2 + k]) + " of vertex " + std::to_string(id) +
-              " is not a number");
+            this->Fail("coordinate " + cm::io::Quote(tokens[2 + k]) + " of vertex " + std::to_string(id) + " " +
+              cm::io::CoordinateProblem(status));
           }
         }
         const auto inserted = pointOfId.emplace(id, points->GetNumberOfPoints());

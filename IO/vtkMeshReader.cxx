@@ -3,6 +3,8 @@
 #include "cmIOSupport.h"
 #include "vtkGuMeshReader.h"
 #include "vtkOFFReader.h"
+#include "vtkStrictOBJReader.h"
+#include "vtkStrictPLYReader.h"
 
 #include <vtkDataObject.h>
 #include <vtkDataObjectTypes.h>
@@ -14,9 +16,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
-#include <vtkPLYReader.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
@@ -165,6 +165,11 @@ int vtkMeshReader::DetermineOutputType(std::string& error, unsigned long& code)
     code = vtkErrorCode::FileNotFoundError;
     return -1;
   }
+  if (format == Format::STL && !cm::io::CheckBinarySTLSize(fileName, error))
+  {
+    code = vtkErrorCode::PrematureEndOfFileError;
+    return -1;
+  }
   switch (format)
   {
     case Format::VTU:
@@ -293,10 +298,10 @@ int vtkMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
           polyReader = vtkSmartPointer<vtkSTLReader>::New();
           break;
         case Format::OBJ:
-          polyReader = vtkSmartPointer<vtkOBJReader>::New();
+          polyReader = vtkSmartPointer<vtkStrictOBJReader>::New();
           break;
         case Format::PLY:
-          polyReader = vtkSmartPointer<vtkPLYReader>::New();
+          polyReader = vtkSmartPointer<vtkStrictPLYReader>::New();
           break;
         case Format::OFF:
           polyReader = vtkSmartPointer<vtkOFFReader>::New();
@@ -329,6 +334,14 @@ int vtkMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   else if (auto* gu = vtkGuMeshReader::SafeDownCast(reader))
   {
     ownMessage = gu->GetLastError();
+  }
+  else if (auto* obj = vtkStrictOBJReader::SafeDownCast(reader))
+  {
+    ownMessage = obj->GetLastError();
+  }
+  else if (auto* ply = vtkStrictPLYReader::SafeDownCast(reader))
+  {
+    ownMessage = ply->GetLastError();
   }
 
   vtkDataObject* result = reader->GetOutputDataObject(0);

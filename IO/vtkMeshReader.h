@@ -10,8 +10,8 @@
  * | .vtu      | vtkXMLUnstructuredGridReader  | vtkUnstructuredGrid       |
  * | .vtk      | vtkGenericDataObjectReader    | the file's own data set   |
  * | .stl      | vtkSTLReader                  | vtkPolyData               |
- * | .obj      | vtkOBJReader                  | vtkPolyData               |
- * | .ply      | vtkPLYReader                  | vtkPolyData               |
+ * | .obj      | vtkStrictOBJReader            | vtkPolyData               |
+ * | .ply      | vtkStrictPLYReader            | vtkPolyData               |
  * | .off      | vtkOFFReader                  | vtkPolyData               |
  * | .m        | vtkGuMeshReader               | vtkPolyData               |
  *
@@ -20,6 +20,8 @@
  * empty, GetErrorCode() is nonzero and GetLastError() says what went wrong, naming the file, e.g.
  * "cannot read 'x.foo': unknown extension '.foo' (supported: .vtp .vtu .vtk .stl .obj .ply .off .m)".
  * The messages of the inner readers are captured, not printed; this reader reports each failure once.
+ * Before vtkSTLReader runs, a binary STL's declared triangle count is checked against the file size (VTK
+ * allocates for the count first: a 2 kB file declaring 171 million triangles took minutes and gigabytes).
  */
 
 #ifndef vtkMeshReader_h

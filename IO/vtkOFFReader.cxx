@@ -114,10 +114,11 @@ public:
         {
           this->Fail("expected 3 coordinates, found " + std::to_string(tokens.size()));
         }
-        if (!cm::io::ParseDouble(tokens[k], p[k]))
+        const cm::io::NumberStatus status = cm::io::ParseCoordinate(tokens[k], p[k]);
+        if (status != cm::io::NumberStatus::Ok)
         {
-          this->Fail("coordinate " + cm::io::Quote(tokens[k]) + " of vertex " + std::to_string(v) +
-            " is not a number");
+          this->Fail("coordinate " + cm::io::Quote(tokens[k]) + " of vertex " + std::to_string(v) + " " +
+            cm::io::CoordinateProblem(status));
         }
       }
       points->InsertNextPoint(p); // any further values (colours, normals, texture coordinates) are ignored

@@ -16,6 +16,7 @@ const char* ProblemKindName(ProblemKind kind)
   {
     case ProblemKind::Empty: return "empty";
     case ProblemKind::NonFiniteCoordinate: return "non_finite_coordinate";
+    case ProblemKind::CoordinateTooLarge: return "coordinate_too_large";
     case ProblemKind::VertexIdOutOfRange: return "vertex_id_out_of_range";
     case ProblemKind::RepeatedVertexInFace: return "repeated_vertex_in_face";
     case ProblemKind::WrongFaceType: return "wrong_face_type";
@@ -117,14 +118,22 @@ ValidationReport ValidateSurface(const SurfaceMesh& mesh, const ValidationOption
     return report;
   }
 
-  // Coordinates.
+  // Coordinates: finite, and small enough that areas and cotan weights (4th powers) cannot overflow.
+  std::vector<char> badPoint(static_cast<size_t>(numPoints), 0);
   {
-    int count = 0, first = -1;
+    int count = 0, first = -1, large = 0, firstLarge = -1;
     for (int v = 0; v < numPoints; ++v)
     {
-      if (!mesh.Points[v].allFinite())
+      const Eigen::Vector3d& p = mesh.Points[v];
+      if (!p.allFinite())
       {
         first = count++ == 0 ? v : first;
+        badPoint[v] = 1;
+      }
+      else if (p.cwiseAbs().maxCoeff() > MaxCoordinateMagnitude)
+      {
+        firstLarge = large++ == 0 ? v : firstLarge;
+        badPoint[v] = 1;
       }
     }
     if (count > 0)
@@ -133,6 +142,16 @@ ValidationReport ValidateSurface(const SurfaceMesh& mesh, const ValidationOption
         Plural(count, "point has", "points have") + " NaN or infinite coordinates, first is point " +
           std::to_string(first),
         { first });
+    }
+    if (large > 0)
+    {
+      const Eigen::Vector3d& p = mesh.Points[firstLarge];
+      std::ostringstream message;
+      message.precision(6);
+      message << Plural(large, "point has", "points have") << " coordinates too large (magnitude above "
+              << MaxCoordinateMagnitude << ", where areas and angles overflow), first is point " << firstLarge
+              << " at (" << p.x() << ", " << p.y() << ", " << p.z() << "); scale the mesh down";
+      Add(report, ProblemKind::CoordinateTooLarge, large, message.str(), { firstLarge });
     }
   }
 
@@ -403,6 +422,12 @@ ValidationReport ValidateSurface(const SurfaceMesh& mesh, const ValidationOption
     int count = 0, first = -1;
     for (int f = 0; f < numFaces; ++f)
     {
+      // Areas of faces at non-finite or huge points mean nothing (reported above).
+      const int* corners = mesh.Faces.Begin(f);
+      if (std::any_of(corners, corners + mesh.Faces.Degree(f), [&](int v) { return badPoint[v] != 0; }))
+      {
+        continue;
+      }
       double longest2 = 0.0;
       const double area = FaceArea(mesh, f, longest2);
       if (!(area > options.DegenerateAreaRatio * longest2) || longest2 == 0.0)

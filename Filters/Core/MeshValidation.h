@@ -17,6 +17,7 @@ enum class ProblemKind
 {
   Empty,
   NonFiniteCoordinate,
+  CoordinateTooLarge,
   VertexIdOutOfRange,
   RepeatedVertexInFace,
   WrongFaceType,
@@ -29,6 +30,12 @@ enum class ProblemKind
   MultipleComponents,
   OpenSurface,
 };
+
+/// Coordinates of larger magnitude are rejected (CoordinateTooLarge). The geometry is computed in the input's
+/// frame: face areas and cotan weights take norms of cross products, 4th powers of coordinate differences, which
+/// overflow a double (1.8e308) beyond about 1e76; squared lengths overflow beyond 1e154. (When the core works
+/// in a normalized frame, only the normalization's squared lengths limit this, and the bound can rise to 1e150.)
+constexpr double MaxCoordinateMagnitude = 1e75;
 
 /// Short stable name of a problem kind (used in JSON reports), e.g. "non_manifold_edge".
 const char* ProblemKindName(ProblemKind kind);

@@ -1,0 +1,61 @@
+// Inputs the fuzzers (Testing/Fuzz, scripts/fuzz.sh) found to crash, hang or exhaust memory in a reader, kept in
+// Testing/Cxx/IO/Data/fuzz_* and Testing/CLI/Data/ply_*: every one must now fail at once (well under the
+// fuzzers' 1 s limit; checked here with a generous bound for loaded machines) with a message naming the file.
+#include "cmMeshIO.h"
+
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+std::vector<std::string> RegressionFiles()
+{
+  std::vector<std::string> files;
+  for (const char* folder : { "/Testing/Cxx/IO/Data", "/Testing/CLI/Data" })
+  {
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(CM_SOURCE_DIR) + folder))
+    {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("fuzz_", 0) == 0 || name.rfind("ply_", 0) == 0)
+      {
+        files.push_back(entry.path().string());
+      }
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+} // namespace
+
+TEST(FuzzRegressions, EveryFoundInputFailsFastWithAMessage)
+{
+  const std::vector<std::string> files = RegressionFiles();
+  ASSERT_GE(files.size(), 4u);
+  for (const std::string& path : files)
+  {
+    SCOPED_TRACE(path);
+    const auto start = std::chrono::steady_clock::now();
+    std::string error;
+    EXPECT_EQ(cm::ReadSurfaceFile(path, error), nullptr);
+    EXPECT_NE(error.find(path), std::string::npos) << error;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  }
+}
+
+TEST(FuzzRegressions, BinarySTLWhoseHeaderDeclaresMoreTrianglesThanTheFileHolds)
+{
+  const std::string path = std::string(CM_SOURCE_DIR) + "/Testing/Cxx/IO/Data/fuzz_stl_declares_171M_triangles.stl";
+  std::string error;
+  EXPECT_EQ(cm::ReadSurfaceFile(path, error), nullptr);
+  EXPECT_EQ(error, "cannot read '" + path + "': the binary STL header declares 171455799 triangles, which need " +
+      "8572790034 bytes, but the file has 2108 (truncated file, or not an STL file)");
+}
