@@ -7,7 +7,7 @@ install(TARGETS ConformalMeshingConformalMath EXPORT ConformalMeshing ARCHIVE DE
 # Strebel differentials and their foliations. The meridian/longitude classes need the linking numbers of
 # Filters/Topology (ConformalMeshingTopologyMath); when that folder is left out of the build (CM_SKIP_DIRS) its
 # three TetGen-free sources are compiled in here instead.
-add_library(ConformalMeshingStrebelMath STATIC StrebelDifferential.cxx StrebelFoliation.cxx)
+add_library(ConformalMeshingStrebelMath STATIC StrebelDifferential.cxx StrebelFoliation.cxx StrebelTrajectories.cxx)
 target_include_directories(ConformalMeshingStrebelMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ConformalMeshingStrebelMath PUBLIC ConformalMeshingConformalMath)
 set(cm_topology_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Topology")

@@ -1,3 +1,6 @@
+// Construction of the foliation: the face-local unwrapping of s, the (thick) critical levels, the pieces of the
+// faces between the levels, and their gluing into band components and cylinders with their heights, areas and
+// core leaves. The leaves and trajectories read from it are in StrebelTrajectories.cxx.
 #include "StrebelFoliation.h"
 
 #include "CotanOperators.h"
@@ -7,7 +10,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 namespace cm
 {
@@ -33,35 +35,36 @@ double FractionBelow(double a, double b, double c, double x)
   return 1.0 - (c - x) * (c - x) / ((c - a) * (c - b));
 }
 
-double Fraction01(double x)
-{
-  return x - std::floor(x);
-}
-
-long long NodeKey(int edge, int copy)
-{
-  return (static_cast<long long>(edge) << 24) ^ static_cast<long long>(copy + (1 << 23));
-}
-
-// Barycentric coordinates of p (in the plane of the triangle) and of a direction d.
-void Barycentric(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-  const Eigen::Vector3d& p, const Eigen::Vector3d& d, double lambda[3], double dLambda[3])
-{
-  const Eigen::Vector3d e1 = b - a, e2 = c - a;
-  const double g11 = e1.dot(e1), g12 = e1.dot(e2), g22 = e2.dot(e2);
-  const double det = g11 * g22 - g12 * g12;
-  auto solve = [&](const Eigen::Vector3d& x, double& l1, double& l2) {
-    const double r1 = e1.dot(x), r2 = e2.dot(x);
-    l1 = (g22 * r1 - g12 * r2) / det;
-    l2 = (g11 * r2 - g12 * r1) / det;
-  };
-  solve(p - a, lambda[1], lambda[2]);
-  lambda[0] = 1.0 - lambda[1] - lambda[2];
-  solve(d, dLambda[1], dLambda[2]);
-  dLambda[0] = -dLambda[1] - dLambda[2];
-}
-
 } // namespace
+
+// What the gluing steps of the construction share: the classes of pieces (band components and cylinders), the
+// adjacent pieces, the level-set nodes of the vertices and edges, and the band components' cylinders and bands.
+struct CircleValuedFoliation::Gluing
+{
+  explicit Gluing(int numPieces)
+    : Bands(numPieces)
+    , Cylinders(numPieces)
+  {
+  }
+  /// The node of an edge crossing at an edge-local level copy.
+  int CrossingNode(int e, int edgeLevel) const;
+
+  UnionFind Bands, Cylinders;
+  std::vector<std::array<int, 2>> PieceLinks; // adjacent pieces (across edges and level segments)
+  std::vector<int> VertexNode;                // per vertex: its node (zeros on their level), else -1
+  std::vector<int> EdgeFirstLevel, EdgeFirstNode;
+  std::vector<int> ComponentCylinder, ComponentBand; // per band component
+};
+
+int CircleValuedFoliation::Gluing::CrossingNode(int e, int edgeLevel) const
+{
+  const int index = this->EdgeFirstNode[e] + edgeLevel - this->EdgeFirstLevel[e];
+  if (index < this->EdgeFirstNode[e] || index >= this->EdgeFirstNode[e + 1])
+  {
+    throw std::logic_error("level crossing outside its edge's range");
+  }
+  return index;
+}
 
 int CircleValuedFoliation::FloorDiv(int a, int b) const
 {
@@ -141,14 +144,29 @@ Eigen::Vector3d CircleValuedFoliation::EdgePoint(int e, double value) const
   return (1.0 - lambda) * this->Mesh.Points[ev[0]] + lambda * this->Mesh.Points[ev[1]];
 }
 
-double CircleValuedFoliation::FaceValueAt(int f, const Eigen::Vector3d& p) const
+double CircleValuedFoliation::BandWidth(int k) const
 {
-  const FaceList& faces = this->Topology.GetFaces();
-  double lambda[3], unused[3];
-  Barycentric(this->Mesh.Points[faces.Vertex(f, 0)], this->Mesh.Points[faces.Vertex(f, 1)],
-    this->Mesh.Points[faces.Vertex(f, 2)], p, Eigen::Vector3d::Zero(), lambda, unused);
-  return lambda[0] * this->CornerValue(f, 0) + lambda[1] * this->CornerValue(f, 1) +
-    lambda[2] * this->CornerValue(f, 2);
+  return (k + 1 < this->NumLevels() ? this->Levels[k + 1] : this->Levels[0] + 1.0) - this->Levels[k];
+}
+
+double CircleValuedFoliation::MainWidth(int k) const
+{
+  if (this->BandIsSliver[k])
+  {
+    return 0.0;
+  }
+  const int numLevels = this->NumLevels();
+  double width = this->ClusterValue[this->LevelCluster[(k + 1) % numLevels]] -
+    this->ClusterValue[this->LevelCluster[k]];
+  width -= std::floor(width);
+  return width > 0.0 ? width : 1.0;
+}
+
+int CircleValuedFoliation::BandOfPiece(int p) const
+{
+  const int numLevels = this->NumLevels();
+  const int b = this->Pieces[p].Band;
+  return b - this->FloorDiv(b, numLevels) * numLevels;
 }
 
 CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const MeshTopology& topology,
@@ -159,9 +177,26 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
   , S(s)
   , EdgeN(edgeOffset)
 {
-  const FaceList& faces = topology.GetFaces();
-  const int numFaces = topology.NumberOfFaces();
-  const int numVertices = topology.NumberOfVertices();
+  this->UnwrapFaces();
+  this->FindLevels(zeros);
+  this->ClusterLevels(zeros, zeroTolerance);
+  this->ComputeFaceVectors(form, conjugate);
+  this->SplitFacesIntoPieces();
+  Gluing gluing(static_cast<int>(this->Pieces.size()));
+  this->GluePiecesAcrossEdges(gluing);
+  this->FindLevelSetNodes(gluing);
+  this->FindLevelSegments(gluing);
+  this->GluePiecesAcrossRegularLeaves(gluing);
+  this->NumberCylinders(gluing);
+  this->AssignSliverPieces(gluing);
+  this->MeasureCylinders(gluing);
+  this->FindCoreLeaves(gluing);
+}
+
+void CircleValuedFoliation::UnwrapFaces()
+{
+  const FaceList& faces = this->Topology.GetFaces();
+  const int numFaces = this->Topology.NumberOfFaces();
 
   // Face-local unwrapping: corner offsets relative to corner 0.
   this->Offsets.assign(3 * numFaces, 0);
@@ -174,8 +209,8 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
     int offset = 0;
     for (int c = 0; c < 3; ++c)
     {
-      const int e = topology.FaceEdge(f, c);
-      offset += topology.FaceEdgeSign(f, c) > 0 ? this->EdgeN[e] : -this->EdgeN[e];
+      const int e = this->Topology.FaceEdge(f, c);
+      offset += this->Topology.FaceEdgeSign(f, c) > 0 ? this->EdgeN[e] : -this->EdgeN[e];
       if (c < 2)
       {
         this->Offsets[3 * f + c + 1] = offset;
@@ -198,6 +233,11 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
         "mesh is too coarse for this class (refine it or use a class with smaller periods)");
     }
   }
+}
+
+void CircleValuedFoliation::FindLevels(const std::vector<Zero>& zeros)
+{
+  const int numVertices = this->Topology.NumberOfVertices();
 
   // Levels: the distinct values of the zeros; without zeros one regular cut at s = 0.
   this->IsZero.assign(numVertices, 0);
@@ -214,16 +254,17 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
   {
     this->Levels.push_back(0.0);
   }
-  const int numLevels = this->NumLevels();
   this->VertexLevel.assign(numVertices, -1);
   for (const Zero& z : zeros)
   {
     this->VertexLevel[z.Vertex] = static_cast<int>(
       std::lower_bound(this->Levels.begin(), this->Levels.end(), this->S[z.Vertex]) - this->Levels.begin());
   }
-  auto bandWidth = [&](int k) {
-    return (k + 1 < numLevels ? this->Levels[k + 1] : this->Levels[0] + 1.0) - this->Levels[k];
-  };
+}
+
+void CircleValuedFoliation::ClusterLevels(const std::vector<Zero>& zeros, const std::vector<double>& zeroTolerance)
+{
+  const int numLevels = this->NumLevels();
 
   // Clusters of levels closer than the resolution of their zeros' values: the bands between them are slivers
   // (part of one thick critical level), the others main bands, measured between the clusters' values.
@@ -242,12 +283,12 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
     int widest = 0, slivers = 0;
     for (int k = 0; k < numLevels; ++k)
     {
-      if (bandWidth(k) <= levelTolerance[k] + levelTolerance[(k + 1) % numLevels])
+      if (this->BandWidth(k) <= levelTolerance[k] + levelTolerance[(k + 1) % numLevels])
       {
         this->BandIsSliver[k] = 1;
         ++slivers;
       }
-      widest = bandWidth(k) > bandWidth(widest) ? k : widest;
+      widest = this->BandWidth(k) > this->BandWidth(widest) ? k : widest;
     }
     if (slivers == numLevels)
     {
@@ -274,7 +315,7 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
       }
       else
       {
-        this->ClusterSpread[cluster] += bandWidth((k + numLevels - 1) % numLevels);
+        this->ClusterSpread[cluster] += this->BandWidth((k + numLevels - 1) % numLevels);
         ++this->NumMerged;
       }
       this->LevelCluster[k] = cluster;
@@ -294,17 +335,12 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
     this->CriticalLevels = this->ClusterValue;
     std::sort(this->CriticalLevels.begin(), this->CriticalLevels.end());
   }
-  // The height a band contributes to its cylinder.
-  auto mainWidth = [&](int k) {
-    if (this->BandIsSliver[k])
-    {
-      return 0.0;
-    }
-    double width = this->ClusterValue[this->LevelCluster[(k + 1) % numLevels]] -
-      this->ClusterValue[this->LevelCluster[k]];
-    width -= std::floor(width);
-    return width > 0.0 ? width : 1.0;
-  };
+}
+
+void CircleValuedFoliation::ComputeFaceVectors(const Eigen::VectorXd& form, const Eigen::VectorXd& conjugate)
+{
+  const FaceList& faces = this->Topology.GetFaces();
+  const int numFaces = this->Topology.NumberOfFaces();
 
   // Per-face vectors of ds and *ds.
   this->Gradient.resize(numFaces);
@@ -313,14 +349,21 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
   this->FaceArea.resize(numFaces);
   for (int f = 0; f < numFaces; ++f)
   {
-    const Eigen::Vector3d& a = mesh.Points[faces.Vertex(f, 0)];
-    const Eigen::Vector3d cross = (mesh.Points[faces.Vertex(f, 1)] - a).cross(mesh.Points[faces.Vertex(f, 2)] - a);
+    const Eigen::Vector3d& a = this->Mesh.Points[faces.Vertex(f, 0)];
+    const Eigen::Vector3d cross =
+      (this->Mesh.Points[faces.Vertex(f, 1)] - a).cross(this->Mesh.Points[faces.Vertex(f, 2)] - a);
     this->FaceArea[f] = 0.5 * cross.norm();
     this->Normal[f] = cross.normalized();
-    this->Gradient[f] = FaceVector(topology, mesh.Points, f, form);
-    this->ConjugateVector[f] = FaceVector(topology, mesh.Points, f, conjugate);
+    this->Gradient[f] = FaceVector(this->Topology, this->Mesh.Points, f, form);
+    this->ConjugateVector[f] = FaceVector(this->Topology, this->Mesh.Points, f, conjugate);
     this->Total += this->FaceArea[f] * this->Gradient[f].squaredNorm();
   }
+}
+
+void CircleValuedFoliation::SplitFacesIntoPieces()
+{
+  const FaceList& faces = this->Topology.GetFaces();
+  const int numFaces = this->Topology.NumberOfFaces();
 
   // Pieces: face f meets the band copies FirstBand[f] .. FirstBand[f] + count − 1.
   this->FirstBand.assign(numFaces, 0);
@@ -347,50 +390,59 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
     }
     this->PieceOffset[f + 1] = static_cast<int>(this->Pieces.size());
   }
-  const int numPieces = static_cast<int>(this->Pieces.size());
-  UnionFind bands(numPieces), cylinders(numPieces);
-  std::vector<std::array<int, 2>> pieceLinks; // adjacent pieces (across edges and level segments)
+}
+
+void CircleValuedFoliation::GluePiecesAcrossEdges(Gluing& gluing) const
+{
+  const int numLevels = this->NumLevels();
 
   // Pieces of the same band copy glued across edges (the edge's open range meets the band).
-  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  for (int e = 0; e < this->Topology.NumberOfEdges(); ++e)
   {
-    if (topology.NumberOfEdgeSides(e) != 2)
+    if (this->Topology.NumberOfEdgeSides(e) != 2)
     {
       continue;
     }
-    const int f0 = topology.GetEdgeSide(e, 0).Face, f1 = topology.GetEdgeSide(e, 1).Face;
+    const int f0 = this->Topology.GetEdgeSide(e, 0).Face, f1 = this->Topology.GetEdgeSide(e, 1).Face;
     const int o0 = this->EdgeOffsetInFace(f0, e), o1 = this->EdgeOffsetInFace(f1, e);
-    const auto& ev = topology.EdgeVertices(e);
+    const auto& ev = this->Topology.EdgeVertices(e);
     const int low = std::min(this->LowBand(o0, ev[0]), this->LowBand(o0 + this->EdgeN[e], ev[1]));
     const int high = std::max(this->HighBand(o0, ev[0]), this->HighBand(o0 + this->EdgeN[e], ev[1]));
     for (int b = low; b <= high; ++b)
     {
       const int p0 = this->PieceIndex(f0, b), p1 = this->PieceIndex(f1, b + numLevels * (o1 - o0));
-      bands.Union(p0, p1);
-      cylinders.Union(p0, p1);
-      pieceLinks.push_back({ p0, p1 });
+      gluing.Bands.Union(p0, p1);
+      gluing.Cylinders.Union(p0, p1);
+      gluing.PieceLinks.push_back({ p0, p1 });
     }
   }
+}
+
+void CircleValuedFoliation::FindLevelSetNodes(Gluing& gluing)
+{
+  const int numVertices = this->Topology.NumberOfVertices();
+  const int numEdges = this->Topology.NumberOfEdges();
 
   // Level-set nodes: zeros on their own level, and edge crossings (edge-local level copies strictly between the
   // edge's ends).
-  std::vector<int> vertexNode(numVertices, -1);
+  gluing.VertexNode.assign(numVertices, -1);
   for (int v = 0; v < numVertices; ++v)
   {
     if (this->VertexLevel[v] >= 0)
     {
-      vertexNode[v] = static_cast<int>(this->Nodes.size());
+      gluing.VertexNode[v] = static_cast<int>(this->Nodes.size());
       Node node;
       node.Vertex = v;
       this->Nodes.push_back(node);
-      this->NodePoints.push_back(mesh.Points[v]);
+      this->NodePoints.push_back(this->Mesh.Points[v]);
     }
   }
-  std::vector<int> edgeFirstLevel(topology.NumberOfEdges(), 0), edgeFirstNode(topology.NumberOfEdges() + 1, 0);
-  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  gluing.EdgeFirstLevel.assign(numEdges, 0);
+  gluing.EdgeFirstNode.assign(numEdges + 1, 0);
+  for (int e = 0; e < numEdges; ++e)
   {
-    edgeFirstNode[e] = static_cast<int>(this->Nodes.size());
-    const auto& ev = topology.EdgeVertices(e);
+    gluing.EdgeFirstNode[e] = static_cast<int>(this->Nodes.size());
+    const auto& ev = this->Topology.EdgeVertices(e);
     // Order the ends by value (offset, s); equal values have no crossing between them.
     int lowVertex = ev[0], lowOffset = 0, highVertex = ev[1], highOffset = this->EdgeN[e];
     if (highOffset < 0 || (highOffset == 0 && this->S[ev[1]] < this->S[ev[0]]))
@@ -400,7 +452,7 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
     }
     const int first = this->Position(lowOffset, lowVertex) + 1;
     const int last = this->HighBand(highOffset, highVertex);
-    edgeFirstLevel[e] = first;
+    gluing.EdgeFirstLevel[e] = first;
     for (int l = first; l <= last; ++l)
     {
       Node node;
@@ -410,15 +462,14 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
       this->NodePoints.push_back(this->EdgePoint(e, this->LevelValue(l)));
     }
   }
-  edgeFirstNode[topology.NumberOfEdges()] = static_cast<int>(this->Nodes.size());
-  auto crossingNode = [&](int e, int edgeLevel) {
-    const int index = edgeFirstNode[e] + edgeLevel - edgeFirstLevel[e];
-    if (index < edgeFirstNode[e] || index >= edgeFirstNode[e + 1])
-    {
-      throw std::logic_error("level crossing outside its edge's range");
-    }
-    return index;
-  };
+  gluing.EdgeFirstNode[numEdges] = static_cast<int>(this->Nodes.size());
+}
+
+void CircleValuedFoliation::FindLevelSegments(Gluing& gluing)
+{
+  const FaceList& faces = this->Topology.GetFaces();
+  const int numFaces = this->Topology.NumberOfFaces();
+  const int numLevels = this->NumLevels();
 
   // Segments: in every face, at every level copy strictly between its first and last piece.
   UnionFind nodeSets(static_cast<int>(this->Nodes.size()));
@@ -433,15 +484,15 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
         cmp[c] = this->Compare(this->CornerOffset(f, c), faces.Vertex(f, c), l);
         if (cmp[c] == 0 && numEnds < 2)
         {
-          ends[numEnds++] = vertexNode[faces.Vertex(f, c)];
+          ends[numEnds++] = gluing.VertexNode[faces.Vertex(f, c)];
         }
       }
       for (int c = 0; c < 3; ++c)
       {
         if (cmp[c] * cmp[(c + 1) % 3] == -1 && numEnds < 2)
         {
-          const int e = topology.FaceEdge(f, c);
-          ends[numEnds++] = crossingNode(e, l - numLevels * this->EdgeOffsetInFace(f, e));
+          const int e = this->Topology.FaceEdge(f, c);
+          ends[numEnds++] = gluing.CrossingNode(e, l - numLevels * this->EdgeOffsetInFace(f, e));
         }
       }
       if (numEnds != 2)
@@ -465,6 +516,10 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
   {
     this->NodeCritical[i] = criticalSet[nodeSets.Find(static_cast<int>(i))];
   }
+}
+
+void CircleValuedFoliation::GluePiecesAcrossRegularLeaves(Gluing& gluing) const
+{
   // Regular leaves at the levels glue the pieces on their two sides into one cylinder.
   for (const Segment& segment : this->LevelSegments)
   {
@@ -472,82 +527,94 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
     const int above = this->PieceIndex(segment.Face, segment.LevelCopy);
     if (!this->NodeCritical[segment.A])
     {
-      cylinders.Union(below, above);
+      gluing.Cylinders.Union(below, above);
     }
-    pieceLinks.push_back({ below, above });
+    gluing.PieceLinks.push_back({ below, above });
   }
+}
+
+void CircleValuedFoliation::NumberCylinders(Gluing& gluing)
+{
+  const int numPieces = static_cast<int>(this->Pieces.size());
 
   // Number the cylinders (classes with a piece in a main band) and band components in order of their first
   // piece (face order).
-  auto bandOf = [&](int p) {
-    const int b = this->Pieces[p].Band;
-    return b - this->FloorDiv(b, numLevels) * numLevels;
-  };
   std::vector<int> cylinderOfRoot(numPieces, -1), componentOfRoot(numPieces, -1);
-  std::vector<int> componentCylinder, componentBand;
   this->PieceCylinder.assign(numPieces, -1);
   this->PieceBandComponent.assign(numPieces, -1);
   for (int p = 0; p < numPieces; ++p)
   {
-    if (this->BandIsSliver[bandOf(p)])
+    if (this->BandIsSliver[this->BandOfPiece(p)])
     {
       continue;
     }
-    int& cylinder = cylinderOfRoot[cylinders.Find(p)];
+    int& cylinder = cylinderOfRoot[gluing.Cylinders.Find(p)];
     if (cylinder < 0)
     {
       cylinder = static_cast<int>(this->CylinderList.size());
       this->CylinderList.emplace_back();
     }
-    int& component = componentOfRoot[bands.Find(p)];
+    int& component = componentOfRoot[gluing.Bands.Find(p)];
     if (component < 0)
     {
-      component = static_cast<int>(componentCylinder.size());
-      componentCylinder.push_back(cylinder);
-      componentBand.push_back(bandOf(p));
+      component = static_cast<int>(gluing.ComponentCylinder.size());
+      gluing.ComponentCylinder.push_back(cylinder);
+      gluing.ComponentBand.push_back(this->BandOfPiece(p));
     }
     this->PieceCylinder[p] = cylinder;
     this->PieceBandComponent[p] = component;
   }
+}
+
+void CircleValuedFoliation::AssignSliverPieces(const Gluing& gluing)
+{
+  const int numPieces = static_cast<int>(this->Pieces.size());
+  const std::vector<std::array<int, 2>>& pieceLinks = gluing.PieceLinks;
+
   // Sliver pieces (inside a thick critical level) go to the nearest cylinder (breadth-first over adjacent pieces).
+  std::vector<int> linkOffsets(numPieces + 1, 0), links(2 * pieceLinks.size());
+  for (const auto& link : pieceLinks)
   {
-    std::vector<int> linkOffsets(numPieces + 1, 0), links(2 * pieceLinks.size());
-    for (const auto& link : pieceLinks)
+    ++linkOffsets[link[0] + 1];
+    ++linkOffsets[link[1] + 1];
+  }
+  for (int p = 0; p < numPieces; ++p)
+  {
+    linkOffsets[p + 1] += linkOffsets[p];
+  }
+  std::vector<int> fill(linkOffsets.begin(), linkOffsets.end() - 1);
+  for (const auto& link : pieceLinks)
+  {
+    links[fill[link[0]]++] = link[1];
+    links[fill[link[1]]++] = link[0];
+  }
+  std::vector<int> queue;
+  for (int p = 0; p < numPieces; ++p)
+  {
+    if (this->PieceCylinder[p] >= 0)
     {
-      ++linkOffsets[link[0] + 1];
-      ++linkOffsets[link[1] + 1];
+      queue.push_back(p);
     }
-    for (int p = 0; p < numPieces; ++p)
+  }
+  for (size_t head = 0; head < queue.size(); ++head)
+  {
+    const int p = queue[head];
+    for (int i = linkOffsets[p]; i < linkOffsets[p + 1]; ++i)
     {
-      linkOffsets[p + 1] += linkOffsets[p];
-    }
-    std::vector<int> fill(linkOffsets.begin(), linkOffsets.end() - 1);
-    for (const auto& link : pieceLinks)
-    {
-      links[fill[link[0]]++] = link[1];
-      links[fill[link[1]]++] = link[0];
-    }
-    std::vector<int> queue;
-    for (int p = 0; p < numPieces; ++p)
-    {
-      if (this->PieceCylinder[p] >= 0)
+      if (this->PieceCylinder[links[i]] < 0)
       {
-        queue.push_back(p);
-      }
-    }
-    for (size_t head = 0; head < queue.size(); ++head)
-    {
-      const int p = queue[head];
-      for (int i = linkOffsets[p]; i < linkOffsets[p + 1]; ++i)
-      {
-        if (this->PieceCylinder[links[i]] < 0)
-        {
-          this->PieceCylinder[links[i]] = this->PieceCylinder[p];
-          queue.push_back(links[i]);
-        }
+        this->PieceCylinder[links[i]] = this->PieceCylinder[p];
+        queue.push_back(links[i]);
       }
     }
   }
+}
+
+void CircleValuedFoliation::MeasureCylinders(const Gluing& gluing)
+{
+  const int numFaces = this->Topology.NumberOfFaces();
+  const int numPieces = static_cast<int>(this->Pieces.size());
+
   for (int p = 0; p < numPieces; ++p)
   {
     if (this->PieceCylinder[p] < 0)
@@ -557,13 +624,13 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
     this->CylinderList[this->PieceCylinder[p]].Area += this->Pieces[p].Area;
   }
   this->CylinderCoreComponent.assign(this->CylinderList.size(), -1);
-  for (size_t c = 0; c < componentCylinder.size(); ++c)
+  for (size_t c = 0; c < gluing.ComponentCylinder.size(); ++c)
   {
-    FoliationCylinder& cylinder = this->CylinderList[componentCylinder[c]];
-    cylinder.Height += mainWidth(componentBand[c]);
+    FoliationCylinder& cylinder = this->CylinderList[gluing.ComponentCylinder[c]];
+    cylinder.Height += this->MainWidth(gluing.ComponentBand[c]);
     ++cylinder.BandComponents;
-    int& core = this->CylinderCoreComponent[componentCylinder[c]];
-    if (core < 0 || bandWidth(componentBand[c]) > bandWidth(componentBand[core]))
+    int& core = this->CylinderCoreComponent[gluing.ComponentCylinder[c]];
+    if (core < 0 || this->BandWidth(gluing.ComponentBand[c]) > this->BandWidth(gluing.ComponentBand[core]))
     {
       core = static_cast<int>(c);
     }
@@ -585,6 +652,12 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
       ++this->CylinderList[this->PieceCylinder[best]].Faces;
     }
   }
+}
+
+void CircleValuedFoliation::FindCoreLeaves(const Gluing& gluing)
+{
+  const int numLevels = this->NumLevels();
+  const int numPieces = static_cast<int>(this->Pieces.size());
 
   // Core leaves: the middle of each cylinder's widest band component; the period of *ds and the |Φ| length.
   std::vector<std::vector<std::pair<int, int>>>& coreFaces = this->CoreFaces;
@@ -602,8 +675,8 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
   {
     FoliationCylinder& cylinder = this->CylinderList[c];
     cylinder.Circumference = cylinder.Height > 0.0 ? cylinder.Area / cylinder.Height : 0.0;
-    const int k = componentBand[this->CylinderCoreComponent[c]];
-    const double y = this->Levels[k] + 0.5 * bandWidth(k);
+    const int k = gluing.ComponentBand[this->CylinderCoreComponent[c]];
+    const double y = this->Levels[k] + 0.5 * this->BandWidth(k);
     cylinder.CoreLevel = Fraction01(y);
     this->CoreValue[c] = y;
     const RegularSegments leaf = this->RegularLevelSet(y, coreFaces[c]);
@@ -621,552 +694,6 @@ CircleValuedFoliation::CircleValuedFoliation(const SurfaceMesh& mesh, const Mesh
     cylinder.StarPeriod = std::abs(period);
     cylinder.CoreLength = length;
   }
-}
-
-int CircleValuedFoliation::CoreCrossings(int cylinder, const std::vector<int>& walk) const
-{
-  const std::vector<long long>& core = this->CoreNodes.at(cylinder);
-  const double y = this->CoreValue[cylinder];
-  int crossings = 0;
-  for (size_t i = 0; i < walk.size(); ++i)
-  {
-    const int v = walk[i], w = walk[(i + 1) % walk.size()];
-    const int e = this->Topology.FindEdge(v, w);
-    if (e < 0 || v == w)
-    {
-      throw std::invalid_argument("the walk is not closed along edges");
-    }
-    const auto& ev = this->Topology.EdgeVertices(e);
-    const double lo = this->S[ev[0]], hi = this->EdgeN[e] + this->S[ev[1]];
-    // The same classification as RegularLevelSet: a vertex counts as above the level copy m + y when
-    // (its offset − m) + s ≥ y.
-    for (int m = static_cast<int>(std::floor(std::min(lo, hi) - y)) - 1;
-         m <= static_cast<int>(std::ceil(std::max(lo, hi) - y)) + 1; ++m)
-    {
-      const bool loAbove = (0 - m) + this->S[ev[0]] >= y;
-      const bool hiAbove = (this->EdgeN[e] - m) + this->S[ev[1]] >= y;
-      if (loAbove == hiAbove || !std::binary_search(core.begin(), core.end(), NodeKey(e, m)))
-      {
-        continue;
-      }
-      const bool upward = v == ev[0] ? hiAbove : loAbove;
-      crossings += upward ? 1 : -1;
-    }
-  }
-  return crossings;
-}
-
-CircleValuedFoliation::RegularSegments CircleValuedFoliation::RegularLevelSet(
-  double y, const std::vector<std::pair<int, int>>& faceCopies) const
-{
-  RegularSegments out;
-  std::unordered_map<long long, int> nodeOfKey;
-  const FaceList& faces = this->Topology.GetFaces();
-  for (const auto& [f, m] : faceCopies)
-  {
-    bool above[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      const int d = this->CornerOffset(f, c) - m;
-      above[c] = d + this->S[faces.Vertex(f, c)] >= y;
-    }
-    int ends[2], numEnds = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      if (above[c] != above[(c + 1) % 3])
-      {
-        const int e = this->Topology.FaceEdge(f, c);
-        const int edgeCopy = m - this->EdgeOffsetInFace(f, e);
-        const auto inserted = nodeOfKey.emplace(NodeKey(e, edgeCopy), static_cast<int>(out.Points.size()));
-        if (inserted.second)
-        {
-          out.Points.push_back(this->EdgePoint(e, edgeCopy + y));
-          out.Keys.push_back(NodeKey(e, edgeCopy));
-        }
-        if (numEnds < 2)
-        {
-          ends[numEnds++] = inserted.first->second;
-        }
-      }
-    }
-    if (numEnds == 2)
-    {
-      out.Segments.push_back({ ends[0], ends[1] });
-      out.Face.push_back(f);
-      out.Copy.push_back(m);
-    }
-  }
-  return out;
-}
-
-std::vector<CircleValuedFoliation::Chain> CircleValuedFoliation::ChainSegments(
-  int numNodes, const std::vector<std::array<int, 2>>& segments)
-{
-  std::vector<std::array<int, 2>> incident(numNodes, { -1, -1 });
-  std::vector<int> degree(numNodes, 0);
-  for (size_t i = 0; i < segments.size(); ++i)
-  {
-    for (int end : segments[i])
-    {
-      if (degree[end] < 2)
-      {
-        incident[end][degree[end]] = static_cast<int>(i);
-      }
-      ++degree[end];
-    }
-  }
-  std::vector<char> used(segments.size(), 0);
-  std::vector<Chain> chains;
-  auto walk = [&](int startNode, int startSegment) {
-    Chain chain;
-    chain.Nodes.push_back(startNode);
-    int node = startNode, segment = startSegment;
-    while (segment >= 0 && !used[segment])
-    {
-      used[segment] = 1;
-      chain.Segments.push_back(segment);
-      node = segments[segment][0] == node ? segments[segment][1] : segments[segment][0];
-      if (node == startNode)
-      {
-        break;
-      }
-      chain.Nodes.push_back(node);
-      if (degree[node] != 2)
-      {
-        chain.Closed = false;
-        break;
-      }
-      segment = incident[node][0] == segment ? incident[node][1] : incident[node][0];
-    }
-    if (node != startNode)
-    {
-      chain.Closed = false;
-    }
-    chains.push_back(std::move(chain));
-  };
-  // Open chains first (from nodes that are not of degree 2), then the loops.
-  for (int n = 0; n < numNodes; ++n)
-  {
-    if (degree[n] != 2)
-    {
-      for (int i = 0; i < std::min(degree[n], 2); ++i)
-      {
-        if (!used[incident[n][i]])
-        {
-          walk(n, incident[n][i]);
-        }
-      }
-    }
-  }
-  for (size_t i = 0; i < segments.size(); ++i)
-  {
-    if (!used[i])
-    {
-      walk(segments[i][0], static_cast<int>(i));
-    }
-  }
-  return chains;
-}
-
-std::vector<FoliationPolyline> CircleValuedFoliation::CriticalGraph() const
-{
-  std::vector<FoliationPolyline> lines;
-  if (!this->HasCriticalLevels)
-  {
-    return lines;
-  }
-  const int numNodes = static_cast<int>(this->Nodes.size());
-  std::vector<std::vector<int>> incident(numNodes);
-  for (size_t i = 0; i < this->LevelSegments.size(); ++i)
-  {
-    const Segment& segment = this->LevelSegments[i];
-    if (this->NodeCritical[segment.A])
-    {
-      incident[segment.A].push_back(static_cast<int>(i));
-      incident[segment.B].push_back(static_cast<int>(i));
-    }
-  }
-  std::vector<char> used(this->LevelSegments.size(), 0);
-  for (int start = 0; start < numNodes; ++start)
-  {
-    if (this->Nodes[start].Vertex < 0)
-    {
-      continue;
-    }
-    for (int first : incident[start])
-    {
-      if (used[first])
-      {
-        continue;
-      }
-      FoliationPolyline line;
-      line.Kind = FoliationPolyline::Critical;
-      const int level = this->VertexLevel[this->Nodes[start].Vertex];
-      line.Level = level;
-      line.Value = this->Levels[level];
-      line.StartZero = this->Nodes[start].Vertex;
-      line.Points.push_back(this->NodePoints[start]);
-      int node = start, segment = first;
-      for (;;)
-      {
-        used[segment] = 1;
-        const Segment& s = this->LevelSegments[segment];
-        node = s.A == node ? s.B : s.A;
-        line.Points.push_back(this->NodePoints[node]);
-        if (this->Nodes[node].Vertex >= 0 || incident[node].size() != 2)
-        {
-          line.EndZero = this->Nodes[node].Vertex;
-          break;
-        }
-        segment = incident[node][0] == segment ? incident[node][1] : incident[node][0];
-        if (used[segment])
-        {
-          break;
-        }
-      }
-      line.LeafCoordinate.assign(line.Points.size(), this->Levels[level]);
-      lines.push_back(std::move(line));
-    }
-  }
-  return lines;
-}
-
-std::vector<FoliationPolyline> CircleValuedFoliation::HorizontalLeaves(int n) const
-{
-  std::vector<FoliationPolyline> lines;
-  const int numFaces = this->Topology.NumberOfFaces();
-  for (int j = 0; j < n; ++j)
-  {
-    const double y = (j + 0.5) / n;
-    std::vector<std::pair<int, int>> faceCopies;
-    for (int f = 0; f < numFaces; ++f)
-    {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (int c = 0; c < 3; ++c)
-      {
-        lo = std::min(lo, this->CornerValue(f, c));
-        hi = std::max(hi, this->CornerValue(f, c));
-      }
-      for (int m = static_cast<int>(std::floor(lo - y)) - 1; m <= static_cast<int>(std::ceil(hi - y)) + 1; ++m)
-      {
-        faceCopies.push_back({ f, m });
-      }
-    }
-    const RegularSegments level = this->RegularLevelSet(y, faceCopies);
-    for (const Chain& chain : ChainSegments(static_cast<int>(level.Points.size()), level.Segments))
-    {
-      FoliationPolyline line;
-      line.Kind = FoliationPolyline::Horizontal;
-      line.Value = y;
-      line.Closed = chain.Closed;
-      for (int node : chain.Nodes)
-      {
-        line.Points.push_back(level.Points[node]);
-      }
-      line.LeafCoordinate.assign(line.Points.size(), y);
-      if (!chain.Segments.empty())
-      {
-        const int s = chain.Segments.front();
-        const int piece = this->PieceIndex(level.Face[s], this->BandOfValue(level.Copy[s] + y));
-        line.Cylinder = piece >= 0 ? this->PieceCylinder[piece] : -1;
-      }
-      lines.push_back(std::move(line));
-    }
-  }
-  return lines;
-}
-
-FoliationPolyline CircleValuedFoliation::TraceVertical(int cylinder, int face, const Eigen::Vector3d& start,
-  double sign, double budget, bool stopAtBoundary) const
-{
-  FoliationPolyline line;
-  line.Kind = FoliationPolyline::Vertical;
-  line.Cylinder = cylinder;
-  const FaceList& faces = this->Topology.GetFaces();
-  auto push = [&](const Eigen::Vector3d& p, double value) {
-    line.Points.push_back(p);
-    line.LeafCoordinate.push_back(Fraction01(value));
-  };
-  int f = face;
-  Eigen::Vector3d p = start;
-  double value = this->FaceValueAt(f, p);
-  push(p, value);
-  double progress = 0.0;
-  const int maximumSteps = 8 * this->Topology.NumberOfFaces() + 1000;
-  // The faces around a vertex, for leaving it.
-  auto leaveVertex = [&](int v, int& nextFace, int& nextVertex) {
-    nextFace = -1;
-    nextVertex = -1;
-    double bestSlope = 0.0;
-    for (int i = 0; i < this->Topology.VertexDegree(v); ++i)
-    {
-      const int e = this->Topology.VertexEdge(v, i);
-      for (int side = 0; side < this->Topology.NumberOfEdgeSides(e); ++side)
-      {
-        const int g = this->Topology.GetEdgeSide(e, side).Face;
-        int corner = 0;
-        while (faces.Vertex(g, corner) != v)
-        {
-          ++corner;
-        }
-        const Eigen::Vector3d& pv = this->Mesh.Points[v];
-        const Eigen::Vector3d a = this->Mesh.Points[faces.Vertex(g, (corner + 1) % 3)] - pv;
-        const Eigen::Vector3d b = this->Mesh.Points[faces.Vertex(g, (corner + 2) % 3)] - pv;
-        const Eigen::Vector3d d = sign * this->Gradient[g];
-        if (d.squaredNorm() == 0.0)
-        {
-          continue;
-        }
-        // d = α a + β b with α, β ≥ 0: the direction enters the face at its corner v.
-        const double aa = a.dot(a), ab = a.dot(b), bb = b.dot(b), det = aa * bb - ab * ab;
-        const double alpha = (bb * a.dot(d) - ab * b.dot(d)) / det;
-        const double beta = (aa * b.dot(d) - ab * a.dot(d)) / det;
-        if (alpha >= 0.0 && beta >= 0.0)
-        {
-          nextFace = g;
-          return;
-        }
-      }
-      // Otherwise the steepest edge upwards.
-      const int w = this->Topology.EdgeVertices(e)[0] == v ? this->Topology.EdgeVertices(e)[1]
-                                                           : this->Topology.EdgeVertices(e)[0];
-      const double rise = (this->Topology.EdgeVertices(e)[0] == v ? 1.0 : -1.0) *
-        (this->EdgeN[e] + this->S[this->Topology.EdgeVertices(e)[1]] - this->S[this->Topology.EdgeVertices(e)[0]]);
-      const double slope = sign * rise / (this->Mesh.Points[w] - this->Mesh.Points[v]).norm();
-      if (slope > bestSlope)
-      {
-        bestSlope = slope;
-        nextVertex = w;
-      }
-    }
-  };
-  int vertex = -1; // the trajectory is at this vertex (then `f` is unset)
-  for (int step = 0; step < maximumSteps; ++step)
-  {
-    if (vertex >= 0)
-    {
-      if (this->IsZero[vertex])
-      {
-        break;
-      }
-      int nextFace, nextVertex;
-      leaveVertex(vertex, nextFace, nextVertex);
-      if (nextFace >= 0)
-      {
-        f = nextFace;
-        p = this->Mesh.Points[vertex];
-        value = this->FaceValueAt(f, p);
-        vertex = -1;
-        continue;
-      }
-      if (nextVertex < 0)
-      {
-        break; // a local extremum of s
-      }
-      const int e = this->Topology.FindEdge(vertex, nextVertex);
-      const double rise = std::abs(this->EdgeN[e] + this->S[this->Topology.EdgeVertices(e)[1]] -
-        this->S[this->Topology.EdgeVertices(e)[0]]);
-      if (progress + rise >= budget)
-      {
-        break;
-      }
-      progress += rise;
-      value += sign * rise;
-      push(this->Mesh.Points[nextVertex], value);
-      vertex = nextVertex;
-      continue;
-    }
-    const Eigen::Vector3d d = sign * this->Gradient[f];
-    const double speed = d.squaredNorm(); // rise of sign·s per unit of the parameter
-    if (speed == 0.0)
-    {
-      break;
-    }
-    const int v0 = faces.Vertex(f, 0), v1 = faces.Vertex(f, 1), v2 = faces.Vertex(f, 2);
-    double lambda[3], dLambda[3];
-    Barycentric(this->Mesh.Points[v0], this->Mesh.Points[v1], this->Mesh.Points[v2], p, d, lambda, dLambda);
-    double tau = std::numeric_limits<double>::infinity();
-    int exitCorner = -1;
-    for (int c = 0; c < 3; ++c)
-    {
-      if (dLambda[c] < 0.0)
-      {
-        const double t = std::max(lambda[c], 0.0) / -dLambda[c];
-        if (t < tau)
-        {
-          tau = t;
-          exitCorner = c;
-        }
-      }
-    }
-    if (exitCorner < 0)
-    {
-      break;
-    }
-    const double localValue = this->FaceValueAt(f, p);
-    // Levels crossed inside this face, in the direction of travel: stop where the next band is another cylinder.
-    if (stopAtBoundary)
-    {
-      const double endValue = localValue + sign * speed * tau;
-      const double lo = std::min(localValue, endValue), hi = std::max(localValue, endValue);
-      const int first = this->BandOfValue(lo) + 1, last = this->BandOfValue(hi);
-      bool stopped = false;
-      for (int i = 0; i <= last - first && !stopped; ++i)
-      {
-        const int l = sign > 0 ? first + i : last - i;
-        const double levelValue = this->LevelValue(l);
-        if (levelValue <= lo || levelValue >= hi)
-        {
-          continue;
-        }
-        const int beyond = this->PieceIndex(f, sign > 0 ? l : l - 1);
-        if (beyond < 0 || this->PieceCylinder[beyond] != cylinder)
-        {
-          const double t = std::abs(levelValue - localValue) / speed;
-          push(p + t * d, levelValue);
-          stopped = true;
-        }
-      }
-      if (stopped)
-      {
-        break;
-      }
-    }
-    if (progress + speed * tau >= budget)
-    {
-      const double t = (budget - progress) / speed;
-      push(p + t * d, localValue + sign * speed * t);
-      break;
-    }
-    progress += speed * tau;
-    const Eigen::Vector3d q = p + tau * d;
-    value = localValue + sign * speed * tau;
-    push(q, value);
-    // Cross the edge opposite the exit corner.
-    const int e = this->Topology.FaceEdge(f, (exitCorner + 1) % 3);
-    int next = -1;
-    for (int side = 0; side < this->Topology.NumberOfEdgeSides(e); ++side)
-    {
-      if (this->Topology.GetEdgeSide(e, side).Face != f)
-      {
-        next = this->Topology.GetEdgeSide(e, side).Face;
-      }
-    }
-    if (next < 0)
-    {
-      break;
-    }
-    const Eigen::Vector3d dn = sign * this->Gradient[next];
-    double ln[3], dln[3];
-    Barycentric(this->Mesh.Points[faces.Vertex(next, 0)], this->Mesh.Points[faces.Vertex(next, 1)],
-      this->Mesh.Points[faces.Vertex(next, 2)], q, dn, ln, dln);
-    int opposite = 0;
-    while (faces.Vertex(next, opposite) == this->Topology.EdgeVertices(e)[0] ||
-      faces.Vertex(next, opposite) == this->Topology.EdgeVertices(e)[1])
-    {
-      ++opposite;
-    }
-    if (dln[opposite] > 0.0)
-    {
-      f = next;
-      p = q;
-      continue;
-    }
-    // Both faces push the trajectory onto the edge: follow it upwards to its higher end.
-    const auto& ev = this->Topology.EdgeVertices(e);
-    const double lowEnd = this->S[ev[0]], highEnd = this->EdgeN[e] + this->S[ev[1]];
-    const double here = this->FaceValueAt(f, q) - this->EdgeOffsetInFace(f, e); // edge-local
-    const int to = (sign > 0) == (highEnd >= lowEnd) ? ev[1] : ev[0];
-    const double rise = std::abs((to == ev[1] ? highEnd : lowEnd) - here);
-    if (progress + rise >= budget)
-    {
-      break;
-    }
-    progress += rise;
-    value += sign * rise;
-    push(this->Mesh.Points[to], value);
-    vertex = to;
-  }
-  return line;
-}
-
-std::vector<FoliationPolyline> CircleValuedFoliation::VerticalTrajectories(int n, int maximumPerCylinder) const
-{
-  std::vector<FoliationPolyline> lines;
-  const auto& coreFaces = this->CoreFaces;
-  for (size_t c = 0; c < this->CylinderList.size(); ++c)
-  {
-    const FoliationCylinder& cylinder = this->CylinderList[c];
-    // The core leaf at its own level (the band middle, possibly above 1 in the band's unwrapping).
-    const double y = this->CoreValue[c];
-    const RegularSegments leaf = this->RegularLevelSet(y, coreFaces[c]);
-    const std::vector<Chain> chains = ChainSegments(static_cast<int>(leaf.Points.size()), leaf.Segments);
-    // The longest chain in the |Φ| metric (there is one on an annulus).
-    int best = -1;
-    double bestLength = -1.0;
-    std::vector<std::vector<double>> lengths(chains.size());
-    for (size_t i = 0; i < chains.size(); ++i)
-    {
-      double total = 0.0;
-      for (int s : chains[i].Segments)
-      {
-        const double l = this->Gradient[leaf.Face[s]].norm() *
-          (leaf.Points[leaf.Segments[s][1]] - leaf.Points[leaf.Segments[s][0]]).norm();
-        lengths[i].push_back(l);
-        total += l;
-      }
-      if (total > bestLength)
-      {
-        bestLength = total;
-        best = static_cast<int>(i);
-      }
-    }
-    if (best < 0 || bestLength <= 0.0)
-    {
-      continue;
-    }
-    const Chain& chain = chains[best];
-    const int count = std::clamp(static_cast<int>(std::lround(bestLength * n)), 1, maximumPerCylinder);
-    const bool bounded = this->HasCriticalLevels;
-    const double budget = bounded ? cylinder.Height + 1.0 : 0.5 * cylinder.Height;
-    size_t segment = 0;
-    double before = 0.0; // length of the chain before `segment`
-    for (int i = 0; i < count; ++i)
-    {
-      const double target = (i + 0.5) / count * bestLength;
-      while (segment + 1 < chain.Segments.size() && before + lengths[best][segment] < target)
-      {
-        before += lengths[best][segment];
-        ++segment;
-      }
-      const int s = chain.Segments[segment];
-      // Chain node i → node i+1 runs along segment i.
-      const Eigen::Vector3d& from = leaf.Points[chain.Nodes[segment]];
-      const Eigen::Vector3d& to =
-        leaf.Points[segment + 1 < chain.Nodes.size() ? chain.Nodes[segment + 1] : chain.Nodes.front()];
-      const double fraction =
-        lengths[best][segment] > 0.0 ? std::clamp((target - before) / lengths[best][segment], 0.0, 1.0) : 0.5;
-      const Eigen::Vector3d seed = from + fraction * (to - from);
-      FoliationPolyline up = this->TraceVertical(static_cast<int>(c), leaf.Face[s], seed, 1.0, budget, bounded);
-      FoliationPolyline down = this->TraceVertical(static_cast<int>(c), leaf.Face[s], seed, -1.0, budget, bounded);
-      FoliationPolyline line;
-      line.Kind = FoliationPolyline::Vertical;
-      line.Cylinder = static_cast<int>(c);
-      line.Value = (i + 0.5) / count;
-      for (size_t k = down.Points.size(); k-- > 1;)
-      {
-        line.Points.push_back(down.Points[k]);
-        line.LeafCoordinate.push_back(down.LeafCoordinate[k]);
-      }
-      line.Points.insert(line.Points.end(), up.Points.begin(), up.Points.end());
-      line.LeafCoordinate.insert(line.LeafCoordinate.end(), up.LeafCoordinate.begin(), up.LeafCoordinate.end());
-      if (line.Points.size() >= 2)
-      {
-        lines.push_back(std::move(line));
-      }
-    }
-  }
-  return lines;
 }
 
 } // namespace cm

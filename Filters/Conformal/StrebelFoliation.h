@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -135,6 +136,29 @@ private:
     int LevelCopy; // face-local level copy index
     int A, B;      // node indices
   };
+  // The construction steps, in order (StrebelFoliation.cxx); `Gluing` holds what they share.
+  struct Gluing;
+  void UnwrapFaces();
+  void FindLevels(const std::vector<Zero>& zeros);
+  void ClusterLevels(const std::vector<Zero>& zeros, const std::vector<double>& zeroTolerance);
+  void ComputeFaceVectors(const Eigen::VectorXd& form, const Eigen::VectorXd& conjugate);
+  void SplitFacesIntoPieces();
+  void GluePiecesAcrossEdges(Gluing& gluing) const;
+  void FindLevelSetNodes(Gluing& gluing);
+  void FindLevelSegments(Gluing& gluing);
+  void GluePiecesAcrossRegularLeaves(Gluing& gluing) const;
+  void NumberCylinders(Gluing& gluing);
+  void AssignSliverPieces(const Gluing& gluing);
+  void MeasureCylinders(const Gluing& gluing);
+  void FindCoreLeaves(const Gluing& gluing);
+  /// Width of band k (from level k to the next, across 1 for the last).
+  double BandWidth(int k) const;
+  /// The height band k contributes to its cylinder: 0 for a sliver, else measured between its clusters' values.
+  double MainWidth(int k) const;
+  /// The band (0..K−1) of piece p.
+  int BandOfPiece(int p) const;
+  static double Fraction01(double x) { return x - std::floor(x); }
+
   int NumLevels() const { return static_cast<int>(this->Levels.size()); }
   double LevelValue(int levelCopy) const;
   int FloorDiv(int a, int b) const;
@@ -173,8 +197,23 @@ private:
   };
   static std::vector<Chain> ChainSegments(int numNodes, const std::vector<std::array<int, 2>>& segments);
   double FaceValueAt(int f, const Eigen::Vector3d& p) const;
+  // Tracing a vertical trajectory (StrebelTrajectories.cxx): steps from a vertex and through a face until one
+  // returns false (a zero, an extremum, the budget of rise spent, the cylinder's boundary, the surface's edge).
+  struct VerticalTrace;
   FoliationPolyline TraceVertical(int cylinder, int face, const Eigen::Vector3d& start, double sign, double budget,
     bool stopAtBoundary) const;
+  /// Where a trajectory at vertex v goes: into the face its direction enters (nextFace), else along the steepest
+  /// edge upwards (nextVertex); both -1 at a local extremum of s.
+  void LeaveVertex(int v, double sign, int& nextFace, int& nextVertex) const;
+  bool StepFromVertex(VerticalTrace& trace, double sign, double budget) const;
+  bool StepThroughFace(VerticalTrace& trace, int cylinder, double sign, double budget, bool stopAtBoundary) const;
+  /// Whether the step through the face (`tau` along `d`) crosses a level into another cylinder; it then ends the
+  /// trajectory there.
+  bool StopAtCylinderBoundary(VerticalTrace& trace, int cylinder, double sign, const Eigen::Vector3d& d,
+    double speed, double tau, double localValue) const;
+  /// From point q on face edge `exitEdge` of the trace's face: into the neighbour face, or along the edge when
+  /// both faces push the trajectory onto it.
+  bool CrossEdge(VerticalTrace& trace, int exitEdge, const Eigen::Vector3d& q, double sign, double budget) const;
 
   const SurfaceMesh& Mesh;
   const MeshTopology& Topology;
