@@ -7,6 +7,7 @@
 #if CM_HAVE_SELF_INTERSECTIONS
 #include "SelfIntersections.h"
 #endif
+#include "Timing.h"
 
 #include <Eigen/LU>
 
@@ -24,11 +25,6 @@ namespace cm
 
 namespace
 {
-
-double Since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string Format(const IntegerMatrix& m)
 {
@@ -161,19 +157,12 @@ bool SolidAdaptedBasis(const SurfaceMesh& mesh, const MeshTopology& topology, co
   return true;
 }
 
-StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopology& topology,
-  const StrebelOptions& options, StrebelResult& result, std::string& error)
+namespace
 {
-  result = StrebelResult();
-  result.Mode = options.Mode;
-  result.Class = options.Class;
-  result.Scale = options.Scale;
-  auto progress = [&](double fraction) {
-    if (options.Progress)
-    {
-      options.Progress(fraction);
-    }
-  };
+
+// The options that do not depend on the surface.
+StrebelStatus CheckOptions(const StrebelOptions& options, std::string& error)
+{
   if (options.Mode != StrebelMode::Orientable)
   {
     error = "only the orientable Strebel differential (Mode = Orientable) is implemented";
@@ -194,16 +183,16 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
     error = "LeavesPerUnit must be 0 (no picture) or positive";
     return StrebelStatus::InvalidInput;
   }
-  const int genus = topology.Genus();
-  result.Genus = genus;
-  if (genus < 1)
-  {
-    error = "surface has genus 0 (a sphere): it carries no nonzero holomorphic quadratic differential, so no "
-            "Strebel differential with closed leaves";
-    return StrebelStatus::InvalidInput;
-  }
+  return StrebelStatus::Ok;
+}
+
+// The class c: its periods on a_1..a_g, b_1..b_g (explicit, or 1 on the b's for meridians, on the a's for
+// longitudes).
+StrebelStatus ChooseClass(
+  const StrebelOptions& options, int genus, Eigen::VectorXi& c, StrebelResult& result, std::string& error)
+{
   const int n = 2 * genus;
-  Eigen::VectorXi c = Eigen::VectorXi::Zero(n);
+  c = Eigen::VectorXi::Zero(n);
   if (options.Class == StrebelClass::Explicit)
   {
     if (static_cast<int>(options.Periods.size()) != n)
@@ -245,26 +234,16 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
       c[options.Class == StrebelClass::Meridians ? genus + i : i] = 1;
     }
   }
+  return StrebelStatus::Ok;
+}
 
-  // Holomorphic forms: the harmonic basis (dual to the tree-cotree generators) and its conjugates.
-  auto clock = std::chrono::steady_clock::now();
-  HolomorphicFormsOptions formOptions;
-  formOptions.HodgeStar = options.HodgeStar;
-  HolomorphicForms computed;
-  const bool reuse = options.Forms && options.Forms->Genus == genus &&
-    options.Forms->Harmonic.rows() == topology.NumberOfEdges() && options.Forms->Harmonic.cols() == n;
-  if (!reuse && !ComputeHolomorphicForms(mesh, topology, formOptions, computed, error))
-  {
-    return StrebelStatus::Failed;
-  }
-  const HolomorphicForms& forms = reuse ? *options.Forms : computed;
-  result.ReusedForms = reuse;
-  result.FormsMs = Since(clock);
-  progress(0.4);
-
-  // The canonical basis: adapted to the solid, or the tree-cotree one.
-  clock = std::chrono::steady_clock::now();
-  Eigen::MatrixXi coordinates;
+// The canonical basis: adapted to the solid, or the tree-cotree one. `coordinates` (2g × 2g): the cycles a_1..a_g,
+// b_1..b_g in the generators.
+StrebelStatus ChooseCycles(const SurfaceMesh& mesh, const MeshTopology& topology, const StrebelOptions& options,
+  const HolomorphicForms& forms, Eigen::MatrixXi& coordinates, StrebelResult& result, std::string& error)
+{
+  const int genus = result.Genus;
+  const int n = 2 * genus;
   if (options.Class != StrebelClass::Explicit || options.AdaptCyclesToSolid)
   {
     Eigen::MatrixXi inside, outside;
@@ -310,12 +289,15 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
     result.BCycles = forms.BCycles;
     result.CycleBounds.assign(n, 0);
   }
-  result.SolidMs = Since(clock);
-  progress(0.5);
+  return StrebelStatus::Ok;
+}
 
-  // h = Σ y_k Harmonic_k with ∮_{cycle i} h = c_i: the periods of Harmonic_k on cycle i are coordinates(i, k),
-  // an integer unimodular matrix, so y is an integer vector.
-  clock = std::chrono::steady_clock::now();
+// h = Σ y_k Harmonic_k with ∮_{cycle i} h = c_i, and its conjugate.
+StrebelStatus ComputeHarmonicForm(const MeshTopology& topology, const HolomorphicForms& forms,
+  const Eigen::MatrixXi& coordinates, const Eigen::VectorXi& c, StrebelResult& result, std::string& error)
+{
+  // The periods of Harmonic_k on cycle i are coordinates(i, k), an integer unimodular matrix, so y is an integer
+  // vector.
   const Eigen::VectorXd yReal = coordinates.cast<double>().fullPivLu().solve(c.cast<double>());
   const Eigen::VectorXi y = yReal.array().round().cast<int>().matrix();
   if (coordinates * y != c)
@@ -330,8 +312,15 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
   const Eigen::VectorXd& h = result.H;
   const double hScale = std::max(h.cwiseAbs().maxCoeff(), 1e-300);
   result.ClosednessError = MaxFaceCirculation(topology, h).maxCoeff() / hScale;
+  return StrebelStatus::Ok;
+}
 
-  // Leaf coordinate: integrate h along the spanning tree from the root, mod 1.
+// Leaf coordinate: integrate h along the spanning tree from the root, mod 1; per edge its integer offset and
+// the differences `ds` of s.
+StrebelStatus ComputeLeafCoordinate(const MeshTopology& topology, const HolomorphicForms& forms,
+  Eigen::VectorXd& ds, StrebelResult& result, std::string& error)
+{
+  const Eigen::VectorXd& h = result.H;
   const int numVertices = topology.NumberOfVertices();
   std::vector<int> order(numVertices);
   std::iota(order.begin(), order.end(), 0);
@@ -359,7 +348,7 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
   }
   const std::vector<double>& s = result.LeafCoordinate;
   result.EdgeOffset.resize(topology.NumberOfEdges());
-  Eigen::VectorXd ds(topology.NumberOfEdges());
+  ds.resize(topology.NumberOfEdges());
   for (int e = 0; e < topology.NumberOfEdges(); ++e)
   {
     const auto& ev = topology.EdgeVertices(e);
@@ -375,7 +364,16 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
       "): the harmonic form does not have integer periods";
     return StrebelStatus::Failed;
   }
-  for (int i = 0; i < n; ++i)
+  return StrebelStatus::Ok;
+}
+
+// The largest error of ∮ h = c_i over the canonical cycles.
+StrebelStatus MeasurePeriodError(
+  const MeshTopology& topology, const Eigen::VectorXi& c, StrebelResult& result, std::string& error)
+{
+  const int genus = result.Genus;
+  const Eigen::VectorXd& h = result.H;
+  for (int i = 0; i < 2 * genus; ++i)
   {
     Chain chain;
     std::string why;
@@ -387,6 +385,11 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
     }
     result.PeriodError = std::max(result.PeriodError, std::abs(Periods(chain, Eigen::MatrixXd(h))[0] - c[i]));
   }
+  return StrebelStatus::Ok;
+}
+
+void FindZeros(const MeshTopology& topology, const Eigen::VectorXd& ds, StrebelResult& result)
+{
   // The zeros of ω are those of h; located on the differences of s (h to rounding) so that they are exactly the
   // critical vertices of the piecewise-linear leaf coordinate.
   result.Zeros = ZerosOfForm(topology, ds);
@@ -399,12 +402,13 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
       break;
     }
   }
-  result.ClassMs = Since(clock);
-  progress(0.6);
+}
 
-  // Cylinders.
-  clock = std::chrono::steady_clock::now();
-  std::unique_ptr<CircleValuedFoliation> foliation;
+// The foliation by the level sets of s, cut into cylinders.
+StrebelStatus FoliateIntoCylinders(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const StrebelOptions& options, const Eigen::VectorXd& ds, std::unique_ptr<CircleValuedFoliation>& foliation,
+  StrebelResult& result, std::string& error)
+{
   try
   {
     // How precisely each zero's critical value is known: the variation of s over its 1-ring.
@@ -422,26 +426,33 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
       }
     }
     foliation = std::make_unique<CircleValuedFoliation>(
-      mesh, topology, s, result.EdgeOffset, result.Zeros, h, result.StarH, tolerance);
+      mesh, topology, result.LeafCoordinate, result.EdgeOffset, result.Zeros, result.H, result.StarH, tolerance);
   }
   catch (const std::exception& failure)
   {
     error = failure.what();
     return StrebelStatus::Failed;
   }
-  const double scale = options.Scale;
-  result.CriticalValues = foliation->CriticalValues();
-  result.MergedLevels = foliation->MergedLevels();
-  result.LargestLevelSpread = foliation->LargestLevelSpread();
-  result.TotalArea = foliation->TotalArea() * scale * scale;
-  for (size_t c = 0; c < foliation->Cylinders().size(); ++c)
+  return StrebelStatus::Ok;
+}
+
+// The cylinders' figures (× Scale), their crossings with the canonical cycles, and the critical graph.
+void ReportCylinders(const CircleValuedFoliation& foliation, double scale, StrebelResult& result)
+{
+  const int genus = result.Genus;
+  const int n = 2 * genus;
+  result.CriticalValues = foliation.CriticalValues();
+  result.MergedLevels = foliation.MergedLevels();
+  result.LargestLevelSpread = foliation.LargestLevelSpread();
+  result.TotalArea = foliation.TotalArea() * scale * scale;
+  for (size_t c = 0; c < foliation.Cylinders().size(); ++c)
   {
-    const FoliationCylinder& cylinder = foliation->Cylinders()[c];
+    const FoliationCylinder& cylinder = foliation.Cylinders()[c];
     StrebelCylinder out;
     for (int i = 0; i < n; ++i)
     {
       out.CoreCrossings.push_back(
-        foliation->CoreCrossings(static_cast<int>(c), i < genus ? result.ACycles[i] : result.BCycles[i - genus]));
+        foliation.CoreCrossings(static_cast<int>(c), i < genus ? result.ACycles[i] : result.BCycles[i - genus]));
     }
     out.Height = cylinder.Height * scale;
     out.Circumference = cylinder.Circumference * scale;
@@ -452,9 +463,91 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
     out.Faces = cylinder.Faces;
     result.Cylinders.push_back(out);
   }
-  result.FaceCylinder = foliation->FaceCylinder();
-  result.CriticalGraph = foliation->CriticalGraph();
-  result.CylindersMs = Since(clock);
+  result.FaceCylinder = foliation.FaceCylinder();
+  result.CriticalGraph = foliation.CriticalGraph();
+}
+
+} // namespace
+
+StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const StrebelOptions& options, StrebelResult& result, std::string& error)
+{
+  result = StrebelResult();
+  result.Mode = options.Mode;
+  result.Class = options.Class;
+  result.Scale = options.Scale;
+  auto progress = [&](double fraction) {
+    if (options.Progress)
+    {
+      options.Progress(fraction);
+    }
+  };
+  StrebelStatus status = CheckOptions(options, error);
+  if (status != StrebelStatus::Ok)
+  {
+    return status;
+  }
+  const int genus = topology.Genus();
+  result.Genus = genus;
+  if (genus < 1)
+  {
+    error = "surface has genus 0 (a sphere): it carries no nonzero holomorphic quadratic differential, so no "
+            "Strebel differential with closed leaves";
+    return StrebelStatus::InvalidInput;
+  }
+  const int n = 2 * genus;
+  Eigen::VectorXi c;
+  if ((status = ChooseClass(options, genus, c, result, error)) != StrebelStatus::Ok)
+  {
+    return status;
+  }
+
+  // Holomorphic forms: the harmonic basis (dual to the tree-cotree generators) and its conjugates.
+  auto clock = std::chrono::steady_clock::now();
+  HolomorphicFormsOptions formOptions;
+  formOptions.HodgeStar = options.HodgeStar;
+  HolomorphicForms computed;
+  const bool reuse = options.Forms && options.Forms->Genus == genus &&
+    options.Forms->Harmonic.rows() == topology.NumberOfEdges() && options.Forms->Harmonic.cols() == n;
+  if (!reuse && !ComputeHolomorphicForms(mesh, topology, formOptions, computed, error))
+  {
+    return StrebelStatus::Failed;
+  }
+  const HolomorphicForms& forms = reuse ? *options.Forms : computed;
+  result.ReusedForms = reuse;
+  result.FormsMs = MillisecondsSince(clock);
+  progress(0.4);
+
+  clock = std::chrono::steady_clock::now();
+  Eigen::MatrixXi coordinates;
+  if ((status = ChooseCycles(mesh, topology, options, forms, coordinates, result, error)) != StrebelStatus::Ok)
+  {
+    return status;
+  }
+  result.SolidMs = MillisecondsSince(clock);
+  progress(0.5);
+
+  clock = std::chrono::steady_clock::now();
+  Eigen::VectorXd ds;
+  if ((status = ComputeHarmonicForm(topology, forms, coordinates, c, result, error)) != StrebelStatus::Ok ||
+    (status = ComputeLeafCoordinate(topology, forms, ds, result, error)) != StrebelStatus::Ok ||
+    (status = MeasurePeriodError(topology, c, result, error)) != StrebelStatus::Ok)
+  {
+    return status;
+  }
+  FindZeros(topology, ds, result);
+  result.ClassMs = MillisecondsSince(clock);
+  progress(0.6);
+
+  // Cylinders.
+  clock = std::chrono::steady_clock::now();
+  std::unique_ptr<CircleValuedFoliation> foliation;
+  if ((status = FoliateIntoCylinders(mesh, topology, options, ds, foliation, result, error)) != StrebelStatus::Ok)
+  {
+    return status;
+  }
+  ReportCylinders(*foliation, options.Scale, result);
+  result.CylindersMs = MillisecondsSince(clock);
   progress(0.8);
 
   clock = std::chrono::steady_clock::now();
@@ -464,7 +557,7 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
     result.Trajectories =
       foliation->VerticalTrajectories(options.LeavesPerUnit, std::max(1, options.MaximumTrajectoriesPerCylinder));
   }
-  result.PictureMs = Since(clock);
+  result.PictureMs = MillisecondsSince(clock);
   progress(1.0);
   return StrebelStatus::Ok;
 }

@@ -159,7 +159,7 @@ StrebelStatus ComputeStrebelDifferential(const SurfaceMesh& mesh, const MeshTopo
 /// The canonical basis adapted to the solid Ω bounded by the closed surface (either orientation): rows of
 /// `a` (g × 2g) are a Z-basis of the generator combinations that bound inside Ω, rows of `b` of those that bound
 /// outside, with a·b = Id for the intersection matrix `intersection` of the generator loops. Linking numbers of
-/// pushed-off loops (Filters/Topology LinkingAnalysis). Returns false with `error` when the surface does not bound
+/// pushed-off loops (Filters/Core LinkingAnalysis). Returns false with `error` when the surface does not bound
 /// a solid in that sense (self-intersections, inconsistent linking numbers).
 bool SolidAdaptedBasis(const SurfaceMesh& mesh, const MeshTopology& topology, const HomologyGenerators& generators,
   const Eigen::MatrixXi& intersection, double pushOffFraction, Eigen::MatrixXi& a, Eigen::MatrixXi& b,
