@@ -1,5 +1,7 @@
 #include "QuadExtraction.h"
 
+#include "Timing.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -295,29 +297,34 @@ struct Slot
   Point P; // start point in Face's chart
 };
 
-} // namespace
-
-bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const IntegerGridMap& map,
-  QuadMesh& result, std::string& error)
+// The grid points: the index of each by where it lies (Key), its home location, and the grid point of every zero.
+struct GridPoints
 {
-  const auto start = std::chrono::steady_clock::now();
-  result = QuadMesh();
-  if (map.InvertedFaces > 0)
-  {
-    error = "the integer grid map folds " + std::to_string(map.InvertedFaces) +
-      " triangles (their charts are not positively oriented; " + std::to_string(map.RawInvertedFaces) +
-      " already in the uncorrected forms; farthest " + std::to_string(map.InvertedZeroDistance) +
-      " grid steps from a zero): no valid quad mesh";
-    return false;
-  }
-  const int numFaces = topology.NumberOfFaces();
-  const FaceList& faces = topology.GetFaces();
-  Extractor ex(mesh, topology, map);
+  std::unordered_map<Key, int, KeyHash> Index;
+  std::vector<Location> Home;
+  std::vector<int> ZeroPoint;
+};
 
-  // 1. Grid points, with a home location each.
-  std::unordered_map<Key, int, KeyHash> index;
-  std::vector<Location> home;
-  std::vector<int> zeroPoint(map.Zeros.size(), -1);
+// The half-edge graph of the iso-lines: the outgoing slots of grid point p, counter-clockwise, are
+// Slots[SlotOffset[p]] … Slots[SlotOffset[p + 1] − 1] (one half-edge each); per half-edge its source and target
+// grid points and its twin (the reverse slot at the target).
+struct IsoLineGraph
+{
+  std::vector<int> SlotOffset;
+  std::vector<Slot> Slots;
+  std::vector<int> Source, Target, Twin;
+};
+
+// 1. Grid points, with a home location each: the integer points of every face chart, inside it, on one of its
+// edges or at a corner (which must be a zero).
+bool FindGridPoints(const Extractor& ex, const IntegerGridMap& map, GridPoints& points, std::string& error)
+{
+  const int numFaces = ex.Topology.NumberOfFaces();
+  const FaceList& faces = ex.Topology.GetFaces();
+  std::unordered_map<Key, int, KeyHash>& index = points.Index;
+  std::vector<Location>& home = points.Home;
+  std::vector<int>& zeroPoint = points.ZeroPoint;
+  zeroPoint.assign(map.Zeros.size(), -1);
   auto addPoint = [&](const Location& loc) {
     const Key key = ex.KeyOf(loc);
     auto [it, inserted] = index.emplace(key, static_cast<int>(home.size()));
@@ -392,10 +399,18 @@ bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const I
       return false;
     }
   }
-  const int numPoints = static_cast<int>(home.size());
+  return true;
+}
 
-  // 2. Outgoing slots per grid point, counter-clockwise.
-  std::vector<int> vertexFace(mesh.NumberOfPoints(), -1);
+// 2. Outgoing slots per grid point, counter-clockwise: the four directions at a point inside a face or on an edge,
+// the 4(m + 1) directions around a zero (face by face). Sets result.PointZero.
+bool CollectSlots(const Extractor& ex, const IntegerGridMap& map, const GridPoints& points, IsoLineGraph& graph,
+  QuadMesh& result, std::string& error)
+{
+  const int numFaces = ex.Topology.NumberOfFaces();
+  const FaceList& faces = ex.Topology.GetFaces();
+  const int numPoints = static_cast<int>(points.Home.size());
+  std::vector<int> vertexFace(ex.Mesh.NumberOfPoints(), -1);
   for (int f = 0; f < numFaces; ++f)
   {
     for (int c = 0; c < 3; ++c)
@@ -406,13 +421,14 @@ bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const I
       }
     }
   }
-  std::vector<int> slotOffset(numPoints + 1, 0);
-  std::vector<Slot> slots;
+  std::vector<int>& slotOffset = graph.SlotOffset;
+  std::vector<Slot>& slots = graph.Slots;
+  slotOffset.assign(numPoints + 1, 0);
   result.PointZero.assign(numPoints, -1);
   for (int p = 0; p < numPoints; ++p)
   {
     slotOffset[p] = static_cast<int>(slots.size());
-    const Location& loc = home[p];
+    const Location& loc = points.Home[p];
     if (loc.Kind == 2)
     {
       const int z = faces.Vertex(loc.Face, loc.Index);
@@ -473,10 +489,22 @@ bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const I
     }
   }
   slotOffset[numPoints] = static_cast<int>(slots.size());
-  const int numHalfEdges = static_cast<int>(slots.size());
+  return true;
+}
 
-  // 3. Trace every half-edge to the next grid point; its twin is the reverse slot there.
-  std::vector<int> target(numHalfEdges, -1), twin(numHalfEdges, -1);
+// 3. Trace every half-edge to the next grid point; its twin is the reverse slot there. Counts the failed traces
+// and the half-edges that do not match their reverse trace (result.FailedTraces, InconsistentHalfEdges).
+bool TraceHalfEdges(const Extractor& ex, const GridPoints& points, IsoLineGraph& graph, QuadMesh& result,
+  std::string& error)
+{
+  const int numPoints = static_cast<int>(points.Home.size());
+  const std::vector<int>& slotOffset = graph.SlotOffset;
+  const std::vector<Slot>& slots = graph.Slots;
+  const int numHalfEdges = static_cast<int>(slots.size());
+  std::vector<int>& target = graph.Target;
+  std::vector<int>& twin = graph.Twin;
+  target.assign(numHalfEdges, -1);
+  twin.assign(numHalfEdges, -1);
   for (int p = 0; p < numPoints; ++p)
   {
     for (int h = slotOffset[p]; h < slotOffset[p + 1]; ++h)
@@ -489,8 +517,8 @@ bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const I
         ++result.FailedTraces;
         continue;
       }
-      const auto it = index.find(ex.KeyOf(end));
-      if (it == index.end())
+      const auto it = points.Index.find(ex.KeyOf(end));
+      if (it == points.Index.end())
       {
         ++result.FailedTraces;
         continue;
@@ -498,7 +526,7 @@ bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const I
       const int q = it->second;
       const int back = (s.Direction + 2) % 4;
       int reverse = -1;
-      if (home[q].Kind == 2)
+      if (points.Home[q].Kind == 2)
       {
         for (int r = slotOffset[q]; r < slotOffset[q + 1]; ++r)
         {
@@ -529,9 +557,21 @@ bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const I
       std::to_string(result.InconsistentHalfEdges) + " half-edges do not match their reverse trace";
     return false;
   }
+  return true;
+}
 
-  // 4. Faces: turn left at every grid point (the slot before the reverse one, counter-clockwise).
-  std::vector<int> source(numHalfEdges);
+// 4. Faces: turn left at every grid point (the slot before the reverse one, counter-clockwise). Every cycle of
+// four half-edges is a quad (with the input triangle holding its centre); longer or shorter cycles are counted in
+// result.NonQuadFaces. Sets the source point of every half-edge.
+void ReadQuadFaces(const Extractor& ex, IsoLineGraph& graph, QuadMesh& result)
+{
+  const std::vector<int>& slotOffset = graph.SlotOffset;
+  const std::vector<Slot>& slots = graph.Slots;
+  const std::vector<int>& twin = graph.Twin;
+  const int numPoints = static_cast<int>(slotOffset.size()) - 1;
+  const int numHalfEdges = static_cast<int>(slots.size());
+  std::vector<int>& source = graph.Source;
+  source.resize(numHalfEdges);
   for (int p = 0; p < numPoints; ++p)
   {
     for (int h = slotOffset[p]; h < slotOffset[p + 1]; ++h)
@@ -586,37 +626,72 @@ bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const I
     ok = ok && ex.March(face, { p[0] + StepU[left] * One / 2, p[1] + StepV[left] * One / 2 }, left, centre);
     result.QuadFace.push_back(ok ? centre.Face : s.Face);
   }
+}
 
-  // 5. Points, valences, edges and colours.
+// 5. Points (position, triangle and barycentric coordinates, valence), edges and colours.
+void WritePointsAndEdges(const Extractor& ex, const GridPoints& points, const IsoLineGraph& graph, QuadMesh& result)
+{
+  const FaceList& faces = ex.Topology.GetFaces();
+  const int numPoints = static_cast<int>(points.Home.size());
+  const int numHalfEdges = static_cast<int>(graph.Slots.size());
   result.Points.resize(numPoints);
   result.PointFace.resize(numPoints);
   result.PointBarycentric.resize(numPoints);
   result.Valence.resize(numPoints);
   for (int p = 0; p < numPoints; ++p)
   {
-    const Location& loc = home[p];
+    const Location& loc = points.Home[p];
     const Eigen::Vector3d b = ex.Barycentric(loc);
     result.PointFace[p] = loc.Face;
     result.PointBarycentric[p] = b;
     Eigen::Vector3d x = Eigen::Vector3d::Zero();
     for (int c = 0; c < 3; ++c)
     {
-      x += b[c] * mesh.Points[faces.Vertex(loc.Face, c)];
+      x += b[c] * ex.Mesh.Points[faces.Vertex(loc.Face, c)];
     }
     result.Points[p] = x;
-    result.Valence[p] = slotOffset[p + 1] - slotOffset[p];
+    result.Valence[p] = graph.SlotOffset[p + 1] - graph.SlotOffset[p];
   }
   for (int h = 0; h < numHalfEdges; ++h)
   {
-    if (h < twin[h])
+    if (h < graph.Twin[h])
     {
-      const int a = source[h], b = target[h];
+      const int a = graph.Source[h], b = graph.Target[h];
       result.Edges.push_back({ std::min(a, b), std::max(a, b) });
-      result.EdgeColor.push_back(slots[h].Direction % 2);
+      result.EdgeColor.push_back(graph.Slots[h].Direction % 2);
     }
   }
-  result.ExtractionMs =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const IntegerGridMap& map,
+  QuadMesh& result, std::string& error)
+{
+  const auto start = std::chrono::steady_clock::now();
+  result = QuadMesh();
+  if (map.InvertedFaces > 0)
+  {
+    error = "the integer grid map folds " + std::to_string(map.InvertedFaces) +
+      " triangles (their charts are not positively oriented; " + std::to_string(map.RawInvertedFaces) +
+      " already in the uncorrected forms; farthest " + std::to_string(map.InvertedZeroDistance) +
+      " grid steps from a zero): no valid quad mesh";
+    return false;
+  }
+  const Extractor ex(mesh, topology, map);
+  GridPoints points;
+  if (!FindGridPoints(ex, map, points, error))
+  {
+    return false;
+  }
+  IsoLineGraph graph;
+  if (!CollectSlots(ex, map, points, graph, result, error) || !TraceHalfEdges(ex, points, graph, result, error))
+  {
+    return false;
+  }
+  ReadQuadFaces(ex, graph, result);
+  WritePointsAndEdges(ex, points, graph, result);
+  result.ExtractionMs = MillisecondsSince(start);
   if (result.NonQuadFaces > 0)
   {
     error = std::to_string(result.NonQuadFaces) + " faces of the iso-line graph are not quads";
