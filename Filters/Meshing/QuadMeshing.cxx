@@ -1,4 +1,5 @@
 #include "QuadMeshing.h"
+#include "Timing.h"
 
 #include <Eigen/LU>
 
@@ -12,10 +13,6 @@ namespace cm
 
 namespace
 {
-double MillisecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 // A mesh refined around some zeros: every edge of the star of a zero's one-ring that subtends more than
 // angleFactor · π/(m + 1) at the zero (the corner angle for the edges opposite the zero, else the angle in the
 // tangent plane) is split where the bisector of that angle meets it, widest first. The cone angle 2π(m + 1)
@@ -33,22 +30,24 @@ struct RefinedMesh
   int Splits = 0;
 };
 
-void RefineAroundZeros(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
-  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const std::vector<char>& refineVertex,
-  double angleFactor, RefinedMesh& refined)
+// A face of the mesh being refined.
+struct RefinedFace
 {
-  struct Face
-  {
-    std::array<int, 3> V;
-    std::array<Eigen::Vector2d, 3> Chart; // the forms' face chart, consistent across edges up to translation
-    Eigen::Matrix3d Bary;
-    int Parent;
-  };
+  std::array<int, 3> V;
+  std::array<Eigen::Vector2d, 3> Chart; // the forms' face chart, consistent across edges up to translation
+  Eigen::Matrix3d Bary;
+  int Parent;
+};
+
+// The faces of the input mesh with their charts of (du, dv), each its own parent.
+std::vector<RefinedFace> InitialFaces(
+  const MeshTopology& topology, const Eigen::VectorXd& du, const Eigen::VectorXd& dv)
+{
   const FaceList& faceList = topology.GetFaces();
-  std::vector<Face> faces(topology.NumberOfFaces());
+  std::vector<RefinedFace> faces(topology.NumberOfFaces());
   for (int f = 0; f < topology.NumberOfFaces(); ++f)
   {
-    Face& face = faces[f];
+    RefinedFace& face = faces[f];
     face.Chart[0].setZero();
     for (int c = 0; c < 3; ++c)
     {
@@ -62,135 +61,141 @@ void RefineAroundZeros(const SurfaceMesh& mesh, const MeshTopology& topology, co
     face.Bary = Eigen::Matrix3d::Identity();
     face.Parent = f;
   }
-  std::vector<Eigen::Vector3d> points = mesh.Points;
-  auto angleAt = [&](const Face& face, int c) {
+  return faces;
+}
+
+// The widest angle above `maxAngle` an edge of the star of z's one-ring subtends at z (for an edge opposite z: the
+// corner angle, else the angle in the tangent plane at z): its face and the corner opposite it. False when no edge
+// is that wide (or z has no tangent plane).
+bool WidestStarEdge(const std::vector<Eigen::Vector3d>& points, const std::vector<RefinedFace>& faces, int z,
+  double maxAngle, int& widest, int& corner)
+{
+  auto angleAt = [&](const RefinedFace& face, int c) {
     const Eigen::Vector3d a = points[face.V[(c + 1) % 3]] - points[face.V[c]];
     const Eigen::Vector3d b = points[face.V[(c + 2) % 3]] - points[face.V[c]];
     return std::atan2(a.cross(b).norm(), a.dot(b));
   };
-  refined.Splits = 0;
-  for (const Zero& zero : zeros)
+  // Tangent plane at z (area-weighted normal of its faces) and the star of its one-ring.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  std::vector<char> ringOne(points.size(), 0);
+  for (const RefinedFace& face : faces)
   {
-    const int z = zero.Vertex;
-    if (!refineVertex[z])
+    if (face.V[0] == z || face.V[1] == z || face.V[2] == z)
+    {
+      normal += (points[face.V[1]] - points[face.V[0]]).cross(points[face.V[2]] - points[face.V[0]]);
+      for (int v : face.V)
+      {
+        ringOne[v] = 1;
+      }
+    }
+  }
+  if (!(normal.norm() > 0.0))
+  {
+    return false;
+  }
+  normal.normalize();
+  const Eigen::Vector3d e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
+  auto direction = [&](int v) {
+    const Eigen::Vector3d d = points[v] - points[z];
+    return std::atan2(d.dot(e2), d.dot(e1));
+  };
+  // The widest angle an edge of the star subtends at z (for an edge opposite z: the corner angle).
+  widest = -1;
+  corner = -1;
+  double widestAngle = maxAngle;
+  for (size_t f = 0; f < faces.size(); ++f)
+  {
+    const RefinedFace& face = faces[f];
+    if (!ringOne[face.V[0]] && !ringOne[face.V[1]] && !ringOne[face.V[2]])
     {
       continue;
     }
-    const double maxAngle = angleFactor * M_PI / (zero.Order + 1);
-    for (int split = 0; split < 64; ++split)
+    for (int c = 0; c < 3; ++c)
     {
-      // Tangent plane at z (area-weighted normal of its faces) and the star of its one-ring.
-      Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-      std::vector<char> ringOne(points.size(), 0);
-      for (const Face& face : faces)
+      const int a = face.V[(c + 1) % 3], b = face.V[(c + 2) % 3];
+      if (a == z || b == z)
       {
-        if (face.V[0] == z || face.V[1] == z || face.V[2] == z)
-        {
-          normal += (points[face.V[1]] - points[face.V[0]]).cross(points[face.V[2]] - points[face.V[0]]);
-          for (int v : face.V)
-          {
-            ringOne[v] = 1;
-          }
-        }
+        continue;
       }
-      if (!(normal.norm() > 0.0))
+      double angle = 0.0;
+      if (face.V[c] == z)
       {
-        break;
+        angle = angleAt(face, c);
       }
-      normal.normalize();
-      const Eigen::Vector3d e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
-      auto direction = [&](int v) {
-        const Eigen::Vector3d d = points[v] - points[z];
-        return std::atan2(d.dot(e2), d.dot(e1));
-      };
-      // The widest angle an edge of the star subtends at z (for an edge opposite z: the corner angle).
-      int widest = -1, corner = -1;
-      double widestAngle = maxAngle;
-      for (size_t f = 0; f < faces.size(); ++f)
+      else
       {
-        const Face& face = faces[f];
-        if (!ringOne[face.V[0]] && !ringOne[face.V[1]] && !ringOne[face.V[2]])
-        {
-          continue;
-        }
-        for (int c = 0; c < 3; ++c)
-        {
-          const int a = face.V[(c + 1) % 3], b = face.V[(c + 2) % 3];
-          if (a == z || b == z)
-          {
-            continue;
-          }
-          double angle = 0.0;
-          if (face.V[c] == z)
-          {
-            angle = angleAt(face, c);
-          }
-          else
-          {
-            angle = std::abs(std::remainder(direction(a) - direction(b), 2.0 * M_PI));
-          }
-          if (angle > widestAngle)
-          {
-            widestAngle = angle;
-            widest = static_cast<int>(f);
-            corner = c;
-          }
-        }
+        angle = std::abs(std::remainder(direction(a) - direction(b), 2.0 * M_PI));
       }
-      if (widest < 0)
+      if (angle > widestAngle)
       {
-        break;
+        widestAngle = angle;
+        widest = static_cast<int>(f);
+        corner = c;
       }
-      const int a = faces[widest].V[(corner + 1) % 3], b = faces[widest].V[(corner + 2) % 3];
-      int other = -1, otherCorner = -1; // the face (b, a, x)
-      for (size_t f = 0; f < faces.size() && other < 0; ++f)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          if (faces[f].V[c] == b && faces[f].V[(c + 1) % 3] == a)
-          {
-            other = static_cast<int>(f);
-            otherCorner = c;
-          }
-        }
-      }
-      if (other < 0)
-      {
-        break;
-      }
-      const double la = (points[a] - points[z]).norm(), lb = (points[b] - points[z]).norm();
-      const double t = la / (la + lb); // the bisector meets ab at a + t (b − a)
-      const int p = static_cast<int>(points.size());
-      points.push_back((1.0 - t) * points[a] + t * points[b]);
-      // (z, a, b) → (z, a, p), (z, p, b) and (b, a, x) → (b, p, x), (p, a, x).
-      auto splitFace = [&](int f, int c0, bool first) {
-        const Face old = faces[f];
-        const int i0 = c0, i1 = (c0 + 1) % 3, i2 = (c0 + 2) % 3;
-        // The split edge is corner i1 → i2 in the first face (a → b) and i0 → i1 in the second (b → a).
-        const int s0 = first ? i1 : i0, s1 = first ? i2 : i1;
-        const double u = first ? t : 1.0 - t; // p = (1 − u) V[s0] + u V[s1]
-        const Eigen::Vector2d chart = (1.0 - u) * old.Chart[s0] + u * old.Chart[s1];
-        const Eigen::RowVector3d bary = (1.0 - u) * old.Bary.row(s0) + u * old.Bary.row(s1);
-        Face one = old, two = old;
-        one.V[s1] = p;
-        one.Chart[s1] = chart;
-        one.Bary.row(s1) = bary;
-        two.V[s0] = p;
-        two.Chart[s0] = chart;
-        two.Bary.row(s0) = bary;
-        faces[f] = one;
-        faces.push_back(two);
-      };
-      splitFace(widest, corner, true);
-      splitFace(other, otherCorner, false);
-      ++refined.Splits;
     }
   }
+  return widest >= 0;
+}
+
+// Splits the edge opposite `corner` of face `widest` where the bisector of the angle it subtends at z meets it,
+// with the charts and the barycentric coordinates interpolated linearly. False when the edge has no second face.
+bool SplitAtBisector(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& faces, int z, int widest,
+  int corner)
+{
+  const int a = faces[widest].V[(corner + 1) % 3], b = faces[widest].V[(corner + 2) % 3];
+  int other = -1, otherCorner = -1; // the face (b, a, x)
+  for (size_t f = 0; f < faces.size() && other < 0; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (faces[f].V[c] == b && faces[f].V[(c + 1) % 3] == a)
+      {
+        other = static_cast<int>(f);
+        otherCorner = c;
+      }
+    }
+  }
+  if (other < 0)
+  {
+    return false;
+  }
+  const double la = (points[a] - points[z]).norm(), lb = (points[b] - points[z]).norm();
+  const double t = la / (la + lb); // the bisector meets ab at a + t (b − a)
+  const int p = static_cast<int>(points.size());
+  points.push_back((1.0 - t) * points[a] + t * points[b]);
+  // (z, a, b) → (z, a, p), (z, p, b) and (b, a, x) → (b, p, x), (p, a, x).
+  auto splitFace = [&](int f, int c0, bool first) {
+    const RefinedFace old = faces[f];
+    const int i0 = c0, i1 = (c0 + 1) % 3, i2 = (c0 + 2) % 3;
+    // The split edge is corner i1 → i2 in the first face (a → b) and i0 → i1 in the second (b → a).
+    const int s0 = first ? i1 : i0, s1 = first ? i2 : i1;
+    const double u = first ? t : 1.0 - t; // p = (1 − u) V[s0] + u V[s1]
+    const Eigen::Vector2d chart = (1.0 - u) * old.Chart[s0] + u * old.Chart[s1];
+    const Eigen::RowVector3d bary = (1.0 - u) * old.Bary.row(s0) + u * old.Bary.row(s1);
+    RefinedFace one = old, two = old;
+    one.V[s1] = p;
+    one.Chart[s1] = chart;
+    one.Bary.row(s1) = bary;
+    two.V[s0] = p;
+    two.Chart[s0] = chart;
+    two.Bary.row(s0) = bary;
+    faces[f] = one;
+    faces.push_back(two);
+  };
+  splitFace(widest, corner, true);
+  splitFace(other, otherCorner, false);
+  return true;
+}
+
+// The refined mesh, its topology, parents and corner coordinates, and the forms read off the face charts.
+void AssembleRefinedMesh(const std::vector<Eigen::Vector3d>& points, const std::vector<RefinedFace>& faces,
+  RefinedMesh& refined)
+{
   refined.Mesh.Points = points;
   refined.Mesh.Faces = FaceList();
   refined.Parent.clear();
   refined.Corners.clear();
-  for (const Face& face : faces)
+  for (const RefinedFace& face : faces)
   {
     refined.Mesh.Faces.Add({ face.V[0], face.V[1], face.V[2] });
     refined.Parent.push_back(face.Parent);
@@ -210,6 +215,35 @@ void RefineAroundZeros(const SurfaceMesh& mesh, const MeshTopology& topology, co
       refined.DV[e] = d[1];
     }
   }
+}
+
+void RefineAroundZeros(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
+  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const std::vector<char>& refineVertex,
+  double angleFactor, RefinedMesh& refined)
+{
+  std::vector<RefinedFace> faces = InitialFaces(topology, du, dv);
+  std::vector<Eigen::Vector3d> points = mesh.Points;
+  refined.Splits = 0;
+  for (const Zero& zero : zeros)
+  {
+    const int z = zero.Vertex;
+    if (!refineVertex[z])
+    {
+      continue;
+    }
+    const double maxAngle = angleFactor * M_PI / (zero.Order + 1);
+    for (int split = 0; split < 64; ++split)
+    {
+      int widest = -1, corner = -1;
+      if (!WidestStarEdge(points, faces, z, maxAngle, widest, corner) ||
+        !SplitAtBisector(points, faces, z, widest, corner))
+      {
+        break;
+      }
+      ++refined.Splits;
+    }
+  }
+  AssembleRefinedMesh(points, faces, refined);
 }
 
 // Vertices of the zeros with a folded chart triangle within `rings` rings.
