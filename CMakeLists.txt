@@ -62,8 +62,10 @@ find_package(VTK 9.1 REQUIRED
     IOExodus)
 message(STATUS "ConformalMeshing: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
-# Pure C++ math core (no VTK types): a static library linked into the VTK modules and the tests.
+# Pure C++ layers (no VTK types): static libraries linked into the VTK modules and the tests. Layers and their
+# arrows: Documentation/Architecture.md (checked by the `layering` test).
 add_subdirectory(Filters/Core)
+add_subdirectory(Filters/Volume)
 
 # The project's VTK modules.
 vtk_module_find_modules(cm_module_files "${CMAKE_CURRENT_SOURCE_DIR}")

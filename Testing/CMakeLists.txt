@@ -7,6 +7,7 @@ set(CM_SHARED_DATA_DIR "${CM_SHARED_DATA_DIR}" CACHE PATH "Folder of the shared 
 
 include(CLI/CLITest.cmake) # cm_add_cli_test(), for every test folder
 add_subdirectory(Cxx)
+add_subdirectory(Layering)
 add_subdirectory(CLI)
 if (CM_PYTHON_DIR)
   add_subdirectory(Python)

@@ -116,11 +116,6 @@ Arguments ParseArguments(const Command& command, int argc, char* argv[], int fir
   return args;
 }
 
-double MillisecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 void PrintJson(const Json& object)
 {
   std::cout << object.dump(2) << std::endl;

@@ -2,6 +2,8 @@
 // Each command lives in its own Command<Name>.cxx and registers itself with a static CommandRegistrar.
 #pragma once
 
+#include "Timing.h"
+
 #include <vtk_nlohmannjson.h>
 #include VTK_NLOHMANN_JSON(json.hpp)
 
@@ -66,8 +68,8 @@ struct CommandRegistrar
 /// Parses argv[first..] against the command's options; throws BadInput on unknown options or missing values.
 Arguments ParseArguments(const Command& command, int argc, char* argv[], int first);
 
-/// Milliseconds elapsed since `start`.
-double MillisecondsSince(std::chrono::steady_clock::time_point start);
+/// Milliseconds elapsed since `start` (the core's helper).
+using cm::MillisecondsSince;
 
 /// `--png F [--png-size WxH]` of a command: false without --png (--png-size alone is BadInput). With it, throws
 /// BadInput when this cmesh was built without VTK rendering or there is no X display (a render would abort), and

@@ -4,9 +4,7 @@
 #include "DomainGeometry.h"
 #include "IntegerLattice.h"
 #include "LinkingNumbers.h"
-#if CM_HAVE_SELF_INTERSECTIONS
 #include "SelfIntersections.h"
-#endif
 #include "Timing.h"
 
 #include <Eigen/LU>
@@ -90,7 +88,6 @@ bool SolidAdaptedBasis(const SurfaceMesh& mesh, const MeshTopology& topology, co
     orientedTopology = flippedTopology.get();
   }
   IntegerMatrix linking;
-#if CM_HAVE_SELF_INTERSECTIONS
   const std::vector<std::array<int, 2>> crossings = FindSelfIntersections(mesh, 1);
   if (!crossings.empty())
   {
@@ -98,7 +95,6 @@ bool SolidAdaptedBasis(const SurfaceMesh& mesh, const MeshTopology& topology, co
       std::to_string(crossings[0][1]) + " cross), so it does not bound a solid";
     return false;
   }
-#endif
   try
   {
     const DomainDecomposition domain = DecomposeDomain(*oriented, *orientedTopology);

@@ -1,9 +1,16 @@
-# The pure C++ math core: Eigen and the standard library only, no VTK types in its headers.
+# The pure C++ math core: Eigen and the standard library only, no VTK types in its headers. It holds the
+# primitives every algorithm shares (Documentation/Architecture.md): surface connectivity and validation, cotan
+# operators, tree-cotree homology, integer lattices, linking numbers and push-offs, self-intersections, the geometry
+# of the domain a closed surface bounds, timing and edge keys.
 add_library(ConformalMeshingCore STATIC
   MeshTopology.cxx
   MeshValidation.cxx
   CotanOperators.cxx
   HomologyBasis.cxx
+  IntegerLattice.cxx
+  DomainGeometry.cxx
+  LinkingNumbers.cxx
+  SelfIntersections.cxx
   IntrinsicTriangulation.cxx
   SparseCholesky.cxx
 )

@@ -48,8 +48,6 @@ MeshTopology::MeshTopology(int numberOfVertices, const FaceList& faces)
   : NumVertices(numberOfVertices)
   , Faces(faces)
 {
-  const int numFaces = faces.Size();
-  const int numSides = static_cast<int>(faces.Indices.size());
   for (int v : faces.Indices)
   {
     if (v < 0 || v >= numberOfVertices)
@@ -57,7 +55,19 @@ MeshTopology::MeshTopology(int numberOfVertices, const FaceList& faces)
       throw std::invalid_argument("face vertex id " + std::to_string(v) + " is out of range");
     }
   }
+  this->BuildEdges();
+  this->BuildEdgeFaces();
+  this->BuildVertexEdges();
+  this->BuildComponents();
+  this->BuildBoundaryLoops();
+}
 
+void MeshTopology::BuildEdges()
+{
+  const FaceList& faces = this->Faces;
+  const int numberOfVertices = this->NumVertices;
+  const int numFaces = faces.Size();
+  const int numSides = static_cast<int>(faces.Indices.size());
   // Group all face sides by their (low, high) vertex pair: a counting sort on the low vertex, then a sort of each
   // (short) bucket on the high one. Edges get ids in lexicographic (low, high) order, deterministically.
   std::vector<int> sideFace(numSides);
@@ -114,7 +124,11 @@ MeshTopology::MeshTopology(int numberOfVertices, const FaceList& faces)
     }
   }
   this->SideOffsets.push_back(static_cast<int>(this->Sides.size()));
+}
 
+// The faces on the left (the edge runs along the face's orientation) and on the right of each edge.
+void MeshTopology::BuildEdgeFaces()
+{
   const int numEdges = this->NumberOfEdges();
   this->Left.assign(numEdges, -1);
   this->Right.assign(numEdges, -1);
@@ -130,7 +144,12 @@ MeshTopology::MeshTopology(int numberOfVertices, const FaceList& faces)
       }
     }
   }
+}
 
+void MeshTopology::BuildVertexEdges()
+{
+  const int numberOfVertices = this->NumVertices;
+  const int numEdges = this->NumberOfEdges();
   // Vertex → incident edges (CSR).
   this->VertexEdgeOffsets.assign(numberOfVertices + 1, 0);
   for (const auto& ev : this->Edges)
@@ -152,7 +171,12 @@ MeshTopology::MeshTopology(int numberOfVertices, const FaceList& faces)
   {
     this->NumUsedVertices += this->IsVertexUsed(v) ? 1 : 0;
   }
+}
 
+void MeshTopology::BuildComponents()
+{
+  const int numFaces = this->Faces.Size();
+  const int numEdges = this->NumberOfEdges();
   // Components of faces through shared edges.
   UnionFind components(numFaces);
   for (int e = 0; e < numEdges; ++e)
@@ -173,7 +197,12 @@ MeshTopology::MeshTopology(int numberOfVertices, const FaceList& faces)
     }
     this->FaceComponents[f] = label[root];
   }
+}
 
+void MeshTopology::BuildBoundaryLoops()
+{
+  const int numberOfVertices = this->NumVertices;
+  const int numEdges = this->NumberOfEdges();
   // Boundary loops: walks in the graph of boundary edges (one face side each), each started along its face's
   // direction and continued through another unused boundary edge at the vertex reached. Walking the undirected
   // graph (rather than following face orientation) also gives the right loops on non-orientable surfaces.

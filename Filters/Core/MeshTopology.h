@@ -66,6 +66,13 @@ public:
   int Genus() const;
 
 private:
+  // The construction steps, in order.
+  void BuildEdges();
+  void BuildEdgeFaces();
+  void BuildVertexEdges();
+  void BuildComponents();
+  void BuildBoundaryLoops();
+
   int NumVertices = 0;
   int NumUsedVertices = 0;
   FaceList Faces;

@@ -6,10 +6,11 @@ target_include_directories(ConformalMeshingMeshingMath PUBLIC "$<BUILD_INTERFACE
 target_link_libraries(ConformalMeshingMeshingMath PUBLIC ConformalMeshing::Core ConformalMeshingConformalMath)
 install(TARGETS ConformalMeshingMeshingMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
-# The hex sweep of solid tori (uses the linking numbers and the hex-existence check of Filters/Topology).
-add_library(ConformalMeshingSweepMath STATIC HexSweep.cxx)
+# The hex sweep of solid tori over Filters/Volume (its hex-existence verdict on rejected input from Filters/Topology).
+add_library(ConformalMeshingSweepMath STATIC SweepStructure.cxx HexSweep.cxx)
 target_include_directories(ConformalMeshingSweepMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-target_link_libraries(ConformalMeshingSweepMath PUBLIC ConformalMeshing::Core ConformalMeshingTopologyMath)
+target_link_libraries(ConformalMeshingSweepMath PUBLIC ConformalMeshing::Core ConformalMeshing::Volume
+  ConformalMeshingTopologyMath)
 install(TARGETS ConformalMeshingSweepMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(ConformalMeshing::FiltersMeshing

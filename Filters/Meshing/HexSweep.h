@@ -14,11 +14,13 @@
 // Interior vertices are placed by the volumetric harmonic map of a TetGen tetrahedralization of the solid onto
 // D × S¹ (a circle-valued angle and a disk coordinate whose holonomy is the twist; grid points mapped back by
 // barycentric interpolation), or by the discrete harmonic map of the structured grid itself; then untangled
-// (Knupp) and smoothed with a guard, boundary fixed. Pure C++ (Eigen; TetGen through Filters/Topology), no VTK.
+// (Knupp) and smoothed with a guard, boundary fixed. Pure C++ over Filters/Volume (TetGen, harmonic maps, point
+// location, untangling), no VTK.
 #pragma once
 
+#include "HexMesh.h"
 #include "SurfaceMesh.h"
-#include "Z2Homology.h" // TetrahedralMesh
+#include "Tetrahedralization.h"
 
 #include <Eigen/Core>
 
@@ -75,14 +77,6 @@ struct HexSweepOptions
   double PushOffFraction = 0.05;
 };
 
-struct HexMesh
-{
-  /// The quad-mesh points first (same ids, same coordinates), then the interior points.
-  std::vector<Eigen::Vector3d> Points;
-  /// VTK_HEXAHEDRON order: 0–3 one face counter-clockwise seen from the opposite face 4–7, i + 4 above i.
-  std::vector<std::array<int, 8>> Hexes;
-};
-
 struct HexSweepResult
 {
   SweepStructure Structure;
@@ -123,18 +117,5 @@ bool ReadSweepStructure(const SurfaceMesh& quads, double pushOffFraction, SweepS
 /// The whole sweep on a validated closed manifold quad surface (see HexSweep.h's introduction).
 HexSweepStatus SweepHexMesh(
   const SurfaceMesh& quads, const HexSweepOptions& options, HexSweepResult& result, std::string& error);
-
-/// Scaled Jacobian of corner c (0..7) of a hexahedron: det of the three unit edge vectors leaving the corner.
-double HexCornerScaledJacobian(const HexMesh& mesh, int hex, int corner);
-/// Smallest corner scaled Jacobian of a hexahedron.
-double HexMinCornerScaledJacobian(const HexMesh& mesh, int hex);
-/// Exact volume of the trilinear hexahedron.
-double HexVolume(const HexMesh& mesh, int hex);
-/// Signed volume enclosed by a closed oriented polygon surface: quads as bilinear patches (exact), other faces
-/// fanned into triangles.
-double EnclosedVolume(const SurfaceMesh& mesh);
-/// Whether the faces used by exactly one hex are exactly the faces of `quads` (as vertex sets) and every face is
-/// shared by at most two hexes.
-bool BoundaryEqualsQuads(const HexMesh& mesh, const SurfaceMesh& quads);
 
 } // namespace cm

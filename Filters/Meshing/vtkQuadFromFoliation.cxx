@@ -6,6 +6,7 @@
 #include "QuadMeshing.h"
 #include "SurfaceDistance.h"
 #include "cmMeshConversion.h"
+#include "Timing.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -76,10 +77,6 @@ int vtkQuadFromFoliation::FillInputPortInformation(int, vtkInformation* info)
 namespace
 {
 
-double MillisecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 vtkSmartPointer<vtkIntArray> IntArray(const char* name, vtkIdType tuples, int components = 1)
 {
@@ -312,7 +309,7 @@ int vtkQuadFromFoliation::RequestData(
     {
       TorusHarmonicBasis(mesh, topology, du, dv, result->Forms);
     }
-    result->FormsMs = MillisecondsSince(formsStart);
+    result->FormsMs = cm::MillisecondsSince(formsStart);
     const bool ok = cm::QuadMeshFromForms(mesh, topology, du, dv, foliation.Zeros, options, *result, error);
     result->Forms = cm::HolomorphicForms(); // only a borrowed harmonic basis, not computed forms: keep none
     if (!ok)
@@ -554,7 +551,7 @@ int vtkQuadFromFoliation::RequestData(
   edgesOutput->SetPoints(points);
   edgesOutput->SetLines(lines);
   edgesOutput->GetCellData()->AddArray(color);
-  this->QualityMs = MillisecondsSince(qualityStart);
+  this->QualityMs = cm::MillisecondsSince(qualityStart);
   this->Result = std::move(result);
   this->UpdateProgress(1.0);
   return 1;

@@ -1,16 +1,13 @@
-# Pure math of this module (no VTK types): the hex-existence check (Erickson 2014) with its two algorithms,
-# linking numbers of pushed-off loops and Z2 homology of a TetGen tetrahedralization.
+# Pure math of this module (no VTK types): the hex-existence check (Erickson 2014) with its two algorithms
+# (linking numbers of pushed-off loops from Filters/Core, Z2 homology of a tetrahedralization from
+# Filters/Volume) and the quad-mesh analysis.
 add_library(ConformalMeshingTopologyMath STATIC
-  DomainGeometry.cxx
-  IntegerLattice.cxx
-  LinkingNumbers.cxx
-  SelfIntersections.cxx
   Z2Homology.cxx
   HexExistence.cxx
   QuadMeshAnalysis.cxx)
 add_library(ConformalMeshing::TopologyMath ALIAS ConformalMeshingTopologyMath)
 target_include_directories(ConformalMeshingTopologyMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-target_link_libraries(ConformalMeshingTopologyMath PUBLIC ConformalMeshing::Core PRIVATE TetGen::TetGen)
+target_link_libraries(ConformalMeshingTopologyMath PUBLIC ConformalMeshing::Core ConformalMeshing::Volume)
 # Quad-mesh analysis (QuadMeshAnalysis.cxx): the Abel–Jacobi residual uses the holomorphic forms.
 target_link_libraries(ConformalMeshingTopologyMath PUBLIC ConformalMeshingConformalMath)
 install(TARGETS ConformalMeshingTopologyMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")

@@ -2,6 +2,7 @@
 
 #include "HomologyBasis.h"
 #include "MeshValidation.h"
+#include "EdgeKey.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -614,12 +615,6 @@ struct SolverMesh
   /// Per quad edge (MeshTopology numbering): the solver vertices along it, from EdgeVertices(e)[0] to [1].
   std::vector<std::vector<int>> EdgePaths;
 };
-
-std::uint64_t EdgeKey(int a, int b)
-{
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
-  return lo << 32 | hi;
-}
 
 SolverMesh BuildSolverMesh(const SurfaceMesh& quads, const MeshTopology& topology,
   const std::vector<std::vector<int>>& vertexFaces, const QuadAnalysisOptions& options)

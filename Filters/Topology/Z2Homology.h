@@ -3,11 +3,11 @@
 // in Ω iff it is the boundary of a Z2 2-chain of the tetrahedral complex. The complex is first shrunk by
 // elementary collapses (tetrahedron through a free triangle, then triangle through a free edge; each a homotopy
 // equivalence whose effect on cycles is recorded), then the few remaining triangles are reduced by sparse Z2
-// elimination against the non-tree edges of a spanning forest. Pure C++; tetgen.h is only included in the .cxx.
+// elimination against the non-tree edges of a spanning forest. Pure C++; the tetrahedralization is Filters/Volume's.
 #pragma once
 
 #include "IntegerLattice.h"
-#include "SurfaceMesh.h"
+#include "Tetrahedralization.h"
 
 #include <Eigen/Core>
 
@@ -17,27 +17,6 @@
 
 namespace cm
 {
-
-/// The faces of `mesh` whose triangles (AppendFaceTriangles) intersect other faces, from TetGen's
-/// self-intersection detection (-d); empty when the surface is embedded. Faces sharing a vertex or an edge only
-/// do not count.
-std::vector<int> SelfIntersectingFaces(const SurfaceMesh& mesh);
-
-/// A tetrahedralization of Ω: its points start with the surface's used vertices (SurfaceVertex maps surface
-/// vertex ids to point ids, −1 for unused vertices), followed by TetGen's interior Steiner points.
-struct TetrahedralMesh
-{
-  std::vector<Eigen::Vector3d> Points;
-  std::vector<std::array<int, 4>> Tetrahedra;
-  std::vector<int> SurfaceVertex;
-  int Regions = 0;            // regions of R³ \ S that TetGen meshed
-  int DiscardedTetrahedra = 0; // tetrahedra of the regions outside Ω (voids)
-};
-
-/// Tetrahedralizes the region of winding number 1 bounded by the closed oriented surface `mesh` with TetGen
-/// `switches` (which must keep the boundary, e.g. "pYQ"). Throws HexInputError when TetGen rejects the input and
-/// std::runtime_error when its output does not contain every surface triangle.
-TetrahedralMesh TetrahedralizeDomain(const SurfaceMesh& mesh, const std::string& switches = "pYQ");
 
 /// H1(K; Z2) of the complex K of a tetrahedral mesh (its tetrahedra with all their faces, edges and vertices).
 class Z2DomainHomology

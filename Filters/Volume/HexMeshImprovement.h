@@ -1,0 +1,44 @@
+// Placing and improving the interior vertices of a hex mesh whose boundary is fixed (DESIGN.md §4.7): the
+// discrete harmonic map of the hex-edge graph for vertices no other method placed, Knupp untangling of inverted
+// hexes, guarded Laplacian smoothing and a monotone scaled-Jacobian descent. Every step moves only vertices with
+// id ≥ numFixed (the quad-mesh points come first). Pure C++ (Eigen), no VTK.
+#pragma once
+
+#include "HexMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace cm
+{
+
+/// Places every vertex with placed[v] == 0 at the discrete harmonic map of the hex-edge graph (each the mean of
+/// its `neighbours`), the placed ones fixed; the unplaced vertices' current positions are the starting guess.
+/// Conjugate gradients with an incomplete Cholesky preconditioner (a direct factorization of a 3D grid
+/// Laplacian fills in badly). False with `error` when it does not converge.
+bool PlaceByGraphHarmonicMap(HexMesh& mesh, const std::vector<std::vector<int>>& neighbours,
+  const std::vector<char>& placed, std::string& error);
+
+struct HexImprovementOptions
+{
+  /// At most this many sweeps of each descent over the vertices of hexes below the target (the untangling
+  /// phase: ten times as many).
+  int Sweeps = 100;
+  /// Guarded Laplacian smoothing passes between untangling and the quality descent.
+  int SmoothingIterations = 10;
+  /// Corner scaled Jacobian the quality descent aims at.
+  double Target = 0.2;
+};
+
+struct HexImprovementStatistics
+{
+  int Sweeps = 0;            // sweeps of both descents
+  int ImprovedVertices = 0;  // vertices the quality descent moved
+};
+
+/// Untangles, smooths and improves the hex mesh in place, vertices below `numFixed` fixed. `neighbours` as
+/// HexEdgeNeighbours. Moves never lower the worst scaled Jacobian of a vertex's hexes in the last two phases.
+void ImproveHexMesh(HexMesh& mesh, int numFixed, const std::vector<std::vector<int>>& neighbours,
+  const HexImprovementOptions& options, HexImprovementStatistics& statistics);
+
+} // namespace cm
