@@ -1,7 +1,7 @@
 # Pure math of this module (no VTK types): the integer grid map, the quad extraction and the pipeline.
 add_library(ConformalMeshingMeshingMath STATIC IntegerGridMap.cxx GridMapRounding.cxx GridMapCorrection.cxx
   GridMapUntangling.cxx AreaBalance.cxx QuadExtraction.cxx QuadMeshing.cxx
-  SurfaceDistance.cxx)
+  SurfaceDistance.cxx CubeMapQuads.cxx)
 target_include_directories(ConformalMeshingMeshingMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ConformalMeshingMeshingMath PUBLIC ConformalMeshing::Core ConformalMeshingConformalMath)
 install(TARGETS ConformalMeshingMeshingMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
@@ -14,6 +14,6 @@ target_link_libraries(ConformalMeshingSweepMath PUBLIC ConformalMeshing::Core Co
 install(TARGETS ConformalMeshingSweepMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(ConformalMeshing::FiltersMeshing
-  CLASSES vtkQuadFromFoliation vtkHexSweep)
+  CLASSES vtkQuadFromFoliation vtkHexSweep vtkQuadFromCubeMap)
 # PUBLIC: GetResult() exposes the core types (QuadMeshing.h) to C++ users such as cmesh.
 vtk_module_link(ConformalMeshing::FiltersMeshing PUBLIC ConformalMeshingMeshingMath ConformalMeshingSweepMath)

@@ -28,3 +28,11 @@ cm_add_gtest(cmStrebelToQuadsTests
     ConformalMeshing::Common ConformalMeshingMeshingMath ConformalMeshingStrebelMath VTK::CommonCore
     VTK::CommonDataModel
   LABELS meshing)
+
+# Genus 0: cube-map quads (core and vtkQuadFromCubeMap).
+cm_add_gtest(cmCubeMapQuadsTests
+  SOURCES TestCubeMapQuads.cxx
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::FiltersConformal ConformalMeshing::IO
+    ConformalMeshing::Common ConformalMeshing::Sources ConformalMeshingMeshingMath ConformalMeshingConformalMath
+    VTK::CommonCore VTK::CommonDataModel
+  LABELS meshing)
