@@ -8,6 +8,7 @@ add_library(ConformalMeshingCore STATIC
   CotanOperators.cxx
   HomologyBasis.cxx
   IntegerLattice.cxx
+  LatticeReduction.cxx
   DomainGeometry.cxx
   LinkingNumbers.cxx
   SelfIntersections.cxx
