@@ -4,11 +4,15 @@
 add_library(ConformalMeshingTopologyMath STATIC
   Z2Homology.cxx
   HexExistence.cxx
-  QuadMeshAnalysis.cxx)
+  QuadMeshAnalysis.cxx
+  QuadMetricSolver.cxx
+  QuadFormZeros.cxx
+  AbelJacobi.cxx)
 add_library(ConformalMeshing::TopologyMath ALIAS ConformalMeshingTopologyMath)
 target_include_directories(ConformalMeshingTopologyMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ConformalMeshingTopologyMath PUBLIC ConformalMeshing::Core ConformalMeshing::Volume)
-# Quad-mesh analysis (QuadMeshAnalysis.cxx): the Abel–Jacobi residual uses the holomorphic forms.
+# Quad-mesh analysis (QuadMeshAnalysis.cxx with QuadMetricSolver, QuadFormZeros, AbelJacobi): the Abel–Jacobi
+# residual uses the holomorphic forms.
 target_link_libraries(ConformalMeshingTopologyMath PUBLIC ConformalMeshingConformalMath)
 install(TARGETS ConformalMeshingTopologyMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
