@@ -4,6 +4,7 @@
 #include "MeshTopology.h"
 #include "MeshValidation.h"
 #include "SelfIntersections.h"
+#include "Timing.h"
 #include "Z2Homology.h"
 
 #include <algorithm>
@@ -133,13 +134,6 @@ std::vector<std::vector<int>> HandleWalks(
 namespace
 {
 
-using Clock = std::chrono::steady_clock;
-
-double Ms(Clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 int WalkEdges(const std::vector<std::vector<int>>& walks)
 {
   int n = 0;
@@ -149,7 +143,6 @@ int WalkEdges(const std::vector<std::vector<int>>& walks)
   }
   return n;
 }
-
 
 // Shortest closed walk starting at one of `starts` whose Z2 class lies in the bounding subspace (spanned mod 2 by
 // the rows of `boundingBasis`, in generator coordinates) and whose length is odd: BFS in the cover of the vertex
@@ -264,28 +257,41 @@ Eigen::VectorXi WalkCoordinates(const MeshTopology& topology, const Eigen::Matri
   return periods.array().round().cast<int>().matrix();
 }
 
-} // namespace
-
-HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions& options)
+// Timings of the phases (HexCheckResult::TimingsMs) and the progress callback.
+class PhaseTimer
 {
-  const Clock::time_point begin = Clock::now();
-  Clock::time_point phase = begin;
-  HexCheckResult result;
-  auto lap = [&](const char* name, double done) {
-    result.TimingsMs.emplace_back(name, Ms(phase));
-    phase = Clock::now();
-    if (options.Progress)
-    {
-      options.Progress(done);
-    }
-  };
-  result.Method = HexCheckMethodName(options.Method);
-  const bool useLinking = options.Method != HexCheckMethod::Homology;
-  const bool useHomology = options.Method != HexCheckMethod::Linking;
+public:
+  PhaseTimer(HexCheckResult& result, const HexCheckOptions& options)
+    : Result(result)
+    , Options(options)
+    , Begin(std::chrono::steady_clock::now())
+    , Phase(Begin)
+  {
+  }
 
-  // Validation and counts.
-  result.Warnings = ValidateQuadSurface(mesh);
-  const MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  void Lap(const char* name, double done)
+  {
+    this->Result.TimingsMs.emplace_back(name, MillisecondsSince(this->Phase));
+    this->Phase = std::chrono::steady_clock::now();
+    if (this->Options.Progress)
+    {
+      this->Options.Progress(done);
+    }
+  }
+
+  void Total() { this->Result.TimingsMs.emplace_back("total", MillisecondsSince(this->Begin)); }
+
+private:
+  HexCheckResult& Result;
+  const HexCheckOptions& Options;
+  const std::chrono::steady_clock::time_point Begin;
+  std::chrono::steady_clock::time_point Phase;
+};
+
+// Quads and genus per boundary component, and a warning when quads share more than one edge. Returns the total
+// genus.
+int CountComponents(const SurfaceMesh& mesh, const MeshTopology& topology, HexCheckResult& result)
+{
   const int numVertices = topology.NumberOfVertices();
   const int numEdges = topology.NumberOfEdges();
   const int numFaces = topology.NumberOfFaces();
@@ -345,7 +351,13 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
     result.ComponentGenus.push_back((2 - chi) / 2);
     totalGenus += result.ComponentGenus.back();
   }
-  // Valences, colorability, bipartiteness.
+  return totalGenus;
+}
+
+// Valences, colorability, bipartiteness.
+void ColourVertices(const MeshTopology& topology, HexCheckResult& result)
+{
+  const int numVertices = topology.NumberOfVertices();
   result.Valence.assign(numVertices, 0);
   result.Colorable = true;
   for (int v = 0; v < numVertices; ++v)
@@ -386,78 +398,79 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
       }
     }
   }
-  lap("validate", 0.1);
+}
 
-  if (options.DetectSelfIntersections || useHomology)
+// Self-intersecting input is rejected: a domain boundary must be embedded.
+void RejectIntersectingQuads(const SurfaceMesh& mesh)
+{
+  const std::vector<std::array<int, 2>> pairs = FindSelfIntersections(mesh);
+  if (!pairs.empty())
   {
-    const std::vector<std::array<int, 2>> pairs = FindSelfIntersections(mesh);
-    if (!pairs.empty())
+    std::string list;
+    for (size_t i = 0; i < pairs.size() && i < 4; ++i)
     {
-      std::string list;
-      for (size_t i = 0; i < pairs.size() && i < 4; ++i)
-      {
-        list += (i ? ", " : "") + std::to_string(pairs[i][0]) + "-" + std::to_string(pairs[i][1]);
-      }
-      throw HexInputError("the surface intersects itself: " + std::to_string(pairs.size()) +
-        (pairs.size() >= 1000 ? " or more" : "") + (pairs.size() == 1 ? " pair" : " pairs") +
-        " of quads intersect (quads " + list + (pairs.size() > 4 ? ", ..." : "") +
-        "); a domain boundary must be embedded");
+      list += (i ? ", " : "") + std::to_string(pairs[i][0]) + "-" + std::to_string(pairs[i][1]);
     }
+    throw HexInputError("the surface intersects itself: " + std::to_string(pairs.size()) +
+      (pairs.size() >= 1000 ? " or more" : "") + (pairs.size() == 1 ? " pair" : " pairs") +
+      " of quads intersect (quads " + list + (pairs.size() > 4 ? ", ..." : "") +
+      "); a domain boundary must be embedded");
   }
-  if (useHomology)
-  {
-    // TetGen treats points closer than 1e-8 of the bounding box as coincident and fails on them (fatally, in
-    // TetGen 1.5.0): reject such input with a message instead.
-    std::vector<int> order;
-    Eigen::AlignedBox3d box;
-    for (int v = 0; v < numVertices; ++v)
-    {
-      if (topology.IsVertexUsed(v))
-      {
-        order.push_back(v);
-        box.extend(mesh.Points[v]);
-      }
-    }
-    const double tolerance = 1e-8 * box.diagonal().norm();
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return mesh.Points[a][0] < mesh.Points[b][0]; });
-    for (size_t i = 0; i < order.size(); ++i)
-    {
-      for (size_t j = i + 1; j < order.size() && mesh.Points[order[j]][0] - mesh.Points[order[i]][0] <= tolerance;
-           ++j)
-      {
-        const double d = (mesh.Points[order[j]] - mesh.Points[order[i]]).norm();
-        if (d <= tolerance)
-        {
-          throw HexInputError("vertices " + std::to_string(std::min(order[i], order[j])) + " and " +
-            std::to_string(std::max(order[i], order[j])) + " are only " + std::to_string(d) +
-            " apart (less than 1e-8 of the model size): TetGen cannot mesh such features; merge them or use "
-            "Method=Linking");
-        }
-      }
-    }
-  }
-  if (useHomology && options.TetGenSelfIntersectionCheck)
-  {
-    const std::vector<int> faces = SelfIntersectingFaces(mesh);
-    if (!faces.empty())
-    {
-      std::string list;
-      for (size_t i = 0; i < faces.size() && i < 6; ++i)
-      {
-        list += (i ? ", " : "") + std::to_string(faces[i]);
-      }
-      throw HexInputError("the surface intersects itself: TetGen finds " + std::to_string(faces.size()) +
-        " quads involved in self-intersections (quads " + list + (faces.size() > 6 ? ", ..." : "") +
-        "); a domain boundary must be embedded");
-    }
-  }
-  if (options.DetectSelfIntersections || useHomology)
-  {
-    lap("self_intersections", 0.25);
-  }
+}
 
-  // The domain: orientation and the components of Ω.
-  const bool detected = options.DetectSelfIntersections || useHomology;
+// TetGen treats points closer than 1e-8 of the bounding box as coincident and fails on them (fatally, in
+// TetGen 1.5.0): reject such input with a message instead.
+void RejectNearlyCoincidentVertices(const SurfaceMesh& mesh, const MeshTopology& topology)
+{
+  std::vector<int> order;
+  Eigen::AlignedBox3d box;
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    if (topology.IsVertexUsed(v))
+    {
+      order.push_back(v);
+      box.extend(mesh.Points[v]);
+    }
+  }
+  const double tolerance = 1e-8 * box.diagonal().norm();
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return mesh.Points[a][0] < mesh.Points[b][0]; });
+  for (size_t i = 0; i < order.size(); ++i)
+  {
+    for (size_t j = i + 1; j < order.size() && mesh.Points[order[j]][0] - mesh.Points[order[i]][0] <= tolerance;
+         ++j)
+    {
+      const double d = (mesh.Points[order[j]] - mesh.Points[order[i]]).norm();
+      if (d <= tolerance)
+      {
+        throw HexInputError("vertices " + std::to_string(std::min(order[i], order[j])) + " and " +
+          std::to_string(std::max(order[i], order[j])) + " are only " + std::to_string(d) +
+          " apart (less than 1e-8 of the model size): TetGen cannot mesh such features; merge them or use "
+          "Method=Linking");
+      }
+    }
+  }
+}
+
+// TetGen's own detection, since TetGen cannot recover from input it finds self-intersecting.
+void RejectTetGenIntersections(const SurfaceMesh& mesh)
+{
+  const std::vector<int> faces = SelfIntersectingFaces(mesh);
+  if (!faces.empty())
+  {
+    std::string list;
+    for (size_t i = 0; i < faces.size() && i < 6; ++i)
+    {
+      list += (i ? ", " : "") + std::to_string(faces[i]);
+    }
+    throw HexInputError("the surface intersects itself: TetGen finds " + std::to_string(faces.size()) +
+      " quads involved in self-intersections (quads " + list + (faces.size() > 6 ? ", ..." : "") +
+      "); a domain boundary must be embedded");
+  }
+}
+
+// The domain: orientation and the components of Ω, their quad counts and parity.
+void FindDomain(const SurfaceMesh& mesh, const MeshTopology& topology, bool detected, HexCheckResult& result)
+{
   try
   {
     result.Domain = DecomposeDomain(mesh, topology);
@@ -472,15 +485,27 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
       " (or the surface intersects itself: self-intersection detection was off)");
   }
   result.DomainQuads.assign(result.Domain.DomainComponents, 0);
-  for (int c = 0; c < numComponents; ++c)
+  for (int c = 0; c < result.BoundaryComponents; ++c)
   {
     result.DomainQuads[result.Domain.ComponentDomain[c]] += result.ComponentQuads[c];
   }
   result.EvenQuadCount = std::all_of(
     result.DomainQuads.begin(), result.DomainQuads.end(), [](int quads) { return quads % 2 == 0; });
-  lap("domain", 0.35);
+}
 
-  // Homology generators of the surface and their dual cohomology basis.
+// Homology generators of the surface (in result.Generators), their dual cohomology basis, intersection numbers
+// and lengths.
+struct SurfaceHomology
+{
+  Eigen::MatrixXd Theta;
+  Eigen::MatrixXi Intersection;
+  std::vector<int> LoopLength;
+};
+
+SurfaceHomology FindGenerators(
+  const SurfaceMesh& mesh, const MeshTopology& topology, int totalGenus, HexCheckResult& result)
+{
+  SurfaceHomology homology;
   result.Generators = TreeCotreeGenerators(topology, mesh.Points);
   const int numLoops = static_cast<int>(result.Generators.Loops.size());
   if (numLoops != 2 * totalGenus)
@@ -488,105 +513,110 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
     throw std::runtime_error("tree-cotree gave " + std::to_string(numLoops) +
       " generator loops for total genus " + std::to_string(totalGenus));
   }
-  const Eigen::MatrixXd theta = DualCohomologyBasis(topology, result.Generators);
+  homology.Theta = DualCohomologyBasis(topology, result.Generators);
   // (IntersectionMatrix cannot take an empty basis: Eigen's maxCoeff of an empty matrix is undefined.)
-  const Eigen::MatrixXi intersection =
-    numLoops > 0 ? IntersectionMatrix(topology, theta) : Eigen::MatrixXi(0, 0);
-  std::vector<int> loopLength(numLoops);
+  homology.Intersection = numLoops > 0 ? IntersectionMatrix(topology, homology.Theta) : Eigen::MatrixXi(0, 0);
+  homology.LoopLength.resize(numLoops);
   for (int k = 0; k < numLoops; ++k)
   {
-    loopLength[k] = static_cast<int>(result.Generators.Loops[k].size());
+    homology.LoopLength[k] = static_cast<int>(result.Generators.Loops[k].size());
   }
-  lap("generators", 0.45);
+  return homology;
+}
 
-  // The bounding subspace by each requested method.
-  IntegerMatrix linkingBasis, homologyBasis;
-  std::unique_ptr<LinkingAnalysis> linking;
-  std::unique_ptr<Z2DomainHomology> homology;
-  std::unique_ptr<TetrahedralMesh> tets;
-  if (useLinking)
-  {
-    linking = std::make_unique<LinkingAnalysis>(mesh, result.Generators, options.PushOffFraction);
-    result.LinkingMatrix = linking->LinkingMatrix();
-    // lk(γ_i, γ_j⁺) − lk(γ_j, γ_i⁺) = lk(γ_i, γ_j⁺) − lk(γ_i, γ_j⁻) counts the crossings of γ_i with the band from
-    // γ_j⁻ to γ_j⁺: the algebraic intersection number. A push-off that crosses the surface breaks this identity.
-    const IntegerMatrix skew = result.LinkingMatrix - result.LinkingMatrix.transpose();
-    if (skew != -intersection.cast<std::int64_t>())
-    {
-      throw std::runtime_error("the linking numbers of the pushed-off loops are inconsistent with their "
-                               "intersection numbers (L - Lt != -I): a push-off crosses the surface; try a "
-                               "smaller PushOffFraction or Method=Homology");
-    }
-    linkingBasis = linking->BoundingCombinations();
-    if (linkingBasis.rows() != totalGenus)
-    {
-      throw std::runtime_error("the linking matrix has rank " +
-        std::to_string(numLoops - linkingBasis.rows()) + ", expected " + std::to_string(totalGenus) +
-        " (the pushed-off loops cross the surface?); try Method=Homology");
-    }
-    // The bounding subspace is isotropic: bounding cycles have zero algebraic intersection.
-    const IntegerMatrix products = linkingBasis * intersection.cast<std::int64_t>() * linkingBasis.transpose();
-    if (!products.isZero())
-    {
-      throw std::runtime_error("the linking-number kernel is not isotropic for the "
-                               "intersection form");
-    }
-    lap("linking", 0.7);
-  }
-  if (useHomology)
-  {
-    tets = std::make_unique<TetrahedralMesh>(TetrahedralizeDomain(mesh, options.TetGenSwitches));
-    result.Tetrahedra = static_cast<int>(tets->Tetrahedra.size());
-    lap("tetrahedralize", 0.8);
-    homology = std::make_unique<Z2DomainHomology>(*tets);
-    if (homology->FirstBettiNumber() != totalGenus)
-    {
-      throw std::runtime_error("H1 of the tetrahedralization has rank " +
-        std::to_string(homology->FirstBettiNumber()) + ", expected the total genus " + std::to_string(totalGenus));
-    }
-    std::vector<std::vector<std::vector<int>>> cycles(numLoops);
-    for (int k = 0; k < numLoops; ++k)
-    {
-      std::vector<int> walk;
-      for (int v : result.Generators.Loops[k])
-      {
-        walk.push_back(tets->SurfaceVertex[v]);
-      }
-      cycles[k] = { walk };
-    }
-    homologyBasis = homology->BoundingCombinations(cycles);
-    if (homologyBasis.rows() != totalGenus)
-    {
-      throw std::runtime_error("" + std::to_string(homologyBasis.rows()) +
-        " independent generator combinations bound in the tetrahedralization, expected " +
-        std::to_string(totalGenus));
-    }
-    const IntegerMatrix products = homologyBasis * intersection.cast<std::int64_t>() * homologyBasis.transpose();
-    for (int i = 0; i < products.rows(); ++i)
-    {
-      for (int j = 0; j < products.cols(); ++j)
-      {
-        if (products(i, j) % 2 != 0)
-        {
-          throw std::runtime_error("the Z2-homology kernel is not isotropic");
-        }
-      }
-    }
-    lap("homology", 0.9);
-  }
-  if (useLinking && useHomology)
-  {
-    IntegerMatrix stacked(linkingBasis.rows() + homologyBasis.rows(), numLoops);
-    stacked << linkingBasis, homologyBasis;
-    if (RankMod2(linkingBasis) != totalGenus || RankMod2(stacked) != totalGenus)
-    {
-      throw std::runtime_error("the linking-number and Z2-homology methods disagree on which "
-                               "loops bound in the domain");
-    }
-  }
+// The bounding subspace by each requested method, with the analyses the witness check asks again.
+struct BoundingSubspace
+{
+  IntegerMatrix LinkingBasis, HomologyBasis;
+  std::unique_ptr<LinkingAnalysis> Linking;
+  std::unique_ptr<Z2DomainHomology> Homology;
+  std::unique_ptr<TetrahedralMesh> Tets;
+};
 
-  // Handle cycles: a basis with at most one odd element (the other odd ones get the first added).
-  IntegerMatrix basis = useLinking ? linkingBasis : homologyBasis;
+void BoundingByLinking(const SurfaceMesh& mesh, const HexCheckOptions& options, int totalGenus,
+  const Eigen::MatrixXi& intersection, HexCheckResult& result, BoundingSubspace& bounding)
+{
+  const int numLoops = static_cast<int>(result.Generators.Loops.size());
+  bounding.Linking = std::make_unique<LinkingAnalysis>(mesh, result.Generators, options.PushOffFraction);
+  result.LinkingMatrix = bounding.Linking->LinkingMatrix();
+  // lk(γ_i, γ_j⁺) − lk(γ_j, γ_i⁺) = lk(γ_i, γ_j⁺) − lk(γ_i, γ_j⁻) counts the crossings of γ_i with the band from
+  // γ_j⁻ to γ_j⁺: the algebraic intersection number. A push-off that crosses the surface breaks this identity.
+  const IntegerMatrix skew = result.LinkingMatrix - result.LinkingMatrix.transpose();
+  if (skew != -intersection.cast<std::int64_t>())
+  {
+    throw std::runtime_error("the linking numbers of the pushed-off loops are inconsistent with their "
+                             "intersection numbers (L - Lt != -I): a push-off crosses the surface; try a "
+                             "smaller PushOffFraction or Method=Homology");
+  }
+  bounding.LinkingBasis = bounding.Linking->BoundingCombinations();
+  const IntegerMatrix& linkingBasis = bounding.LinkingBasis;
+  if (linkingBasis.rows() != totalGenus)
+  {
+    throw std::runtime_error("the linking matrix has rank " +
+      std::to_string(numLoops - linkingBasis.rows()) + ", expected " + std::to_string(totalGenus) +
+      " (the pushed-off loops cross the surface?); try Method=Homology");
+  }
+  // The bounding subspace is isotropic: bounding cycles have zero algebraic intersection.
+  const IntegerMatrix products = linkingBasis * intersection.cast<std::int64_t>() * linkingBasis.transpose();
+  if (!products.isZero())
+  {
+    throw std::runtime_error("the linking-number kernel is not isotropic for the "
+                             "intersection form");
+  }
+}
+
+void BoundingByHomology(const SurfaceMesh& mesh, const HexCheckOptions& options, int totalGenus,
+  const Eigen::MatrixXi& intersection, PhaseTimer& timer, HexCheckResult& result, BoundingSubspace& bounding)
+{
+  const int numLoops = static_cast<int>(result.Generators.Loops.size());
+  bounding.Tets = std::make_unique<TetrahedralMesh>(TetrahedralizeDomain(mesh, options.TetGenSwitches));
+  const TetrahedralMesh& tets = *bounding.Tets;
+  result.Tetrahedra = static_cast<int>(tets.Tetrahedra.size());
+  timer.Lap("tetrahedralize", 0.8);
+  bounding.Homology = std::make_unique<Z2DomainHomology>(tets);
+  if (bounding.Homology->FirstBettiNumber() != totalGenus)
+  {
+    throw std::runtime_error("H1 of the tetrahedralization has rank " +
+      std::to_string(bounding.Homology->FirstBettiNumber()) + ", expected the total genus " +
+      std::to_string(totalGenus));
+  }
+  std::vector<std::vector<std::vector<int>>> cycles(numLoops);
+  for (int k = 0; k < numLoops; ++k)
+  {
+    std::vector<int> walk;
+    for (int v : result.Generators.Loops[k])
+    {
+      walk.push_back(tets.SurfaceVertex[v]);
+    }
+    cycles[k] = { walk };
+  }
+  bounding.HomologyBasis = bounding.Homology->BoundingCombinations(cycles);
+  const IntegerMatrix& homologyBasis = bounding.HomologyBasis;
+  if (homologyBasis.rows() != totalGenus)
+  {
+    throw std::runtime_error("" + std::to_string(homologyBasis.rows()) +
+      " independent generator combinations bound in the tetrahedralization, expected " +
+      std::to_string(totalGenus));
+  }
+  const IntegerMatrix products = homologyBasis * intersection.cast<std::int64_t>() * homologyBasis.transpose();
+  for (int i = 0; i < products.rows(); ++i)
+  {
+    for (int j = 0; j < products.cols(); ++j)
+    {
+      if (products(i, j) % 2 != 0)
+      {
+        throw std::runtime_error("the Z2-homology kernel is not isotropic");
+      }
+    }
+  }
+}
+
+// Handle cycles: a basis with at most one odd element (the other odd ones get the first added). Fills
+// result.HandleCycles and result.Witness; returns the basis rows used.
+IntegerMatrix FindHandleCycles(const MeshTopology& topology, IntegerMatrix basis, bool integerBasis,
+  const std::vector<int>& loopLength, HexCheckResult& result)
+{
+  const int numLoops = static_cast<int>(loopLength.size());
   auto parity = [&](int row) {
     long long sum = 0;
     for (int k = 0; k < numLoops; ++k)
@@ -612,7 +642,7 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
       if (i != witness && parity(i) == 1)
       {
         basis.row(i) -= basis.row(witness);
-        if (!useLinking)
+        if (!integerBasis)
         {
           basis.row(i) = basis.row(i).unaryExpr([](std::int64_t x) { return ((x % 2) + 2) % 2; });
         }
@@ -634,61 +664,137 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
     result.HandleCycles.push_back(std::move(cycle));
   }
   result.Witness = witness;
+  return basis;
+}
 
-  // A shorter witness: the shortest odd bounding walk through a few of the witness's vertices.
-  if (witness >= 0 && options.ShortenWitness)
+// A shorter witness: the shortest odd bounding walk through a few of the witness's vertices, checked to bound by
+// the method that found the basis.
+void ShortenWitness(const MeshTopology& topology, const Eigen::MatrixXd& theta, const IntegerMatrix& basis,
+  const BoundingSubspace& bounding, HexCheckResult& result)
+{
+  HandleCycle& w = result.HandleCycles[result.Witness];
+  std::vector<int> vertices;
+  for (const auto& walk : w.Walks)
   {
-    HandleCycle& w = result.HandleCycles[witness];
-    std::vector<int> vertices;
-    for (const auto& walk : w.Walks)
+    vertices.insert(vertices.end(), walk.begin(), walk.end());
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  std::vector<int> starts;
+  const size_t maxStarts = 16;
+  for (size_t i = 0; i < std::min(vertices.size(), maxStarts); ++i)
+  {
+    starts.push_back(vertices[i * vertices.size() / std::min(vertices.size(), maxStarts)]);
+  }
+  IntegerMatrix mod2 = basis.unaryExpr([](std::int64_t x) { return ((x % 2) + 2) % 2; });
+  const std::vector<int> shorter = ShortestOddBoundingWalk(topology, theta, mod2, starts, w.Edges);
+  if (shorter.empty() || static_cast<int>(shorter.size()) >= w.Edges)
+  {
+    return;
+  }
+  const std::vector<std::vector<int>> shorterWalks{ shorter };
+  bool bounds = false;
+  if (bounding.Linking)
+  {
+    bounds = bounding.Linking->Bounds(shorterWalks, /*mod2=*/true);
+  }
+  else
+  {
+    std::vector<int> mapped;
+    for (int v : shorter)
     {
-      vertices.insert(vertices.end(), walk.begin(), walk.end());
+      mapped.push_back(bounding.Tets->SurfaceVertex[v]);
     }
-    std::sort(vertices.begin(), vertices.end());
-    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-    std::vector<int> starts;
-    const size_t maxStarts = 16;
-    for (size_t i = 0; i < std::min(vertices.size(), maxStarts); ++i)
+    bounds = bounding.Homology->Bounds({ mapped });
+  }
+  if (!bounds)
+  {
+    throw std::runtime_error("the shortened witness does not bound in the domain");
+  }
+  w.Walks = shorterWalks;
+  w.Edges = static_cast<int>(shorter.size());
+  w.Coefficients = WalkCoordinates(topology, theta, shorterWalks);
+  w.Odd = true;
+}
+
+} // namespace
+
+HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions& options)
+{
+  HexCheckResult result;
+  PhaseTimer timer(result, options);
+  result.Method = HexCheckMethodName(options.Method);
+  const bool useLinking = options.Method != HexCheckMethod::Homology;
+  const bool useHomology = options.Method != HexCheckMethod::Linking;
+
+  // Validation and counts.
+  result.Warnings = ValidateQuadSurface(mesh);
+  const MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  const int totalGenus = CountComponents(mesh, topology, result);
+  ColourVertices(topology, result);
+  timer.Lap("validate", 0.1);
+
+  const bool detected = options.DetectSelfIntersections || useHomology;
+  if (detected)
+  {
+    RejectIntersectingQuads(mesh);
+  }
+  if (useHomology)
+  {
+    RejectNearlyCoincidentVertices(mesh, topology);
+  }
+  if (useHomology && options.TetGenSelfIntersectionCheck)
+  {
+    RejectTetGenIntersections(mesh);
+  }
+  if (detected)
+  {
+    timer.Lap("self_intersections", 0.25);
+  }
+
+  FindDomain(mesh, topology, detected, result);
+  timer.Lap("domain", 0.35);
+
+  const SurfaceHomology surface = FindGenerators(mesh, topology, totalGenus, result);
+  timer.Lap("generators", 0.45);
+
+  BoundingSubspace bounding;
+  if (useLinking)
+  {
+    BoundingByLinking(mesh, options, totalGenus, surface.Intersection, result, bounding);
+    timer.Lap("linking", 0.7);
+  }
+  if (useHomology)
+  {
+    BoundingByHomology(mesh, options, totalGenus, surface.Intersection, timer, result, bounding);
+    timer.Lap("homology", 0.9);
+  }
+  if (useLinking && useHomology)
+  {
+    const int numLoops = static_cast<int>(surface.LoopLength.size());
+    IntegerMatrix stacked(bounding.LinkingBasis.rows() + bounding.HomologyBasis.rows(), numLoops);
+    stacked << bounding.LinkingBasis, bounding.HomologyBasis;
+    if (RankMod2(bounding.LinkingBasis) != totalGenus || RankMod2(stacked) != totalGenus)
     {
-      starts.push_back(vertices[i * vertices.size() / std::min(vertices.size(), maxStarts)]);
-    }
-    IntegerMatrix mod2 = basis.unaryExpr([](std::int64_t x) { return ((x % 2) + 2) % 2; });
-    const std::vector<int> shorter = ShortestOddBoundingWalk(topology, theta, mod2, starts, w.Edges);
-    if (!shorter.empty() && static_cast<int>(shorter.size()) < w.Edges)
-    {
-      const std::vector<std::vector<int>> shorterWalks{ shorter };
-      bool bounds = false;
-      if (linking)
-      {
-        bounds = linking->Bounds(shorterWalks, /*mod2=*/true);
-      }
-      else
-      {
-        std::vector<int> mapped;
-        for (int v : shorter)
-        {
-          mapped.push_back(tets->SurfaceVertex[v]);
-        }
-        bounds = homology->Bounds({ mapped });
-      }
-      if (!bounds)
-      {
-        throw std::runtime_error("the shortened witness does not bound in the domain");
-      }
-      w.Walks = shorterWalks;
-      w.Edges = static_cast<int>(shorter.size());
-      w.Coefficients = WalkCoordinates(topology, theta, shorterWalks);
-      w.Odd = true;
+      throw std::runtime_error("the linking-number and Z2-homology methods disagree on which "
+                               "loops bound in the domain");
     }
   }
-  lap("handles", 1.0);
+
+  const IntegerMatrix basis = FindHandleCycles(topology,
+    useLinking ? bounding.LinkingBasis : bounding.HomologyBasis, useLinking, surface.LoopLength, result);
+  if (result.Witness >= 0 && options.ShortenWitness)
+  {
+    ShortenWitness(topology, surface.Theta, basis, bounding, result);
+  }
+  timer.Lap("handles", 1.0);
 
   if (!result.EvenQuadCount)
   {
     result.AdmitsHexMesh = false;
     result.Reason = "odd number of quads";
   }
-  else if (witness >= 0)
+  else if (result.Witness >= 0)
   {
     result.AdmitsHexMesh = false;
     result.Reason = "odd cycle bounding in the domain";
@@ -698,7 +804,7 @@ HexCheckResult CheckHexExistence(const SurfaceMesh& mesh, const HexCheckOptions&
     result.AdmitsHexMesh = true;
     result.Reason = "admits";
   }
-  result.TimingsMs.emplace_back("total", Ms(begin));
+  timer.Total();
   return result;
 }
 
