@@ -19,14 +19,18 @@ std::array<int, 3> Sorted(std::array<int, 3> t)
   return t;
 }
 
-} // namespace
-
-Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
+// The triangles of the complex (sorted vertex triples, in sorted order) with their tetrahedra, and the four
+// triangles of each tetrahedron.
+struct TriangleComplex
 {
-  const int numPoints = static_cast<int>(mesh.Points.size());
-  const int numTets = static_cast<int>(mesh.Tetrahedra.size());
+  std::vector<std::array<int, 3>> Triangles;
+  std::vector<std::array<int, 2>> TriangleTets; // up to two, -1 when absent
+  std::vector<std::array<int, 4>> TetTriangles;
+};
 
-  // Triangles of the complex and their tetrahedra.
+TriangleComplex TrianglesOfTetrahedra(const TetrahedralMesh& mesh)
+{
+  const int numTets = static_cast<int>(mesh.Tetrahedra.size());
   std::vector<std::pair<std::array<int, 3>, int>> faceRecords;
   faceRecords.reserve(4 * static_cast<size_t>(numTets));
   for (int t = 0; t < numTets; ++t)
@@ -38,15 +42,14 @@ Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
     faceRecords.push_back({ Sorted({ q[0], q[1], q[2] }), t });
   }
   std::sort(faceRecords.begin(), faceRecords.end());
-  std::vector<std::array<int, 3>> triangles;
-  std::vector<std::array<int, 2>> triangleTets; // up to two, -1 when absent
-  std::vector<std::array<int, 4>> tetTriangles(numTets);
+  TriangleComplex complex;
+  complex.TetTriangles.resize(numTets);
   std::vector<int> tetFill(numTets, 0);
   for (size_t i = 0; i < faceRecords.size();)
   {
     size_t j = i;
-    const int id = static_cast<int>(triangles.size());
-    triangles.push_back(faceRecords[i].first);
+    const int id = static_cast<int>(complex.Triangles.size());
+    complex.Triangles.push_back(faceRecords[i].first);
     std::array<int, 2> owners{ -1, -1 };
     int count = 0;
     while (j < faceRecords.size() && faceRecords[j].first == faceRecords[i].first)
@@ -57,7 +60,7 @@ Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
       }
       ++count;
       const int t = faceRecords[j].second;
-      tetTriangles[t][tetFill[t]++] = id;
+      complex.TetTriangles[t][tetFill[t]++] = id;
       ++j;
     }
     if (count > 2)
@@ -65,17 +68,89 @@ Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
       throw std::runtime_error("a triangle of the tetrahedral mesh is shared by " + std::to_string(count) +
         " tetrahedra");
     }
-    triangleTets.push_back(owners);
+    complex.TriangleTets.push_back(owners);
     i = j;
   }
-  faceRecords.clear();
-  faceRecords.shrink_to_fit();
-  const int numTriangles = static_cast<int>(triangles.size());
+  return complex;
+}
+
+// Collapses tetrahedra through free triangles (triangles of exactly one remaining tetrahedron); returns which
+// triangles remain.
+std::vector<char> CollapseTetrahedra(const TriangleComplex& complex)
+{
+  const int numTets = static_cast<int>(complex.TetTriangles.size());
+  const int numTriangles = static_cast<int>(complex.Triangles.size());
+  std::vector<char> tetAlive(numTets, 1), triangleAlive(numTriangles, 1);
+  std::vector<int> triangleCount(numTriangles, 0);
+  for (int f = 0; f < numTriangles; ++f)
+  {
+    triangleCount[f] = (complex.TriangleTets[f][0] >= 0) + (complex.TriangleTets[f][1] >= 0);
+  }
+  std::deque<int> queue;
+  for (int f = 0; f < numTriangles; ++f)
+  {
+    if (triangleCount[f] == 1)
+    {
+      queue.push_back(f);
+    }
+  }
+  while (!queue.empty())
+  {
+    const int f = queue.front();
+    queue.pop_front();
+    if (!triangleAlive[f] || triangleCount[f] != 1)
+    {
+      continue;
+    }
+    int t = complex.TriangleTets[f][0];
+    if (t < 0 || !tetAlive[t])
+    {
+      t = complex.TriangleTets[f][1];
+    }
+    tetAlive[t] = 0;
+    triangleAlive[f] = 0;
+    for (int g : complex.TetTriangles[t])
+    {
+      if (g != f && --triangleCount[g] == 1)
+      {
+        queue.push_back(g);
+      }
+    }
+  }
+  return triangleAlive;
+}
+
+} // namespace
+
+Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
+{
+  const int numPoints = static_cast<int>(mesh.Points.size());
+
+  // Triangles of the complex and their tetrahedra.
+  const TriangleComplex complex = TrianglesOfTetrahedra(mesh);
+  const int numTriangles = static_cast<int>(complex.Triangles.size());
   this->NumTriangles = numTriangles;
 
   // Edges of the complex (from the triangles; isolated points do not matter for H1).
+  this->IndexEdges(numPoints, complex.Triangles);
+  std::vector<std::array<int, 3>> triangleEdges(numTriangles);
+  for (int f = 0; f < numTriangles; ++f)
+  {
+    const auto& t = complex.Triangles[f];
+    triangleEdges[f] = { this->EdgeId(t[0], t[1]), this->EdgeId(t[0], t[2]), this->EdgeId(t[1], t[2]) };
+  }
+
+  std::vector<char> triangleAlive = CollapseTetrahedra(complex);
+  const std::vector<char> edgeAlive = this->CollapseTriangles(triangleEdges, triangleAlive);
+  const int numNonTree = this->IndexNonTreeEdges(numPoints, edgeAlive);
+  this->ReduceTriangleBoundaries(triangleEdges, triangleAlive, numNonTree);
+  this->Betti1 = numNonTree - static_cast<int>(this->Relations.size());
+}
+
+void Z2DomainHomology::IndexEdges(int numPoints, const std::vector<std::array<int, 3>>& triangles)
+{
   std::vector<std::array<int, 2>> edgeKeys;
-  edgeKeys.reserve(3 * static_cast<size_t>(numTriangles));
+  edgeKeys.reserve(3 * triangles.size());
   for (const auto& t : triangles)
   {
     edgeKeys.push_back({ t[0], t[1] });
@@ -97,60 +172,20 @@ Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
     this->VertexEdgeOffsets[v + 1] += this->VertexEdgeOffsets[v];
   }
   this->VertexEdges.resize(this->VertexEdgeOffsets[numPoints]);
+  std::vector<int> fill(this->VertexEdgeOffsets.begin(), this->VertexEdgeOffsets.end() - 1);
+  for (int e = 0; e < numEdges; ++e)
   {
-    std::vector<int> fill(this->VertexEdgeOffsets.begin(), this->VertexEdgeOffsets.end() - 1);
-    for (int e = 0; e < numEdges; ++e)
-    {
-      this->VertexEdges[fill[this->Edges[e][0]]++] = e;
-      this->VertexEdges[fill[this->Edges[e][1]]++] = e;
-    }
+    this->VertexEdges[fill[this->Edges[e][0]]++] = e;
+    this->VertexEdges[fill[this->Edges[e][1]]++] = e;
   }
-  std::vector<std::array<int, 3>> triangleEdges(numTriangles);
-  for (int f = 0; f < numTriangles; ++f)
-  {
-    const auto& t = triangles[f];
-    triangleEdges[f] = { this->EdgeId(t[0], t[1]), this->EdgeId(t[0], t[2]), this->EdgeId(t[1], t[2]) };
-  }
+}
 
-  // Collapse tetrahedra through free triangles (triangles of exactly one remaining tetrahedron).
-  std::vector<char> tetAlive(numTets, 1), triangleAlive(numTriangles, 1);
-  std::vector<int> triangleCount(numTriangles, 0);
-  for (int f = 0; f < numTriangles; ++f)
-  {
-    triangleCount[f] = (triangleTets[f][0] >= 0) + (triangleTets[f][1] >= 0);
-  }
-  std::deque<int> queue;
-  for (int f = 0; f < numTriangles; ++f)
-  {
-    if (triangleCount[f] == 1)
-    {
-      queue.push_back(f);
-    }
-  }
-  while (!queue.empty())
-  {
-    const int f = queue.front();
-    queue.pop_front();
-    if (!triangleAlive[f] || triangleCount[f] != 1)
-    {
-      continue;
-    }
-    int t = triangleTets[f][0];
-    if (t < 0 || !tetAlive[t])
-    {
-      t = triangleTets[f][1];
-    }
-    tetAlive[t] = 0;
-    triangleAlive[f] = 0;
-    for (int g : tetTriangles[t])
-    {
-      if (g != f && --triangleCount[g] == 1)
-      {
-        queue.push_back(g);
-      }
-    }
-  }
+std::vector<char> Z2DomainHomology::CollapseTriangles(
+  const std::vector<std::array<int, 3>>& triangleEdges, std::vector<char>& triangleAlive)
+{
   // The 2-skeleton is all that matters for H1: collapse triangles through free edges.
+  const int numEdges = static_cast<int>(this->Edges.size());
+  const int numTriangles = static_cast<int>(triangleEdges.size());
   std::vector<int> edgeTriangleOffsets(numEdges + 1, 0), edgeTriangles;
   for (int f = 0; f < numTriangles; ++f)
   {
@@ -186,6 +221,7 @@ Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
     }
   }
   std::vector<char> edgeAlive(numEdges, 1);
+  std::deque<int> queue;
   for (int e = 0; e < numEdges; ++e)
   {
     if (edgeCount[e] == 1)
@@ -227,8 +263,13 @@ Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
     }
     this->Collapses.push_back(record);
   }
+  return edgeAlive;
+}
 
+int Z2DomainHomology::IndexNonTreeEdges(int numPoints, const std::vector<char>& edgeAlive)
+{
   // Spanning forest of the surviving graph; the surviving non-tree edges generate H1 of the graph.
+  const int numEdges = static_cast<int>(this->Edges.size());
   std::vector<char> reached(numPoints, 0);
   std::vector<char> inTree(numEdges, 0);
   for (int root = 0; root < numPoints; ++root)
@@ -269,9 +310,15 @@ Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
       this->NonTreeIndex[e] = numNonTree++;
     }
   }
+  return numNonTree;
+}
+
+void Z2DomainHomology::ReduceTriangleBoundaries(const std::vector<std::array<int, 3>>& triangleEdges,
+  const std::vector<char>& triangleAlive, int numNonTree)
+{
   // Relations: boundaries of the surviving triangles, reduced to distinct pivots (largest entry).
   this->PivotRelation.assign(numNonTree, -1);
-  for (int f = 0; f < numTriangles; ++f)
+  for (size_t f = 0; f < triangleEdges.size(); ++f)
   {
     if (!triangleAlive[f])
     {
@@ -297,7 +344,6 @@ Z2DomainHomology::Z2DomainHomology(const TetrahedralMesh& mesh)
       this->Relations.push_back(std::move(row));
     }
   }
-  this->Betti1 = numNonTree - static_cast<int>(this->Relations.size());
 }
 
 void Z2DomainHomology::AddInto(SparseZ2& target, const SparseZ2& source)

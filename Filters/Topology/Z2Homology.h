@@ -42,6 +42,15 @@ private:
   int EdgeId(int a, int b) const;
   SparseZ2 Reduced(const std::vector<std::vector<int>>& walks) const;
   static void AddInto(SparseZ2& target, const SparseZ2& source);
+  // Steps of the constructor: the edges of the triangles and their index by vertex; the collapses of triangles
+  // through free edges (recorded in Collapses; returns the surviving edges, updates the surviving triangles);
+  // the surviving non-tree edges of a spanning forest (returns their number); the reduced relations.
+  void IndexEdges(int numPoints, const std::vector<std::array<int, 3>>& triangles);
+  std::vector<char> CollapseTriangles(
+    const std::vector<std::array<int, 3>>& triangleEdges, std::vector<char>& triangleAlive);
+  int IndexNonTreeEdges(int numPoints, const std::vector<char>& edgeAlive);
+  void ReduceTriangleBoundaries(const std::vector<std::array<int, 3>>& triangleEdges,
+    const std::vector<char>& triangleAlive, int numNonTree);
 
   std::vector<std::array<int, 2>> Edges;       // sorted, low < high
   std::vector<int> VertexEdgeOffsets, VertexEdges; // edges incident to each vertex (for lookups)
