@@ -66,13 +66,15 @@ def function_lengths(lines):
                     and not lines[j - 1].rstrip().endswith((";", "{")):
                 j -= 1
             signature = " ".join(l.strip() for l in lines[j:i])
+            kind = signature.split("(")[0]
+            if "(" not in signature or re.match(r"^(namespace|struct|class|enum|union)\b", kind.strip()) \
+                    or signature.rstrip().endswith("="):
+                i += 1  # a namespace, class or initializer: its contents may hold functions
+                continue
             k = i + 1
             while k < len(lines) and not re.match(r"^\}", lines[k]):
                 k += 1
-            kind = signature.split("(")[0]
-            if "(" in signature and not re.match(r"^(namespace|struct|class|enum|union)\b", kind.strip()) \
-                    and not signature.rstrip().endswith("="):
-                result.append((j + 1, k - i + 1, signature[:100]))
+            result.append((j + 1, k - i + 1, signature[:100]))
             i = k
         i += 1
     return result
