@@ -103,6 +103,37 @@
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="SphericalConformalMap" class="vtkSphericalConformalMap" label="Spherical Conformal Map">
+      <Documentation short_help="Bijective, Moebius-normalized conformal map of a closed genus-0 surface onto the unit sphere."
+        long_help="Angenent-Haker pole, alternating Schwarz solves on two hemispheres, Moebius centring (surface-area-weighted centroid of the image at the origin).">
+        Output: the input surface with point data SphereCoordinates (unit vectors), cell data ConformalDistortion
+        (ratio of the singular values of each triangle's map, 1 = conformal) and AreaRatio, and field data
+        Bijective, FlippedFaces, Degree, MeanConformalDistortion, MaxConformalDistortion, CentroidNorm and the
+        method used. Genus &gt;= 1 surfaces are refused: use Holomorphic One-Form and Quad From Foliation.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A closed, connected, consistently oriented manifold triangle surface of genus 0.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="ClampWeightsOnFlips" command="SetClampWeightsOnFlips" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>When the cotan map flips triangles, recompute it with the weights clamped to a positive floor (bijective, less conformal).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CentringTolerance" command="SetCentringTolerance" number_of_elements="1"
+        default_values="1e-12">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="sources">

@@ -126,5 +126,46 @@
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="QuadFromCubeMap" class="vtkQuadFromCubeMap" label="Quad From Cube Map">
+      <Documentation short_help="Box-type quad mesh of a closed genus-0 surface: 8 valence-3 corners, all other vertices valence 4."
+        long_help="Equiangular cubed sphere on the spherical conformal map, box axes along the principal axes, counts from the extents, per-axis area balancing.">
+        Input: a closed genus-0 triangle surface, or the output of Spherical Conformal Map (its SphereCoordinates
+        are then used). Output: the quads (point data Valence, SphereCoordinates, Lattice, InputFace; cell data
+        Patch, ScaledJacobian; field data Method = cube_map, Counts, QuadCount, IrregularVertices,
+        ClosedManifold, FoldedQuads, Min/MeanScaledJacobian, HausdorffRelative). Genus &gt;= 1 surfaces are
+        refused: use Quad From Foliation.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <IntVectorProperty name="TargetQuadCount" command="SetTargetQuadCount" number_of_elements="1"
+        default_values="6000">
+        <IntRangeDomain name="range" min="6"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="Counts" command="SetCounts" number_of_elements="3" default_values="0 0 0">
+        <IntRangeDomain name="range" min="0 0 0"/>
+        <Documentation>Subdivision counts along the box axes (largest extent first); all three &gt; 0 override TargetQuadCount.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AreaBalance" command="SetAreaBalance" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>0: plain equiangular cubed sphere; 1: grid lines placed by cumulative surface area along each box axis.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseInputSphere" command="SetUseInputSphere" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeHausdorff" command="SetComputeHausdorff" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
