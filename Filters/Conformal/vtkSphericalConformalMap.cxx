@@ -25,6 +25,7 @@ int vtkSphericalConformalMap::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->Genus = -1;
   this->Result.reset();
+  this->InvalidInput = true; // until the input has passed every check
 
   cm::SurfaceMesh mesh;
   cm::ValidationReport report;
@@ -47,6 +48,7 @@ int vtkSphericalConformalMap::RequestData(
     return 0;
   }
   this->UpdateProgress(0.1);
+  this->InvalidInput = false; // failures from here on are numerical
 
   cm::SphericalMapOptions options;
   options.ClampWeightsOnFlips = this->ClampWeightsOnFlips;

@@ -58,6 +58,10 @@ public:
   /// The genus of the last input that passed validation (-1 before).
   vtkGetMacro(Genus, int);
 
+  /// Whether the last update failed because of its input (invalid surface, genus ≠ 0, bad arrays) rather than
+  /// a numerical failure (cmesh maps the first to exit code 2).
+  vtkGetMacro(InvalidInput, bool);
+
 #if !defined(__VTK_WRAP__)
   /// Everything the last successful update computed (C++ only).
   const cm::SphericalMap* GetResult() const { return this->Result.get(); }
@@ -72,6 +76,7 @@ protected:
   bool ClampWeightsOnFlips = true;
   double CentringTolerance = 1e-12;
   int Genus = -1;
+  bool InvalidInput = false;
   std::unique_ptr<cm::SphericalMap> Result;
 
 private:

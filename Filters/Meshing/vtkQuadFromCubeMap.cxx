@@ -33,6 +33,7 @@ int vtkQuadFromCubeMap::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->Result.reset();
+  this->InvalidInput = true; // until the input has passed every check
 
   cm::SurfaceMesh mesh;
   cm::ValidationReport report;
@@ -75,6 +76,7 @@ int vtkQuadFromCubeMap::RequestData(
   else
   {
     cm::SphericalMap map;
+    this->InvalidInput = false;
     if (!cm::ComputeSphericalConformalMap(mesh, *report.Topology, cm::SphericalMapOptions(), map, error))
     {
       vtkErrorMacro(<< "vtkQuadFromCubeMap: " << error);
@@ -89,6 +91,7 @@ int vtkQuadFromCubeMap::RequestData(
     }
     sphere = std::move(map.Sphere);
   }
+  this->InvalidInput = false;
   const double sphereMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   this->UpdateProgress(0.5);
 

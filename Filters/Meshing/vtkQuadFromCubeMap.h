@@ -76,6 +76,10 @@ public:
   vtkBooleanMacro(ComputeHausdorff, bool);
   ///@}
 
+  /// Whether the last update failed because of its input (invalid surface, genus ≠ 0, bad arrays) rather than
+  /// a numerical failure (cmesh maps the first to exit code 2).
+  vtkGetMacro(InvalidInput, bool);
+
 #if !defined(__VTK_WRAP__)
   /// Everything the last successful update computed (C++ only).
   const cm::CubeMapQuadMesh* GetResult() const { return this->Result.get(); }
@@ -92,6 +96,7 @@ protected:
   double AreaBalance = 1.0;
   bool UseInputSphere = true;
   bool ComputeHausdorff = true;
+  bool InvalidInput = false;
   std::unique_ptr<cm::CubeMapQuadMesh> Result;
 
 private:

@@ -171,6 +171,7 @@ TEST(SphericalConformalMapFilter, RefusesGenusOneNamingTheFiltersForIt)
   EXPECT_NE(errors.Messages.find("genus 1"), std::string::npos) << errors.Messages;
   EXPECT_NE(errors.Messages.find("vtkHolomorphicOneForm"), std::string::npos) << errors.Messages;
   EXPECT_NE(errors.Messages.find("vtkQuadFromFoliation"), std::string::npos) << errors.Messages;
+  EXPECT_TRUE(filter->GetInvalidInput());
 }
 
 TEST(SphericalConformalMapFilter, RefusesAnOpenSurface)

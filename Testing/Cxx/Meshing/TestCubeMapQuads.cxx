@@ -296,6 +296,7 @@ TEST(QuadFromCubeMapFilter, RefusesGenusOneNamingTheFilterForIt)
   EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_NE(errors.Messages.find("genus 1"), std::string::npos) << errors.Messages;
   EXPECT_NE(errors.Messages.find("vtkQuadFromFoliation"), std::string::npos) << errors.Messages;
+  EXPECT_TRUE(filter->GetInvalidInput());
 }
 
 TEST(QuadFromCubeMapFilter, UsesTheSphericalMapOfItsInput)
