@@ -276,3 +276,4 @@ cm_add_cli_test(cli.pipeline.genus_zero EXIT 2
 cm_add_cli_test(cli.oneform.truncated_m EXIT 2
   ARGS oneform "${local}/truncated.m"
   STDERR "truncated\\.m line 7" STDOUT_NOT ".")
+include("${CMAKE_CURRENT_SOURCE_DIR}/Robustness.cmake")
