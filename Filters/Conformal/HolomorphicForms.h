@@ -40,7 +40,10 @@ struct HolomorphicFormsOptions
   /// Compute the Laplacian, the co-differential and the inner product on the intrinsic Delaunay triangulation of
   /// the input (edge flips in its own metric, DESIGN.md §4.10): every cotan weight ≥ 0 however badly shaped the
   /// triangles, the same polyhedral surface. The forms stay cochains on the input edges. Ignored with EdgeWeights.
-  bool IntrinsicDelaunay = true;
+  /// Off by default for now: the Strebel foliation still measures |Φ| area per input face, and its exact
+  /// identity Σ height × ∮*h = area needs the forms' inner product on the same triangulation
+  /// (Documentation/IntrinsicDelaunay.md).
+  bool IntrinsicDelaunay = false;
 };
 
 struct Zero

@@ -246,6 +246,7 @@ TEST(HolomorphicForms, IntrinsicDelaunayIsSkippedForGivenEdgeWeights)
   const cm::SurfaceMesh torus = cmtest::FlipRandomEdges(cmtest::TorusOfRevolution(2.0, 1.0, 30, 15), 0.3);
   const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
   cm::HolomorphicFormsOptions options;
+  options.IntrinsicDelaunay = true;
   options.EdgeWeights = cm::CotanWeights(topology, torus.Points);
   cm::HolomorphicForms given;
   std::string error;
