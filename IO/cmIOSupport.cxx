@@ -95,6 +95,300 @@ bool CheckBinarySTLSize(const std::string& path, std::string& error)
   return true;
 }
 
+namespace
+{
+
+// Whitespace-separated words of [begin, end) (one line).
+std::vector<std::string_view> Words(std::string_view line)
+{
+  std::vector<std::string_view> words;
+  size_t i = 0;
+  while (i < line.size())
+  {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+    {
+      ++i;
+    }
+    const size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
+    {
+      ++i;
+    }
+    if (i > start)
+    {
+      words.push_back(line.substr(start, i - start));
+    }
+  }
+  return words;
+}
+
+bool IsVTKTypeName(std::string_view word)
+{
+  static const char* const names[] = { "bit", "char", "signed_char", "unsigned_char", "short", "unsigned_short",
+    "int", "unsigned_int", "long", "unsigned_long", "float", "double", "vtkIdType", "vtktypeint64",
+    "vtktypeuint64", "string", "utf8_string", "variant" };
+  for (const char* name : names)
+  {
+    if (word == name)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+} // namespace
+
+bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
+{
+  std::string text;
+  try
+  {
+    text = ReadWholeFile(path.c_str());
+  }
+  catch (const ReadError& failure)
+  {
+    error = failure.Message;
+    return false;
+  }
+  const unsigned long long size = text.size();
+  long long lineNumber = 0;
+  size_t pos = 0;
+  bool binary = false;
+  // A cell list in the legacy layout (n, then for every cell its size and its point ids; "size" values in all):
+  // VTK's vtkCellArray::ImportLegacyFormat trusts the cell sizes and reads past the list when they overrun it.
+  auto checkCellList = [&](size_t start, long long cells, long long values, std::string_view keyword) {
+    std::vector<long long> list;
+    list.reserve(static_cast<size_t>(values));
+    if (binary)
+    {
+      if (start + 4ULL * static_cast<unsigned long long>(values) > size)
+      {
+        error = "cannot read '" + path + "': line " + std::to_string(lineNumber) + ": the " + std::string(keyword) +
+          " list of " + std::to_string(values) + " values runs past the end of the file";
+        return false;
+      }
+      for (long long i = 0; i < values; ++i)
+      {
+        const unsigned char* b = reinterpret_cast<const unsigned char*>(text.data() + start + 4 * i);
+        list.push_back(static_cast<std::int32_t>((static_cast<std::uint32_t>(b[0]) << 24) |
+          (static_cast<std::uint32_t>(b[1]) << 16) | (static_cast<std::uint32_t>(b[2]) << 8) | b[3]));
+      }
+    }
+    else
+    {
+      size_t at = start;
+      for (long long i = 0; i < values; ++i)
+      {
+        while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at])))
+        {
+          ++at;
+        }
+        size_t stop = at;
+        while (stop < text.size() && !std::isspace(static_cast<unsigned char>(text[stop])))
+        {
+          ++stop;
+        }
+        long long value = 0;
+        if (!ParseInteger(std::string_view(text.data() + at, stop - at), value))
+        {
+          return true; // not the legacy layout, or not numbers: the reader reports it
+        }
+        list.push_back(value);
+        at = stop;
+      }
+    }
+    long long found = 0;
+    for (size_t i = 0; i < list.size(); ++found)
+    {
+      const long long n = list[i];
+      if (n < 0 || static_cast<unsigned long long>(n) >= list.size() - i)
+      {
+        error = "cannot read '" + path + "': line " + std::to_string(lineNumber) + ": cell " +
+          std::to_string(found) + " of the " + std::string(keyword) + " list has " + std::to_string(n) +
+          " points, more than the list holds (" + std::to_string(values) + " values)";
+        return false;
+      }
+      i += static_cast<size_t>(n) + 1;
+    }
+    if (found != cells)
+    {
+      error = "cannot read '" + path + "': line " + std::to_string(lineNumber) + ": the " + std::string(keyword) +
+        " list declares " + std::to_string(cells) + " cells but holds " + std::to_string(found);
+      return false;
+    }
+    return true;
+  };
+  while (pos < text.size())
+  {
+    const size_t newline = text.find('\n', pos);
+    const size_t end = newline == std::string::npos ? text.size() : newline;
+    ++lineNumber;
+    const std::string_view line(text.data() + pos, std::min<size_t>(end - pos, 256));
+    pos = end + 1;
+    if (line.empty() || !std::isupper(static_cast<unsigned char>(line[0])))
+    {
+      continue;
+    }
+    const std::vector<std::string_view> w = Words(line);
+    if (w.empty())
+    {
+      continue;
+    }
+    if (lineNumber <= 3 && w.size() == 1 && w[0] == "BINARY")
+    {
+      binary = true;
+    }
+    // (index of a count, values per counted item) pairs for the keyword, or none.
+    std::vector<std::pair<size_t, unsigned long long>> counts;
+    const std::string_view k = w[0];
+    if (k == "POINTS")
+    {
+      counts = { { 1, 3 } };
+    }
+    else if (k == "CELLS" || k == "POLYGONS" || k == "VERTICES" || k == "LINES" || k == "TRIANGLE_STRIPS")
+    {
+      counts = { { 1, 1 }, { 2, 1 } };
+    }
+    else if (k == "CELL_TYPES" || k == "POINT_DATA" || k == "CELL_DATA" || k == "X_COORDINATES" ||
+      k == "Y_COORDINATES" || k == "Z_COORDINATES" || k == "METADATA" || k == "INFORMATION")
+    {
+      counts = { { 1, 1 } };
+    }
+    else if (k == "LOOKUP_TABLE" && w.size() >= 3)
+    {
+      counts = { { 2, 4 } };
+    }
+    else if (k == "FIELD")
+    {
+      counts = { { 2, 1 } };
+    }
+    else if (w.size() == 4 && IsVTKTypeName(w[3]))
+    {
+      // A field array "NAME COMPONENTS TUPLES TYPE": components x tuples values.
+      long long components = 0, tuples = 0;
+      if (ParseInteger(w[1], components) && ParseInteger(w[2], tuples) && components >= 0 && tuples >= 0 &&
+        static_cast<unsigned long long>(components) * static_cast<unsigned long long>(tuples) > size)
+      {
+        error = "cannot read '" + path + "': line " + std::to_string(lineNumber) + " declares an array of " +
+          std::to_string(components) + " x " + std::to_string(tuples) + " values, more than the file's " +
+          std::to_string(size) + " bytes can hold (truncated file, or wrong counts)";
+        return false;
+      }
+      continue;
+    }
+    else if (k == "DIMENSIONS" && w.size() >= 4)
+    {
+      unsigned long long points = 1;
+      for (size_t i = 1; i <= 3; ++i)
+      {
+        long long d = 0;
+        if (!ParseInteger(w[i], d) || d < 0 || d > 100000000)
+        {
+          points = ~0ULL;
+          break;
+        }
+        points *= static_cast<unsigned long long>(d);
+        if (points > 100000000ULL)
+        {
+          break;
+        }
+      }
+      if (points > 100000000ULL)
+      {
+        error = "cannot read '" + path + "': line " + std::to_string(lineNumber) + ": DIMENSIONS " +
+          std::string(w[1]) + " " + std::string(w[2]) + " " + std::string(w[3]) +
+          " is not a grid of at most 1e8 points";
+        return false;
+      }
+      continue;
+    }
+    const bool cellList =
+      k == "CELLS" || k == "POLYGONS" || k == "VERTICES" || k == "LINES" || k == "TRIANGLE_STRIPS";
+    for (const auto& [index, perItem] : counts)
+    {
+      if (index >= w.size())
+      {
+        continue; // the reader reports the missing count
+      }
+      long long n = 0;
+      if (!ParseInteger(w[index], n))
+      {
+        continue; // not a count: the reader reports it
+      }
+      if (n < 0 || static_cast<unsigned long long>(n) > size / perItem)
+      {
+        error = "cannot read '" + path + "': line " + std::to_string(lineNumber) + ": " + std::string(k) + " " +
+          std::string(w[index]) + (n < 0 ? " is negative" : " needs more values than the file's " +
+              std::to_string(size) + " bytes can hold (truncated file, or wrong counts)");
+        return false;
+      }
+    }
+    long long cells = 0, values = 0;
+    if (cellList && w.size() >= 3 && ParseInteger(w[1], cells) && ParseInteger(w[2], values) && pos < text.size())
+    {
+      // The VTK 5.1 layout ("OFFSETS" and "CONNECTIVITY" arrays follow) is not the legacy cell list.
+      const size_t next = text.find_first_not_of(" \t\r\n", pos);
+      const bool offsetsLayout = next != std::string::npos && text.compare(next, 7, "OFFSETS") == 0;
+      if (!offsetsLayout && !checkCellList(pos, cells, values, k))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool CheckXMLCounts(const std::string& path, std::string& error)
+{
+  std::string text;
+  try
+  {
+    text = ReadWholeFile(path.c_str());
+  }
+  catch (const ReadError& failure)
+  {
+    error = failure.Message;
+    return false;
+  }
+  // Only the XML markup matters; appended raw data after "<AppendedData" may contain anything.
+  const size_t appended = text.find("<AppendedData");
+  const std::string_view markup(text.data(), appended == std::string::npos ? text.size() : appended);
+  const unsigned long long limit = std::min<unsigned long long>(256ULL * text.size() + 1024, 2147483647ULL);
+  static const char* const attributes[] = { "NumberOfPoints", "NumberOfCells", "NumberOfVerts", "NumberOfLines",
+    "NumberOfStrips", "NumberOfPolys", "NumberOfTuples", "NumberOfComponents" };
+  for (const char* attribute : attributes)
+  {
+    const std::string key = std::string(attribute) + "=";
+    for (size_t at = markup.find(key); at != std::string_view::npos; at = markup.find(key, at + 1))
+    {
+      size_t i = at + key.size();
+      if (i < markup.size() && (markup[i] == '"' || markup[i] == '\''))
+      {
+        ++i;
+      }
+      size_t j = i;
+      while (j < markup.size() && j - i < 30 && markup[j] != '"' && markup[j] != '\'')
+      {
+        ++j;
+      }
+      long long n = 0;
+      if (!ParseInteger(markup.substr(i, j - i), n))
+      {
+        continue; // the reader reports it
+      }
+      if (n < 0 || static_cast<unsigned long long>(n) > limit)
+      {
+        error = "cannot read '" + path + "': " + attribute + "=\"" + std::to_string(n) + "\" is " +
+          (n < 0 ? std::string("negative") : "more than a file of " + std::to_string(text.size()) +
+              " bytes can hold (truncated file, or wrong counts)");
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 std::string LowerExtension(const std::string& path)
 {
   const std::string name = std::filesystem::path(path).filename().string();

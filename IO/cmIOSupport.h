@@ -44,6 +44,17 @@ std::string ReadWholeFile(const char* fileName);
 /// 80-byte header, the count and 50 bytes per declared triangle. Returns false with `error` set otherwise.
 bool CheckBinarySTLSize(const std::string& path, std::string& error);
 
+/// Guards VTK's legacy reader, which allocates for the counts it reads before reading the data (a 200-byte file
+/// declaring "POINTS 4000000000 float" crashes it): every count on a line starting with a legacy keyword (POINTS,
+/// CELLS, POLYGONS, ..., CELL_TYPES, POINT_DATA, CELL_DATA, *_COORDINATES, LOOKUP_TABLE, field arrays) must fit in
+/// the file (one byte per value at least), DIMENSIONS at most 1e8 points. Returns false with `error` otherwise.
+bool CheckLegacyVTKCounts(const std::string& path, std::string& error);
+
+/// Guards VTK's XML readers the same way: NumberOfPoints, NumberOfCells, NumberOf{Verts,Lines,Strips,Polys},
+/// NumberOfTuples and NumberOfComponents must be at most 256 bytes per byte of the file (zlib compression
+/// included) and at most 2^31 - 1.
+bool CheckXMLCounts(const std::string& path, std::string& error);
+
 /// Size of a regular file in bytes (0 when unknown).
 std::uintmax_t FileSize(const std::string& path);
 

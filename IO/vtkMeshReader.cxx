@@ -165,7 +165,9 @@ int vtkMeshReader::DetermineOutputType(std::string& error, unsigned long& code)
     code = vtkErrorCode::FileNotFoundError;
     return -1;
   }
-  if (format == Format::STL && !cm::io::CheckBinarySTLSize(fileName, error))
+  if ((format == Format::STL && !cm::io::CheckBinarySTLSize(fileName, error)) ||
+    (format == Format::LegacyVTK && !cm::io::CheckLegacyVTKCounts(fileName, error)) ||
+    ((format == Format::VTP || format == Format::VTU) && !cm::io::CheckXMLCounts(fileName, error)))
   {
     code = vtkErrorCode::PrematureEndOfFileError;
     return -1;
