@@ -226,7 +226,7 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
     ++lineNumber;
     const std::string_view line(text.data() + pos, std::min<size_t>(end - pos, 256));
     pos = end + 1;
-    if (line.empty() || !std::isupper(static_cast<unsigned char>(line[0])))
+    if (line.empty() || !std::isalpha(static_cast<unsigned char>(line[0])))
     {
       continue;
     }
@@ -235,40 +235,24 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
     {
       continue;
     }
-    if (lineNumber <= 3 && w.size() == 1 && w[0] == "BINARY")
+    // VTK's legacy reader matches keywords case-insensitively by prefix ("POINTSz" is POINTS): so do we.
+    std::string lower(w[0].substr(0, 32));
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    auto is = [&lower](const char* keyword) { return lower.rfind(keyword, 0) == 0; };
+    if (lineNumber <= 3 && w.size() == 1 && is("binary"))
     {
       binary = true;
     }
     // (index of a count, values per counted item) pairs for the keyword, or none.
     std::vector<std::pair<size_t, unsigned long long>> counts;
     const std::string_view k = w[0];
-    if (k == "POINTS")
-    {
-      counts = { { 1, 3 } };
-    }
-    else if (k == "CELLS" || k == "POLYGONS" || k == "VERTICES" || k == "LINES" || k == "TRIANGLE_STRIPS")
-    {
-      counts = { { 1, 1 }, { 2, 1 } };
-    }
-    else if (k == "CELL_TYPES" || k == "POINT_DATA" || k == "CELL_DATA" || k == "X_COORDINATES" ||
-      k == "Y_COORDINATES" || k == "Z_COORDINATES" || k == "METADATA" || k == "INFORMATION")
-    {
-      counts = { { 1, 1 } };
-    }
-    else if (k == "LOOKUP_TABLE" && w.size() >= 3)
-    {
-      counts = { { 2, 4 } };
-    }
-    else if (k == "FIELD")
-    {
-      counts = { { 2, 1 } };
-    }
-    else if (w.size() == 4 && IsVTKTypeName(w[3]))
+    if (w.size() == 4 && IsVTKTypeName(w[3]))
     {
       // A field array "NAME COMPONENTS TUPLES TYPE": components x tuples values.
       long long components = 0, tuples = 0;
-      if (ParseInteger(w[1], components) && ParseInteger(w[2], tuples) && components >= 0 && tuples >= 0 &&
-        static_cast<unsigned long long>(components) * static_cast<unsigned long long>(tuples) > size)
+      if (ParseInteger(w[1], components) && ParseInteger(w[2], tuples) && components > 0 && tuples > 0 &&
+        (static_cast<unsigned long long>(components) > size || static_cast<unsigned long long>(tuples) > size ||
+          static_cast<unsigned long long>(components) * static_cast<unsigned long long>(tuples) > size))
       {
         error = "cannot read '" + path + "': line " + std::to_string(lineNumber) + " declares an array of " +
           std::to_string(components) + " x " + std::to_string(tuples) + " values, more than the file's " +
@@ -277,7 +261,28 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
       }
       continue;
     }
-    else if (k == "DIMENSIONS" && w.size() >= 4)
+    if (is("point_data") || is("cell_data") || is("cell_types") || is("x_coordinates") || is("y_coordinates") ||
+      is("z_coordinates") || is("metadata") || is("information"))
+    {
+      counts = { { 1, 1 } };
+    }
+    else if (is("points"))
+    {
+      counts = { { 1, 3 } };
+    }
+    else if (is("cells") || is("polygons") || is("vertices") || is("lines") || is("triangle_strips"))
+    {
+      counts = { { 1, 1 }, { 2, 1 } };
+    }
+    else if (is("lookup_table") && w.size() >= 3)
+    {
+      counts = { { 2, 4 } };
+    }
+    else if (is("field"))
+    {
+      counts = { { 2, 1 } };
+    }
+    else if (is("dimensions") && w.size() >= 4)
     {
       unsigned long long points = 1;
       for (size_t i = 1; i <= 3; ++i)
@@ -303,8 +308,8 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
       }
       continue;
     }
-    const bool cellList =
-      k == "CELLS" || k == "POLYGONS" || k == "VERTICES" || k == "LINES" || k == "TRIANGLE_STRIPS";
+    const bool cellList = w.size() == 3 &&
+      (is("cells") || is("polygons") || is("vertices") || is("lines") || is("triangle_strips"));
     for (const auto& [index, perItem] : counts)
     {
       if (index >= w.size())
