@@ -2,10 +2,10 @@
 
 #include "CotanOperators.h"
 #include "IntrinsicTriangulation.h"
+#include "SparseCholesky.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <Eigen/SparseCholesky>
 
 #include <chrono>
 #include <cmath>
@@ -23,6 +23,208 @@ namespace
 double Since(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The canonical a- and b-cycles (given, or the symplectic reduction of the generators), checked to be a canonical
+// basis, with their chains and their coordinates in the generators.
+bool FindCanonicalCycles(const MeshTopology& topology, const HolomorphicFormsOptions& options,
+  const HomologyGenerators& generators, const Eigen::MatrixXd& theta, const Eigen::MatrixXi& intersection,
+  std::vector<Chain>& chains, HolomorphicForms& result, std::string& error)
+{
+  const int genus = result.Genus, n = 2 * genus;
+  std::vector<std::vector<int>> cycles = options.CanonicalCycles;
+  if (cycles.empty())
+  {
+    const Eigen::MatrixXi basis = SymplecticBasis(intersection);
+    for (int i = 0; i < n; ++i)
+    {
+      cycles.push_back(CombinedClosedWalk(topology, generators, basis.row(i).transpose()));
+    }
+  }
+  if (static_cast<int>(cycles.size()) != n)
+  {
+    error = "expected " + std::to_string(n) + " canonical cycles (" + std::to_string(genus) + " a and " +
+      std::to_string(genus) + " b) for genus " + std::to_string(genus) + ", got " + std::to_string(cycles.size());
+    return false;
+  }
+  chains.assign(n, Chain());
+  Eigen::MatrixXi inGenerators(n, n);
+  for (int i = 0; i < n; ++i)
+  {
+    std::string why;
+    if (!ChainOfClosedWalk(topology, cycles[i], chains[i], why))
+    {
+      error = std::string("cycle ") + (i < genus ? "a" : "b") + std::to_string(i % genus + 1) + ": " + why;
+      return false;
+    }
+    inGenerators.row(i) = Periods(chains[i], theta).array().round().cast<int>().matrix().transpose();
+  }
+  Eigen::MatrixXi j = Eigen::MatrixXi::Zero(n, n);
+  j.topRightCorner(genus, genus).setIdentity();
+  j.bottomLeftCorner(genus, genus) = -Eigen::MatrixXi::Identity(genus, genus);
+  const Eigen::MatrixXi cycleIntersection = inGenerators * intersection * inGenerators.transpose();
+  if (cycleIntersection != j)
+  {
+    std::ostringstream text;
+    text << cycleIntersection.format(Eigen::IOFormat(0, Eigen::DontAlignCols, " ", "; ", "", "", "[", "]"));
+    error = "the given cycles are not a canonical homology basis: their intersection matrix is " + text.str() +
+      ", expected a_i.b_j = delta_ij and a_i.a_j = b_i.b_j = 0";
+    return false;
+  }
+  result.ACycles.assign(cycles.begin(), cycles.begin() + genus);
+  result.BCycles.assign(cycles.begin() + genus, cycles.end());
+  result.Intersection = intersection;
+  result.CycleCoordinates = inGenerators;
+
+  return true;
+}
+
+// The triangulation that carries L, δ and ⟨,⟩ (the input's, or its intrinsic Delaunay triangulation) and its
+// edge weights.
+struct FormOperators
+{
+  std::unique_ptr<IntrinsicTriangulation> Intrinsic;
+  Eigen::VectorXd Weights;
+  int NumberOfEdges() const { return static_cast<int>(this->Weights.size()); }
+  std::array<int, 2> EdgeVertices(const MeshTopology& topology, int e) const
+  {
+    return this->Intrinsic ? this->Intrinsic->EdgeVertices(e) : topology.EdgeVertices(e);
+  }
+};
+
+bool BuildFormOperators(const SurfaceMesh& mesh, const MeshTopology& topology, const HolomorphicFormsOptions& options,
+  FormOperators& operators, HolomorphicForms& result, std::string& error)
+{
+  // The operators (L, δ, ⟨,⟩) live on the intrinsic Delaunay triangulation when asked for: same vertices, so the
+  // potentials f need no transfer, and closed input cochains transfer exactly (Tθ); h = θ + d f stays on the input
+  // edges, with T h = Tθ + d̃ f harmonic on the intrinsic triangulation.
+  std::unique_ptr<IntrinsicTriangulation>& intrinsic = operators.Intrinsic;
+  Eigen::VectorXd& weights = operators.Weights;
+  if (options.IntrinsicDelaunay && options.EdgeWeights.size() == 0)
+  {
+    const auto intrinsicClock = std::chrono::steady_clock::now();
+    try
+    {
+      intrinsic = std::make_unique<IntrinsicTriangulation>(topology, mesh.Points);
+    }
+    catch (const std::invalid_argument& why)
+    {
+      error = std::string("intrinsic Delaunay triangulation: ") + why.what();
+      return false;
+    }
+    const IntrinsicDelaunayReport report = intrinsic->FlipToDelaunay();
+    result.UsedIntrinsicDelaunay = true;
+    result.IntrinsicFlips = report.Flips;
+    result.IntrinsicDelaunayConverged = report.Converged && report.NonDelaunayEdges == 0;
+    weights = intrinsic->CotanWeights();
+    result.IntrinsicMs = Since(intrinsicClock);
+  }
+  else
+  {
+    weights = options.EdgeWeights.size() != 0 ? options.EdgeWeights : CotanWeights(topology, mesh.Points);
+  }
+  const int numOperatorEdges = static_cast<int>(weights.size());
+  result.MinCotanWeight = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < numOperatorEdges; ++e)
+  {
+    if (!(intrinsic ? intrinsic->IsBoundaryEdge(e) : topology.IsBoundaryEdge(e)))
+    {
+      result.MinCotanWeight = std::min(result.MinCotanWeight, weights[e]);
+    }
+  }
+  return true;
+}
+
+// Invariants of harmonic forms: closed on faces, co-closed at vertices.
+void CheckHarmonicInvariants(const MeshTopology& topology, const FormOperators& operators, const Eigen::MatrixXd& h,
+  const Eigen::MatrixXd& hOperator, HolomorphicForms& result)
+{
+  const int n = static_cast<int>(h.cols());
+  const int numOperatorEdges = operators.NumberOfEdges();
+  const Eigen::VectorXd& weights = operators.Weights;
+  auto operatorEdge = [&](int e) { return operators.EdgeVertices(topology, e); };
+  const double scale = h.cwiseAbs().maxCoeff();
+  result.ClosednessError = MaxFaceCirculation(topology, h).maxCoeff() / scale;
+  // Per column: |δh| at each vertex against its scale Σ |w_e h(e)| over the vertex's edges.
+  Eigen::VectorXd divergenceAt(topology.NumberOfVertices()), fluxAt(topology.NumberOfVertices());
+  double worstDivergence = 0.0, largestFlux = 0.0;
+  for (int k = 0; k < n; ++k)
+  {
+    divergenceAt.setZero();
+    fluxAt.setZero();
+    for (int e = 0; e < numOperatorEdges; ++e)
+    {
+      const auto ev = operatorEdge(e);
+      const double flow = weights[e] * hOperator(e, k);
+      divergenceAt[ev[1]] += flow;
+      divergenceAt[ev[0]] -= flow;
+      fluxAt[ev[0]] += std::abs(flow);
+      fluxAt[ev[1]] += std::abs(flow);
+    }
+    worstDivergence = std::max(worstDivergence, divergenceAt.cwiseAbs().maxCoeff());
+    largestFlux = std::max(largestFlux, fluxAt.maxCoeff());
+  }
+  result.CoclosednessError = worstDivergence / largestFlux;
+}
+
+// The conjugates *h = Σ Λ h from the pairing, the holomorphic basis normalised on the a-cycles, the period matrix
+// and its invariants.
+void ConjugateAndNormalize(const HolomorphicFormsOptions& options, const std::vector<Chain>& chains,
+  const Eigen::MatrixXd& h, const Eigen::MatrixXd& hOperator, const Eigen::VectorXd& weights,
+  const Eigen::MatrixXd& wedge, HolomorphicForms& result, Eigen::MatrixXd& x)
+{
+  const int genus = result.Genus, n = 2 * genus;
+  // Conjugates: G = W Λᵀ with G_ij = ⟨h_i, h_j⟩ (cotan inner product, on the operators' triangulation) and
+  // W_ij = ∫ h_i ∧ h_j, the integer cup product of the θ from above: topological, the same on either triangulation.
+  Eigen::MatrixXd gram(n, n); // entrywise, so no E × 2g temporary is allocated
+  for (int a = 0; a < n; ++a)
+  {
+    for (int b = a; b < n; ++b)
+    {
+      gram(a, b) = gram(b, a) = (hOperator.col(a).array() * weights.array() * hOperator.col(b).array()).sum();
+    }
+  }
+  // Galerkin estimate Λ₁ᵀ = W⁻¹G; the L² projection of the rotated face gradients gives Λ₂ᵀ = −G⁻¹W = −Λ₁⁻ᵀ.
+  // The smooth star has *² = −1, so both agree in the limit; their mean is one Newton step of Λ ↦ ½(Λ − Λ⁻¹)
+  // towards the nearest complex structure and cancels the first-order error that breaks *² = −1.
+  result.Gram = gram;
+  Eigen::MatrixXd lambdaT = wedge.fullPivLu().solve(gram);
+  if (options.HodgeStar == HodgeStarEstimate::Symmetrized)
+  {
+    lambdaT = 0.5 * (lambdaT - gram.fullPivLu().solve(wedge));
+  }
+  result.LambdaT = lambdaT;
+
+  // Normalise: ζ_i = Σ_k X_ki (h_k + i *h_k) with ∮_{a_j} ζ_i = δ_ij (a real 2g × 2g system).
+  Eigen::MatrixXd periodsH(n, n); // row c: ∮_{cycle c} h_k
+  for (int c = 0; c < n; ++c)
+  {
+    periodsH.row(c) = Periods(chains[c], h).transpose();
+  }
+  const Eigen::MatrixXd periodsConj = periodsH * lambdaT;
+  Eigen::MatrixXd system(n, n);
+  system << periodsH.topRows(genus), periodsConj.topRows(genus);
+  Eigen::MatrixXd target = Eigen::MatrixXd::Zero(n, genus);
+  target.topRows(genus).setIdentity();
+  x = system.fullPivLu().solve(target);
+  result.HolomorphicReal = h * x;
+  result.HolomorphicImag = h * (lambdaT * x); // Σ_k X_ki *h_k, without forming the E × 2g conjugates
+  const std::complex<double> i(0.0, 1.0);
+  const Eigen::MatrixXcd aPeriods =
+    (periodsH.topRows(genus) * x).cast<std::complex<double>>() + i * (periodsConj.topRows(genus) * x);
+  const Eigen::MatrixXcd bPeriods =
+    (periodsH.bottomRows(genus) * x).cast<std::complex<double>>() + i * (periodsConj.bottomRows(genus) * x);
+  result.PeriodsA = aPeriods.transpose(); // (i, j) = ∮_{a_j} ζ_i
+  result.PeriodsB = bPeriods.transpose();
+
+  const Eigen::MatrixXcd& omega = result.PeriodsB;
+  result.SymmetryError = (omega - omega.transpose()).cwiseAbs().maxCoeff() / omega.cwiseAbs().maxCoeff();
+  const Eigen::MatrixXd imag = 0.5 * (omega.imag() + omega.imag().transpose());
+  result.ImagMinEigenvalue = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(imag).eigenvalues().minCoeff();
+  if (genus == 1)
+  {
+    result.Tau = ReduceToFundamentalDomain(omega(0, 0));
+  }
 }
 
 } // namespace
@@ -152,99 +354,21 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   const Eigen::MatrixXd thetaWedge = WedgeMatrix(topology, theta);
   const Eigen::MatrixXi intersection = IntersectionMatrixFromWedge(thetaWedge);
   const Eigen::MatrixXd wedge = thetaWedge.array().round().matrix();
-
-  // Canonical cycles: given, or the symplectic reduction of the generators.
-  std::vector<std::vector<int>> cycles = options.CanonicalCycles;
-  if (cycles.empty())
+  std::vector<Chain> chains;
+  if (!FindCanonicalCycles(topology, options, generators, theta, intersection, chains, result, error))
   {
-    const Eigen::MatrixXi basis = SymplecticBasis(intersection);
-    for (int i = 0; i < n; ++i)
-    {
-      cycles.push_back(CombinedClosedWalk(topology, generators, basis.row(i).transpose()));
-    }
-  }
-  if (static_cast<int>(cycles.size()) != n)
-  {
-    error = "expected " + std::to_string(n) + " canonical cycles (" + std::to_string(genus) + " a and " +
-      std::to_string(genus) + " b) for genus " + std::to_string(genus) + ", got " + std::to_string(cycles.size());
     return false;
   }
-  std::vector<Chain> chains(n);
-  Eigen::MatrixXi inGenerators(n, n);
-  for (int i = 0; i < n; ++i)
-  {
-    std::string why;
-    if (!ChainOfClosedWalk(topology, cycles[i], chains[i], why))
-    {
-      error = std::string("cycle ") + (i < genus ? "a" : "b") + std::to_string(i % genus + 1) + ": " + why;
-      return false;
-    }
-    inGenerators.row(i) = Periods(chains[i], theta).array().round().cast<int>().matrix().transpose();
-  }
-  Eigen::MatrixXi j = Eigen::MatrixXi::Zero(n, n);
-  j.topRightCorner(genus, genus).setIdentity();
-  j.bottomLeftCorner(genus, genus) = -Eigen::MatrixXi::Identity(genus, genus);
-  const Eigen::MatrixXi cycleIntersection = inGenerators * intersection * inGenerators.transpose();
-  if (cycleIntersection != j)
-  {
-    std::ostringstream text;
-    text << cycleIntersection.format(Eigen::IOFormat(0, Eigen::DontAlignCols, " ", "; ", "", "", "[", "]"));
-    error = "the given cycles are not a canonical homology basis: their intersection matrix is " + text.str() +
-      ", expected a_i.b_j = delta_ij and a_i.a_j = b_i.b_j = 0";
-    return false;
-  }
-  result.ACycles.assign(cycles.begin(), cycles.begin() + genus);
-  result.BCycles.assign(cycles.begin() + genus, cycles.end());
-  result.Intersection = intersection;
-  result.CycleCoordinates = inGenerators;
 
   // Harmonic projection on the used vertices, pinning the first one (the closed-surface Laplacian is singular).
-  if (options.EdgeWeights.size() != 0 && options.EdgeWeights.size() != topology.NumberOfEdges())
+  FormOperators operators;
+  if (!BuildFormOperators(mesh, topology, options, operators, result, error))
   {
-    error = "EdgeWeights has " + std::to_string(options.EdgeWeights.size()) + " entries for " +
-      std::to_string(topology.NumberOfEdges()) + " edges";
     return false;
   }
-  // The operators (L, δ, ⟨,⟩) live on the intrinsic Delaunay triangulation when asked for: same vertices, so the
-  // potentials f need no transfer, and closed input cochains transfer exactly (Tθ); h = θ + d f stays on the input
-  // edges, with T h = Tθ + d̃ f harmonic on the intrinsic triangulation.
-  std::unique_ptr<IntrinsicTriangulation> intrinsic;
-  Eigen::VectorXd weights;
-  if (options.IntrinsicDelaunay && options.EdgeWeights.size() == 0)
-  {
-    const auto intrinsicClock = std::chrono::steady_clock::now();
-    try
-    {
-      intrinsic = std::make_unique<IntrinsicTriangulation>(topology, mesh.Points);
-    }
-    catch (const std::invalid_argument& why)
-    {
-      error = std::string("intrinsic Delaunay triangulation: ") + why.what();
-      return false;
-    }
-    const IntrinsicDelaunayReport report = intrinsic->FlipToDelaunay();
-    result.UsedIntrinsicDelaunay = true;
-    result.IntrinsicFlips = report.Flips;
-    result.IntrinsicDelaunayConverged = report.Converged && report.NonDelaunayEdges == 0;
-    weights = intrinsic->CotanWeights();
-    result.IntrinsicMs = Since(intrinsicClock);
-  }
-  else
-  {
-    weights = options.EdgeWeights.size() != 0 ? options.EdgeWeights : CotanWeights(topology, mesh.Points);
-  }
-  const int numOperatorEdges = static_cast<int>(weights.size());
-  auto operatorEdge = [&](int e) {
-    return intrinsic ? intrinsic->EdgeVertices(e) : topology.EdgeVertices(e);
-  };
-  result.MinCotanWeight = std::numeric_limits<double>::infinity();
-  for (int e = 0; e < numOperatorEdges; ++e)
-  {
-    if (!(intrinsic ? intrinsic->IsBoundaryEdge(e) : topology.IsBoundaryEdge(e)))
-    {
-      result.MinCotanWeight = std::min(result.MinCotanWeight, weights[e]);
-    }
-  }
+  const std::unique_ptr<IntrinsicTriangulation>& intrinsic = operators.Intrinsic;
+  const Eigen::VectorXd& weights = operators.Weights;
+  const int numOperatorEdges = operators.NumberOfEdges();
   std::vector<int> unknown(topology.NumberOfVertices(), -1);
   int pinned = -1, numUnknowns = 0;
   for (int v = 0; v < topology.NumberOfVertices(); ++v)
@@ -267,8 +391,9 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   result.TopologyMs = Since(clock);
 
   clock = std::chrono::steady_clock::now();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
-  if (solver.info() != Eigen::Success)
+  // Factored once for all 2g right-hand sides: CHOLMOD supernodal when this build has it, else SimplicialLDLT.
+  const SparseCholesky solver(laplacian);
+  if (!solver.ok())
   {
     error = "the cotan Laplacian could not be factored (degenerate geometry?)";
     return false;
@@ -288,8 +413,8 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
       rhs.row(unknown[v]) = -divergence.row(v);
     }
   }
-  const Eigen::MatrixXd potentials = solver.solve(rhs);
-  if (solver.info() != Eigen::Success || !potentials.allFinite())
+  const Eigen::MatrixXd potentials = solver.Solve(rhs);
+  if (!potentials.allFinite())
   {
     error = "solving for the harmonic forms failed";
     return false;
@@ -320,83 +445,9 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   // The harmonic forms as cochains of the triangulation that carries the operators.
   const Eigen::MatrixXd& hOperator = intrinsic ? transferred : h;
 
-  // Invariants of harmonic forms: closed on faces, co-closed at vertices.
-  {
-    const double scale = h.cwiseAbs().maxCoeff();
-    result.ClosednessError = MaxFaceCirculation(topology, h).maxCoeff() / scale;
-    // Per column: |δh| at each vertex against its scale Σ |w_e h(e)| over the vertex's edges.
-    Eigen::VectorXd divergenceAt(topology.NumberOfVertices()), fluxAt(topology.NumberOfVertices());
-    double worstDivergence = 0.0, largestFlux = 0.0;
-    for (int k = 0; k < n; ++k)
-    {
-      divergenceAt.setZero();
-      fluxAt.setZero();
-      for (int e = 0; e < numOperatorEdges; ++e)
-      {
-        const auto ev = operatorEdge(e);
-        const double flow = weights[e] * hOperator(e, k);
-        divergenceAt[ev[1]] += flow;
-        divergenceAt[ev[0]] -= flow;
-        fluxAt[ev[0]] += std::abs(flow);
-        fluxAt[ev[1]] += std::abs(flow);
-      }
-      worstDivergence = std::max(worstDivergence, divergenceAt.cwiseAbs().maxCoeff());
-      largestFlux = std::max(largestFlux, fluxAt.maxCoeff());
-    }
-    result.CoclosednessError = worstDivergence / largestFlux;
-  }
-
-  // Conjugates: G = W Λᵀ with G_ij = ⟨h_i, h_j⟩ (cotan inner product, on the operators' triangulation) and
-  // W_ij = ∫ h_i ∧ h_j, the integer cup product of the θ from above: topological, the same on either triangulation.
-  Eigen::MatrixXd gram(n, n); // entrywise, so no E × 2g temporary is allocated
-  for (int a = 0; a < n; ++a)
-  {
-    for (int b = a; b < n; ++b)
-    {
-      gram(a, b) = gram(b, a) = (hOperator.col(a).array() * weights.array() * hOperator.col(b).array()).sum();
-    }
-  }
-  // Galerkin estimate Λ₁ᵀ = W⁻¹G; the L² projection of the rotated face gradients gives Λ₂ᵀ = −G⁻¹W = −Λ₁⁻ᵀ.
-  // The smooth star has *² = −1, so both agree in the limit; their mean is one Newton step of Λ ↦ ½(Λ − Λ⁻¹)
-  // towards the nearest complex structure and cancels the first-order error that breaks *² = −1.
-  result.Gram = gram;
-  Eigen::MatrixXd lambdaT = wedge.fullPivLu().solve(gram);
-  if (options.HodgeStar == HodgeStarEstimate::Symmetrized)
-  {
-    lambdaT = 0.5 * (lambdaT - gram.fullPivLu().solve(wedge));
-  }
-  result.LambdaT = lambdaT;
-
-  // Normalise: ζ_i = Σ_k X_ki (h_k + i *h_k) with ∮_{a_j} ζ_i = δ_ij (a real 2g × 2g system).
-  Eigen::MatrixXd periodsH(n, n); // row c: ∮_{cycle c} h_k
-  for (int c = 0; c < n; ++c)
-  {
-    periodsH.row(c) = Periods(chains[c], h).transpose();
-  }
-  const Eigen::MatrixXd periodsConj = periodsH * lambdaT;
-  Eigen::MatrixXd system(n, n);
-  system << periodsH.topRows(genus), periodsConj.topRows(genus);
-  Eigen::MatrixXd target = Eigen::MatrixXd::Zero(n, genus);
-  target.topRows(genus).setIdentity();
-  const Eigen::MatrixXd x = system.fullPivLu().solve(target);
-  result.HolomorphicReal = h * x;
-  result.HolomorphicImag = h * (lambdaT * x); // Σ_k X_ki *h_k, without forming the E × 2g conjugates
-  const std::complex<double> i(0.0, 1.0);
-  const Eigen::MatrixXcd aPeriods =
-    (periodsH.topRows(genus) * x).cast<std::complex<double>>() + i * (periodsConj.topRows(genus) * x);
-  const Eigen::MatrixXcd bPeriods =
-    (periodsH.bottomRows(genus) * x).cast<std::complex<double>>() + i * (periodsConj.bottomRows(genus) * x);
-  result.PeriodsA = aPeriods.transpose(); // (i, j) = ∮_{a_j} ζ_i
-  result.PeriodsB = bPeriods.transpose();
-
-  const Eigen::MatrixXcd& omega = result.PeriodsB;
-  result.SymmetryError = (omega - omega.transpose()).cwiseAbs().maxCoeff() / omega.cwiseAbs().maxCoeff();
-  const Eigen::MatrixXd imag = 0.5 * (omega.imag() + omega.imag().transpose());
-  result.ImagMinEigenvalue = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(imag).eigenvalues().minCoeff();
-  if (genus == 1)
-  {
-    result.Tau = ReduceToFundamentalDomain(omega(0, 0));
-  }
+  CheckHarmonicInvariants(topology, operators, h, hOperator, result);
+  Eigen::MatrixXd x;
+  ConjugateAndNormalize(options, chains, h, hOperator, weights, wedge, result, x);
   for (int k = 0; k < genus; ++k)
   {
     result.Zeros.push_back(intrinsic ? ZerosOfForm(*intrinsic, transferred * x.col(k))
