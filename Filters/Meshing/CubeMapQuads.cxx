@@ -1,6 +1,7 @@
 #include "CubeMapQuads.h"
 
 #include "SurfaceDistance.h"
+#include "Timing.h"
 
 #include <Eigen/Dense>
 
@@ -15,11 +16,6 @@ namespace cm
 
 namespace
 {
-
-double Since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 constexpr double QuarterPi = M_PI / 4.0;
 
@@ -270,26 +266,28 @@ void QuadSurfaceHausdorff(const SurfaceMesh& surface, const std::vector<Eigen::V
   backward = MaxDistance(TriangleGrid(points, quadTriangles), surface.Points, where);
 }
 
-bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& sphere,
-  const CubeMapOptions& options, CubeMapQuadMesh& result, std::string& error)
+namespace
 {
-  const auto start = std::chrono::steady_clock::now();
-  result = CubeMapQuadMesh();
+
+// The surface's triangles with their areas, their images' areas on the sphere, and its area centroid.
+struct SurfaceFrame
+{
+  std::vector<std::array<int, 3>> Triangles;
+  std::vector<double> Area, ImageArea;
+  Eigen::Vector3d Centroid = Eigen::Vector3d::Zero();
+};
+
+bool MeasureSurface(
+  const SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& sphere, SurfaceFrame& s, std::string& error)
+{
   const int numFaces = mesh.NumberOfFaces();
-  if (static_cast<int>(sphere.size()) != mesh.NumberOfPoints() || numFaces < 4)
-  {
-    error = "the cube map needs one sphere point per surface vertex (" + std::to_string(sphere.size()) + " for " +
-      std::to_string(mesh.NumberOfPoints()) + ")";
-    return false;
-  }
-  if (!(options.AreaBalance >= 0.0 && options.AreaBalance <= 1.0))
-  {
-    error = "AreaBalance must lie in [0, 1]";
-    return false;
-  }
   const auto& P = mesh.Points;
-  std::vector<std::array<int, 3>> triangles(numFaces);
-  std::vector<double> area(numFaces), imageArea(numFaces);
+  std::vector<std::array<int, 3>>& triangles = s.Triangles;
+  std::vector<double>& area = s.Area;
+  std::vector<double>& imageArea = s.ImageArea;
+  triangles.resize(numFaces);
+  area.resize(numFaces);
+  imageArea.resize(numFaces);
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double totalArea = 0.0;
   for (int f = 0; f < numFaces; ++f)
@@ -306,9 +304,19 @@ bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vecto
     centroid += area[f] * (P[t[0]] + P[t[1]] + P[t[2]]) / 3.0;
     totalArea += area[f];
   }
-  centroid /= totalArea;
+  s.Centroid = centroid / totalArea;
 
-  // Principal axes of the surface (area-weighted covariance of the face centroids), largest first, det +1.
+  return true;
+}
+
+// Principal axes of the surface (area-weighted covariance of the face centroids), largest first, det +1.
+void PrincipalBox(const SurfaceMesh& mesh, const SurfaceFrame& s, CubeMapQuadMesh& result)
+{
+  const auto& P = mesh.Points;
+  const auto& triangles = s.Triangles;
+  const auto& area = s.Area;
+  const Eigen::Vector3d& centroid = s.Centroid;
+  const int numFaces = mesh.NumberOfFaces();
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for (int f = 0; f < numFaces; ++f)
   {
@@ -343,8 +351,19 @@ bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vecto
   result.Axes = axes;
   result.Extents = hi - lo;
 
-  // Rotation of the sphere that best aligns the image with the directions from the centroid (Kabsch); the box
-  // axes on the sphere are then the principal axes pulled back by it.
+}
+
+// Rotation of the sphere that best aligns the image with the directions from the centroid (Kabsch); the box
+// axes on the sphere are then the principal axes pulled back by it.
+void AlignSphere(
+  const SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& sphere, const SurfaceFrame& s, CubeMapQuadMesh& result)
+{
+  const auto& P = mesh.Points;
+  const auto& triangles = s.Triangles;
+  const auto& area = s.Area;
+  const Eigen::Vector3d& centroid = s.Centroid;
+  const int numFaces = mesh.NumberOfFaces();
+  const Eigen::Matrix3d& axes = result.Axes;
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
   for (int f = 0; f < numFaces; ++f)
   {
@@ -360,11 +379,17 @@ bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vecto
   const Eigen::Matrix3d Q = svd.matrixV() * D * svd.matrixU().transpose(); // sphere → surface directions
   result.Frame = Q.transpose() * axes;
 
-  const bool given = options.Counts[0] > 0 && options.Counts[1] > 0 && options.Counts[2] > 0;
-  result.Counts = given ? options.Counts : CubeCounts(result.Extents, options.TargetQuadCount);
-  const std::array<int, 3>& n = result.Counts;
+}
 
-  // Area balancing histograms: each face by the cube-frame direction of its image centroid.
+// Area balancing histograms: each face by the cube-frame direction of its image centroid.
+void BalanceGridAngles(const std::vector<Eigen::Vector3d>& sphere, const SurfaceFrame& s,
+  const CubeMapOptions& options, CubeMapQuadMesh& result)
+{
+  const auto& triangles = s.Triangles;
+  const auto& area = s.Area;
+  const auto& imageArea = s.ImageArea;
+  const int numFaces = static_cast<int>(triangles.size());
+  const std::array<int, 3>& n = result.Counts;
   for (int axis = 0; axis < 3; ++axis)
   {
     const int bins = std::max(64, 8 * n[axis]);
@@ -387,7 +412,12 @@ bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vecto
     result.GridAngles[axis] = GridAngles(n[axis], surface, image, options.AreaBalance);
   }
 
-  // The lattice points on the box surface, and the six patches' quads (outward: e_a × e_b = e_m on the + side).
+}
+
+// The lattice points on the box surface, and the six patches' quads (outward: e_a × e_b = e_m on the + side).
+void BuildBoxQuads(CubeMapQuadMesh& result)
+{
+  const std::array<int, 3>& n = result.Counts;
   const int sx = n[0] + 1, sy = n[1] + 1, sz = n[2] + 1;
   std::vector<int> id(static_cast<size_t>(sx) * sy * sz, -1);
   auto lattice = [&](int i, int j, int k) -> int& { return id[(static_cast<size_t>(i) * sy + j) * sz + k]; };
@@ -435,7 +465,14 @@ bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vecto
     }
   }
 
-  // Sphere points by the central projection of the (warped) equiangular grid, located in the image triangles.
+}
+
+// Sphere points by the central projection of the (warped) equiangular grid, located in the image triangles.
+bool LocateGridPoints(const SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& sphere, const SurfaceFrame& s,
+  CubeMapQuadMesh& result, std::string& error)
+{
+  const auto& P = mesh.Points;
+  const auto& triangles = s.Triangles;
   const auto locateStart = std::chrono::steady_clock::now();
   const SphereLocator locator(sphere, triangles);
   const int numPoints = static_cast<int>(result.Lattice.size());
@@ -462,9 +499,18 @@ bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vecto
     result.PointFace[p] = f;
     result.Points[p] = bary[0] * P[t[0]] + bary[1] * P[t[1]] + bary[2] * P[t[2]];
   }
-  result.LocateMs = Since(locateStart);
+  result.LocateMs = MillisecondsSince(locateStart);
 
-  // Checks: valences, closed oriented manifold, folds against the surface, scaled Jacobian, patch balance.
+  return true;
+}
+
+// Checks: valences, closed oriented manifold, folds against the surface, scaled Jacobian, patch balance.
+void CheckCubeMapQuads(const SurfaceMesh& mesh, const SurfaceFrame& s, CubeMapQuadMesh& result)
+{
+  const auto& P = mesh.Points;
+  const auto& triangles = s.Triangles;
+  const int numFaces = mesh.NumberOfFaces();
+  const int numPoints = static_cast<int>(result.Lattice.size());
   result.Valence.assign(numPoints, 0);
   std::map<std::pair<int, int>, int> directed;
   for (const auto& q : result.Quads)
@@ -526,7 +572,44 @@ bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vecto
     least = std::min(least, patchArea[k] / patchQuads[k]);
   }
   result.PatchQuadAreaSpread = most / least;
-  result.TotalMs = Since(start);
+}
+
+} // namespace
+
+bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& sphere,
+  const CubeMapOptions& options, CubeMapQuadMesh& result, std::string& error)
+{
+  const auto start = std::chrono::steady_clock::now();
+  result = CubeMapQuadMesh();
+  const int numFaces = mesh.NumberOfFaces();
+  if (static_cast<int>(sphere.size()) != mesh.NumberOfPoints() || numFaces < 4)
+  {
+    error = "the cube map needs one sphere point per surface vertex (" + std::to_string(sphere.size()) + " for " +
+      std::to_string(mesh.NumberOfPoints()) + ")";
+    return false;
+  }
+  if (!(options.AreaBalance >= 0.0 && options.AreaBalance <= 1.0))
+  {
+    error = "AreaBalance must lie in [0, 1]";
+    return false;
+  }
+  SurfaceFrame frame;
+  if (!MeasureSurface(mesh, sphere, frame, error))
+  {
+    return false;
+  }
+  PrincipalBox(mesh, frame, result);
+  AlignSphere(mesh, sphere, frame, result);
+  const bool given = options.Counts[0] > 0 && options.Counts[1] > 0 && options.Counts[2] > 0;
+  result.Counts = given ? options.Counts : CubeCounts(result.Extents, options.TargetQuadCount);
+  BalanceGridAngles(sphere, frame, options, result);
+  BuildBoxQuads(result);
+  if (!LocateGridPoints(mesh, sphere, frame, result, error))
+  {
+    return false;
+  }
+  CheckCubeMapQuads(mesh, frame, result);
+  result.TotalMs = MillisecondsSince(start);
   return true;
 }
 
