@@ -50,7 +50,7 @@ for target in "${targets[@]}"; do
   log="$work/$target.log"
   set +e
   # New interesting inputs go to $corpus (kept between runs); the seeds are read only.
-  "$build/bin/$target" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
+  "$build/bin/$target" "$corpus" "$seeds" -max_total_time="$seconds" -seed="${CM_FUZZ_SEED:-1}" -timeout=1 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts" >"$log" 2>&1
   rc=$?
   set -e
