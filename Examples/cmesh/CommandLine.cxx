@@ -3,6 +3,7 @@
 #include "Pictures.h"
 #endif
 
+#include <cmath>
 #include <iostream>
 
 namespace cmesh
@@ -25,7 +26,7 @@ double Arguments::GetDouble(const std::string& name, double fallback) const
   {
     size_t used = 0;
     const double value = std::stod(it->second, &used);
-    if (used == it->second.size())
+    if (used == it->second.size() && std::isfinite(value)) // std::stod also reads "nan" and "inf"
     {
       return value;
     }
@@ -33,7 +34,7 @@ double Arguments::GetDouble(const std::string& name, double fallback) const
   catch (const std::exception&)
   {
   }
-  throw BadInput(name + " expects a number, got '" + it->second + "'");
+  throw BadInput(name + " expects a finite number, got '" + it->second + "'");
 }
 
 int Arguments::GetInt(const std::string& name, int fallback) const

@@ -73,3 +73,12 @@ foreach (case IN ITEMS "oneform|vtp|" "quad|vtu|--target-quads;1500")
   set_tests_properties(cli.robust.deterministic_${command} PROPERTIES
     LABELS "cli;robustness" FIXTURES_REQUIRED robust_genus2 TIMEOUT 900)
 endforeach ()
+
+# Option values: std::stod reads "nan" and "inf"; cmesh refuses them.
+foreach (value IN ITEMS nan inf -inf)
+  cm_add_cli_test(cli.robust.option_${value} EXIT 2
+    ARGS generate -o "${CMAKE_CURRENT_BINARY_DIR}/never.vtp" --thickness ${value}
+    STDERR "--thickness expects a finite number, got '${value}'"
+    STDOUT_NOT "."
+    LABELS robustness)
+endforeach ()
