@@ -1,7 +1,7 @@
 cm_add_gtest(cmCoreTests
   SOURCES TestMeshTopology.cxx TestMeshValidation.cxx TestSparseCholesky.cxx TestIntrinsicTriangulation.cxx
   LIBRARIES ConformalMeshing::Core
-  LABELS core fast)
+  LABELS core)
 
 # Benchmark (not a ctest test): cmCoreBenchmark compares CHOLMOD supernodal with SimplicialLDLT (117k vertices).
 if (CM_BUILD_BENCHMARKS)

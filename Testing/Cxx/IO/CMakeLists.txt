@@ -19,7 +19,7 @@ cm_add_gtest(cmIOTests
     VTK::CommonExecutionModel
     VTK::IOXML
     VTK::IOLegacy
-  LABELS io fast)
+  LABELS io)
 target_include_directories(cmIOTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Benchmark (not a ctest test): cmIOBenchmark reads a 117k-vertex OBJ with vtkStrictOBJReader and vtkOBJReader.
