@@ -308,7 +308,9 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
       }
       continue;
     }
-    const bool cellList = w.size() == 3 &&
+    // A cell list's keyword line holds the two counts; in ASCII VTK reads the list on from right after them, so
+    // words after the counts on the same line ("CELLS 2 1 8") are the list's first values.
+    const bool cellList = w.size() >= 3 &&
       (is("cells") || is("polygons") || is("vertices") || is("lines") || is("triangle_strips"));
     for (const auto& [index, perItem] : counts)
     {
@@ -335,7 +337,8 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
       // The VTK 5.1 layout ("OFFSETS" and "CONNECTIVITY" arrays follow) is not the legacy cell list.
       const size_t next = text.find_first_not_of(" \t\r\n", pos);
       const bool offsetsLayout = next != std::string::npos && text.compare(next, 7, "OFFSETS") == 0;
-      if (!offsetsLayout && !checkCellList(pos, cells, values, k))
+      const size_t listStart = binary ? pos : static_cast<size_t>(w[2].data() + w[2].size() - text.data());
+      if (!offsetsLayout && !checkCellList(listStart, cells, values, k))
       {
         return false;
       }
