@@ -2,10 +2,10 @@
 
 #include "CotanOperators.h"
 #include "IntrinsicTriangulation.h"
-#include "SparseCholesky.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/SparseCholesky>
 
 #include <chrono>
 #include <cmath>
@@ -391,9 +391,11 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   result.TopologyMs = Since(clock);
 
   clock = std::chrono::steady_clock::now();
-  // Factored once for all 2g right-hand sides: CHOLMOD supernodal when this build has it, else SimplicialLDLT.
-  const SparseCholesky solver(laplacian);
-  if (!solver.ok())
+  // Factored once for all 2g right-hand sides. SimplicialLDLT, not cm::SparseCholesky's CHOLMOD: measured here,
+  // CHOLMOD supernodal was slower on these Laplacians (kitten, 9k vertices: 84 ms against 26 ms; a 100k-vertex
+  // genus-2 surface: 540 ms against 504 ms).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
+  if (solver.info() != Eigen::Success)
   {
     error = "the cotan Laplacian could not be factored (degenerate geometry?)";
     return false;
@@ -413,8 +415,8 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
       rhs.row(unknown[v]) = -divergence.row(v);
     }
   }
-  const Eigen::MatrixXd potentials = solver.Solve(rhs);
-  if (!potentials.allFinite())
+  const Eigen::MatrixXd potentials = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !potentials.allFinite())
   {
     error = "solving for the harmonic forms failed";
     return false;

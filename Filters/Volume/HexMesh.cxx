@@ -9,35 +9,6 @@
 namespace cm
 {
 
-Eigen::Matrix3d HexCornerFrame(const HexMesh& mesh, int hex, int corner)
-{
-  const auto& h = mesh.Hexes[hex];
-  const Eigen::Vector3d& p = mesh.Points[h[corner]];
-  Eigen::Matrix3d frame;
-  for (int i = 0; i < 3; ++i)
-  {
-    frame.col(i) = mesh.Points[h[HexCornerNeighbours[corner][i]]] - p;
-  }
-  return frame;
-}
-
-double HexCornerScaledJacobian(const HexMesh& mesh, int hex, int corner)
-{
-  const Eigen::Matrix3d frame = HexCornerFrame(mesh, hex, corner);
-  const double lengths = frame.col(0).norm() * frame.col(1).norm() * frame.col(2).norm();
-  return lengths > 0.0 ? frame.determinant() / lengths : -1.0;
-}
-
-double HexMinCornerScaledJacobian(const HexMesh& mesh, int hex)
-{
-  double smallest = 1.0;
-  for (int c = 0; c < 8; ++c)
-  {
-    smallest = std::min(smallest, HexCornerScaledJacobian(mesh, hex, c));
-  }
-  return smallest;
-}
-
 double HexVolume(const HexMesh& mesh, int hex)
 {
   // det of the trilinear map's Jacobian has degree ≤ 2 in each parameter: 2-point Gauss is exact.

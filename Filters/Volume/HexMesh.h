@@ -6,6 +6,9 @@
 #include "SurfaceMesh.h"
 
 #include <Eigen/Core>
+#include <Eigen/LU>
+
+#include <algorithm>
 
 #include <array>
 #include <vector>
@@ -26,12 +29,36 @@ struct HexMesh
 constexpr int HexCornerNeighbours[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 },
   { 4, 6, 1 }, { 5, 7, 2 }, { 6, 4, 3 } };
 
+// The corner measures are inline: the untangling's inner loops call them millions of times.
 /// The edge vectors from corner c of a hexahedron to its three neighbours (columns, HexCornerNeighbours order).
-Eigen::Matrix3d HexCornerFrame(const HexMesh& mesh, int hex, int corner);
+inline Eigen::Matrix3d HexCornerFrame(const HexMesh& mesh, int hex, int corner)
+{
+  const auto& h = mesh.Hexes[hex];
+  const Eigen::Vector3d& p = mesh.Points[h[corner]];
+  Eigen::Matrix3d frame;
+  for (int i = 0; i < 3; ++i)
+  {
+    frame.col(i) = mesh.Points[h[HexCornerNeighbours[corner][i]]] - p;
+  }
+  return frame;
+}
 /// Scaled Jacobian of corner c (0..7) of a hexahedron: det of the three unit edge vectors leaving the corner.
-double HexCornerScaledJacobian(const HexMesh& mesh, int hex, int corner);
+inline double HexCornerScaledJacobian(const HexMesh& mesh, int hex, int corner)
+{
+  const Eigen::Matrix3d frame = HexCornerFrame(mesh, hex, corner);
+  const double lengths = frame.col(0).norm() * frame.col(1).norm() * frame.col(2).norm();
+  return lengths > 0.0 ? frame.determinant() / lengths : -1.0;
+}
 /// Smallest corner scaled Jacobian of a hexahedron.
-double HexMinCornerScaledJacobian(const HexMesh& mesh, int hex);
+inline double HexMinCornerScaledJacobian(const HexMesh& mesh, int hex)
+{
+  double smallest = 1.0;
+  for (int c = 0; c < 8; ++c)
+  {
+    smallest = std::min(smallest, HexCornerScaledJacobian(mesh, hex, c));
+  }
+  return smallest;
+}
 /// Exact volume of the trilinear hexahedron.
 double HexVolume(const HexMesh& mesh, int hex);
 /// Σ of the hexes' exact volumes.
