@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 
 namespace
@@ -245,4 +247,36 @@ TEST(SurfaceDistance, GridMatchesBruteForce)
   EXPECT_DOUBLE_EQ(cm::PointTriangleDistance2({ 0.2, 0.2, 0.5 }, a, b, c), 0.25);
   EXPECT_DOUBLE_EQ(cm::PointTriangleDistance2({ 0.5, -1.0, 0.0 }, a, b, c), 1.0);
   EXPECT_DOUBLE_EQ(cm::PointTriangleDistance2({ 2.0, 2.0, 0.0 }, a, b, c), 4.5);
+}
+
+// Issue 17: scale. The same torus scaled by 1e-6 and 1e6 has the same conformal structure and must give the same
+// quads: the same modulus τ, the same quad connectivity, and quad points that are the unit-scale points scaled.
+TEST(Scale, TorusFormsAndQuadsAreScaleInvariant)
+{
+  const cm::SurfaceMesh unit = cmtest::TorusOfRevolution(2.0, 0.7, 64, 28, 0.1);
+  cm::QuadMeshingOptions options;
+  options.TargetQuadCount = 1500;
+  const cm::QuadMeshingResult reference = Mesh(unit, options);
+  ASSERT_FALSE(reference.Quads.Quads.empty());
+  for (double scale : { 1e-6, 1e6 })
+  {
+    cm::SurfaceMesh scaled = unit;
+    for (Eigen::Vector3d& p : scaled.Points)
+    {
+      p *= scale;
+    }
+    const cm::QuadMeshingResult result = Mesh(scaled, options);
+    const double tauError = std::abs(result.Forms.Tau - reference.Forms.Tau) / std::abs(reference.Forms.Tau);
+    std::cout << "scale " << scale << ": tau " << result.Forms.Tau << " (unit scale " << reference.Forms.Tau
+              << ", relative difference " << tauError << "), " << result.Quads.Quads.size() << " quads\n";
+    EXPECT_LT(tauError, 1e-9) << "scale " << scale;
+    ASSERT_EQ(result.Quads.Quads, reference.Quads.Quads) << "scale " << scale;
+    ASSERT_EQ(result.Quads.Points.size(), reference.Quads.Points.size());
+    double worst = 0.0;
+    for (size_t i = 0; i < result.Quads.Points.size(); ++i)
+    {
+      worst = std::max(worst, (result.Quads.Points[i] / scale - reference.Quads.Points[i]).norm());
+    }
+    EXPECT_LT(worst, 1e-9) << "scale " << scale << ": quad points differ from the scaled unit-scale points";
+  }
 }
