@@ -187,6 +187,12 @@ vtkSmartPointer<vtkPolyData> SurfaceFromDataSet(vtkDataSet* input, const std::st
         break;
       case VTK_PIXEL:
       {
+        if (ids->GetNumberOfIds() != 4)
+        {
+          error = name + ": cell " + std::to_string(c) + " is a pixel with " + std::to_string(ids->GetNumberOfIds()) +
+            " points, not 4";
+          return nullptr;
+        }
         const vtkIdType quad[4] = { ids->GetId(0), ids->GetId(1), ids->GetId(3), ids->GetId(2) };
         polys->InsertNextCell(4, quad);
         order[2].push_back(c);
