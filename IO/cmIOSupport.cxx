@@ -1,8 +1,11 @@
 #include "cmIOSupport.h"
 
+#include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 
 #include <vtkObject.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 
 #include <algorithm>
 #include <cctype>
@@ -17,6 +20,37 @@ namespace cm
 {
 namespace io
 {
+
+std::optional<ReadError> ReadCatchingErrors(
+  vtkPolyData* output, const std::string& fileName, const std::function<void()>& read)
+{
+  try
+  {
+    read();
+    return std::nullopt;
+  }
+  catch (const ReadError& failure)
+  {
+    output->Initialize();
+    return failure;
+  }
+  catch (const std::bad_alloc&)
+  {
+    output->Initialize();
+    return ReadError{ vtkErrorCode::UnknownError, fileName + ": out of memory while reading the file" };
+  }
+}
+
+vtkSmartPointer<vtkPoints> PointsFromCoordinates(const std::vector<double>& xyz)
+{
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(static_cast<vtkIdType>(xyz.size() / 3));
+  std::copy(xyz.begin(), xyz.end(), coordinates->GetPointer(0));
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+  return points;
+}
 
 std::ifstream OpenForReading(const char* fileName)
 {

@@ -3,13 +3,19 @@
 #pragma once
 
 #include <vtkCommand.h>
+#include <vtkSmartPointer.h>
 
 #include <cstdint>
 #include <istream>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+class vtkPoints;
+class vtkPolyData;
 
 class vtkObject;
 
@@ -27,6 +33,14 @@ struct ReadError
   unsigned long Code;
   std::string Message;
 };
+
+/// Runs a strict reader's `read` step: a ReadError it throws, or running out of memory, empties `output` and is
+/// returned for the reader to report (its LastError, error code and vtkErrorMacro); nothing on success.
+std::optional<ReadError> ReadCatchingErrors(
+  vtkPolyData* output, const std::string& fileName, const std::function<void()>& read);
+
+/// A reader's points from x y z triples, kept as doubles.
+vtkSmartPointer<vtkPoints> PointsFromCoordinates(const std::vector<double>& xyz);
 
 /// Opens `fileName` for a text reader; throws ReadError (no file name, not found/readable, cannot open).
 std::ifstream OpenForReading(const char* fileName);

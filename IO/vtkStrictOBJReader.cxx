@@ -325,20 +325,13 @@ int vtkStrictOBJReader::RequestData(vtkInformation*, vtkInformationVector**, vtk
   this->LastError.clear();
   this->SetErrorCode(vtkErrorCode::NoError);
   const std::string fileName = this->FileName ? this->FileName : "";
-  try
-  {
+  const auto failure = cm::io::ReadCatchingErrors(output, fileName, [&] {
     const std::string text = cm::io::ReadWholeFile(this->FileName);
     OBJParser parser(fileName, text);
     parser.Parse();
 
-    auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
-    coordinates->SetNumberOfComponents(3);
-    coordinates->SetNumberOfTuples(static_cast<vtkIdType>(parser.NumberOfVertices()));
-    std::copy(parser.Coordinates.begin(), parser.Coordinates.end(), coordinates->GetPointer(0));
-    auto points = vtkSmartPointer<vtkPoints>::New();
-    points->SetData(coordinates);
     output->Initialize();
-    output->SetPoints(points);
+    output->SetPoints(cm::io::PointsFromCoordinates(parser.Coordinates));
     if (parser.Verts.Size() > 0)
     {
       output->SetVerts(parser.Verts.Make());
@@ -351,24 +344,15 @@ int vtkStrictOBJReader::RequestData(vtkInformation*, vtkInformationVector**, vtk
     {
       output->SetPolys(parser.Polys.Make());
     }
-    return 1;
-  }
-  catch (const ReadError& failure)
+  });
+  if (failure)
   {
-    output->Initialize();
-    this->LastError = failure.Message;
-    this->SetErrorCode(failure.Code);
-    vtkErrorMacro(<< failure.Message);
-    return 0;
-  }
-  catch (const std::bad_alloc&)
-  {
-    output->Initialize();
-    this->LastError = fileName + ": out of memory while reading the file";
-    this->SetErrorCode(vtkErrorCode::UnknownError);
+    this->LastError = failure->Message;
+    this->SetErrorCode(failure->Code);
     vtkErrorMacro(<< this->LastError);
     return 0;
   }
+  return 1;
 }
 
 void vtkStrictOBJReader::PrintSelf(ostream& os, vtkIndent indent)
