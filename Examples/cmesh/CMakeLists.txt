@@ -15,6 +15,12 @@ if (cmesh_rendering)
   target_link_libraries(cmesh PRIVATE VTK::RenderingOpenGL2 VTK::RenderingCore VTK::IOImage VTK::FiltersCore
     VTK::FiltersGeneral VTK::FiltersSources)
   vtk_module_autoinit(TARGETS cmesh MODULES VTK::RenderingOpenGL2)
+  # cmesh opens the X connection itself (with retries) instead of letting VTK abort when it fails.
+  find_package(X11 QUIET)
+  if (X11_FOUND AND TARGET X11::X11)
+    target_compile_definitions(cmesh PRIVATE CM_HAVE_X11)
+    target_link_libraries(cmesh PRIVATE X11::X11)
+  endif ()
 endif ()
 target_link_libraries(cmesh PRIVATE ${cm_modules} ConformalMeshingConformalMath VTK::nlohmannjson VTK::CommonCore VTK::IOXML VTK::IOLegacy)
 vtk_module_autoinit(TARGETS cmesh MODULES ${cm_modules} VTK::IOXML VTK::IOLegacy)

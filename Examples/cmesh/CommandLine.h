@@ -35,6 +35,13 @@ struct BadInput : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown when the machine lacks something a step needs (an X display for pictures); main() prints it and
+/// exits with 1, without calling it an internal error.
+struct Unavailable : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
 /// Parsed arguments: positional ones in order, `--name value` options and `--flag` switches.
 struct Arguments
 {

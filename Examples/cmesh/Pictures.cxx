@@ -25,11 +25,17 @@
 #include <vtkTubeFilter.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkWindowToImageFilter.h>
+#ifdef CM_HAVE_X11
+#include <X11/Xlib.h>
+#include <vtkXOpenGLRenderWindow.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 namespace cmesh
 {
@@ -40,12 +46,49 @@ bool HaveDisplay()
   return display && *display;
 }
 
+namespace
+{
+
+#ifdef CM_HAVE_X11
+// The X connection, opened here rather than by VTK: vtkXOpenGLRenderWindow aborts the process when XOpenDisplay
+// fails, and a busy X server (Xvfb under parallel tests) can refuse a connection for a moment. So: a few tries
+// with growing pauses, then a clear error. Closed after the window that uses it.
+struct XConnection
+{
+  Display* Id = nullptr;
+  explicit XConnection(const std::string& path)
+  {
+    const char* name = std::getenv("DISPLAY");
+    int pauseMs = 100;
+    for (int attempt = 0; attempt < 6 && !Id; ++attempt)
+    {
+      if (attempt > 0)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(pauseMs));
+        pauseMs *= 2;
+      }
+      Id = XOpenDisplay(name);
+    }
+    if (!Id)
+    {
+      throw Unavailable("cannot render '" + path + "': cannot connect to the X display '" +
+        std::string(name ? name : "") + "' (6 tries over 3 s); run under xvfb-run -a");
+    }
+  }
+  ~XConnection() { XCloseDisplay(Id); }
+  XConnection(const XConnection&) = delete;
+  XConnection& operator=(const XConnection&) = delete;
+};
+#endif
+
+} // namespace
+
 void RenderPicture(const std::vector<PictureLayer>& layers, const std::string& path, int width, int height,
   const PictureView& view)
 {
   if (!HaveDisplay())
   {
-    throw std::runtime_error("cannot render '" + path + "': no X display (DISPLAY is unset); run under xvfb-run -a");
+    throw Unavailable("cannot render '" + path + "': no X display (DISPLAY is unset); run under xvfb-run -a");
   }
   double bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
   for (const PictureLayer& layer : layers)
@@ -176,7 +219,16 @@ void RenderPicture(const std::vector<PictureLayer>& layers, const std::string& p
     renderer->SetOcclusionRatio(0.0);
   }
 
+#ifdef CM_HAVE_X11
+  const XConnection display(path); // outlives the window below
+#endif
   vtkNew<vtkRenderWindow> window;
+#ifdef CM_HAVE_X11
+  if (auto* xwindow = vtkXOpenGLRenderWindow::SafeDownCast(window))
+  {
+    xwindow->SetDisplayId(display.Id);
+  }
+#endif
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0); // deterministic pictures for the regression baselines
   if (translucent)

@@ -70,6 +70,11 @@ int main(int argc, char* argv[])
     std::cerr << "cmesh " << command.Name << ": " << error.what() << std::endl;
     return cmesh::ExitBadInput;
   }
+  catch (const cmesh::Unavailable& error)
+  {
+    std::cerr << "cmesh " << command.Name << ": " << error.what() << std::endl;
+    return cmesh::ExitInternalError;
+  }
   catch (const std::exception& error)
   {
     std::cerr << "cmesh " << command.Name << ": internal error: " << error.what() << std::endl;
