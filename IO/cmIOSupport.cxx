@@ -171,6 +171,41 @@ bool IsVTKTypeName(std::string_view word)
   return false;
 }
 
+// The integer at the start of `word` as VTK's legacy reader takes it (`stream >> n`: an optional sign, then digits,
+// stopping at the first other character, so "1791e308" is 1791); the characters it used in `used`. False without
+// a digit or on overflow (the stream's failbit).
+bool LeadingInteger(std::string_view word, long long& value, size_t* used = nullptr)
+{
+  const size_t skip = !word.empty() && word.front() == '+' ? 1 : 0;
+  const char* begin = word.data() + skip;
+  const auto result = std::from_chars(begin, word.data() + word.size(), value);
+  if (result.ec != std::errc())
+  {
+    return false;
+  }
+  if (used)
+  {
+    *used = static_cast<size_t>(result.ptr - word.data());
+  }
+  return true;
+}
+
+// `stream >> n` on `text` at `at`: skips whitespace (newlines too), then LeadingInteger; moves `at` past it.
+bool StreamInteger(const std::string& text, size_t& at, long long& value)
+{
+  while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at])))
+  {
+    ++at;
+  }
+  size_t used = 0;
+  if (at >= text.size() || !LeadingInteger(std::string_view(text).substr(at, 40), value, &used))
+  {
+    return false;
+  }
+  at += used;
+  return true;
+}
+
 } // namespace
 
 bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
@@ -211,25 +246,16 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
     }
     else
     {
+      // As VTK reads them, `stream >> n` one after the other: "1+3" is 1 then +3.
       size_t at = start;
       for (long long i = 0; i < values; ++i)
       {
-        while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at])))
-        {
-          ++at;
-        }
-        size_t stop = at;
-        while (stop < text.size() && !std::isspace(static_cast<unsigned char>(text[stop])))
-        {
-          ++stop;
-        }
         long long value = 0;
-        if (!ParseInteger(std::string_view(text.data() + at, stop - at), value))
+        if (!StreamInteger(text, at, value))
         {
           return true; // not the legacy layout, or not numbers: the reader reports it
         }
         list.push_back(value);
-        at = stop;
       }
     }
     long long found = 0;
@@ -284,7 +310,7 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
     {
       // A field array "NAME COMPONENTS TUPLES TYPE": components x tuples values.
       long long components = 0, tuples = 0;
-      if (ParseInteger(w[1], components) && ParseInteger(w[2], tuples) && components > 0 && tuples > 0 &&
+      if (LeadingInteger(w[1], components) && LeadingInteger(w[2], tuples) && components > 0 && tuples > 0 &&
         (static_cast<unsigned long long>(components) > size || static_cast<unsigned long long>(tuples) > size ||
           static_cast<unsigned long long>(components) * static_cast<unsigned long long>(tuples) > size))
       {
@@ -304,10 +330,6 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
     {
       counts = { { 1, 3 } };
     }
-    else if (is("cells") || is("polygons") || is("vertices") || is("lines") || is("triangle_strips"))
-    {
-      counts = { { 1, 1 }, { 2, 1 } };
-    }
     else if (is("lookup_table") && w.size() >= 3)
     {
       counts = { { 2, 4 } };
@@ -322,7 +344,7 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
       for (size_t i = 1; i <= 3; ++i)
       {
         long long d = 0;
-        if (!ParseInteger(w[i], d) || d < 0 || d > 100000000)
+        if (!LeadingInteger(w[i], d) || d < 0 || d > 100000000)
         {
           points = ~0ULL;
           break;
@@ -342,10 +364,10 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
       }
       continue;
     }
-    // A cell list's keyword line holds the two counts; in ASCII VTK reads the list on from right after them, so
-    // words after the counts on the same line ("CELLS 2 1 8") are the list's first values.
-    const bool cellList = w.size() >= 3 &&
-      (is("cells") || is("polygons") || is("vertices") || is("lines") || is("triangle_strips"));
+    // A cell list's counts: in ASCII VTK reads the list on from right after them, so words after the counts on
+    // the same line ("CELLS 2 1 8") are the list's first values.
+    const bool cellList =
+      is("cells") || is("polygons") || is("vertices") || is("lines") || is("triangle_strips");
     for (const auto& [index, perItem] : counts)
     {
       if (index >= w.size())
@@ -353,7 +375,7 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
         continue; // the reader reports the missing count
       }
       long long n = 0;
-      if (!ParseInteger(w[index], n))
+      if (!LeadingInteger(w[index], n))
       {
         continue; // not a count: the reader reports it
       }
@@ -365,17 +387,40 @@ bool CheckLegacyVTKCounts(const std::string& path, std::string& error)
         return false;
       }
     }
-    long long cells = 0, values = 0;
-    if (cellList && w.size() >= 3 && ParseInteger(w[1], cells) && ParseInteger(w[2], values) && pos < text.size())
+    if (!cellList)
     {
-      // The VTK 5.1 layout ("OFFSETS" and "CONNECTIVITY" arrays follow) is not the legacy cell list.
-      const size_t next = text.find_first_not_of(" \t\r\n", pos);
-      const bool offsetsLayout = next != std::string::npos && text.compare(next, 7, "OFFSETS") == 0;
-      const size_t listStart = binary ? pos : static_cast<size_t>(w[2].data() + w[2].size() - text.data());
-      if (!offsetsLayout && !checkCellList(listStart, cells, values, k))
-      {
-        return false;
-      }
+      continue;
+    }
+    // The two counts as VTK reads them, `stream >> n` from right after the keyword (so on later lines too).
+    size_t at = static_cast<size_t>(w[0].data() + w[0].size() - text.data());
+    long long cells = 0, values = 0;
+    if (!StreamInteger(text, at, cells) || !StreamInteger(text, at, values))
+    {
+      continue; // the reader reports the missing count
+    }
+    if (cells < 0 || values < 0 || static_cast<unsigned long long>(values) > size ||
+      static_cast<unsigned long long>(cells) > size)
+    {
+      error = "cannot read '" + path + "': line " + std::to_string(lineNumber) + ": " + std::string(k) + " " +
+        std::to_string(cells) + " " + std::to_string(values) +
+        (cells < 0 || values < 0 ? ": a count is negative"
+                                 : ": needs more values than the file's " + std::to_string(size) +
+              " bytes can hold (truncated file, or wrong counts)");
+      return false;
+    }
+    // In binary VTK then reads the rest of that line and the list after it; in ASCII on from the counts.
+    size_t listStart = at;
+    if (binary)
+    {
+      const size_t newlineAfter = text.find('\n', at);
+      listStart = newlineAfter == std::string::npos ? text.size() : newlineAfter + 1;
+    }
+    // The VTK 5.1 layout ("OFFSETS" and "CONNECTIVITY" arrays follow) is not the legacy cell list.
+    const size_t next = text.find_first_not_of(" \t\r\n", binary ? listStart : at);
+    const bool offsetsLayout = next != std::string::npos && text.compare(next, 7, "OFFSETS") == 0;
+    if (!offsetsLayout && !checkCellList(listStart, cells, values, k))
+    {
+      return false;
     }
   }
   return true;
