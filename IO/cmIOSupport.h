@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+class vtkDataObject;
 class vtkPoints;
 class vtkPolyData;
 
@@ -37,7 +38,7 @@ struct ReadError
 /// Runs a strict reader's `read` step: a ReadError it throws, or running out of memory, empties `output` and is
 /// returned for the reader to report (its LastError, error code and vtkErrorMacro); nothing on success.
 std::optional<ReadError> ReadCatchingErrors(
-  vtkPolyData* output, const std::string& fileName, const std::function<void()>& read);
+  vtkDataObject* output, const std::string& fileName, const std::function<void()>& read);
 
 /// A reader's points from x y z triples, kept as doubles.
 vtkSmartPointer<vtkPoints> PointsFromCoordinates(const std::vector<double>& xyz);
@@ -58,15 +59,9 @@ std::string ReadWholeFile(const char* fileName);
 /// 80-byte header, the count and 50 bytes per declared triangle. Returns false with `error` set otherwise.
 bool CheckBinarySTLSize(const std::string& path, std::string& error);
 
-/// Guards VTK's legacy reader, which allocates for the counts it reads before reading the data (a 200-byte file
-/// declaring "POINTS 4000000000 float" crashes it): every count on a line starting with a legacy keyword (POINTS,
-/// CELLS, POLYGONS, ..., CELL_TYPES, POINT_DATA, CELL_DATA, *_COORDINATES, LOOKUP_TABLE, field arrays) must fit in
-/// the file (one byte per value at least), DIMENSIONS at most 1e8 points. Returns false with `error` otherwise.
-bool CheckLegacyVTKCounts(const std::string& path, std::string& error);
-
-/// Guards VTK's XML readers the same way: NumberOfPoints, NumberOfCells, NumberOf{Verts,Lines,Strips,Polys},
-/// NumberOfTuples and NumberOfComponents must be at most 256 bytes per byte of the file (zlib compression
-/// included) and at most 2^31 - 1.
+/// Guards VTK's XML readers, which allocate for the counts they read before reading the data: NumberOfPoints,
+/// NumberOfCells, NumberOf{Verts,Lines,Strips,Polys}, NumberOfTuples and NumberOfComponents must be at most 256
+/// bytes per byte of the file (zlib compression included) and at most 2^31 - 1.
 bool CheckXMLCounts(const std::string& path, std::string& error);
 
 /// Size of a regular file in bytes (0 when unknown).

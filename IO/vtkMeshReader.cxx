@@ -3,6 +3,7 @@
 #include "cmIOSupport.h"
 #include "vtkGuMeshReader.h"
 #include "vtkOFFReader.h"
+#include "vtkStrictLegacyReader.h"
 #include "vtkStrictOBJReader.h"
 #include "vtkStrictPLYReader.h"
 
@@ -12,7 +13,6 @@
 #include <vtkDemandDrivenPipeline.h>
 #include <vtkErrorCode.h>
 #include <vtkExecutive.h>
-#include <vtkGenericDataObjectReader.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
@@ -166,7 +166,6 @@ int vtkMeshReader::DetermineOutputType(std::string& error, unsigned long& code)
     return -1;
   }
   if ((format == Format::STL && !cm::io::CheckBinarySTLSize(fileName, error)) ||
-    (format == Format::LegacyVTK && !cm::io::CheckLegacyVTKCounts(fileName, error)) ||
     ((format == Format::VTP || format == Format::VTU) && !cm::io::CheckXMLCounts(fileName, error)))
   {
     code = vtkErrorCode::PrematureEndOfFileError;
@@ -177,31 +176,8 @@ int vtkMeshReader::DetermineOutputType(std::string& error, unsigned long& code)
     case Format::VTU:
       return VTK_UNSTRUCTURED_GRID;
     case Format::LegacyVTK:
-    {
-      vtkNew<vtkGenericDataObjectReader> peek;
-      vtkNew<cm::io::ErrorCollector> collector;
-      collector->Watch(peek);
-      peek->SetFileName(fileName.c_str());
-      const int type = peek->ReadOutputType();
-      if (type < 0)
-      {
-        code = vtkErrorCode::UnrecognizedFileTypeError;
-        error = CannotRead(fileName,
-          "not a VTK legacy data file" +
-            (collector->HasError() ? " (" + collector->FirstError() + ")" : std::string()));
-        return -1;
-      }
-      vtkSmartPointer<vtkDataObject> probe = vtk::TakeSmartPointer(vtkDataObjectTypes::NewDataObject(type));
-      if (!probe || !probe->IsA("vtkDataSet"))
-      {
-        const char* name = vtkDataObjectTypes::GetClassNameFromTypeId(type);
-        code = vtkErrorCode::UnrecognizedFileTypeError;
-        error = CannotRead(fileName,
-          "it holds a " + std::string(name ? name : "data object") + ", not a mesh (a vtkDataSet)");
-        return -1;
-      }
-      return type;
-    }
+      // The header's DATASET line; the strict reader checks the rest of the file when it reads it.
+      return vtkStrictLegacyReader::ReadDataSetType(fileName, error, code);
     default:
       return VTK_POLY_DATA;
   }
@@ -282,7 +258,7 @@ int vtkMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
     }
     case Format::LegacyVTK:
     {
-      auto legacy = vtkSmartPointer<vtkGenericDataObjectReader>::New();
+      auto legacy = vtkSmartPointer<vtkStrictLegacyReader>::New();
       legacy->SetFileName(fileName.c_str());
       reader = legacy;
       break;
@@ -344,6 +320,10 @@ int vtkMeshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   else if (auto* ply = vtkStrictPLYReader::SafeDownCast(reader))
   {
     ownMessage = ply->GetLastError();
+  }
+  else if (auto* legacy = vtkStrictLegacyReader::SafeDownCast(reader))
+  {
+    ownMessage = legacy->GetLastError();
   }
 
   vtkDataObject* result = reader->GetOutputDataObject(0);

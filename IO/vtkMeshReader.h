@@ -4,22 +4,23 @@
  *
  * Extensions (case-insensitive) and readers:
  *
- * | extension | reader                        | output                    |
- * |-----------|-------------------------------|---------------------------|
- * | .vtp      | vtkXMLPolyDataReader          | vtkPolyData               |
- * | .vtu      | vtkXMLUnstructuredGridReader  | vtkUnstructuredGrid       |
- * | .vtk      | vtkGenericDataObjectReader    | the file's own data set   |
- * | .stl      | vtkSTLReader                  | vtkPolyData               |
- * | .obj      | vtkStrictOBJReader            | vtkPolyData               |
- * | .ply      | vtkStrictPLYReader            | vtkPolyData               |
- * | .off      | vtkOFFReader                  | vtkPolyData               |
- * | .m        | vtkGuMeshReader               | vtkPolyData               |
+ * | extension | reader                        | output                                             |
+ * |-----------|-------------------------------|----------------------------------------------------|
+ * | .vtp      | vtkXMLPolyDataReader          | vtkPolyData                                        |
+ * | .vtu      | vtkXMLUnstructuredGridReader  | vtkUnstructuredGrid                                |
+ * | .vtk      | vtkStrictLegacyReader         | vtkPolyData or vtkUnstructuredGrid, as its DATASET |
+ * | .stl      | vtkSTLReader                  | vtkPolyData                                        |
+ * | .obj      | vtkStrictOBJReader            | vtkPolyData                                        |
+ * | .ply      | vtkStrictPLYReader            | vtkPolyData                                        |
+ * | .off      | vtkOFFReader                  | vtkPolyData                                        |
+ * | .m        | vtkGuMeshReader               | vtkPolyData                                        |
  *
  * VTK's readers often print errors and still produce something. This reader watches them (their error
  * events and error codes) and also treats an output without points as a failure: on any failure the output is
  * empty, GetErrorCode() is nonzero and GetLastError() says what went wrong, naming the file, e.g.
  * "cannot read 'x.foo': unknown extension '.foo' (supported: .vtp .vtu .vtk .stl .obj .ply .off .m)".
  * The messages of the inner readers are captured, not printed; this reader reports each failure once.
+ * Legacy .vtk files are read by our own strict reader (VTK 9.2's legacy reader crashes on malformed files).
  * Before vtkSTLReader runs, a binary STL's declared triangle count is checked against the file size (VTK
  * allocates for the count first: a 2 kB file declaring 171 million triangles took minutes and gigabytes).
  */

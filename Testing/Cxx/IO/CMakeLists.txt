@@ -1,4 +1,4 @@
-# Readers and writers of the IO module: .off, Gu .m, strict .obj and .ply parsing (valid and every malformed kind), extension
+# Readers and writers of the IO module: .off, Gu .m, strict .obj, .ply and legacy .vtk parsing (valid and every malformed kind), extension
 # dispatch over VTK's readers, the shared test meshes, and write/read round trips.
 cm_add_gtest(cmIOTests
   SOURCES
@@ -6,6 +6,7 @@ cm_add_gtest(cmIOTests
     TestGuMeshReader.cxx
     TestStrictOBJReader.cxx
     TestStrictPLYReader.cxx
+    TestStrictLegacyReader.cxx
     TestInputCoordinates.cxx
     TestFuzzRegressions.cxx
     TestMeshReader.cxx
