@@ -67,7 +67,7 @@ bool FromPolyData(vtkPolyData* input, SurfaceMesh& mesh, std::string& error)
 }
 
 bool ToValidSurface(vtkPolyData* input, const ValidationOptions& options, SurfaceMesh& mesh,
-  ValidationReport& report, std::string& error)
+  ValidationReport& report, std::string& error, NormalizedFrame* frame)
 {
   report = ValidationReport();
   if (!FromPolyData(input, mesh, error))
@@ -79,6 +79,15 @@ bool ToValidSurface(vtkPolyData* input, const ValidationOptions& options, Surfac
   {
     error = "invalid input surface: " + report.ErrorMessage();
     return false;
+  }
+  if (frame)
+  {
+    if (FrameOf(mesh.Points, *frame, error) != FrameStatus::Ok)
+    {
+      error = "invalid input surface: " + error;
+      return false;
+    }
+    ToNormalized(*frame, mesh.Points);
   }
   return true;
 }

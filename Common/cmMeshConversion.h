@@ -3,6 +3,7 @@
 #pragma once
 
 #include "MeshValidation.h"
+#include "NormalizedFrame.h"
 #include "SurfaceMesh.h"
 #include "cmCommonModule.h"
 
@@ -24,8 +25,10 @@ CMCOMMON_EXPORT bool FromPolyData(vtkPolyData* input, SurfaceMesh& mesh, std::st
 
 /// FromPolyData followed by ValidateSurface(mesh, options): false with `error` set ("invalid input surface: "
 /// followed by every error found) when either fails. Warnings stay in report.Problems (IsError false).
+/// With `frame`, the mesh is returned in its normalized frame (NormalizedFrame.h: centroid at the origin, unit
+/// bounding-box diagonal) and `frame` maps it back: the core then computes on numbers near 1 at any input scale.
 CMCOMMON_EXPORT bool ToValidSurface(vtkPolyData* input, const ValidationOptions& options, SurfaceMesh& mesh,
-  ValidationReport& report, std::string& error);
+  ValidationReport& report, std::string& error, NormalizedFrame* frame = nullptr);
 
 /// A vtkPolyData with the mesh's points and polygons.
 CMCOMMON_EXPORT vtkSmartPointer<vtkPolyData> ToPolyData(const SurfaceMesh& mesh);

@@ -140,10 +140,11 @@ int vtkHolomorphicOneForm::RequestData(
   this->Result.reset();
   this->Summary.reset();
 
-  cm::SurfaceMesh mesh;
+  cm::SurfaceMesh mesh; // in its normalized frame
+  cm::NormalizedFrame frame;
   cm::ValidationReport report;
   std::string error;
-  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error))
+  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error, &frame))
   {
     vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
     return 0;
@@ -202,8 +203,9 @@ int vtkHolomorphicOneForm::RequestData(
   const Eigen::VectorXd im = result->HolomorphicImag.col(this->SelectedForm);
   for (int f = 0; f < numFaces; ++f)
   {
-    const Eigen::Vector3d vr = cm::FaceVector(topology, mesh.Points, f, re);
-    const Eigen::Vector3d vi = cm::FaceVector(topology, mesh.Points, f, im);
+    // A form's vector is a gradient: 1 / length, so 1 / Scale of the normalized one in the input's units.
+    const Eigen::Vector3d vr = cm::FaceVector(topology, mesh.Points, f, re) / frame.Scale;
+    const Eigen::Vector3d vi = cm::FaceVector(topology, mesh.Points, f, im) / frame.Scale;
     real->SetTuple(f, vr.data());
     imag->SetTuple(f, vi.data());
   }
@@ -263,7 +265,7 @@ int vtkHolomorphicOneForm::RequestData(
       const vtkIdType first = points->GetNumberOfPoints();
       for (int v : walk)
       {
-        lines->InsertCellPoint(points->InsertNextPoint(mesh.Points[v].data()));
+        lines->InsertCellPoint(points->InsertNextPoint(input->GetPoint(v))); // exactly the input's vertex
         vertexIds->InsertNextValue(v);
       }
       lines->InsertCellPoint(first);

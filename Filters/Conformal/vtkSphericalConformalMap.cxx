@@ -27,10 +27,11 @@ int vtkSphericalConformalMap::RequestData(
   this->Result.reset();
   this->InvalidInput = true; // until the input has passed every check
 
-  cm::SurfaceMesh mesh;
+  cm::SurfaceMesh mesh; // in its normalized frame (the map and its distortions are scale-free)
+  cm::NormalizedFrame frame;
   cm::ValidationReport report;
   std::string error;
-  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error))
+  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error, &frame))
   {
     vtkErrorMacro(<< "vtkSphericalConformalMap: " << error);
     return 0;

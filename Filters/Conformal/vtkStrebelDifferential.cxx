@@ -124,10 +124,11 @@ int vtkStrebelDifferential::RequestData(
   this->Result.reset();
   this->Summary.reset();
 
-  cm::SurfaceMesh mesh;
+  cm::SurfaceMesh mesh; // in its normalized frame
+  cm::NormalizedFrame frame;
   cm::ValidationReport report;
   std::string error;
-  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error))
+  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error, &frame))
   {
     vtkErrorMacro(<< "vtkStrebelDifferential: " << error);
     return 0;
@@ -173,6 +174,14 @@ int vtkStrebelDifferential::RequestData(
   }
   auto result = std::make_unique<cm::StrebelResult>();
   const cm::StrebelStatus status = cm::ComputeStrebelDifferential(mesh, *report.Topology, options, *result, error);
+  // The curves back in the input's units (the differential, the cylinders' figures and the periods are scale-free).
+  for (auto* family : { &result->CriticalGraph, &result->Leaves, &result->Trajectories })
+  {
+    for (cm::FoliationPolyline& line : *family)
+    {
+      cm::ToWorld(frame, line.Points);
+    }
+  }
   if (status == cm::StrebelStatus::Ok && fallback)
   {
     if (result->CycleBasis == "solid")
@@ -223,8 +232,9 @@ int vtkStrebelDifferential::RequestData(
   cylinder->SetNumberOfTuples(numFaces);
   for (int f = 0; f < numFaces; ++f)
   {
-    const Eigen::Vector3d re = cm::FaceVector(topology, mesh.Points, f, minusStar);
-    const Eigen::Vector3d im = cm::FaceVector(topology, mesh.Points, f, result->H);
+    // Gradients: 1 / length, so 1 / Scale of the normalized ones in the input's units.
+    const Eigen::Vector3d re = cm::FaceVector(topology, mesh.Points, f, minusStar) / frame.Scale;
+    const Eigen::Vector3d im = cm::FaceVector(topology, mesh.Points, f, result->H) / frame.Scale;
     real->SetTuple(f, re.data());
     imag->SetTuple(f, im.data());
     cylinder->SetValue(f, result->FaceCylinder[f]);
@@ -371,7 +381,7 @@ int vtkStrebelDifferential::RequestData(
         const vtkIdType first = points->GetNumberOfPoints();
         for (int v : walk)
         {
-          lines->InsertCellPoint(points->InsertNextPoint(mesh.Points[v].data()));
+          lines->InsertCellPoint(points->InsertNextPoint(input->GetPoint(v))); // exactly the input's vertex
           vertexIds->InsertNextValue(v);
         }
         lines->InsertCellPoint(first);

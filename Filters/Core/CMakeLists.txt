@@ -14,6 +14,7 @@ add_library(ConformalMeshingCore STATIC
   SelfIntersections.cxx
   IntrinsicTriangulation.cxx
   SparseCholesky.cxx
+  NormalizedFrame.cxx
 )
 add_library(ConformalMeshing::Core ALIAS ConformalMeshingCore)
 target_include_directories(ConformalMeshingCore PUBLIC

@@ -1,9 +1,11 @@
 #include "MeshValidation.h"
 
 #include "MeshTopology.h"
+#include "NormalizedFrame.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <queue>
 #include <sstream>
 
@@ -87,40 +89,37 @@ void Add(ValidationReport& report, ProblemKind kind, int count, std::string mess
   report.Problems.push_back({ kind, isError, count, std::move(message), std::move(where) });
 }
 
-double FaceArea(const SurfaceMesh& mesh, int f, double& longestEdgeSquared)
+// Area of face f in the normalized frame (numbers near 1 at any input scale: no underflow or overflow).
+double FaceArea(const SurfaceMesh& mesh, const NormalizedFrame& frame, int f, double& longestEdgeSquared)
 {
   const int n = mesh.Faces.Degree(f);
   Eigen::Vector3d vectorArea = Eigen::Vector3d::Zero();
   longestEdgeSquared = 0.0;
-  const Eigen::Vector3d& p0 = mesh.Points[mesh.Faces.Vertex(f, 0)];
+  const Eigen::Vector3d p0 = frame.ToNormalized(mesh.Points[mesh.Faces.Vertex(f, 0)]);
+  Eigen::Vector3d a = p0;
   for (int c = 0; c < n; ++c)
   {
-    const Eigen::Vector3d& a = mesh.Points[mesh.Faces.Vertex(f, c)];
-    const Eigen::Vector3d& b = mesh.Points[mesh.Faces.Vertex(f, (c + 1) % n)];
+    const Eigen::Vector3d b = c + 1 < n ? frame.ToNormalized(mesh.Points[mesh.Faces.Vertex(f, c + 1)]) : p0;
     vectorArea += (a - p0).cross(b - p0);
     longestEdgeSquared = std::max(longestEdgeSquared, (b - a).squaredNorm());
+    a = b;
   }
   return 0.5 * vectorArea.norm();
 }
 
-// Coordinates: finite, and small enough that areas and cotan weights (4th powers) cannot overflow.
-// Returns the points whose coordinates are unusable.
-std::vector<char> CheckCoordinates(const SurfaceMesh& mesh, ValidationReport& report)
+// Coordinates: finite, and together normalizable (NormalizedFrame: the bounding-box diagonal must not overflow).
+// Returns the points whose coordinates are unusable; `frame` is empty when the mesh cannot be normalized.
+std::vector<char> CheckCoordinates(
+  const SurfaceMesh& mesh, ValidationReport& report, std::optional<NormalizedFrame>& frame)
 {
   const int numPoints = mesh.NumberOfPoints();
   std::vector<char> badPoint(static_cast<size_t>(numPoints), 0);
-  int count = 0, first = -1, large = 0, firstLarge = -1;
+  int count = 0, first = -1;
   for (int v = 0; v < numPoints; ++v)
   {
-    const Eigen::Vector3d& p = mesh.Points[v];
-    if (!p.allFinite())
+    if (!mesh.Points[v].allFinite())
     {
       first = count++ == 0 ? v : first;
-      badPoint[v] = 1;
-    }
-    else if (p.cwiseAbs().maxCoeff() > MaxCoordinateMagnitude)
-    {
-      firstLarge = large++ == 0 ? v : firstLarge;
       badPoint[v] = 1;
     }
   }
@@ -131,15 +130,23 @@ std::vector<char> CheckCoordinates(const SurfaceMesh& mesh, ValidationReport& re
         std::to_string(first),
       { first });
   }
-  if (large > 0)
+  NormalizedFrame normalized;
+  std::string error;
+  int largest = -1;
+  const FrameStatus status = FrameOf(mesh.Points, normalized, error, &largest);
+  frame.reset();
+  if (status != FrameStatus::TooLarge)
   {
-    const Eigen::Vector3d& p = mesh.Points[firstLarge];
+    frame = normalized; // the identity when all points coincide: every face then has zero area
+  }
+  else
+  {
+    const Eigen::Vector3d& p = mesh.Points[largest];
     std::ostringstream message;
     message.precision(6);
-    message << Plural(large, "point has", "points have") << " coordinates too large (magnitude above "
-            << MaxCoordinateMagnitude << ", where areas and angles overflow), first is point " << firstLarge
-            << " at (" << p.x() << ", " << p.y() << ", " << p.z() << "); scale the mesh down";
-    Add(report, ProblemKind::CoordinateTooLarge, large, message.str(), { firstLarge });
+    message << error << ": the largest is point " << largest << " at (" << p.x() << ", " << p.y() << ", "
+            << p.z() << "); scale the mesh down";
+    Add(report, ProblemKind::CoordinateTooLarge, 1, message.str(), { largest });
   }
   return badPoint;
 }
@@ -427,21 +434,21 @@ void CheckOrientation(const SurfaceMesh& mesh, const MeshTopology& topology, con
 }
 
 // Degenerate faces.
-void CheckDegenerateFaces(
-  const SurfaceMesh& mesh, const ValidationOptions& options, const std::vector<char>& badPoint, ValidationReport& report)
+void CheckDegenerateFaces(const SurfaceMesh& mesh, const ValidationOptions& options,
+  const std::vector<char>& badPoint, const NormalizedFrame& frame, ValidationReport& report)
 {
   const int numFaces = mesh.NumberOfFaces();
   int count = 0, first = -1;
   for (int f = 0; f < numFaces; ++f)
   {
-    // Areas of faces at non-finite or huge points mean nothing (reported above).
+    // Areas of faces at non-finite points mean nothing (reported above).
     const int* corners = mesh.Faces.Begin(f);
     if (std::any_of(corners, corners + mesh.Faces.Degree(f), [&](int v) { return badPoint[v] != 0; }))
     {
       continue;
     }
     double longest2 = 0.0;
-    const double area = FaceArea(mesh, f, longest2);
+    const double area = FaceArea(mesh, frame, f, longest2);
     if (!(area > options.DegenerateAreaRatio * longest2) || longest2 == 0.0)
     {
       first = count++ == 0 ? f : first;
@@ -567,7 +574,8 @@ ValidationReport ValidateSurface(const SurfaceMesh& mesh, const ValidationOption
       {});
     return report;
   }
-  const std::vector<char> badPoint = CheckCoordinates(mesh, report);
+  std::optional<NormalizedFrame> frame;
+  const std::vector<char> badPoint = CheckCoordinates(mesh, report, frame);
   if (!CheckFaceIndices(mesh, options, report))
   {
     return report;
@@ -581,7 +589,10 @@ ValidationReport ValidateSurface(const SurfaceMesh& mesh, const ValidationOption
   {
     CheckOrientation(mesh, topology, defects, report);
   }
-  CheckDegenerateFaces(mesh, options, badPoint, report);
+  if (frame)
+  {
+    CheckDegenerateFaces(mesh, options, badPoint, *frame, report); // else no area means anything
+  }
   ReportUnusedVertices(topology, numPoints, report);
   ReportComponentsAndBoundary(topology, options, report);
   Summarize(mesh, topology, report);

@@ -31,11 +31,8 @@ enum class ProblemKind
   OpenSurface,
 };
 
-/// Coordinates of larger magnitude are rejected (CoordinateTooLarge). The geometry is computed in the input's
-/// frame: face areas and cotan weights take norms of cross products, 4th powers of coordinate differences, which
-/// overflow a double (1.8e308) beyond about 1e76; squared lengths overflow beyond 1e154. (When the core works
-/// in a normalized frame, only the normalization's squared lengths limit this, and the bound can rise to 1e150.)
-constexpr double MaxCoordinateMagnitude = 1e75;
+/// Geometry is checked in the normalized frame (NormalizedFrame.h): any scale works; only coordinates whose
+/// bounding box a double cannot hold (diagonal above 1.8e308) are CoordinateTooLarge.
 
 /// Short stable name of a problem kind (used in JSON reports), e.g. "non_manifold_edge".
 const char* ProblemKindName(ProblemKind kind);

@@ -173,6 +173,18 @@ int vtkHexSweep::RequestData(
     options.Tetrahedra = &given;
     options.Placement = cm::HexSweepPlacement::VolumetricHarmonic;
   }
+  // The sweep runs in the quads' normalized frame (NormalizedFrame.h); the input's own points are kept to give
+  // the hex mesh's boundary exactly the input's coordinates again.
+  const std::vector<Eigen::Vector3d> inputPoints = quads.Points;
+  cm::NormalizedFrame frame;
+  if (cm::FrameOf(quads.Points, frame, error) == cm::FrameStatus::TooLarge)
+  {
+    this->InvalidInput = true;
+    vtkErrorMacro(<< "vtkHexSweep: invalid input: " << error);
+    return 0;
+  }
+  cm::ToNormalized(frame, quads.Points);
+  cm::ToNormalized(frame, given.Points);
   auto result = std::make_unique<cm::HexSweepResult>();
   const cm::HexSweepStatus status = cm::SweepHexMesh(quads, options, *result, error);
   if (status != cm::HexSweepStatus::Ok)
@@ -182,6 +194,12 @@ int vtkHexSweep::RequestData(
     return 0;
   }
   this->InvalidInput = false;
+  const std::vector<Eigen::Vector3d> normalizedPoints = result->Mesh.Points; // for the quality measures below
+  cm::ToWorld(frame, result->Mesh.Points);
+  std::copy(inputPoints.begin(), inputPoints.end(), result->Mesh.Points.begin()); // the quads' points come first
+  const double cube = frame.Scale * frame.Scale * frame.Scale;
+  result->Volume *= cube;
+  result->QuadSurfaceVolume *= cube;
   const cm::HexMesh& mesh = result->Mesh;
 
   vtkNew<vtkPoints> points;
@@ -221,9 +239,18 @@ int vtkHexSweep::RequestData(
     onBoundary->SetValue(static_cast<vtkIdType>(v), v < quads.Points.size() ? 1 : 0);
   }
 
-  // Scaled Jacobian (vtkMeshQuality, the Verdict definition).
+  // Scaled Jacobian (vtkMeshQuality, the Verdict definition), in the normalized frame: a hex of size 1e-150 has a
+  // volume that underflows.
   vtkNew<vtkUnstructuredGrid> copy;
   copy->ShallowCopy(output);
+  vtkNew<vtkPoints> normalized;
+  normalized->SetDataTypeToDouble();
+  normalized->SetNumberOfPoints(static_cast<vtkIdType>(normalizedPoints.size()));
+  for (size_t v = 0; v < normalizedPoints.size(); ++v)
+  {
+    normalized->SetPoint(static_cast<vtkIdType>(v), normalizedPoints[v].data());
+  }
+  copy->SetPoints(normalized);
   vtkNew<vtkMeshQuality> quality;
   quality->SetInputData(copy);
   quality->SetHexQualityMeasureToScaledJacobian();

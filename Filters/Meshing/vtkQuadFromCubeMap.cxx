@@ -38,7 +38,8 @@ int vtkQuadFromCubeMap::RequestData(
   cm::SurfaceMesh mesh;
   cm::ValidationReport report;
   std::string error;
-  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error))
+  cm::NormalizedFrame frame; // mesh is in its normalized frame until the quads are made
+  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error, &frame))
   {
     vtkErrorMacro(<< "vtkQuadFromCubeMap: " << error);
     return 0;
@@ -105,6 +106,7 @@ int vtkQuadFromCubeMap::RequestData(
     vtkErrorMacro(<< "vtkQuadFromCubeMap: " << error);
     return 0;
   }
+  // Quality and distances are measured in the normalized frame; the points go back to the input's units at the end.
   this->UpdateProgress(0.8);
 
   const int numPoints = static_cast<int>(result->Points.size());
@@ -173,16 +175,18 @@ int vtkQuadFromCubeMap::RequestData(
   double hausdorff = -1.0, forward = -1.0, backward = -1.0;
   if (this->ComputeHausdorff)
   {
-    double bounds[6];
-    input->GetBounds(bounds);
-    const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    // Relative to the input's bounding-box diagonal, which is 1 in the normalized frame.
     cm::QuadSurfaceHausdorff(mesh, result->Points, result->Quads, forward, backward);
-    forward /= diagonal;
-    backward /= diagonal;
     hausdorff = std::max(forward, backward);
   }
 
+  // Back to the input's units (the sphere, the lattice and the relative figures are scale-free).
+  cm::ToWorld(frame, result->Points);
+  result->Extents *= frame.Scale;
+  for (int p = 0; p < numPoints; ++p)
+  {
+    points->SetPoint(p, result->Points[p].data());
+  }
   output->ShallowCopy(quads);
   vtkFieldData* fd = output->GetFieldData();
   cm::SetFieldValue(fd, "Genus", 0);

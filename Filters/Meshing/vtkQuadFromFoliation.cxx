@@ -245,10 +245,11 @@ int vtkQuadFromFoliation::RequestData(
   this->UsedInputFoliation = false;
   this->Result.reset();
 
-  cm::SurfaceMesh mesh;
+  cm::SurfaceMesh mesh; // in its normalized frame until the quads are made
+  cm::NormalizedFrame frame;
   cm::ValidationReport report;
   std::string error;
-  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error))
+  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error, &frame))
   {
     vtkErrorMacro(<< "vtkQuadFromFoliation: " << error);
     return 0;
@@ -291,7 +292,7 @@ int vtkQuadFromFoliation::RequestData(
   this->UpdateProgress(0.05);
 
   cm::QuadMeshingOptions options;
-  options.TargetEdgeLength = this->TargetEdgeLength;
+  options.TargetEdgeLength = this->TargetEdgeLength / frame.Scale;
   options.TargetQuadCount = this->TargetQuadCount;
   options.EvenLeaves = this->EvenLeaves;
   options.Sweepable = this->Sweepable;
@@ -333,7 +334,8 @@ int vtkQuadFromFoliation::RequestData(
   const vtkIdType numPoints = static_cast<vtkIdType>(quads.Points.size());
   const vtkIdType numQuads = static_cast<vtkIdType>(quads.Quads.size());
 
-  // Output 0: the quads.
+  // Output 0: the quads. Their quality and distances are measured in the normalized frame (a quad of size 1e-150
+  // has a squared area that underflows); the points go back to the input's units at the end.
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(numPoints);
@@ -402,16 +404,12 @@ int vtkQuadFromFoliation::RequestData(
   quadMesh->GetCellData()->AddArray(jacobianArray);
   const double meanJacobian = numQuads > 0 ? sumJacobian / numQuads : 0.0;
 
-  // Bounding-box diagonal of the input (the unit of the relative figures).
-  double bounds[6];
-  input->GetBounds(bounds);
-  const double diagonal =
-    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) + (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  // The input's bounding-box diagonal, the unit of the relative figures, is 1 in the normalized frame.
+  const double diagonal = 1.0;
   // Quad sizes: the largest diagonal, and the quads whose larger diagonal exceeds 5 target edge lengths (the
   // grid map's quads are s / |ω| across, so they grow where |ω| is small).
   const double targetEdge = this->TargetEdgeLength > 0.0
-    ? this->TargetEdgeLength
+    ? this->TargetEdgeLength / frame.Scale
     : std::sqrt(result->SurfaceArea / std::max(1, this->TargetQuadCount));
   double maxQuadDiameter = 0.0;
   int oversized = 0;
@@ -474,6 +472,16 @@ int vtkQuadFromFoliation::RequestData(
     hausdorff = std::max(forward, backward);
   }
 
+  // Back to the input's units: the quads' points, the places of the distances, the area (the forms, the grid and
+  // the relative figures are scale-free).
+  cm::ToWorld(frame, result->Quads.Points);
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    points->SetPoint(p, quads.Points[p].data());
+  }
+  forwardWhere = frame.ToWorld(forwardWhere);
+  backwardWhere = frame.ToWorld(backwardWhere);
+  result->SurfaceArea *= frame.Scale * frame.Scale;
   output->ShallowCopy(quadMesh);
   vtkFieldData* fd = output->GetFieldData();
   const cm::QuadMeshCheck& check = result->Check;

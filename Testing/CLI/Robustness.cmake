@@ -46,7 +46,7 @@ cm_add_cli_test(cli.robust.huge_coordinates.info EXIT 0 JSON
   LABELS robustness)
 cm_add_cli_test(cli.robust.huge_coordinates.oneform EXIT 2
   ARGS oneform "${robust_data}/huge_coordinates.obj"
-  STDERR "1 point has coordinates too large \\(magnitude above 1e\\+75, where areas and angles overflow\\), first is point 0 at \\(1e\\+308, 0, 0\\)"
+  STDERR "the coordinates are too large to normalize \\(the bounding-box diagonal overflows a double\\): the largest is point 0 at \\(-1.7e\\+308, 0, 0\\)"
   STDERR_NOT "zero area"
   LABELS robustness)
 

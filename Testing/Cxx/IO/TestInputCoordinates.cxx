@@ -1,7 +1,8 @@
-// Coordinates that reach cm::ValidateSurface (from any reader, or built in code): NaN and infinities, and finite
-// values so large that areas and cotan weights overflow (|x| > cm::MaxCoordinateMagnitude = 1e75) are errors
-// naming the first such vertex; faces at those vertices are not also reported as degenerate ("zero area"). The text
-// readers (.off, .m) reject non-finite and overflowing numbers already, with the line.
+// Coordinates that reach cm::ValidateSurface (from any reader, or built in code): NaN and infinities are errors
+// naming the first such vertex, and so are coordinates whose bounding box a double cannot hold (the mesh cannot be
+// normalized); any other scale is valid, since the geometry is checked in the normalized frame. Faces at those
+// vertices are not also reported as degenerate ("zero area"). The text readers (.off, .m) reject non-finite and
+// overflowing numbers already, with the line.
 #include "IOTestUtilities.h"
 
 #include "MeshValidation.h"
@@ -27,44 +28,55 @@ cm::SurfaceMesh Tetrahedron(const Eigen::Vector3d& first)
 
 } // namespace
 
-TEST(InputCoordinates, HugeCoordinatesAreTooLargeNotZeroArea)
+TEST(InputCoordinates, OnlyABoxTooLargeForADoubleIsTooLarge)
 {
-  for (const double huge : { 1e308, -1e200, 1e100, 1.0000001e75 })
-  {
-    SCOPED_TRACE(huge);
-    const cm::ValidationReport report = cm::ValidateSurface(Tetrahedron({ 0, huge, 0 }));
-    const cm::MeshProblem* problem = report.Find(cm::ProblemKind::CoordinateTooLarge);
-    ASSERT_NE(problem, nullptr) << report.ErrorMessage();
-    EXPECT_TRUE(problem->IsError);
-    EXPECT_EQ(problem->Count, 1);
-    EXPECT_EQ(problem->Where, std::vector<int>{ 0 });
-    EXPECT_EQ(problem->Message.rfind("1 point has coordinates too large (magnitude above 1e+75, where areas and "
-                                     "angles overflow), first is point 0 at (0, ",
-                0),
-      0u)
-      << problem->Message;
-    EXPECT_EQ(report.Find(cm::ProblemKind::DegenerateFace), nullptr) << report.ErrorMessage();
-    EXPECT_STREQ(cm::ProblemKindName(problem->Kind), "coordinate_too_large");
-  }
-  // A mesh as large as the bound is fine: its areas are computed (no face is taken for degenerate).
-  cm::SurfaceMesh big = Tetrahedron({ 0, 0, 0 });
-  for (Eigen::Vector3d& p : big.Points)
-  {
-    p *= cm::MaxCoordinateMagnitude;
-  }
-  EXPECT_FALSE(cm::ValidateSurface(big).HasErrors()) << cm::ValidateSurface(big).ErrorMessage();
+  // Opposite coordinates of 1.5e308: the bounding-box diagonal overflows, the mesh cannot be normalized.
+  cm::SurfaceMesh mesh = Tetrahedron({ 0, 1.5e308, 0 });
+  mesh.Points[3] = { 0, 0, -1.6e308 };
+  const cm::ValidationReport report = cm::ValidateSurface(mesh);
+  const cm::MeshProblem* problem = report.Find(cm::ProblemKind::CoordinateTooLarge);
+  ASSERT_NE(problem, nullptr) << report.ErrorMessage();
+  EXPECT_TRUE(problem->IsError);
+  EXPECT_EQ(problem->Where, std::vector<int>{ 3 });
+  EXPECT_EQ(problem->Message,
+    "the coordinates are too large to normalize (the bounding-box diagonal overflows a double): the largest is "
+    "point 3 at (0, 0, -1.6e+308); scale the mesh down");
+  EXPECT_EQ(report.Find(cm::ProblemKind::DegenerateFace), nullptr) << report.ErrorMessage();
+  EXPECT_STREQ(cm::ProblemKindName(problem->Kind), "coordinate_too_large");
 }
 
-TEST(InputCoordinates, NonFiniteAndHugeAreReportedSeparately)
+TEST(InputCoordinates, AnyScaleIsValidInTheNormalizedFrame)
+{
+  // Areas of a tetrahedron of size 1e-300 underflow and those of size 1e300 overflow when computed as given;
+  // validation computes them in the normalized frame.
+  for (const double scale : { 1e-300, 1e-150, 1e150, 1e300 })
+  {
+    SCOPED_TRACE(scale);
+    cm::SurfaceMesh mesh = Tetrahedron({ 0, 0, 0 });
+    for (Eigen::Vector3d& p : mesh.Points)
+    {
+      p *= scale;
+    }
+    const cm::ValidationReport report = cm::ValidateSurface(mesh);
+    EXPECT_FALSE(report.HasErrors()) << report.ErrorMessage();
+  }
+  // One vertex 1e100 away: its faces are needles (area / longest edge² = 1e-100), degenerate at any scale.
+  const cm::ValidationReport needle = cm::ValidateSurface(Tetrahedron({ 0, 1e100, 0 }));
+  ASSERT_NE(needle.Find(cm::ProblemKind::DegenerateFace), nullptr);
+  EXPECT_EQ(needle.Find(cm::ProblemKind::CoordinateTooLarge), nullptr);
+}
+
+TEST(InputCoordinates, NonFiniteAndTooLargeAreReportedSeparately)
 {
   cm::SurfaceMesh mesh = Tetrahedron({ std::numeric_limits<double>::infinity(), 0, 0 });
-  mesh.Points[2].z() = -1e300;
+  mesh.Points[2].z() = -1.7e308;
+  mesh.Points[3].z() = 1.6e308;
   const cm::ValidationReport report = cm::ValidateSurface(mesh);
   ASSERT_NE(report.Find(cm::ProblemKind::NonFiniteCoordinate), nullptr);
   EXPECT_EQ(report.Find(cm::ProblemKind::NonFiniteCoordinate)->Where, std::vector<int>{ 0 });
   ASSERT_NE(report.Find(cm::ProblemKind::CoordinateTooLarge), nullptr);
   EXPECT_EQ(report.Find(cm::ProblemKind::CoordinateTooLarge)->Where, std::vector<int>{ 2 });
-  EXPECT_EQ(report.Find(cm::ProblemKind::DegenerateFace), nullptr); // every face touches vertex 0 or 2
+  EXPECT_EQ(report.Find(cm::ProblemKind::DegenerateFace), nullptr); // no area means anything
 }
 
 TEST(InputCoordinates, TextReadersRejectNonFiniteAndOverflowingNumbersWithTheLine)

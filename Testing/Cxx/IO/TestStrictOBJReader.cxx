@@ -148,8 +148,10 @@ TEST(StrictOBJReader, MeshReaderUsesItAndNaNInfAndHugeCoordinatesAreErrors)
     EXPECT_EQ(cm::ReadSurfaceFile(path, error), nullptr);
     EXPECT_EQ(error, path + " line 1: coordinate '" + first + "' of vertex 1 is not finite (NaN or infinity)");
   }
-  // 1e308 is a double, but squared lengths overflow: the validation says so, and names the vertex.
-  const std::string huge = dir.Write("huge.obj", "v 1e308 0 0\n" + tail);
+  // -1.7e308 and 1.6e308 are doubles, but their bounding box is not: the mesh cannot be normalized, the validation
+  // says so and names the vertex.
+  const std::string huge = dir.Write("huge.obj",
+    "v -1.7e308 0 0\nv 1.6e308 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n");
   const vtkSmartPointer<vtkPolyData> poly = cm::ReadSurfaceFile(huge, error);
   ASSERT_NE(poly, nullptr) << error;
   cm::SurfaceMesh mesh;
@@ -158,7 +160,7 @@ TEST(StrictOBJReader, MeshReaderUsesItAndNaNInfAndHugeCoordinatesAreErrors)
   ASSERT_NE(report.Find(cm::ProblemKind::CoordinateTooLarge), nullptr);
   EXPECT_EQ(report.Find(cm::ProblemKind::CoordinateTooLarge)->Where, std::vector<int>{ 0 });
   EXPECT_EQ(report.Find(cm::ProblemKind::DegenerateFace), nullptr);
-  EXPECT_NE(error.find("1 point has coordinates too large (magnitude above 1e+75"), std::string::npos) << error;
-  EXPECT_NE(error.find("first is point 0 at (1e+308, 0, 0)"), std::string::npos) << error;
+  EXPECT_NE(error.find("the coordinates are too large to normalize"), std::string::npos) << error;
+  EXPECT_NE(error.find("the largest is point 0 at (-1.7e+308, 0, 0)"), std::string::npos) << error;
   EXPECT_EQ(error.find("zero area"), std::string::npos) << error;
 }

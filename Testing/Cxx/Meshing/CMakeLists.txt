@@ -36,3 +36,11 @@ cm_add_gtest(cmCubeMapQuadsTests
     ConformalMeshing::Common ConformalMeshing::Sources ConformalMeshingMeshingMath ConformalMeshingConformalMath
     VTK::CommonCore VTK::CommonDataModel
   LABELS meshing)
+
+# The normalized frame: forms, quads and hexes of a torus scaled by 1e-150 .. 1e150.
+cm_add_gtest(cmNormalizedFrameTests
+  SOURCES TestNormalizedFrame.cxx
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::FiltersConformal ConformalMeshing::Common
+    ConformalMeshing::Sources ConformalMeshing::IO ConformalMeshingMeshingMath VTK::CommonCore
+    VTK::CommonDataModel
+  LABELS meshing)
