@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <cfloat>
-#include <climits>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -80,7 +80,8 @@ NumberStatus ParseReal(std::string_view token, T& value)
   }
   const char* end = token.data() + token.size();
   const auto result = std::from_chars(token.data(), end, value, std::chars_format::general);
-  if (token.empty() || result.ptr != end || (result.ec != std::errc() && result.ec != std::errc::result_out_of_range))
+  if (token.empty() || result.ptr != end ||
+    (result.ec != std::errc() && result.ec != std::errc::result_out_of_range))
   {
     return NumberStatus::NotANumber;
   }
@@ -101,8 +102,8 @@ NumberStatus ParseReal(std::string_view token, T& value)
 [[noreturn]] void FailTruncated(const Cursor& cursor, const Block& block, size_t found, size_t expected)
 {
   cursor.FailAt(cursor.ContentEnd(),
-                "the file ends inside " + block.Keyword + ": " + std::to_string(found) + " of " +
-                  std::to_string(expected) + " values read (truncated file)");
+    "the file ends inside " + block.Keyword + ": " + std::to_string(found) + " of " + std::to_string(expected) +
+      " values read (truncated file)");
 }
 
 template<typename T>
@@ -129,9 +130,9 @@ void ReadASCII(Cursor& cursor, const Block& block, T* out, size_t count)
           ? "coordinate " + Quote(token) + " of point " + std::to_string(i / 3) + " (POINTS)"
           : ValueOf(block, i) + " " + Quote(token);
         cursor.FailAt(at,
-                      what + " " +
-                        (status == NumberStatus::Overflow && sizeof(T) == 4 ? "is too large (overflows a float)"
-                                                                            : CoordinateProblem(status)));
+          what + " " +
+            (status == NumberStatus::Overflow && sizeof(T) == 4 ? "is too large (overflows a float)"
+                                                                : CoordinateProblem(status)));
       }
     }
     else if (!ParseValue(token, out[i]))
@@ -159,8 +160,8 @@ void ReadBinary(Cursor& cursor, const Block& block, T* out, size_t count)
       {
         if (!std::isfinite(out[i]))
         {
-          cursor.Fail(block.Keyword + ": coordinate " + std::to_string(i % 3) + " of point " + std::to_string(i / 3) +
-                      " is not finite (NaN or infinity)");
+          cursor.Fail(block.Keyword + ": coordinate " + std::to_string(i % 3) + " of point " +
+            std::to_string(i / 3) + " is not finite (NaN or infinity)");
         }
       }
     }
@@ -277,7 +278,7 @@ vtkSmartPointer<vtkAbstractArray> ReadStrings(Cursor& cursor, const Block& block
     if (!text)
     {
       cursor.Fail(block.Keyword + ": string " + std::to_string(i) + " of " + std::to_string(length) +
-                  " bytes runs past the end of the file (truncated file)");
+        " bytes runs past the end of the file (truncated file)");
     }
     strings->SetValue(static_cast<vtkIdType>(i), std::string(text, static_cast<size_t>(length)));
   }
@@ -358,7 +359,7 @@ void Cursor::Fail(const std::string& message, unsigned long code) const
 void Cursor::FailAt(size_t pos, const std::string& message, unsigned long code) const
 {
   throw ReadError{ code == 0 ? static_cast<unsigned long>(vtkErrorCode::FileFormatError) : code,
-                   "cannot read '" + this->Name + "': line " + std::to_string(this->LineOf(pos)) + ": " + message };
+    "cannot read '" + this->Name + "': line " + std::to_string(this->LineOf(pos)) + ": " + message };
 }
 
 bool Cursor::RawLine(std::string_view& line)
@@ -445,23 +446,12 @@ int TypeFromName(std::string_view name)
   {
     const char* Name;
     int Type;
-  } types[] = { { "bit", VTK_BIT },
-                { "char", VTK_CHAR },
-                { "signed_char", VTK_SIGNED_CHAR },
-                { "unsigned_char", VTK_UNSIGNED_CHAR },
-                { "short", VTK_SHORT },
-                { "unsigned_short", VTK_UNSIGNED_SHORT },
-                { "int", VTK_INT },
-                { "unsigned_int", VTK_UNSIGNED_INT },
-                { "long", VTK_LONG },
-                { "unsigned_long", VTK_UNSIGNED_LONG },
-                { "vtktypeint64", VTK_TYPE_INT64 },
-                { "vtktypeuint64", VTK_TYPE_UINT64 },
-                { "float", VTK_FLOAT },
-                { "double", VTK_DOUBLE },
-                { "vtkidtype", VTK_ID_TYPE },
-                { "string", VTK_STRING },
-                { "utf8_string", VTK_STRING } };
+  } types[] = { { "bit", VTK_BIT }, { "char", VTK_CHAR }, { "signed_char", VTK_SIGNED_CHAR },
+    { "unsigned_char", VTK_UNSIGNED_CHAR }, { "short", VTK_SHORT }, { "unsigned_short", VTK_UNSIGNED_SHORT },
+    { "int", VTK_INT }, { "unsigned_int", VTK_UNSIGNED_INT }, { "long", VTK_LONG },
+    { "unsigned_long", VTK_UNSIGNED_LONG }, { "vtktypeint64", VTK_TYPE_INT64 },
+    { "vtktypeuint64", VTK_TYPE_UINT64 }, { "float", VTK_FLOAT }, { "double", VTK_DOUBLE },
+    { "vtkidtype", VTK_ID_TYPE }, { "string", VTK_STRING }, { "utf8_string", VTK_STRING } };
   for (const auto& type : types)
   {
     if (Is(name, type.Name))
@@ -491,19 +481,19 @@ size_t CheckFits(const Cursor& cursor, const Block& block, long long tuples, lon
   if (tupleCount > cursor.Size() / static_cast<unsigned long long>(components))
   {
     cursor.Fail(block.Keyword + " needs more values than the file's " + std::to_string(cursor.Size()) +
-                " bytes can hold (truncated file, or wrong counts)");
+      " bytes can hold (truncated file, or wrong counts)");
   }
   if (cursor.Binary)
   {
     cursor.Fail(block.Keyword + " needs " + std::to_string(tupleCount * perTuple) + " bytes of binary data, but " +
-                std::to_string(remaining) + " remain after this line (truncated file, or wrong counts)");
+      std::to_string(remaining) + " remain after this line (truncated file, or wrong counts)");
   }
   cursor.Fail(block.Keyword + " needs more values than the " + std::to_string(remaining) +
-              " bytes after this line can hold (truncated file, or wrong counts)");
+    " bytes after this line can hold (truncated file, or wrong counts)");
 }
 
-vtkSmartPointer<vtkAbstractArray> ReadArray(Cursor& cursor, const Block& block, int type, long long tuples,
-                                            int components, const std::string& name)
+vtkSmartPointer<vtkAbstractArray> ReadArray(
+  Cursor& cursor, const Block& block, int type, long long tuples, int components, const std::string& name)
 {
   const size_t count = CheckFits(cursor, block, tuples, components, type);
   vtkSmartPointer<vtkAbstractArray> array;

@@ -85,8 +85,8 @@ int TypeFromName(std::string_view name);
 size_t CheckFits(const Cursor& cursor, const Block& block, long long tuples, long long components, int type);
 
 /// Reads tuples x components values of `type` (from TypeFromName) into a new array named `name`.
-vtkSmartPointer<vtkAbstractArray> ReadArray(Cursor& cursor, const Block& block, int type, long long tuples,
-                                            int components, const std::string& name);
+vtkSmartPointer<vtkAbstractArray> ReadArray(
+  Cursor& cursor, const Block& block, int type, long long tuples, int components, const std::string& name);
 
 /// Reads `count` integers of an integer `type` (cell lists, offsets) as vtkIdType.
 vtkSmartPointer<vtkIdTypeArray> ReadIds(Cursor& cursor, const Block& block, int type, long long count);

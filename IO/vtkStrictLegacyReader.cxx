@@ -57,7 +57,7 @@ std::string Upper(std::string_view word)
 {
   std::string upper(word.substr(0, 40));
   std::transform(upper.begin(), upper.end(), upper.begin(),
-                 [](char c) { return c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c; });
+    [](char c) { return c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c; });
   return upper;
 }
 
@@ -80,7 +80,7 @@ Header ParseHeader(Cursor& cursor)
   if (line.size() < magic.size() || !Is(line.substr(0, magic.size()), magic.data()))
   {
     throw ReadError{ vtkErrorCode::UnrecognizedFileTypeError,
-                     notLegacy + " (its first line is not '# vtk DataFile Version x.y')" };
+      notLegacy + " (its first line is not '# vtk DataFile Version x.y')" };
   }
   Header header;
   std::string_view version = line.substr(magic.size());
@@ -89,7 +89,7 @@ Header ParseHeader(Cursor& cursor)
   long long major = 0, minor = 0;
   const size_t dot = version.find('.');
   if (dot == std::string_view::npos || !cm::io::ParseInteger(version.substr(0, dot), major) ||
-      !cm::io::ParseInteger(version.substr(dot + 1), minor) || major < 1 || major > 5 || minor < 0)
+    !cm::io::ParseInteger(version.substr(dot + 1), minor) || major < 1 || major > 5 || minor < 0)
   {
     cursor.Fail("file version " + cm::io::Quote(version) + " is not one of 1.0 to 5.1");
   }
@@ -115,7 +115,7 @@ Header ParseHeader(Cursor& cursor)
   if (Is(words[0], "field"))
   {
     cursor.Fail("the file holds only field data (a vtkDataObject), not a surface or a mesh",
-                vtkErrorCode::UnrecognizedFileTypeError);
+      vtkErrorCode::UnrecognizedFileTypeError);
   }
   if (words.size() != 2 || !Is(words[0], "dataset"))
   {
@@ -132,8 +132,8 @@ Header ParseHeader(Cursor& cursor)
   else if (Is(words[1], "structured_points") || Is(words[1], "structured_grid") || Is(words[1], "rectilinear_grid"))
   {
     cursor.Fail("the file holds a " + Upper(words[1]) +
-                  " data set, not a surface or a mesh: convert it to polydata or an unstructured grid",
-                vtkErrorCode::UnrecognizedFileTypeError);
+        " data set, not a surface or a mesh: convert it to polydata or an unstructured grid",
+      vtkErrorCode::UnrecognizedFileTypeError);
   }
   else
   {
@@ -152,7 +152,10 @@ struct CellList
 
   bool Present() const { return this->Offsets != nullptr; }
   vtkIdType Size() const { return this->Present() ? this->Offsets->GetNumberOfValues() - 1 : 0; }
-  vtkIdType CellSize(vtkIdType cell) const { return this->Offsets->GetValue(cell + 1) - this->Offsets->GetValue(cell); }
+  vtkIdType CellSize(vtkIdType cell) const
+  {
+    return this->Offsets->GetValue(cell + 1) - this->Offsets->GetValue(cell);
+  }
   vtkSmartPointer<vtkCellArray> Make() const
   {
     auto cells = vtkSmartPointer<vtkCellArray>::New();
@@ -181,7 +184,7 @@ private:
   void ReadOffsetsLayout(CellList& list, long long offsets, long long values);
   void CheckCells(const CellList& list, int minimum) const;
   void ReadCellTypes(const Words& words);
-  void CheckCellTypes() const;
+  void CheckCellTypes();
   void ReadField(const Words& words, vtkFieldData* into, long long tuples);
   bool ReadAttribute(const Words& words, vtkDataSetAttributes* into, long long tuples);
   vtkIdType NumberOfCells() const;
@@ -207,7 +210,7 @@ private:
     if (type < 0)
     {
       this->C.Fail(cm::io::Quote(name) +
-                   (Is(name, "variant") ? " arrays are not supported by this reader" : " is not a VTK data type"));
+        (Is(name, "variant") ? " arrays are not supported by this reader" : " is not a VTK data type"));
     }
     return type;
   }
@@ -218,6 +221,7 @@ private:
   CellList Verts, Lines, Polys, Strips, Cells;
   vtkSmartPointer<vtkIdTypeArray> Types;
   size_t TypesLine = 0;
+  bool TypesChecked = false; // once, though every POINT_DATA and CELL_DATA line asks
   vtkSmartPointer<vtkFieldData> Field;
   vtkSmartPointer<vtkPointData> PointData = vtkSmartPointer<vtkPointData>::New();
   vtkSmartPointer<vtkCellData> CellData = vtkSmartPointer<vtkCellData>::New();
@@ -242,15 +246,14 @@ void LegacyParser::Parse()
       if (sectionTuples != expected)
       {
         this->C.Fail(Upper(keyword) + " " + std::to_string(sectionTuples) + " does not match the " +
-                     std::to_string(expected) + (pointData ? " points" : " cells") + " of the data set");
+          std::to_string(expected) + (pointData ? " points" : " cells") + " of the data set");
       }
       section = pointData ? static_cast<vtkDataSetAttributes*>(this->PointData) : this->CellData;
     }
     else if (section ? !this->ReadAttribute(words, section, sectionTuples) : !this->ParseGeometry(words))
     {
       this->C.Fail(cm::io::Quote(keyword) + " is not a legacy VTK keyword " +
-                   (section ? "of point or cell data" : "of this data set") +
-                   " (or more values than declared precede it)");
+        (section ? "of point or cell data" : "of this data set") + " (or more values than declared precede it)");
     }
   }
   this->CheckCellTypes();
@@ -371,13 +374,14 @@ void LegacyParser::ReadLegacyLayout(CellList& list, long long cells, long long v
   long long at = 0;
   for (long long cell = 0; cell < cells; ++cell)
   {
+    // Every later cell needs its count at least: what this one may use.
+    const long long room = values - at - 1 - (cells - cell - 1);
     const long long n = v[at];
-    if (n < 0 || n > values - at - 1)
+    if (n < 0 || n > room)
     {
       this->C.FailAt(list.Line,
-                     list.Keyword + ": cell " + std::to_string(cell) + " has " + std::to_string(n) +
-                       " points, more than the rest of the list holds (" + std::to_string(values - at - 1) +
-                       " values)");
+        list.Keyword + ": cell " + std::to_string(cell) + " has " + std::to_string(n) +
+          " points, more than the rest of the list holds (" + std::to_string(room) + " values for it)");
     }
     std::copy(v + at + 1, v + at + 1 + n, connectivity + offsets[cell]);
     offsets[cell + 1] = offsets[cell] + n;
@@ -386,8 +390,8 @@ void LegacyParser::ReadLegacyLayout(CellList& list, long long cells, long long v
   if (at != values)
   {
     this->C.FailAt(list.Line,
-                   list.Keyword + ": the " + std::to_string(cells) + " cells use " + std::to_string(at) +
-                     " of the list's " + std::to_string(values) + " values");
+      list.Keyword + ": the " + std::to_string(cells) + " cells use " + std::to_string(at) + " of the list's " +
+        std::to_string(values) + " values");
   }
 }
 
@@ -402,12 +406,12 @@ void LegacyParser::ReadOffsetsLayout(CellList& list, long long offsets, long lon
     if (!this->C.NextLine(words))
     {
       this->C.FailAt(this->C.ContentEnd(),
-                     "the file ends before the " + Upper(names[k]) + " of " + list.Keyword + " (truncated file)");
+        "the file ends before the " + Upper(names[k]) + " of " + list.Keyword + " (truncated file)");
     }
     if (words.size() != 2 || !Is(words[0], names[k]))
     {
-      this->C.Fail("expected '" + Upper(names[k]) + " type' for " + list.Keyword + " (file version 5 layout), found " +
-                   Join(words));
+      this->C.Fail("expected '" + Upper(names[k]) + " type' for " + list.Keyword +
+        " (file version 5 layout), found " + Join(words));
     }
     const Block block{ Upper(names[k]) + " of " + list.Keyword, false };
     arrays[k] = cm::io::legacy::ReadIds(this->C, block, this->DataType(words[1]), k == 0 ? offsets : values);
@@ -428,16 +432,16 @@ void LegacyParser::ReadOffsetsLayout(CellList& list, long long offsets, long lon
   if (o[0] != 0 || o[offsets - 1] != values)
   {
     this->C.FailAt(list.Line,
-                   list.Keyword + ": the offsets must start at 0 and end at " + std::to_string(values) +
-                     ", they go from " + std::to_string(o[0]) + " to " + std::to_string(o[offsets - 1]));
+      list.Keyword + ": the offsets must start at 0 and end at " + std::to_string(values) + ", they go from " +
+        std::to_string(o[0]) + " to " + std::to_string(o[offsets - 1]));
   }
   for (long long i = 1; i < offsets; ++i)
   {
     if (o[i] < o[i - 1])
     {
       this->C.FailAt(list.Line,
-                     list.Keyword + ": offset " + std::to_string(i) + " (" + std::to_string(o[i]) +
-                       ") is smaller than the one before it (" + std::to_string(o[i - 1]) + ")");
+        list.Keyword + ": offset " + std::to_string(i) + " (" + std::to_string(o[i]) +
+          ") is smaller than the one before it (" + std::to_string(o[i - 1]) + ")");
     }
   }
 }
@@ -454,8 +458,8 @@ void LegacyParser::CheckCells(const CellList& list, int minimum) const
       const vtkIdType* o = list.Offsets->GetPointer(0);
       const vtkIdType cell = std::upper_bound(o, o + list.Offsets->GetNumberOfValues(), i) - o - 1;
       this->C.FailAt(list.Line,
-                     list.Keyword + ": cell " + std::to_string(cell) + " refers to point id " + std::to_string(ids[i]) +
-                       ", but the file has " + std::to_string(points) + " points");
+        list.Keyword + ": cell " + std::to_string(cell) + " refers to point id " + std::to_string(ids[i]) +
+          ", but the file has " + std::to_string(points) + " points");
     }
   }
   for (vtkIdType cell = 0; minimum > 0 && cell < list.Size(); ++cell)
@@ -463,8 +467,8 @@ void LegacyParser::CheckCells(const CellList& list, int minimum) const
     if (list.CellSize(cell) < minimum)
     {
       this->C.FailAt(list.Line,
-                     list.Keyword + ": cell " + std::to_string(cell) + " has " + std::to_string(list.CellSize(cell)) +
-                       " points, fewer than the " + std::to_string(minimum) + " this kind of cell needs");
+        list.Keyword + ": cell " + std::to_string(cell) + " has " + std::to_string(list.CellSize(cell)) +
+          " points, fewer than the " + std::to_string(minimum) + " this kind of cell needs");
     }
   }
 }
@@ -482,8 +486,13 @@ void LegacyParser::ReadCellTypes(const Words& words)
 }
 
 // The cell types against the cells (once both are read, or when the data starts or the file ends).
-void LegacyParser::CheckCellTypes() const
+void LegacyParser::CheckCellTypes()
 {
+  if (this->TypesChecked)
+  {
+    return;
+  }
+  this->TypesChecked = true;
   if (this->H.Type != VTK_UNSTRUCTURED_GRID || this->Types == nullptr || !this->Cells.Present())
   {
     if (this->Types == nullptr && this->Cells.Present())
@@ -500,8 +509,8 @@ void LegacyParser::CheckCellTypes() const
   if (n != this->Cells.Size())
   {
     this->C.FailAt(this->TypesLine,
-                   "CELL_TYPES " + std::to_string(n) + " does not match the " + std::to_string(this->Cells.Size()) +
-                     " cells of CELLS");
+      "CELL_TYPES " + std::to_string(n) + " does not match the " + std::to_string(this->Cells.Size()) +
+        " cells of CELLS");
   }
   for (vtkIdType cell = 0; cell < n; ++cell)
   {
@@ -509,24 +518,23 @@ void LegacyParser::CheckCellTypes() const
     if (type == VTK_POLYHEDRON)
     {
       this->C.FailAt(this->TypesLine,
-                     "cell " + std::to_string(cell) +
-                       " is a polyhedron (type 42), whose legacy cell list holds faces: not supported by this reader");
+        "cell " + std::to_string(cell) +
+          " is a polyhedron (type 42), whose legacy cell list holds faces: not supported by this reader");
     }
     const auto [minimum, maximum] = cm::io::legacy::CellArity(type);
     if (minimum < 0)
     {
       this->C.FailAt(this->TypesLine,
-                     "cell " + std::to_string(cell) + " has type " + std::to_string(type) +
-                       ", which is not a VTK cell type");
+        "cell " + std::to_string(cell) + " has type " + std::to_string(type) + ", which is not a VTK cell type");
     }
     const vtkIdType size = this->Cells.CellSize(cell);
     if (size < minimum || size > maximum)
     {
       const char* name = vtkCellTypes::GetClassNameFromTypeId(static_cast<int>(type));
       this->C.FailAt(this->TypesLine,
-                     "cell " + std::to_string(cell) + " of type " + std::to_string(type) + " (" + (name ? name : "?") +
-                       ") has " + std::to_string(size) + " points, it needs " +
-                       (minimum == maximum ? std::to_string(minimum) : "at least " + std::to_string(minimum)));
+        "cell " + std::to_string(cell) + " of type " + std::to_string(type) + " (" + (name ? name : "?") +
+          ") has " + std::to_string(size) + " points, it needs " +
+          (minimum == maximum ? std::to_string(minimum) : "at least " + std::to_string(minimum)));
     }
   }
 }
@@ -541,16 +549,16 @@ void LegacyParser::ReadField(const Words& words, vtkFieldData* into, long long t
   this->Expect(words, 3, "FIELD name n");
   const long long arrays = cm::io::legacy::ParseCount(this->C, words[2], "FIELD array count");
   // Every array takes a line at least.
-  cm::io::legacy::CheckFits(this->C, Block{ "FIELD " + std::string(words[1]) + " " + std::string(words[2]) }, arrays, 1,
-                            VTK_CHAR);
+  cm::io::legacy::CheckFits(
+    this->C, Block{ "FIELD " + std::string(words[1]) + " " + std::string(words[2]) }, arrays, 1, VTK_CHAR);
   Words array;
   for (long long i = 0; i < arrays; ++i)
   {
     if (!this->C.NextLine(array))
     {
       this->C.FailAt(this->C.ContentEnd(),
-                     "the file ends after " + std::to_string(i) + " of the " + std::to_string(arrays) +
-                       " arrays of FIELD " + std::string(words[1]) + " (truncated file)");
+        "the file ends after " + std::to_string(i) + " of the " + std::to_string(arrays) + " arrays of FIELD " +
+          std::string(words[1]) + " (truncated file)");
     }
     if (array.size() == 1 && Is(array[0], "null_array"))
     {
@@ -561,12 +569,12 @@ void LegacyParser::ReadField(const Words& words, vtkFieldData* into, long long t
     const long long n = cm::io::legacy::ParseCount(this->C, array[2], "tuple count");
     if (tuples >= 0 && n != tuples)
     {
-      this->C.Fail("field array " + cm::io::Quote(array[0]) + " has " + std::to_string(n) + " tuples, the data has " +
-                   std::to_string(tuples));
+      this->C.Fail("field array " + cm::io::Quote(array[0]) + " has " + std::to_string(n) +
+        " tuples, the data has " + std::to_string(tuples));
     }
     const Block block{ "field array " + cm::io::Quote(array[0]), false };
-    into->AddArray(cm::io::legacy::ReadArray(this->C, block, this->DataType(array[3]), n, components,
-                                             cm::io::legacy::DecodeName(array[0])));
+    into->AddArray(cm::io::legacy::ReadArray(
+      this->C, block, this->DataType(array[3]), n, components, cm::io::legacy::DecodeName(array[0])));
     cm::io::legacy::SkipMetadata(this->C);
   }
 }
@@ -585,6 +593,15 @@ bool LegacyParser::ReadAttribute(const Words& words, vtkDataSetAttributes* into,
   const std::string_view keyword = words[0];
   const std::string name = words.size() > 1 ? cm::io::legacy::DecodeName(words[1]) : std::string();
   const Block block{ Upper(keyword) + " " + cm::io::Quote(name), false };
+  // Strings only as pedigree ids (and in FIELD arrays): VTK's other attributes are numeric.
+  auto numeric = [&](std::string_view typeName) {
+    const int type = this->DataType(typeName);
+    if (type == VTK_STRING && !Is(keyword, "pedigree_ids"))
+    {
+      this->C.Fail(block.Keyword + " of type " + cm::io::Quote(typeName) + ": this attribute must be numeric");
+    }
+    return type;
+  };
   if (Is(keyword, "field"))
   {
     this->ReadField(words, into, tuples);
@@ -596,7 +613,7 @@ bool LegacyParser::ReadAttribute(const Words& words, vtkDataSetAttributes* into,
     {
       this->Expect(words, 3, "SCALARS name type [components]");
     }
-    const int type = this->DataType(words[2]);
+    const int type = numeric(words[2]);
     const int components = words.size() == 4 ? this->ComponentCount(words[3], 4) : 1;
     Words table;
     if (!this->C.NextLine(table) || table.size() != 2 || !Is(table[0], "lookup_table"))
@@ -604,15 +621,15 @@ bool LegacyParser::ReadAttribute(const Words& words, vtkDataSetAttributes* into,
       this->C.Fail("expected 'LOOKUP_TABLE name' after SCALARS " + cm::io::Quote(name));
     }
     Attach(into, cm::io::legacy::ReadArray(this->C, block, type, tuples, components, name),
-           vtkDataSetAttributes::SCALARS);
+      vtkDataSetAttributes::SCALARS);
   }
   else if (Is(keyword, "color_scalars"))
   {
     this->Expect(words, 3, "COLOR_SCALARS name components");
     const int components = this->ComponentCount(words[2], 4);
     // Bytes in binary files, numbers in [0, 1] in ASCII ones: unsigned chars either way, as VTK stores them.
-    auto colors = cm::io::legacy::ReadArray(this->C, block, this->C.Binary ? VTK_UNSIGNED_CHAR : VTK_FLOAT, tuples,
-                                            components, name);
+    auto colors = cm::io::legacy::ReadArray(
+      this->C, block, this->C.Binary ? VTK_UNSIGNED_CHAR : VTK_FLOAT, tuples, components, name);
     if (auto* floats = vtkFloatArray::SafeDownCast(colors))
     {
       auto bytes = vtkSmartPointer<vtkUnsignedCharArray>::New();
@@ -642,12 +659,11 @@ bool LegacyParser::ReadAttribute(const Words& words, vtkDataSetAttributes* into,
       const char* Keyword;
       int Components;
       int Kind;
-    } kinds[] = {
-      { "vectors", 3, vtkDataSetAttributes::VECTORS },      { "normals", 3, vtkDataSetAttributes::NORMALS },
-      { "tensors", 9, vtkDataSetAttributes::TENSORS },      { "tensors6", 6, vtkDataSetAttributes::TENSORS },
-      { "global_ids", 1, vtkDataSetAttributes::GLOBALIDS }, { "pedigree_ids", 1, vtkDataSetAttributes::PEDIGREEIDS },
-      { "edge_flags", 1, vtkDataSetAttributes::EDGEFLAG },  { "texture_coordinates", 0, vtkDataSetAttributes::TCOORDS }
-    };
+    } kinds[] = { { "vectors", 3, vtkDataSetAttributes::VECTORS }, { "normals", 3, vtkDataSetAttributes::NORMALS },
+      { "tensors", 9, vtkDataSetAttributes::TENSORS }, { "tensors6", 6, vtkDataSetAttributes::TENSORS },
+      { "global_ids", 1, vtkDataSetAttributes::GLOBALIDS },
+      { "pedigree_ids", 1, vtkDataSetAttributes::PEDIGREEIDS }, { "edge_flags", 1, vtkDataSetAttributes::EDGEFLAG },
+      { "texture_coordinates", 0, vtkDataSetAttributes::TCOORDS } };
     for (const auto& kind : kinds)
     {
       if (Is(keyword, kind.Keyword))
@@ -662,8 +678,9 @@ bool LegacyParser::ReadAttribute(const Words& words, vtkDataSetAttributes* into,
         {
           this->Expect(words, 3, (Upper(keyword) + " name type").c_str());
         }
-        Attach(into, cm::io::legacy::ReadArray(this->C, block, this->DataType(words.back()), tuples, components, name),
-               kind.Kind);
+        Attach(into,
+          cm::io::legacy::ReadArray(this->C, block, numeric(words.back()), tuples, components, name),
+          kind.Kind);
         cm::io::legacy::SkipMetadata(this->C);
         return true;
       }
@@ -683,10 +700,8 @@ vtkSmartPointer<vtkDataSet> LegacyParser::Make() const
     auto poly = vtkSmartPointer<vtkPolyData>::New();
     poly->SetPoints(points);
     const std::pair<const CellList*, void (vtkPolyData::*)(vtkCellArray*)> lists[] = {
-      { &this->Verts, &vtkPolyData::SetVerts },
-      { &this->Lines, &vtkPolyData::SetLines },
-      { &this->Polys, &vtkPolyData::SetPolys },
-      { &this->Strips, &vtkPolyData::SetStrips }
+      { &this->Verts, &vtkPolyData::SetVerts }, { &this->Lines, &vtkPolyData::SetLines },
+      { &this->Polys, &vtkPolyData::SetPolys }, { &this->Strips, &vtkPolyData::SetStrips }
     };
     for (const auto& [list, set] : lists)
     {
@@ -766,8 +781,8 @@ int vtkStrictLegacyReader::FillOutputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-vtkTypeBool vtkStrictLegacyReader::ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
-                                                  vtkInformationVector* outputVector)
+vtkTypeBool vtkStrictLegacyReader::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
   {
@@ -780,8 +795,8 @@ vtkTypeBool vtkStrictLegacyReader::ProcessRequest(vtkInformation* request, vtkIn
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
 
-int vtkStrictLegacyReader::RequestDataObject(vtkInformation*, vtkInformationVector**,
-                                             vtkInformationVector* outputVector)
+int vtkStrictLegacyReader::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   // An unreadable header gives a polydata output here; RequestData reports the failure.
   std::string error;
@@ -803,8 +818,7 @@ int vtkStrictLegacyReader::RequestData(vtkInformation*, vtkInformationVector**, 
   this->LastError.clear();
   this->SetErrorCode(vtkErrorCode::NoError);
   const std::string fileName = this->FileName ? this->FileName : "";
-  const auto failure = cm::io::ReadCatchingErrors(
-    output, fileName,
+  const auto failure = cm::io::ReadCatchingErrors(output, fileName,
     [&]
     {
       const std::string text = cm::io::ReadWholeFile(this->FileName);
@@ -813,9 +827,9 @@ int vtkStrictLegacyReader::RequestData(vtkInformation*, vtkInformationVector**, 
       if (header.Type != output->GetDataObjectType())
       {
         throw ReadError{ vtkErrorCode::FileFormatError,
-                         "cannot read '" + fileName + "': the file holds a " +
-                           vtkDataObjectTypes::GetClassNameFromTypeId(header.Type) + ", expected a " +
-                           output->GetClassName() + " (did the file change while it was read?)" };
+          "cannot read '" + fileName + "': the file holds a " +
+            vtkDataObjectTypes::GetClassNameFromTypeId(header.Type) + ", expected a " + output->GetClassName() +
+            " (did the file change while it was read?)" };
       }
       LegacyParser parser(cursor, header);
       parser.Parse();

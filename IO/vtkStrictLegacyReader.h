@@ -61,8 +61,8 @@ public:
    */
   static int ReadDataSetType(const std::string& fileName, std::string& error, unsigned long& code);
 
-  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
-                             vtkInformationVector* outputVector) override;
+  vtkTypeBool ProcessRequest(
+    vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
 protected:
   vtkStrictLegacyReader();

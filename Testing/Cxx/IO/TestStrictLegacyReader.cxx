@@ -161,14 +161,14 @@ void ExpectSameDataSet(vtkDataSet* expected, vtkDataSet* actual)
   ASSERT_EQ(r->GetDataType(), e->GetDataType());
   ASSERT_EQ(r->GetNumberOfTuples(), e->GetNumberOfTuples());
   EXPECT_EQ(std::memcmp(r->GetVoidPointer(0), e->GetVoidPointer(0),
-                        static_cast<size_t>(e->GetNumberOfValues() * e->GetDataTypeSize())),
-            0);
+              static_cast<size_t>(e->GetNumberOfValues() * e->GetDataTypeSize())),
+    0);
   EXPECT_EQ(CellsOf(actual), CellsOf(expected));
   ExpectSameArrays(expected->GetPointData(), actual->GetPointData());
   ExpectSameArrays(expected->GetCellData(), actual->GetCellData());
   ExpectSameArrays(expected->GetFieldData(), actual->GetFieldData());
   for (int kind : { vtkDataSetAttributes::SCALARS, vtkDataSetAttributes::VECTORS, vtkDataSetAttributes::NORMALS,
-                    vtkDataSetAttributes::TCOORDS })
+         vtkDataSetAttributes::TCOORDS })
   {
     vtkAbstractArray* attribute = expected->GetPointData()->GetAbstractAttribute(kind);
     ASSERT_NE(actual->GetPointData()->GetAbstractAttribute(kind), nullptr) << kind;
@@ -343,7 +343,8 @@ TEST(StrictLegacyReader, MalformedFilesFailWithTheLine)
     { Replace(Replace(Square, "float", "double"), "1 1 0 0 1 0", "1 1 0 0 1e400 0"),
       "line 7: coordinate '1e400' of point 3 (POINTS) is too large (overflows a double)" },
     { Replace(Square, "POINTS 4 float", "POINTS 4000 float"),
-      "line 5: POINTS 4000 needs more values than the file's 123 bytes can hold (truncated file, or wrong counts)" },
+      "line 5: POINTS 4000 needs more values than the file's 123 bytes can hold (truncated file, or wrong "
+      "counts)" },
     { Replace(Square, "POINTS 4 float", "POINTS 30 float"),
       "line 5: POINTS 30 needs more values than the 53 bytes after this line can hold (truncated file, or wrong "
       "counts)" },
@@ -359,7 +360,10 @@ TEST(StrictLegacyReader, MalformedFilesFailWithTheLine)
     { Replace(Square, "3 0 2 3", "3 0 -2 3"),
       "line 8: POLYGONS 2 8: cell 1 refers to point id -2, but the file has 4 points" },
     { Replace(Square, "3 0 2 3", "5 0 2 3"),
-      "line 8: POLYGONS 2 8: cell 1 has 5 points, more than the rest of the list holds (3 values)" },
+      "line 8: POLYGONS 2 8: cell 1 has 5 points, more than the rest of the list holds (3 values for it)" },
+    // Within the list, but the next cell's count would be past it (a fuzz finding: a write past the connectivity).
+    { Replace(Square, "3 0 1 2\n3 0 2 3", "7 0 1 2 3 0 2 3"),
+      "line 8: POLYGONS 2 8: cell 0 has 7 points, more than the rest of the list holds (6 values for it)" },
     { Replace(Square, "POLYGONS 2 8\n3 0 1 2\n3 0 2 3", "POLYGONS 2 8\n2 0 1 4 0 1 2 3"),
       "line 8: POLYGONS 2 8: cell 0 has 2 points, fewer than the 3 this kind of cell needs" },
     { Replace(Square, "POLYGONS 2 8", "POLYGONS 2 9"),
@@ -368,12 +372,16 @@ TEST(StrictLegacyReader, MalformedFilesFailWithTheLine)
       "line 8: POLYGONS 1 8: the 1 cells use 4 of the list's 8 values" },
     { Replace(Square, "3 0 2 3", "3 0 2 3.0"),
       "line 10: value 8 of POLYGONS 2 8 '3.0' is not an integer of its type's range" },
-    { Replace(Square, "POLYGONS 2 8", "POLYGONS 2 8 3"), "line 8: expected 'POLYGONS n size', found 'POLYGONS 2 8 3'" },
+    { Replace(Square, "POLYGONS 2 8", "POLYGONS 2 8 3"),
+      "line 8: expected 'POLYGONS n size', found 'POLYGONS 2 8 3'" },
     { Square + "POINT_DATA 5\n", "line 11: POINT_DATA 5 does not match the 4 points of the data set" },
     { Square + "CELL_DATA 2\nSCALARS s float\n1 2\n", "line 13: expected 'LOOKUP_TABLE name' after SCALARS 's'" },
     { Square + "CELL_DATA 2\nSCALARS s float\nLOOKUP_TABLE default\n1\n",
       "line 14: the file ends inside SCALARS 's': 1 of 2 values read (truncated file)" },
-    { Square + "CELL_DATA 2\nFIELD f 1\na 1 3 int\n1 2 3\n", "line 13: field array 'a' has 3 tuples, the data has 2" },
+    { Square + "POINT_DATA 4\nVECTORS v string\na\nb\nc\nd\n",
+      "line 12: VECTORS 'v' of type 'string': this attribute must be numeric" },
+    { Square + "CELL_DATA 2\nFIELD f 1\na 1 3 int\n1 2 3\n",
+      "line 13: field array 'a' has 3 tuples, the data has 2" },
     { Square + "CELL_DATA 2\nPOLYGONS 1 4\n3 0 1 2\n",
       "line 12: 'POLYGONS' is not a legacy VTK keyword of point or cell data (or more values than declared precede "
       "it)" },
@@ -421,7 +429,8 @@ TEST(StrictLegacyReader, MalformedGridsAndNewLayoutsFailWithTheLine)
     { Replace(grid, "CELL_TYPES 1\n10", "CELL_TYPES 1\n12"),
       "line 9: cell 0 of type 12 (vtkHexahedron) has 4 points, it needs 8" },
     { Replace(grid, "CELL_TYPES 1\n10", "CELL_TYPES 1\n42"),
-      "line 9: cell 0 is a polyhedron (type 42), whose legacy cell list holds faces: not supported by this reader" },
+      "line 9: cell 0 is a polyhedron (type 42), whose legacy cell list holds faces: not supported by this "
+      "reader" },
     { Replace(grid, "CELL_TYPES 1\n10", "CELL_TYPES 2\n10 10"),
       "line 9: CELL_TYPES 2 does not match the 1 cells of CELLS" },
     { Replace(grid, "CELL_TYPES 1\n10\n", ""), "line 7: CELLS 1 5 without CELL_TYPES" },
@@ -432,7 +441,8 @@ TEST(StrictLegacyReader, MalformedGridsAndNewLayoutsFailWithTheLine)
       "line 7: POLYGONS 3 6: the offsets must start at 0 and end at 6, they go from 0 to 3" },
     { Replace(modern, "0 3 6", "0 4 3 6"),
       "line 9: expected 'CONNECTIVITY type' for POLYGONS 3 6 (file version 5 layout), found '6'" },
-    { Replace(modern, "0 3 6", "0 7 6"), "line 7: POLYGONS 3 6: offset 2 (6) is smaller than the one before it (7)" },
+    { Replace(modern, "0 3 6", "0 7 6"),
+      "line 7: POLYGONS 3 6: offset 2 (6) is smaller than the one before it (7)" },
     { Replace(modern, "OFFSETS vtktypeint64", "OFFSETS float"),
       "line 8: OFFSETS of POLYGONS 3 6: point ids and offsets must have an integer type" },
     { Replace(modern, "0 1 2 0 2 3", "0 1 2 0 2 4"),
@@ -463,16 +473,16 @@ TEST(StrictLegacyReader, TruncatedBinaryFilesFail)
   const std::string truncated = Failure(dir, content.substr(0, points + 100), bad);
   // Line 10: the writer puts the data set's FIELD block first.
   EXPECT_EQ(truncated,
-            "cannot read '" + bad +
-              "': line 10: POINTS 12 needs 144 bytes of binary data, but 100 remain after this line "
-              "(truncated file, or wrong counts)");
+    "cannot read '" + bad +
+      "': line 10: POINTS 12 needs 144 bytes of binary data, but 100 remain after this line "
+      "(truncated file, or wrong counts)");
   // A NaN among binary coordinates.
   std::string nan = content;
   const unsigned char quietNaN[4] = { 0x7f, 0xc0, 0, 0 };
   std::memcpy(&nan[points + 16], quietNaN, 4);
   const std::string notFinite = Failure(dir, nan, bad);
   EXPECT_EQ(notFinite,
-            "cannot read '" + bad + "': line 10: POINTS 12: coordinate 1 of point 1 is not finite (NaN or infinity)");
+    "cannot read '" + bad + "': line 10: POINTS 12: coordinate 1 of point 1 is not finite (NaN or infinity)");
 }
 
 TEST(StrictLegacyReader, KeptFuzzFindingFailsCleanly)
@@ -481,6 +491,6 @@ TEST(StrictLegacyReader, KeptFuzzFindingFailsCleanly)
     std::string(CM_SOURCE_DIR) + "/Testing/Cxx/IO/Data/fuzz_vtk_bad_point_then_field_keyword.vtk";
   const auto result = cmtest::RunReader<vtkMeshReader>(path);
   EXPECT_EQ(result.LastError,
-            "cannot read '" + path + "': line 45: coordinate 'fieldb' of point 38 (POINTS) is not a number");
+    "cannot read '" + path + "': line 45: coordinate 'fieldb' of point 38 (POINTS) is not a number");
   EXPECT_EQ(result.ErrorEvents.size(), 1u);
 }
