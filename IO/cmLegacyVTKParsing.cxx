@@ -14,7 +14,9 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <memory>
 #include <type_traits>
 
 namespace cm
@@ -189,9 +191,10 @@ void ReadIdValues(Cursor& cursor, const Block& block, vtkIdType* out, size_t cou
     ReadASCII(cursor, block, out, count);
     return;
   }
-  std::vector<int> values(count);
-  ReadBinary(cursor, block, values.data(), count);
-  std::copy(values.begin(), values.end(), out);
+  // Not a std::vector: zero-filling the copy cost as much as reading it.
+  std::unique_ptr<int[]> values(new int[count]);
+  ReadBinary(cursor, block, values.get(), count);
+  std::copy(values.get(), values.get() + count, out);
 }
 
 // Ids stored in another integer type in a binary file; values beyond vtkIdType wrap to negative ids, which the
@@ -199,11 +202,18 @@ void ReadIdValues(Cursor& cursor, const Block& block, vtkIdType* out, size_t cou
 template<typename T>
 void ReadIdsAs(Cursor& cursor, const Block& block, vtkIdType* out, size_t count)
 {
-  std::vector<T> values(count);
-  ReadBinary(cursor, block, values.data(), count);
-  for (size_t i = 0; i < count; ++i)
+  if constexpr (std::is_same<T, vtkIdType>::value)
   {
-    out[i] = static_cast<vtkIdType>(values[i]);
+    ReadBinary(cursor, block, out, count); // 64-bit offsets and connectivity (5.x files): no copy
+  }
+  else
+  {
+    std::unique_ptr<T[]> values(new T[count]);
+    ReadBinary(cursor, block, values.get(), count);
+    for (size_t i = 0; i < count; ++i)
+    {
+      out[i] = static_cast<vtkIdType>(values[i]);
+    }
   }
 }
 
@@ -327,6 +337,26 @@ Cursor::Cursor(const std::string& fileName, std::string_view text)
   : Name(fileName)
   , Text(text)
 {
+}
+
+FileBytes ReadFileBytes(const std::string& fileName)
+{
+  std::ifstream stream = OpenForReading(fileName.c_str());
+  stream.seekg(0, std::ios::end);
+  const std::streamoff size = stream.tellg();
+  stream.seekg(0, std::ios::beg);
+  FileBytes file;
+  if (size > 0)
+  {
+    file.Data.reset(new char[static_cast<size_t>(size)]);
+    stream.read(file.Data.get(), size);
+    file.Size = static_cast<size_t>(stream.gcount());
+  }
+  if (stream.bad())
+  {
+    throw ReadError{ vtkErrorCode::CannotOpenFileError, "cannot read '" + fileName + "': a read error occurred" };
+  }
+  return file;
 }
 
 size_t Cursor::ContentEnd() const

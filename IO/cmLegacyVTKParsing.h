@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -21,6 +22,18 @@ namespace io
 {
 namespace legacy
 {
+
+/// A file's bytes, uninitialised before the read (cm::io::ReadWholeFile's std::string zero-fills first: as long as
+/// the read itself for a large binary file).
+struct FileBytes
+{
+  std::unique_ptr<char[]> Data;
+  size_t Size = 0;
+  std::string_view View() const { return std::string_view(this->Data.get(), this->Size); }
+};
+
+/// Reads all of `fileName`; throws ReadError like cm::io::OpenForReading.
+FileBytes ReadFileBytes(const std::string& fileName);
 
 /// Case-insensitive comparison of a keyword token with a lower-case name.
 bool Is(std::string_view token, const char* lowerName);

@@ -821,8 +821,12 @@ int vtkStrictLegacyReader::RequestData(vtkInformation*, vtkInformationVector**, 
   const auto failure = cm::io::ReadCatchingErrors(output, fileName,
     [&]
     {
-      const std::string text = cm::io::ReadWholeFile(this->FileName);
-      Cursor cursor(fileName, text);
+      if (fileName.empty())
+      {
+        throw ReadError{ vtkErrorCode::NoFileNameError, "no file name given (call SetFileName)" };
+      }
+      const cm::io::legacy::FileBytes file = cm::io::legacy::ReadFileBytes(fileName);
+      Cursor cursor(fileName, file.View());
       const Header header = ParseHeader(cursor);
       if (header.Type != output->GetDataObjectType())
       {
