@@ -818,27 +818,25 @@ int vtkStrictLegacyReader::RequestData(vtkInformation*, vtkInformationVector**, 
   this->LastError.clear();
   this->SetErrorCode(vtkErrorCode::NoError);
   const std::string fileName = this->FileName ? this->FileName : "";
-  const auto failure = cm::io::ReadCatchingErrors(output, fileName,
-    [&]
+  const auto failure = cm::io::ReadCatchingErrors(output, fileName, [&] {
+    if (fileName.empty())
     {
-      if (fileName.empty())
-      {
-        throw ReadError{ vtkErrorCode::NoFileNameError, "no file name given (call SetFileName)" };
-      }
-      const cm::io::legacy::FileBytes file = cm::io::legacy::ReadFileBytes(fileName);
-      Cursor cursor(fileName, file.View());
-      const Header header = ParseHeader(cursor);
-      if (header.Type != output->GetDataObjectType())
-      {
-        throw ReadError{ vtkErrorCode::FileFormatError,
-          "cannot read '" + fileName + "': the file holds a " +
-            vtkDataObjectTypes::GetClassNameFromTypeId(header.Type) + ", expected a " + output->GetClassName() +
-            " (did the file change while it was read?)" };
-      }
-      LegacyParser parser(cursor, header);
-      parser.Parse();
-      output->ShallowCopy(parser.Make());
-    });
+      throw ReadError{ vtkErrorCode::NoFileNameError, "no file name given (call SetFileName)" };
+    }
+    const cm::io::legacy::FileBytes file = cm::io::legacy::ReadFileBytes(fileName);
+    Cursor cursor(fileName, file.View());
+    const Header header = ParseHeader(cursor);
+    if (header.Type != output->GetDataObjectType())
+    {
+      throw ReadError{ vtkErrorCode::FileFormatError,
+        "cannot read '" + fileName + "': the file holds a " +
+          vtkDataObjectTypes::GetClassNameFromTypeId(header.Type) + ", expected a " + output->GetClassName() +
+          " (did the file change while it was read?)" };
+    }
+    LegacyParser parser(cursor, header);
+    parser.Parse();
+    output->ShallowCopy(parser.Make());
+  });
   if (failure)
   {
     this->LastError = failure->Message;
