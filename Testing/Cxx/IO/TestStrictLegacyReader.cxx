@@ -133,9 +133,10 @@ std::vector<std::vector<vtkIdType>> CellsOf(vtkDataSet* data)
   return cells;
 }
 
-void ExpectSameArrays(vtkFieldData* expected, vtkFieldData* actual)
+// `actual` may hold `extra` arrays more (attributes VTK's reader drops, below).
+void ExpectSameArrays(vtkFieldData* expected, vtkFieldData* actual, int extra = 0)
 {
-  ASSERT_EQ(actual->GetNumberOfArrays(), expected->GetNumberOfArrays());
+  ASSERT_EQ(actual->GetNumberOfArrays(), expected->GetNumberOfArrays() + extra);
   for (int a = 0; a < expected->GetNumberOfArrays(); ++a)
   {
     vtkAbstractArray* e = expected->GetAbstractArray(a);
@@ -152,7 +153,7 @@ void ExpectSameArrays(vtkFieldData* expected, vtkFieldData* actual)
   }
 }
 
-void ExpectSameDataSet(vtkDataSet* expected, vtkDataSet* actual)
+void ExpectSameDataSet(vtkDataSet* expected, vtkDataSet* actual, int extraPointArrays = 0)
 {
   ASSERT_NE(actual, nullptr);
   ASSERT_EQ(actual->GetDataObjectType(), expected->GetDataObjectType());
@@ -164,13 +165,17 @@ void ExpectSameDataSet(vtkDataSet* expected, vtkDataSet* actual)
               static_cast<size_t>(e->GetNumberOfValues() * e->GetDataTypeSize())),
     0);
   EXPECT_EQ(CellsOf(actual), CellsOf(expected));
-  ExpectSameArrays(expected->GetPointData(), actual->GetPointData());
+  ExpectSameArrays(expected->GetPointData(), actual->GetPointData(), extraPointArrays);
   ExpectSameArrays(expected->GetCellData(), actual->GetCellData());
   ExpectSameArrays(expected->GetFieldData(), actual->GetFieldData());
   for (int kind : { vtkDataSetAttributes::SCALARS, vtkDataSetAttributes::VECTORS, vtkDataSetAttributes::NORMALS,
          vtkDataSetAttributes::TCOORDS })
   {
     vtkAbstractArray* attribute = expected->GetPointData()->GetAbstractAttribute(kind);
+    if (!attribute)
+    {
+      continue;
+    }
     ASSERT_NE(actual->GetPointData()->GetAbstractAttribute(kind), nullptr) << kind;
     EXPECT_STREQ(actual->GetPointData()->GetAbstractAttribute(kind)->GetName(), attribute->GetName());
   }
@@ -316,6 +321,33 @@ TEST(StrictLegacyReader, ReadsTheHandWrittenSquare)
   square = vtkPolyData::SafeDownCast(read);
   ASSERT_NE(square, nullptr);
   EXPECT_EQ(square->GetNumberOfPolys(), 2);
+}
+
+TEST(StrictLegacyReader, ReadsEveryAttributeKindAsVTKDoes)
+{
+  cmtest::TempDir dir;
+  // Version 2.0 SCALARS without a component count, a LOOKUP_TABLE data block (skipped), COLOR_SCALARS, TENSORS,
+  // 3D texture coordinates, global and pedigree ids, a NULL_ARRAY in a FIELD block.
+  const std::string text = Replace(Square, "Version 3.0", "Version 2.0") +
+    "POINT_DATA 4\nSCALARS s int\nLOOKUP_TABLE mine\n1 2 3 4\nLOOKUP_TABLE mine 2\n0 0 0 1 1 1 1 1\n"
+    "COLOR_SCALARS c 3\n0 0.5 1 1 1 1 0 0 0 0.25 0.25 0.25\nTENSORS t double\n" +
+    "1 0 0 0 1 0 0 0 1\n2 0 0 0 2 0 0 0 2\n3 0 0 0 3 0 0 0 3\n4 0 0 0 4 0 0 0 4\n"
+    "TEXTURE_COORDINATES uvw 3 float\n0 0 0 1 0 0 1 1 0 0 1 0\nGLOBAL_IDS g vtkIdType\n10 11 12 13\n"
+    "FIELD more 2\nNULL_ARRAY\nw 2 4 short\n1 2 3 4 5 6 7 8\nCELL_DATA 2\nPEDIGREE_IDS p string\nfirst\nsecond\n";
+  const std::string path = dir.Write("a.vtk", text);
+  vtkSmartPointer<vtkDataSet> strict = ReadStrict(path);
+  vtkNew<vtkPolyDataReader> vtkReader;
+  vtkReader->SetFileName(path.c_str());
+  vtkReader->Update();
+  // VTK's reader reads the COLOR_SCALARS after SCALARS and drops them; ours keeps them as an array.
+  ExpectSameDataSet(vtkReader->GetOutput(), strict, 1);
+  EXPECT_EQ(vtkReader->GetOutput()->GetPointData()->GetArray("c"), nullptr);
+  EXPECT_EQ(strict->GetPointData()->GetNumberOfArrays(), 6);
+  EXPECT_STREQ(strict->GetPointData()->GetScalars()->GetName(), "s");
+  EXPECT_EQ(strict->GetPointData()->GetTensors()->GetComponent(2, 4), 3.0);
+  EXPECT_EQ(strict->GetPointData()->GetArray("c")->GetComponent(0, 1), 127.0); // 0.5 x 255, as VTK rounds it
+  EXPECT_EQ(strict->GetPointData()->GetGlobalIds()->GetComponent(3, 0), 13.0);
+  EXPECT_EQ(strict->GetCellData()->GetPedigreeIds()->GetVariantValue(1).ToString(), "second");
 }
 
 TEST(StrictLegacyReader, MalformedFilesFailWithTheLine)
