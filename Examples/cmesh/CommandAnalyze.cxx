@@ -36,7 +36,7 @@ closed meshes of genus >= 1 the Abel-Jacobi residual |mu(D_Q - 4(phi))| in the J
   --no-refine  place the zeros of phi at their vertices (no sub-vertex location)
   --refine N   split every quad 2x2, N times, before the analysis (same quad-mesh surface, finer)
 
-Exit codes: 0 success, 2 bad input, 1 internal error.)";
+Exit codes: 0 success, 2 bad input, 1 no valid result (the reason is printed) or internal error.)";
 
 std::string FilterMessage(const std::string& text)
 {

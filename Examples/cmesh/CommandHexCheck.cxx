@@ -53,7 +53,7 @@ boundary components has one closed walk on each: `walks` lists them, `vertices` 
 
 Exit codes: 0 a verdict was reached (either way), 2 bad input (non-quad faces, open, non-manifold or
 non-orientable surfaces, coincident vertices, self-intersections, an orientation that bounds no solid),
-1 internal error.)";
+1 no valid result (the reason is printed) or internal error.)";
 
 // The text after the filter's own prefix, without VTK's decoration and trailing newlines.
 std::string FilterMessage(const std::string& text)

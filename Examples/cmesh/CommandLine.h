@@ -21,7 +21,7 @@ namespace cmesh
 
 using Json = nlohmann::json;
 
-/// Exit codes: 0 success, 1 internal error, 2 bad input (message on stderr).
+/// Exit codes: 0 success, 1 no valid result (Failure: the reason) or internal error, 2 bad input (message on stderr).
 enum ExitCode
 {
   ExitOk = 0,
@@ -35,9 +35,9 @@ struct BadInput : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
-/// Thrown when the machine lacks something a step needs (an X display for pictures); main() prints it and
-/// exits with 1, without calling it an internal error.
-struct Unavailable : std::runtime_error
+/// Thrown when a step cannot give a result for a known reason (a filter's error such as no quad mesh passing the
+/// validation gate, or a missing X display for pictures); main() prints the reason and exits with 1.
+struct Failure : std::runtime_error
 {
   using std::runtime_error::runtime_error;
 };

@@ -43,7 +43,7 @@ matrix Omega = B and the zeros of each form, for a closed oriented triangle surf
   --png F.png         picture: the surface, the canonical cycles (a red, b blue) and the selected form's zeros
                       (black); needs an X display (xvfb-run -a on headless machines)
 
-Exit codes: 0 success, 2 bad input, 1 internal error.)";
+Exit codes: 0 success, 2 bad input, 1 no valid result (the reason is printed) or internal error.)";
 
 // Canonical cycles from {"a": [[...]], "b": [[...]]} as the filter's cycles input.
 vtkSmartPointer<vtkPolyData> ReadCyclesFile(const std::string& path, vtkPolyData* surface)

@@ -59,7 +59,7 @@ for a simple zero).
   --no-hausdorff     skip the Hausdorff distance
   --json             print one JSON object with every figure on stdout
 
-Exit codes: 0 success, 2 bad input, 1 internal error.)";
+Exit codes: 0 success, 2 bad input, 1 no valid result (the reason is printed) or internal error.)";
 
 double Field(vtkPolyData* data, const char* name)
 {
@@ -169,7 +169,7 @@ int RunQuad(const cmesh::Arguments& args)
     {
       throw cmesh::BadInput(message);
     }
-    throw std::runtime_error(message);
+    throw cmesh::Failure(message);
   }
   if (!errors.Text().empty())
   {

@@ -43,7 +43,7 @@ leaves cut the surface into, with their heights and circumferences in the |Phi| 
                       merge critical levels closer than T x their zeros' 1-ring resolution (default 1, 0: never)
   --hodge-star S      symmetrized (default) or galerkin estimate of the conjugate *h
 
-Exit codes: 0 success, 2 bad input, 1 internal error.)";
+Exit codes: 0 success, 2 bad input, 1 no valid result (the reason is printed) or internal error.)";
 
 void Write(vtkPolyData* data, const std::string& path)
 {

@@ -71,7 +71,7 @@ struct XConnection
     }
     if (!Id)
     {
-      throw Unavailable("cannot render '" + path + "': cannot connect to the X display '" +
+      throw Failure("cannot render '" + path + "': cannot connect to the X display '" +
         std::string(name ? name : "") + "' (6 tries over 3 s); run under xvfb-run -a");
     }
   }
@@ -88,7 +88,7 @@ void RenderPicture(const std::vector<PictureLayer>& layers, const std::string& p
 {
   if (!HaveDisplay())
   {
-    throw Unavailable("cannot render '" + path + "': no X display (DISPLAY is unset); run under xvfb-run -a");
+    throw Failure("cannot render '" + path + "': no X display (DISPLAY is unset); run under xvfb-run -a");
   }
   double bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
   for (const PictureLayer& layer : layers)

@@ -79,7 +79,7 @@ void ThrowFilterFailure(const std::string& inputName, const ErrorCapture& errors
   {
     throw BadInput(message);
   }
-  throw std::runtime_error(message);
+  throw Failure(message);
 }
 
 ErrorCapture::ErrorCapture(vtkObject* object)

@@ -22,7 +22,7 @@ void PrintUsage(std::ostream& out)
     out << "  " << name << std::string(name.size() < 12 ? 12 - name.size() : 1, ' ') << command.Summary << "\n";
   }
   out << "\nRun 'cmesh COMMAND --help' for a command's arguments. Exit codes: 0 success, 2 bad input, "
-         "1 internal error.\n";
+         "1 no valid result (the reason is printed) or internal error.\n";
 }
 
 } // namespace
@@ -70,7 +70,7 @@ int main(int argc, char* argv[])
     std::cerr << "cmesh " << command.Name << ": " << error.what() << std::endl;
     return cmesh::ExitBadInput;
   }
-  catch (const cmesh::Unavailable& error)
+  catch (const cmesh::Failure& error)
   {
     std::cerr << "cmesh " << command.Name << ": " << error.what() << std::endl;
     return cmesh::ExitInternalError;

@@ -456,6 +456,7 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
     }
   }
   result.Check = CheckQuadMesh(result.Quads);
+  result.Gate = GateQuadMesh(mesh, result.Quads, result.Check, zeros, topology.EulerCharacteristic());
   result.ExtractionMs = MillisecondsSince(start);
   return true;
 }
@@ -503,7 +504,7 @@ bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, co
       { scales[0] * factor * scales[1] / scaleV, scaleV }, separate, result, attemptError);
     totalGridMapMs += result.GridMapMs;
     totalExtractionMs += result.ExtractionMs;
-    if (made && result.Check.ClosedManifold)
+    if (made && result.Gate.Passed)
     {
       result.ScaleFactor = factor * scales[1] / scaleV;
       result.SeparatedZeros = separate;
@@ -513,21 +514,18 @@ bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, co
     }
     if (firstError.empty())
     {
-      firstError = made ? "the quads are not a closed manifold" : attemptError;
+      firstError = made ? result.Gate.Reason : attemptError;
     }
   }
-  // Report the first attempt's outcome.
-  const bool made = QuadMeshAtScales(mesh, topology, du, dv, zeros, options, scales, false, result, error);
+  // No attempt passed the gate: no quads leave, only the first attempt's reason.
+  result.Quads = QuadMesh();
   result.ScaleFactor = 1.0;
-  if (!made)
+  error = "no quad mesh passed the validation gate at any grid scale tried; the first: " + firstError;
+  if (zeros.size() >= 2)
   {
-    error = firstError;
-    if (zeros.size() >= 2)
-    {
-      error += " (at this resolution some zeros of ω may be closer than two quad edges; more quads help)";
-    }
+    error += " (at this resolution some zeros of ω may be closer than two quad edges; more quads help)";
   }
-  return made;
+  return false;
 }
 
 bool QuadMeshFromSurface(const SurfaceMesh& mesh, const MeshTopology& topology, const QuadMeshingOptions& options,

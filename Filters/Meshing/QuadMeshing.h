@@ -10,6 +10,7 @@
 #include "HolomorphicForms.h"
 #include "IntegerGridMap.h"
 #include "QuadExtraction.h"
+#include "QuadMeshGate.h"
 
 #include <string>
 #include <vector>
@@ -51,6 +52,8 @@ struct QuadMeshingResult
   int RefinedFaces = 0;
   QuadMesh Quads;
   QuadMeshCheck Check;
+  /// The validation gate (QuadMeshGate.h) the returned quads passed; on failure, that of the last attempt.
+  QuadMeshGate Gate;
   /// The factor applied to the grid's ScaleU: 1, or that of the first retry (ScaleU × 1.04, × 0.96, ScaleV ± 1
   /// with ScaleU keeping the quad count, ScaleU × 1.08, × 0.92) for which the map untangled and the quads form a
   /// closed manifold (the rounding of periods and zeros depends on the scales).

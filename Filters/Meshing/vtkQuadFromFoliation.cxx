@@ -396,7 +396,10 @@ int vtkQuadFromFoliation::RequestData(
     jacobianArray->SetValue(q, j);
     minJacobian = std::min(minJacobian, j);
     sumJacobian += j;
-    if (!(j > 0.0))
+    // Folded: a non-positive scaled Jacobian, or a corner turned against the surface (the gate's count; a
+    // twisted quad can have a positive Jacobian).
+    const bool cornerFolded = static_cast<size_t>(q) < result->Gate.FoldedQuad.size() && result->Gate.FoldedQuad[q];
+    if (!(j > 0.0) || cornerFolded)
     {
       ++folded;
     }
@@ -498,13 +501,7 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldValue(fd, "ClosedManifold", check.ClosedManifold ? 1 : 0);
   cm::SetFieldValue(fd, "ScaleFactor", result->ScaleFactor);
   cm::SetFieldValue(fd, "SeparatedZeros", result->SeparatedZeros ? 1 : 0);
-  if (!check.ClosedManifold)
-  {
-    vtkWarningMacro(<< "vtkQuadFromFoliation: the quads are not a closed manifold (" << check.NonManifoldEdges
-                    << " non-manifold and " << check.BoundaryEdges
-                    << " boundary edges): two zeros of omega are about one quad edge apart at this resolution; "
-                       "more quads (a larger TargetQuadCount) separate them");
-  }
+  cm::SetFieldValue(fd, "FoldedCorners", result->Gate.FoldedCorners);
   cm::SetFieldValue(fd, "Colorable", check.Colorable ? 1 : 0);
   cm::SetFieldValue(fd, "MinScaledJacobian", minJacobian);
   cm::SetFieldValue(fd, "MeanScaledJacobian", meanJacobian);

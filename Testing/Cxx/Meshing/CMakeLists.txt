@@ -5,7 +5,7 @@ cm_add_gtest(cmMeshingMathTests
 
 cm_add_gtest(cmMeshingFilterTests
   SOURCES TestQuadFromFoliationFilter.cxx
-  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources
     ConformalMeshingMeshingMath VTK::CommonCore VTK::CommonDataModel
   LABELS meshing)
 

@@ -2,6 +2,7 @@
 #include "QuadInvariants.h"
 #include "QuadMeshing.h"
 #include "SharedData.h"
+#include "VTKTestUtilities.h"
 #include "vtkQuadFromFoliation.h"
 
 #include "cmMeshIO.h"
@@ -122,13 +123,18 @@ class HigherGenus : public ::testing::TestWithParam<std::pair<const char*, int>>
 {
 };
 
+// 5000 quads: at 3000 (and at 4000 area-balanced, 4500 natural) on fertility some quads on its thin arms are larger than the surface's radius of curvature
+// there and stand up from it (a corner normal 95-120 degrees from the surface normal); the validation gate refuses
+// them at every scale tried (QuadFromFoliation.GateRefusesQuadsTooCoarseForThinArms).
+constexpr int HigherGenusTarget = 5000;
+
 TEST_P(HigherGenus, SingularitiesAtTheZeros)
 {
   CM_REQUIRE_SHARED_FILE(path, GetParam().first);
   auto surface = Read(path);
   vtkNew<vtkQuadFromFoliation> filter;
   filter->SetInputData(surface);
-  filter->SetTargetQuadCount(3000);
+  filter->SetTargetQuadCount(HigherGenusTarget);
   filter->Update();
   ASSERT_NE(filter->GetResult(), nullptr) << GetParam().first;
   cmtest::CheckQuadInvariants(filter, GetParam().second);
@@ -136,7 +142,7 @@ TEST_P(HigherGenus, SingularitiesAtTheZeros)
   std::cout << GetParam().first << ": " << quads->GetNumberOfCells() << " quads, " << filter->GetResult()->Zeros.size()
             << " zeros, min/mean scaled Jacobian " << Field(quads, "MinScaledJacobian") << " / "
             << Field(quads, "MeanScaledJacobian") << ", Hausdorff " << Field(quads, "HausdorffRelative") << "\n";
-  EXPECT_NEAR(quads->GetNumberOfCells(), 3000.0, 300.0);
+  EXPECT_NEAR(quads->GetNumberOfCells(), HigherGenusTarget, 0.1 * HigherGenusTarget);
 }
 
 // Area balancing moves every vertex but the rigid disks round the zeros: the singularities, their valences and the
@@ -152,7 +158,7 @@ TEST_P(HigherGenus, AreaBalanceKeepsTheZeros)
   {
     vtkNew<vtkQuadFromFoliation> filter;
     filter->SetInputData(surface);
-    filter->SetTargetQuadCount(3000);
+    filter->SetTargetQuadCount(HigherGenusTarget);
     filter->SetAreaBalance(balanced);
     filter->Update();
     ASSERT_NE(filter->GetResult(), nullptr) << GetParam().first;
@@ -174,3 +180,20 @@ TEST_P(HigherGenus, AreaBalanceKeepsTheZeros)
 INSTANTIATE_TEST_SUITE_P(Shared, HigherGenus,
   ::testing::Values(std::make_pair("g2_eight_gu.obj", 2), std::make_pair("g3_3holes_2k.obj", 3)));
 INSTANTIATE_TEST_SUITE_P(SharedGenus4, HigherGenus, ::testing::Values(std::make_pair("g4_fertility.off", 4)));
+
+TEST(QuadFromFoliation, GateRefusesQuadsTooCoarseForThinArms)
+{
+  CM_REQUIRE_SHARED_FILE(path, "g4_fertility.off");
+  auto surface = Read(path);
+  vtkNew<vtkQuadFromFoliation> filter;
+  cmtest::ErrorCatcher errors(filter);
+  filter->SetInputData(surface);
+  filter->SetTargetQuadCount(3000);
+  filter->Update();
+  EXPECT_EQ(filter->GetResult(), nullptr);
+  EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
+  EXPECT_NE(errors.Messages.find("no quad mesh passed the validation gate at any grid scale tried; the first: "),
+    std::string::npos)
+    << errors.Messages;
+  EXPECT_NE(errors.Messages.find("have a corner folded against the surface"), std::string::npos) << errors.Messages;
+}

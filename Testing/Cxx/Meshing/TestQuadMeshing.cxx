@@ -280,3 +280,42 @@ TEST(Scale, TorusFormsAndQuadsAreScaleInvariant)
     EXPECT_LT(worst, 1e-9) << "scale " << scale << ": quad points differ from the scaled unit-scale points";
   }
 }
+
+// The validation gate (QuadMeshGate.h): what leaves the quad mesher passes it; each condition, broken on purpose,
+// is caught with its reason.
+TEST(QuadMeshGate, PassedByTheQuadsAndCatchesEachDefect)
+{
+  const cm::SurfaceMesh surface = cmtest::TorusOfRevolution(2.0, 0.7, 64, 28, 0.1);
+  cm::QuadMeshingOptions options;
+  options.TargetQuadCount = 1200;
+  const cm::QuadMeshingResult result = Mesh(surface, options);
+  ASSERT_FALSE(result.Quads.Quads.empty());
+  EXPECT_TRUE(result.Gate.Passed) << result.Gate.Reason;
+  EXPECT_EQ(result.Gate.FoldedCorners, 0);
+  const cm::MeshTopology topology(surface.NumberOfPoints(), surface.Faces);
+  const int chi = topology.EulerCharacteristic();
+  auto gate = [&](const cm::QuadMesh& quads, const std::vector<cm::Zero>& zeros) {
+    return cm::GateQuadMesh(surface, quads, cm::CheckQuadMesh(quads), zeros, chi);
+  };
+  // A quad turned over: no longer an oriented manifold.
+  cm::QuadMesh flipped = result.Quads;
+  std::reverse(flipped.Quads[0].begin(), flipped.Quads[0].end());
+  const cm::QuadMeshGate notOriented = gate(flipped, result.Zeros);
+  EXPECT_FALSE(notOriented.Passed);
+  EXPECT_EQ(notOriented.Reason.rfind("the quads are not a closed oriented manifold", 0), 0u) << notOriented.Reason;
+  // A zero the quads do not show (a torus form has none): the singularities are not the zeros.
+  const cm::QuadMeshGate missing = gate(result.Quads, { cm::Zero{ 0, 1 } });
+  EXPECT_FALSE(missing.Passed);
+  EXPECT_EQ(missing.Reason, "the singular vertices (0, of total order 0) are not the zeros of the form (1, of total "
+                            "order 1)");
+  // A quad's first corner moved past the opposite one along the diagonal: the corners beside it turn over (their
+  // normals now oppose the surface's), though every point still lies near the surface.
+  cm::QuadMesh pushed = result.Quads;
+  const std::array<int, 4> q = pushed.Quads[0];
+  pushed.Points[q[0]] = pushed.Points[q[2]] + 0.5 * (pushed.Points[q[2]] - pushed.Points[q[0]]);
+  const cm::QuadMeshGate folded = gate(pushed, result.Zeros);
+  EXPECT_FALSE(folded.Passed);
+  EXPECT_TRUE(folded.FoldedQuad[0]);
+  EXPECT_GE(folded.FoldedCorners, 2);
+  EXPECT_NE(folded.Reason.find("quads have a corner folded against the surface"), std::string::npos) << folded.Reason;
+}
