@@ -96,10 +96,11 @@ struct HolomorphicForms
   int IntrinsicFlips = 0;
   bool IntrinsicDelaunayConverged = true;
   double MinCotanWeight = 0.0;
-  /// Milliseconds: topology (tree-cotree, cohomology, intrinsic Delaunay flips, cotan weights), factorization, solve (harmonic
-  /// projection, conjugates, normalisation, zeros).
+  /// Milliseconds. TopologyMs (tree-cotree, cohomology, canonical cycles) and FactorizationMs (intrinsic Delaunay
+  /// flips, cotan weights, the Laplacian and its factorization) run at the same time on two threads; SolveMs
+  /// follows (harmonic projection, conjugates, normalisation, zeros).
   double TopologyMs = 0.0, FactorizationMs = 0.0, SolveMs = 0.0;
-  /// Of TopologyMs: building the intrinsic triangulation and flipping it to Delaunay.
+  /// Of FactorizationMs: building the intrinsic triangulation and flipping it to Delaunay.
   double IntrinsicMs = 0.0;
 };
 

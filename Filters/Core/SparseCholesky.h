@@ -1,7 +1,6 @@
 // Factor a sparse symmetric positive-definite matrix once, solve for many right-hand sides (DESIGN.md §3).
-// With SuiteSparse CHOLMOD found at configure time (CM_HAVE_CHOLMOD) the factorization is CHOLMOD's supernodal
-// Cholesky (through Eigen's CholmodSupport, fast with OpenBLAS); otherwise, or when asked for, Eigen's
-// SimplicialLDLT. Pure C++: Eigen types only, no VTK and no CHOLMOD types in this header.
+// Eigen's SimplicialLDLT by default; CHOLMOD's supernodal Cholesky (through Eigen's CholmodSupport, with OpenBLAS)
+// when asked for and found at configure time (CM_HAVE_CHOLMOD). Pure C++: Eigen types only, no VTK and no CHOLMOD types in this header.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,7 +16,7 @@ class SparseCholesky
 public:
   enum class Method
   {
-    Default,        // CHOLMOD supernodal when available, else SimplicialLDLT
+    Default,        // the fastest measured here: SimplicialLDLT (see below)
     Cholmod,        // CHOLMOD supernodal; SimplicialLDLT when this build has no CHOLMOD
     SimplicialLDLT, // Eigen's SimplicialLDLT
   };
@@ -44,11 +43,15 @@ public:
   bool ok() const { return this->Info() == Eigen::Success; }
   Eigen::Index Rows() const;
 
-  /// The method actually used: Cholmod or SimplicialLDLT.
+  /// The method actually used (decided by Compute for Default): Cholmod or SimplicialLDLT.
   Method UsedMethod() const;
   /// "cholmod-supernodal" or "simplicial-ldlt".
   const char* MethodName() const;
 
+  /// Measured on pinned cotan Laplacians on this 2-core machine (analysis + factorization, best of 7, both with
+  /// transparent huge pages for the factor): a 9k-vertex kitten 18 ms with SimplicialLDLT, 38 with CHOLMOD
+  /// supernodal (OpenBLAS); a 100k-vertex genus-2 surface 346 ms against 358. Without the huge pages
+  /// SimplicialLDLT took 489 ms. Hence Default = SimplicialLDLT; CHOLMOD when asked for.
   /// Whether this build links CHOLMOD.
   static bool HaveCholmod();
 

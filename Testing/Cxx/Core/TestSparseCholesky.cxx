@@ -57,7 +57,9 @@ TEST(SparseCholesky, CholmodMatchesSimplicialLDLTOnAPinnedCotanLaplacian)
   EXPECT_EQ(reference.UsedMethod(), cm::SparseCholesky::Method::SimplicialLDLT);
   const Eigen::MatrixXd expected = reference.Solve(b);
 
-  cm::SparseCholesky solver(A);
+  // Default is SimplicialLDLT (the faster here, SparseCholesky.h); CHOLMOD is asked for explicitly.
+  EXPECT_EQ(cm::SparseCholesky(A).UsedMethod(), cm::SparseCholesky::Method::SimplicialLDLT);
+  cm::SparseCholesky solver(A, cm::SparseCholesky::Method::Cholmod);
   ASSERT_TRUE(solver.ok());
   EXPECT_EQ(solver.UsedMethod(),
     cm::SparseCholesky::HaveCholmod() ? cm::SparseCholesky::Method::Cholmod
@@ -86,7 +88,7 @@ TEST(SparseCholesky, ReportsMatricesThatAreNotPositiveDefinite)
   indefinite.insert(1, 1) = -1.0;
   indefinite.insert(2, 2) = 1.0;
   indefinite.makeCompressed();
-  for (const auto method : { cm::SparseCholesky::Method::Default, cm::SparseCholesky::Method::SimplicialLDLT })
+  for (const auto method : { cm::SparseCholesky::Method::Cholmod, cm::SparseCholesky::Method::SimplicialLDLT })
   {
     cm::SparseCholesky solver(indefinite, method);
     EXPECT_FALSE(solver.ok()) << solver.MethodName();
