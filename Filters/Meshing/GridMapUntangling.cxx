@@ -21,7 +21,14 @@ namespace
 
 using C = std::complex<double>;
 
-// The k-ring of a vertex where the map folds, to be re-embedded.
+// The untangling's work budget (see UntangleFolds): measured, the shared meshes and the tests use at most a few
+// per vertex; a 41k-vertex genus-5 vase with 666 folded faces ran 796 s without a bound.
+constexpr long long UntangleWorkPerVertex = 40;
+constexpr long long UntangleWorkFloor = 200000;
+
+// The k-ring of a vertex where the map folds, to be re-embedded. Everything is stored per region vertex (its
+// position in Order), so that one attempt costs in proportion to the region, not to the mesh: Index maps a mesh
+// vertex to that position (-1 outside), one array for all regions, cleared again by RegionIndexClear.
 struct FoldRegion
 {
   int Center = -1;
@@ -29,30 +36,51 @@ struct FoldRegion
   /// The zero at the centre or -1, and m + 1 for a zero of order m (1 away from the zeros).
   int Zero = -1;
   int M1 = 1;
-  /// Per vertex its ring (0 at the centre) or -1 outside; the region's vertices breadth first, its edges and
-  /// faces (sorted).
-  std::vector<int> Ring;
+  /// The region's vertices breadth first and their rings (0 at the centre); its edges and faces (sorted).
   std::vector<int> Order;
+  std::vector<int> Rings;
   std::vector<int> Edges, Faces;
+  std::vector<int>* Index = nullptr;
+
+  int Local(int v) const { return (*this->Index)[v]; }
+  int Ring(int v) const
+  {
+    const int i = (*this->Index)[v];
+    return i < 0 ? -1 : this->Rings[i];
+  }
+  int Size() const { return static_cast<int>(this->Order.size()); }
+};
+
+// Clears the region's entries of the shared index on every way out of an attempt.
+struct RegionIndexClear
+{
+  FoldRegion& Region;
+  ~RegionIndexClear()
+  {
+    for (int v : this->Region.Order)
+    {
+      (*this->Region.Index)[v] = -1;
+    }
+  }
 };
 
 // The k-ring of `center`: a topological disk (χ = 1) without any other zero strictly inside, else false.
 bool GrowFoldRegion(const MeshTopology& topology, const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros,
   int center, int k, FoldRegion& region)
 {
-  const int n = topology.NumberOfVertices();
   const FaceList& faces = topology.GetFaces();
   region.Center = center;
   region.K = k;
-  std::vector<int>& ring = region.Ring;
+  std::vector<int>& index = *region.Index;
   std::vector<int>& order = region.Order;
-  ring.assign(n, -1);
+  std::vector<int>& rings = region.Rings;
   order = { center };
-  ring[center] = 0;
+  rings = { 0 };
+  index[center] = 0;
   for (size_t i = 0; i < order.size(); ++i)
   {
     const int v = order[i];
-    if (ring[v] == k)
+    if (rings[i] == k)
     {
       continue;
     }
@@ -60,13 +88,15 @@ bool GrowFoldRegion(const MeshTopology& topology, const std::vector<int>& zeroIn
     {
       const auto& ev = topology.EdgeVertices(topology.VertexEdge(v, j));
       const int w = ev[0] == v ? ev[1] : ev[0];
-      if (ring[w] < 0)
+      if (index[w] < 0)
       {
-        ring[w] = ring[v] + 1;
+        index[w] = static_cast<int>(order.size());
         order.push_back(w);
+        rings.push_back(rings[i] + 1);
       }
     }
   }
+  auto ring = [&region](int v) { return region.Ring(v); };
   region.Zero = zeroIndex[center];
   region.M1 = region.Zero >= 0 ? zeros[region.Zero].Order + 1 : 1;
   // Region: a topological disk (χ = 1) without any other zero strictly inside.
@@ -76,7 +106,7 @@ bool GrowFoldRegion(const MeshTopology& topology, const std::vector<int>& zeroIn
   regionFaces.clear();
   for (int v : order)
   {
-    if (v != center && zeroIndex[v] >= 0 && ring[v] < k)
+    if (v != center && zeroIndex[v] >= 0 && ring(v) < k)
     {
       return false;
     }
@@ -84,11 +114,11 @@ bool GrowFoldRegion(const MeshTopology& topology, const std::vector<int>& zeroIn
     {
       const int e = topology.VertexEdge(v, j);
       const auto& ev = topology.EdgeVertices(e);
-      if (ev[0] == v && ring[ev[1]] >= 0)
+      if (ev[0] == v && ring(ev[1]) >= 0)
       {
         regionEdges.push_back(e);
       }
-      else if (ev[1] == v && ring[ev[0]] >= 0)
+      else if (ev[1] == v && ring(ev[0]) >= 0)
       {
         regionEdges.push_back(e);
       }
@@ -100,7 +130,7 @@ bool GrowFoldRegion(const MeshTopology& topology, const std::vector<int>& zeroIn
   {
     for (int f : { topology.LeftFace(e), topology.RightFace(e) })
     {
-      if (f >= 0 && ring[faces.Vertex(f, 0)] >= 0 && ring[faces.Vertex(f, 1)] >= 0 && ring[faces.Vertex(f, 2)] >= 0)
+      if (f >= 0 && ring(faces.Vertex(f, 0)) >= 0 && ring(faces.Vertex(f, 1)) >= 0 && ring(faces.Vertex(f, 2)) >= 0)
       {
         regionFaces.push_back(f);
       }
@@ -112,13 +142,13 @@ bool GrowFoldRegion(const MeshTopology& topology, const std::vector<int>& zeroIn
     static_cast<int>(regionFaces.size()) == 1;
 }
 
-// Local chart w = ∫_center (dU + i dV) (single-valued: the map is closed and the region simply connected).
+// Local chart w = ∫_center (dU + i dV) (single-valued: the map is closed and the region simply connected), per
+// region vertex.
 std::vector<C> LocalChart(const MeshTopology& topology, const FoldRegion& region, const Eigen::MatrixXd& map)
 {
-  const int n = topology.NumberOfVertices();
-  std::vector<C> w(n, 0.0);
-  std::vector<char> done(n, 0);
-  done[region.Center] = 1;
+  std::vector<C> w(region.Size(), 0.0);
+  std::vector<char> done(region.Size(), 0);
+  done[region.Local(region.Center)] = 1;
   std::vector<int> stack{ region.Center };
   for (size_t i = 0; i < stack.size(); ++i)
   {
@@ -128,11 +158,12 @@ std::vector<C> LocalChart(const MeshTopology& topology, const FoldRegion& region
       const int e = topology.VertexEdge(v, j);
       const auto& ev = topology.EdgeVertices(e);
       const int u = ev[0] == v ? ev[1] : ev[0];
-      if (region.Ring[u] >= 0 && !done[u])
+      const int lu = region.Local(u);
+      if (lu >= 0 && !done[lu])
       {
-        done[u] = 1;
+        done[lu] = 1;
         const double sign = ev[0] == v ? 1.0 : -1.0;
-        w[u] = w[v] + sign * C(map(e, 0), map(e, 1));
+        w[lu] = w[region.Local(v)] + sign * C(map(e, 0), map(e, 1));
         stack.push_back(u);
       }
     }
@@ -145,29 +176,25 @@ std::vector<C> LocalChart(const MeshTopology& topology, const FoldRegion& region
 bool UniformizingCoordinates(const MeshTopology& topology, const FoldRegion& region, const std::vector<C>& w,
   std::vector<C>& xi)
 {
-  const int n = topology.NumberOfVertices();
   const int k = region.K, m1 = region.M1;
-  const std::vector<int>& ring = region.Ring;
-  xi.assign(n, 0.0);
+  const std::vector<int>& ring = region.Rings; // per region vertex
+  xi.assign(region.Size(), 0.0);
   if (m1 == 1)
   {
-    for (int v : region.Order)
-    {
-      xi[v] = w[v];
-    }
+    xi = w;
     return true;
   }
   if (k < 2)
   {
     return false;
   }
-  std::vector<char> done(n, 0);
+  std::vector<char> done(region.Size(), 0);
   int start = -1;
-  for (int v : region.Order)
+  for (int i = 0; i < region.Size(); ++i)
   {
-    if (ring[v] == k)
+    if (ring[i] == k)
     {
-      start = v;
+      start = i;
       break;
     }
   }
@@ -177,39 +204,41 @@ bool UniformizingCoordinates(const MeshTopology& topology, const FoldRegion& reg
   }
   xi[start] = std::pow(w[start], 1.0 / m1);
   done[start] = 1;
-  std::vector<int> stack{ start };
+  std::vector<int> stack{ region.Order[start] };
   for (size_t i = 0; i < stack.size(); ++i)
   {
     const int v = stack[i];
+    const int lv = region.Local(v);
     for (int j = 0; j < topology.VertexDegree(v); ++j)
     {
       const auto& ev = topology.EdgeVertices(topology.VertexEdge(v, j));
       const int u = ev[0] == v ? ev[1] : ev[0];
-      if (ring[u] >= k - 1 && !done[u])
+      const int lu = region.Local(u);
+      if (lu >= 0 && ring[lu] >= k - 1 && !done[lu])
       {
-        if (std::abs(w[u]) == 0.0)
+        if (std::abs(w[lu]) == 0.0)
         {
           return false;
         }
-        const C root = std::pow(w[u], 1.0 / m1);
+        const C root = std::pow(w[lu], 1.0 / m1);
         C best = root;
         for (int r = 1; r < m1; ++r)
         {
           const C candidate = root * std::polar(1.0, 2.0 * M_PI * r / m1);
-          if (std::abs(candidate - xi[v]) < std::abs(best - xi[v]))
+          if (std::abs(candidate - xi[lv]) < std::abs(best - xi[lv]))
           {
             best = candidate;
           }
         }
-        xi[u] = best;
-        done[u] = 1;
+        xi[lu] = best;
+        done[lu] = 1;
         stack.push_back(u);
       }
     }
   }
-  for (int v : region.Order)
+  for (int i = 0; i < region.Size(); ++i)
   {
-    if (ring[v] == k && !done[v])
+    if (ring[i] == k && !done[i])
     {
       return false;
     }
@@ -223,19 +252,19 @@ bool UniformizingCoordinates(const MeshTopology& topology, const FoldRegion& reg
 bool MeanValueEmbedding(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
   const FoldRegion& region, bool pinRing, bool uniform, std::vector<C>& xiOut)
 {
-  const int n = topology.NumberOfVertices();
   const FaceList& faces = topology.GetFaces();
-  const std::vector<int>& ring = region.Ring;
-  std::vector<int> local(n, -1);
-  std::vector<int> inner;
-  for (int v : region.Order)
+  const std::vector<int>& ring = region.Rings; // per region vertex
+  std::vector<int> innerOf(region.Size(), -1); // region vertex -> unknown
+  std::vector<int> inner;                       // unknown -> region vertex
+  for (int i = 0; i < region.Size(); ++i)
   {
-    if (ring[v] < region.K && (ring[v] > 0 || region.Zero < 0) && !(pinRing && ring[v] == 1))
+    if (ring[i] < region.K && (ring[i] > 0 || region.Zero < 0) && !(pinRing && ring[i] == 1))
     {
-      local[v] = static_cast<int>(inner.size());
-      inner.push_back(v);
+      innerOf[i] = static_cast<int>(inner.size());
+      inner.push_back(i);
     }
   }
+  auto local = [&](int v) { return innerOf[region.Local(v)]; };
   if (inner.empty())
   {
     return true;
@@ -247,7 +276,7 @@ bool MeanValueEmbedding(const MeshTopology& topology, const std::vector<Eigen::V
     for (int c = 0; c < 3; ++c)
     {
       const int p = faces.Vertex(f, c), q = faces.Vertex(f, (c + 1) % 3), r = faces.Vertex(f, (c + 2) % 3);
-      if (local[p] < 0)
+      if (local(p) < 0)
       {
         continue;
       }
@@ -256,15 +285,15 @@ bool MeanValueEmbedding(const MeshTopology& topology, const std::vector<Eigen::V
       for (const auto& [other, length] : { std::pair<int, double>{ q, a.norm() }, std::pair<int, double>{ r, b.norm() } })
       {
         const double weight = uniform ? 1.0 : t / std::max(length, 1e-300);
-        triplets.emplace_back(local[p], local[p], weight);
-        if (local[other] >= 0)
+        triplets.emplace_back(local(p), local(p), weight);
+        if (local(other) >= 0)
         {
-          triplets.emplace_back(local[p], local[other], -weight);
+          triplets.emplace_back(local(p), local(other), -weight);
         }
         else
         {
-          rhs(local[p], 0) += weight * xiOut[other].real();
-          rhs(local[p], 1) += weight * xiOut[other].imag();
+          rhs(local(p), 0) += weight * xiOut[region.Local(other)].real();
+          rhs(local(p), 1) += weight * xiOut[region.Local(other)].imag();
         }
       }
     }
@@ -289,42 +318,49 @@ bool MeanValueEmbedding(const MeshTopology& topology, const std::vector<Eigen::V
   return true;
 }
 
-// w = w_z + ξ^{m+1} (w_z = 0; w = ξ away from the zeros) on the moved vertices, written into `candidate` (a copy
-// of `map`), and the check of every face of the region.
+// w = w_z + ξ^{m+1} (w_z = 0; w = ξ away from the zeros) on the moved vertices, written into `map` on the region's
+// edges, and the check of every face of the region (whose edges are all region edges). Kept when every face is
+// positive, else the region's edges get their values back.
 bool AcceptEmbedding(const MeshTopology& topology, const FoldRegion& region, const std::vector<C>& w,
-  const Eigen::MatrixXd& map, const std::vector<C>& xiIn, Eigen::MatrixXd& candidate)
+  const std::vector<C>& xiIn, Eigen::MatrixXd& map)
 {
-  const int n = topology.NumberOfVertices();
   std::vector<C> placed = w;
-  std::vector<char> moved(n, 0);
-  for (int v : region.Order)
+  std::vector<char> moved(region.Size(), 0);
+  for (int i = 0; i < region.Size(); ++i)
   {
-    if (region.Ring[v] < region.K && (region.Ring[v] > 0 || region.Zero < 0))
+    if (region.Rings[i] < region.K && (region.Rings[i] > 0 || region.Zero < 0))
     {
       C power = 1.0;
       for (int r = 0; r < region.M1; ++r)
       {
-        power *= xiIn[v];
+        power *= xiIn[i];
       }
-      placed[v] = power;
-      moved[v] = 1;
+      placed[i] = power;
+      moved[i] = 1;
     }
   }
-  candidate = map;
+  std::vector<std::pair<int, C>> previous; // edge, its old value
   for (int e : region.Edges)
   {
     const auto& ev = topology.EdgeVertices(e);
-    if (moved[ev[0]] || moved[ev[1]])
+    const int a = region.Local(ev[0]), b = region.Local(ev[1]);
+    if (moved[a] || moved[b])
     {
-      const C d = placed[ev[1]] - placed[ev[0]];
-      candidate(e, 0) = d.real();
-      candidate(e, 1) = d.imag();
+      previous.emplace_back(e, C(map(e, 0), map(e, 1)));
+      const C d = placed[b] - placed[a];
+      map(e, 0) = d.real();
+      map(e, 1) = d.imag();
     }
   }
   for (int f : region.Faces)
   {
-    if (!ChartPositive(topology, candidate, f))
+    if (!ChartPositive(topology, map, f))
     {
+      for (const auto& [e, value] : previous)
+      {
+        map(e, 0) = value.real();
+        map(e, 1) = value.imag();
+      }
       return false;
     }
   }
@@ -333,19 +369,19 @@ bool AcceptEmbedding(const MeshTopology& topology, const FoldRegion& region, con
 
 // The corner angles at the zero are multiplied by m + 1: an obtuse corner of a simple zero folds. Spread the
 // one-ring evenly in angle around ξ = 0 (order and mean radius of the first embedding `first`), then re-embed the
-// rest with the one-ring pinned. Returns whether an embedding was accepted (then it is in `candidate`).
+// rest with the one-ring pinned. Returns whether an embedding was accepted (then it is in `map`).
 bool SpreadOneRingAndEmbed(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
-  const FoldRegion& region, const std::vector<C>& w, const Eigen::MatrixXd& map, const std::vector<C>& xi,
-  const std::vector<C>& first, bool uniform, Eigen::MatrixXd& candidate)
+  const FoldRegion& region, const std::vector<C>& w, const std::vector<C>& xi, const std::vector<C>& first,
+  bool uniform, Eigen::MatrixXd& map)
 {
-  std::vector<std::pair<double, int>> around;
+  std::vector<std::pair<double, int>> around; // per region vertex of ring 1
   double radius = 0.0;
-  for (int v : region.Order)
+  for (int i = 0; i < region.Size(); ++i)
   {
-    if (region.Ring[v] == 1)
+    if (region.Rings[i] == 1)
     {
-      around.push_back({ std::arg(first[v]), v });
-      radius += std::abs(first[v]);
+      around.push_back({ std::arg(first[i]), i });
+      radius += std::abs(first[i]);
     }
   }
   std::sort(around.begin(), around.end());
@@ -367,7 +403,7 @@ bool SpreadOneRingAndEmbed(const MeshTopology& topology, const std::vector<Eigen
       second[around[i].second] = std::polar(r, angle);
     }
     ok = MeanValueEmbedding(topology, points, region, true, uniform, second) &&
-      AcceptEmbedding(topology, region, w, map, second, candidate);
+      AcceptEmbedding(topology, region, w, second, map);
   }
   return ok;
 }
@@ -378,12 +414,18 @@ bool SpreadOneRingAndEmbed(const MeshTopology& topology, const std::vector<Eigen
 // ξ = (w − w_z)^{1/(m+1)}, w = ∫_z (dU + i dV), in which the zero is a regular point, with the zero pinned at
 // ξ = 0; then w = w_z + ξ^{m+1}, so the zero keeps its value and its cone angle 2π(m + 1). The change is d of a
 // function supported on the inner vertices: closedness, all periods and every zero value are unchanged.
-// Returns true when every face of the region is then positively oriented (and commits the change).
+// Returns true when every face of the region is then positively oriented (and commits the change). `index` is the
+// shared vertex index (all -1, and so again on return); `work` grows by the region's size.
 bool UntangleRegion(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
-  const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros, int center, int k, Eigen::MatrixXd& map)
+  const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros, int center, int k, std::vector<int>& index,
+  long long& work, Eigen::MatrixXd& map)
 {
   FoldRegion region;
-  if (!GrowFoldRegion(topology, zeroIndex, zeros, center, k, region))
+  region.Index = &index;
+  const RegionIndexClear clear{ region };
+  const bool grown = GrowFoldRegion(topology, zeroIndex, zeros, center, k, region);
+  work += region.Size();
+  if (!grown)
   {
     return false;
   }
@@ -393,8 +435,6 @@ bool UntangleRegion(const MeshTopology& topology, const std::vector<Eigen::Vecto
   {
     return false;
   }
-  Eigen::MatrixXd candidate;
-  bool ok = false;
   for (const bool uniform : { false, true })
   {
     std::vector<C> first = xi;
@@ -402,22 +442,13 @@ bool UntangleRegion(const MeshTopology& topology, const std::vector<Eigen::Vecto
     {
       return false;
     }
-    ok = AcceptEmbedding(topology, region, w, map, first, candidate);
-    if (!ok && region.Zero >= 0)
+    if (AcceptEmbedding(topology, region, w, first, map) ||
+      (region.Zero >= 0 && SpreadOneRingAndEmbed(topology, points, region, w, xi, first, uniform, map)))
     {
-      ok = SpreadOneRingAndEmbed(topology, points, region, w, map, xi, first, uniform, candidate);
-    }
-    if (ok)
-    {
-      break;
+      return true;
     }
   }
-  if (!ok)
-  {
-    return false;
-  }
-  map = std::move(candidate);
-  return true;
+  return false;
 }
 
 // The nearest zero within 4 rings of face f, else the face's first corner. `depth` is -1 everywhere on entry
@@ -488,12 +519,20 @@ int UntangleFolds(const MeshTopology& topology, const std::vector<Eigen::Vector3
     return folded;
   };
   std::vector<int> folded = countFolded();
-  std::vector<int> depth(n, -1);
-  for (int pass = 0; pass < 10 && !folded.empty(); ++pass)
+  std::vector<int> depth(n, -1), index(n, -1);
+  // Bounded work: the region vertices of all attempts together at most UntangleWorkPerVertex per mesh vertex (and
+  // a floor for small meshes); what is still folded then goes back to the caller (another scale is tried).
+  long long work = 0;
+  const long long budget = UntangleWorkPerVertex * static_cast<long long>(n) + UntangleWorkFloor;
+  for (int pass = 0; pass < 10 && !folded.empty() && work < budget; ++pass)
   {
     bool progress = false;
     for (int f : folded)
     {
+      if (work >= budget)
+      {
+        break;
+      }
       if (ChartPositive(topology, map, f))
       {
         continue; // untangled with an earlier region
@@ -501,7 +540,7 @@ int UntangleFolds(const MeshTopology& topology, const std::vector<Eigen::Vector3
       const int center = UntangleCenter(topology, zeroIndex, f, depth);
       for (int k = zeroIndex[center] >= 0 ? 2 : 1; k <= 8; ++k)
       {
-        if (UntangleRegion(topology, points, zeroIndex, zeros, center, k, map))
+        if (UntangleRegion(topology, points, zeroIndex, zeros, center, k, index, work, map))
         {
           ++regions;
           progress = true;
