@@ -241,6 +241,7 @@ int RunQuad(const cmesh::Arguments& args)
     json["max_quad_diameter_relative"] = Field(quads, "MaxQuadDiameterRelative");
     json["oversized_quads"] = static_cast<int>(Field(quads, "OversizedQuads"));
     json["grid_scale"] = { result->Map.ScaleU, result->Map.ScaleV };
+    json["grid_shift"] = { result->GridShift[0], result->GridShift[1] };
     json["untangled_faces"] = result->Map.UntangledFaces;
     json["untangled_regions"] = result->Map.UntangledRegions;
     json["refined_faces"] = result->RefinedFaces;

@@ -370,6 +370,45 @@ std::array<double, 2> GridScales(const QuadMeshingOptions& options, double surfa
 namespace
 {
 
+// Without zeros (genus 1) the integer grid may be translated: adding (δu, δv) to every vertex's coordinates moves
+// every iso-line across the surface and leaves the charts, the periods and the quad count unchanged. Where the
+// quads fail the gate only by corners folded against the surface (a quad corner landing where the surface turns
+// sharply), a translated grid puts the corners elsewhere: tried at half and quarter steps, the first that passes
+// is kept.
+void TranslateGrid(const SurfaceMesh& mesh, const MeshTopology& topology, QuadMeshingResult& result)
+{
+  const std::array<std::array<double, 2>, 8> shifts{ { { 0.5, 0.0 }, { 0.0, 0.5 }, { 0.5, 0.5 }, { 0.25, 0.25 },
+    { 0.75, 0.25 }, { 0.25, 0.75 }, { 0.75, 0.75 }, { 0.25, 0.0 } } };
+  const std::int64_t one = IntegerGridMap::One;
+  for (const auto& shift : shifts)
+  {
+    IntegerGridMap map = result.Map;
+    const std::int64_t du = static_cast<std::int64_t>(shift[0] * one), dv = static_cast<std::int64_t>(shift[1] * one);
+    for (auto& x : map.Coordinates)
+    {
+      x[0] += du;
+      x[1] += dv;
+    }
+    QuadMesh quads;
+    std::string error;
+    if (!ExtractQuads(mesh, topology, map, quads, error))
+    {
+      continue;
+    }
+    const QuadMeshCheck check = CheckQuadMesh(quads);
+    QuadMeshGate gate = GateQuadMesh(mesh, quads, check, {}, topology.EulerCharacteristic());
+    if (gate.Passed)
+    {
+      result.Map = std::move(map);
+      result.Quads = std::move(quads);
+      result.Check = check;
+      result.Gate = std::move(gate);
+      result.GridShift = shift;
+      return;
+    }
+  }
+}
+
 // The grid map at the given scales, refined around zeros where it folds, and its quads.
 bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
   const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
@@ -457,6 +496,10 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
   }
   result.Check = CheckQuadMesh(result.Quads);
   result.Gate = GateQuadMesh(mesh, result.Quads, result.Check, zeros, topology.EulerCharacteristic());
+  if (!result.Gate.Passed && zeros.empty() && refinements.empty())
+  {
+    TranslateGrid(mesh, topology, result);
+  }
   result.ExtractionMs = MillisecondsSince(start);
   return true;
 }

@@ -12,6 +12,7 @@
 #include "QuadExtraction.h"
 #include "QuadMeshGate.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,9 @@ struct QuadMeshingResult
   QuadMeshCheck Check;
   /// The validation gate (QuadMeshGate.h) the returned quads passed; on failure, that of the last attempt.
   QuadMeshGate Gate;
+  /// Genus 1: the translation of the integer grid (grid units) with which the quads passed the gate, (0, 0) when
+  /// the grid as computed passed.
+  std::array<double, 2> GridShift{ 0.0, 0.0 };
   /// The factor applied to the grid's ScaleU: 1, or that of the first retry (ScaleU × 1.04, × 0.96, ScaleV ± 1
   /// with ScaleU keeping the quad count, ScaleU × 1.08, × 0.92) for which the map untangled and the quads form a
   /// closed manifold (the rounding of periods and zeros depends on the scales).

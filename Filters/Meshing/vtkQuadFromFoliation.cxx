@@ -514,6 +514,7 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldValue(fd, "MaxQuadDiameterRelative", diagonal > 0.0 ? maxQuadDiameter / diagonal : 0.0);
   cm::SetFieldValue(fd, "OversizedQuads", oversized);
   cm::SetFieldArray(fd, "GridScale", 2, { result->Map.ScaleU, result->Map.ScaleV });
+  cm::SetFieldArray(fd, "GridShift", 2, { result->GridShift[0], result->GridShift[1] });
   std::vector<double> classPeriods;
   if (fromInput)
   {

@@ -181,6 +181,33 @@ INSTANTIATE_TEST_SUITE_P(Shared, HigherGenus,
   ::testing::Values(std::make_pair("g2_eight_gu.obj", 2), std::make_pair("g3_3holes_2k.obj", 3)));
 INSTANTIATE_TEST_SUITE_P(SharedGenus4, HigherGenus, ::testing::Values(std::make_pair("g4_fertility.off", 4)));
 
+// At 1000 and 4000 quads the kitten's grid as computed puts a few quad corners where its surface turns sharply
+// (corner normals up to 129 degrees from the surface's); translating the grid (genus 1 has no zeros to pin it) by
+// half or quarter steps finds quads that pass the gate, with the same count.
+TEST(QuadFromFoliation, KittenPassesTheGateByTranslatingTheGrid)
+{
+  CM_REQUIRE_SHARED_FILE(path, "g1_kitten.obj");
+  auto surface = Read(path);
+  for (const int target : { 1000, 4000 })
+  {
+    SCOPED_TRACE(target);
+    vtkNew<vtkQuadFromFoliation> filter;
+    cmtest::ErrorCatcher errors(filter);
+    filter->SetInputData(surface);
+    filter->SetTargetQuadCount(target);
+    filter->Update();
+    ASSERT_NE(filter->GetResult(), nullptr) << errors.Messages;
+    EXPECT_TRUE(filter->GetResult()->Gate.Passed);
+    cmtest::CheckQuadInvariants(filter, 1);
+    vtkPolyData* quads = filter->GetOutput(0);
+    EXPECT_EQ(Field(quads, "FoldedQuads"), 0.0);
+    EXPECT_EQ(Field(quads, "FoldedCorners"), 0.0);
+    EXPECT_NEAR(quads->GetNumberOfCells(), target, 0.1 * target);
+    std::cout << "kitten at " << target << ": " << quads->GetNumberOfCells() << " quads, grid shift ("
+              << filter->GetResult()->GridShift[0] << ", " << filter->GetResult()->GridShift[1] << ")\n";
+  }
+}
+
 TEST(QuadFromFoliation, GateRefusesQuadsTooCoarseForThinArms)
 {
   CM_REQUIRE_SHARED_FILE(path, "g4_fertility.off");
