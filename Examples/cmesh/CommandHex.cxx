@@ -95,7 +95,9 @@ int RunHex(const cmesh::Arguments& args)
   // surface is swept as it is.
   double strebelMs = 0.0, quadsMs = 0.0;
   vtkNew<vtkStrebelDifferential> strebel;
+  const cmesh::ProgressLines strebelProgress(strebel, "Strebel differential");
   vtkNew<vtkQuadFromFoliation> quadFilter;
+  const cmesh::ProgressLines quadProgress(quadFilter, "quads");
   vtkSmartPointer<vtkPolyData> quads = input.Surface;
   if (!quadInput)
   {
@@ -152,6 +154,7 @@ int RunHex(const cmesh::Arguments& args)
   // The sweep.
   const auto stepStart = std::chrono::steady_clock::now();
   vtkNew<vtkHexSweep> sweep;
+  const cmesh::ProgressLines sweepProgress(sweep, "hex sweep");
   cmesh::ErrorCapture sweepErrors(sweep);
   sweep->SetInputData(quads);
   const std::string placement = args.Get("--placement", "volumetric");

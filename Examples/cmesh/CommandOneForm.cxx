@@ -128,6 +128,7 @@ int RunOneForm(const cmesh::Arguments& args)
   }
 
   vtkNew<vtkHolomorphicOneForm> filter;
+  const cmesh::ProgressLines progress(filter, "holomorphic forms");
   cmesh::ErrorCapture errors(filter);
   filter->SetInputData(input.Surface);
   filter->SetSelectedForm(args.GetInt("--form", 0));

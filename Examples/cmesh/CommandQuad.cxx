@@ -89,6 +89,7 @@ int RunQuad(const cmesh::Arguments& args)
   // The foliation: vtkStrebelDifferential's h and *h for the class (no picture needed here).
   const auto strebelStart = std::chrono::steady_clock::now();
   vtkNew<vtkStrebelDifferential> strebel;
+  const cmesh::ProgressLines strebelProgress(strebel, "Strebel differential");
   cmesh::ErrorCapture strebelErrors(strebel);
   strebel->SetInputData(input.Surface);
   strebel->SetLeavesPerUnit(0);
@@ -135,6 +136,7 @@ int RunQuad(const cmesh::Arguments& args)
   const double strebelMs = cmesh::MillisecondsSince(strebelStart);
 
   vtkNew<vtkQuadFromFoliation> filter;
+  const cmesh::ProgressLines quadProgress(filter, "quads");
   cmesh::ErrorCapture errors(filter);
   filter->SetInputData(strebel->GetOutput(0));
   if (args.Has("--size"))

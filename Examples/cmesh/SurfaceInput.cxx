@@ -8,6 +8,9 @@
 #include <vtkExecutive.h>
 #include <vtkPolyData.h>
 
+#include <iostream>
+#include <unistd.h>
+
 namespace cmesh
 {
 
@@ -80,6 +83,26 @@ void ThrowFilterFailure(const std::string& inputName, const ErrorCapture& errors
     throw BadInput(message);
   }
   throw Failure(message);
+}
+
+ProgressLines::ProgressLines(vtkObject* filter, std::string phase)
+  : Phase(std::move(phase))
+{
+  if (!isatty(STDERR_FILENO))
+  {
+    return;
+  }
+  this->Callback->SetClientData(this);
+  this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+    auto* lines = static_cast<ProgressLines*>(self);
+    const int tenth = static_cast<int>(10.0 * *static_cast<double*>(data));
+    if (tenth > lines->LastTenth)
+    {
+      lines->LastTenth = tenth;
+      std::cerr << "cmesh: " << lines->Phase << " " << 10 * tenth << "%" << std::endl;
+    }
+  });
+  filter->AddObserver(vtkCommand::ProgressEvent, this->Callback);
 }
 
 ErrorCapture::ErrorCapture(vtkObject* object)

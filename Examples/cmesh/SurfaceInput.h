@@ -41,7 +41,7 @@ Json ComplexMatrixJson(const Eigen::MatrixXcd& m);
 
 class ErrorCapture;
 
-/// A filter's update failed: BadInput (exit 2) when it blamed its input, std::runtime_error (exit 1) otherwise,
+/// A filter's update failed: BadInput (exit 2) when it blamed its input, Failure (exit 1) otherwise,
 /// with the filter's messages prefixed by the input's name.
 [[noreturn]] void ThrowFilterFailure(const std::string& inputName, const ErrorCapture& errors, bool invalidInput);
 
@@ -56,6 +56,19 @@ private:
   std::string Messages;
   vtkNew<vtkCallbackCommand> Callback;
   vtkNew<vtkCallbackCommand> Silence; // no callback: observing the event is enough to keep VTK from printing it
+};
+
+/// When stderr is a terminal, prints a line "cmesh: PHASE NN%" on it each time `filter` reports 10% more progress
+/// (its UpdateProgress), so that long runs show where they are; silent otherwise (scripts, pipes, --json).
+class ProgressLines
+{
+public:
+  ProgressLines(vtkObject* filter, std::string phase);
+
+private:
+  std::string Phase;
+  int LastTenth = -1;
+  vtkNew<vtkCallbackCommand> Callback;
 };
 
 } // namespace cmesh

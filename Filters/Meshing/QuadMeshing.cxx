@@ -533,8 +533,14 @@ bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, co
   // Each scale is tried as it is, then with the zeros kept apart (IntegerGridMapOptions::SeparateZeros).
   const std::array<std::pair<double, int>, 7> attempts{ { { 1.0, 0 }, { 1.04, 0 }, { 0.96, 0 }, { 1.0, 1 },
     { 1.0, -1 }, { 1.08, 0 }, { 0.92, 0 } } };
-  for (int attempt = 0; attempt < 2 * static_cast<int>(attempts.size()); ++attempt)
+  const int numAttempts = 2 * static_cast<int>(attempts.size());
+  for (int attempt = 0; attempt < numAttempts; ++attempt)
   {
+    if (options.Progress && !options.Progress(static_cast<double>(attempt) / numAttempts))
+    {
+      error = "aborted";
+      return false;
+    }
     const auto [factor, step] = attempts[attempt / 2];
     const bool separate = attempt % 2 == 1;
     if (scales[1] + step < 1.0 || (separate && zeros.size() < 2))
@@ -588,7 +594,18 @@ bool QuadMeshFromSurface(const SurfaceMesh& mesh, const MeshTopology& topology, 
   result.ClassPeriods = options.ClassPeriods;
   result.FormsMs = MillisecondsSince(start);
   const std::vector<Zero> zeros = ZerosOfForm(topology, result.H);
-  return QuadMeshFromForms(mesh, topology, -result.StarH, result.H, zeros, options, result, error);
+  // The forms are about a third of the time: the attempts report the rest.
+  QuadMeshingOptions rest = options;
+  if (options.Progress)
+  {
+    if (!options.Progress(0.3))
+    {
+      error = "aborted";
+      return false;
+    }
+    rest.Progress = [&options](double fraction) { return options.Progress(0.3 + 0.7 * fraction); };
+  }
+  return QuadMeshFromForms(mesh, topology, -result.StarH, result.H, zeros, rest, result, error);
 }
 
 } // namespace cm

@@ -13,6 +13,7 @@
 #include "QuadMeshGate.h"
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct QuadMeshingOptions
   /// Integer periods of h on a_1..a_g, b_1..b_g; empty: 0 on the a_i, 1 on the b_i.
   std::vector<int> ClassPeriods;
   HodgeStarEstimate HodgeStar = HodgeStarEstimate::Symmetrized;
+  /// Called with the fraction done (0 to 1) after the forms and before each grid-scale attempt; returning false
+  /// stops the meshing (it then fails with "aborted"). Optional.
+  std::function<bool(double)> Progress;
 };
 
 struct QuadMeshingResult

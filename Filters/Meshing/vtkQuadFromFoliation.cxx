@@ -298,6 +298,11 @@ int vtkQuadFromFoliation::RequestData(
   options.Sweepable = this->Sweepable;
   options.AreaBalance = this->AreaBalance;
   options.ClassPeriods = this->ClassPeriods;
+  // ParaView's progress bar, and its abort button (AbortExecute) between the grid-scale attempts.
+  options.Progress = [this](double fraction) {
+    this->UpdateProgress(0.05 + 0.75 * fraction);
+    return !this->GetAbortExecute();
+  };
   auto result = std::make_unique<cm::QuadMeshingResult>();
   if (fromInput)
   {

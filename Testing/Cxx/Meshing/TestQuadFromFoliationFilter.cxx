@@ -2,12 +2,16 @@
 #include "QuadInvariants.h"
 #include "QuadMeshing.h"
 #include "SharedData.h"
+#include "TestSurfaces.h"
+#include "cmMeshConversion.h"
 #include "VTKTestUtilities.h"
 #include "vtkQuadFromFoliation.h"
 
 #include "cmMeshIO.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -15,6 +19,8 @@
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <map>
@@ -205,6 +211,53 @@ TEST(QuadFromFoliation, KittenPassesTheGateByTranslatingTheGrid)
     EXPECT_NEAR(quads->GetNumberOfCells(), target, 0.1 * target);
     std::cout << "kitten at " << target << ": " << quads->GetNumberOfCells() << " quads, grid shift ("
               << filter->GetResult()->GridShift[0] << ", " << filter->GetResult()->GridShift[1] << ")\n";
+  }
+}
+
+// ParaView's abort button: AbortExecute set while the filter runs stops it between grid-scale attempts, with no
+// quads and the error "aborted"; progress rises monotonically to 1 otherwise.
+TEST(QuadFromFoliation, ReportsProgressAndHonoursAbortExecute)
+{
+  vtkSmartPointer<vtkPolyData> torus = cm::ToPolyData(cmtest::TorusOfRevolution(2.0, 0.7, 48, 20, 0.1));
+  for (const bool abort : { false, true })
+  {
+    SCOPED_TRACE(abort);
+    vtkNew<vtkQuadFromFoliation> filter;
+    cmtest::ErrorCatcher errors(filter);
+    std::vector<double> progress;
+    vtkNew<vtkCallbackCommand> observer;
+    struct Watch
+    {
+      std::vector<double>* Progress;
+      vtkQuadFromFoliation* Filter;
+      bool Abort;
+    } watch{ &progress, filter, abort };
+    observer->SetClientData(&watch);
+    observer->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      auto* w = static_cast<Watch*>(self);
+      w->Progress->push_back(*static_cast<double*>(data));
+      if (w->Abort && w->Progress->size() == 2)
+      {
+        w->Filter->SetAbortExecute(1);
+      }
+    });
+    filter->AddObserver(vtkCommand::ProgressEvent, observer);
+    filter->SetInputData(torus);
+    filter->SetTargetQuadCount(600);
+    filter->Update();
+    ASSERT_GE(progress.size(), 2u);
+    EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+    if (abort)
+    {
+      EXPECT_EQ(filter->GetResult(), nullptr);
+      EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
+      EXPECT_NE(errors.Messages.find("vtkQuadFromFoliation: aborted"), std::string::npos) << errors.Messages;
+    }
+    else
+    {
+      ASSERT_NE(filter->GetResult(), nullptr) << errors.Messages;
+      EXPECT_EQ(progress.back(), 1.0);
+    }
   }
 }
 
