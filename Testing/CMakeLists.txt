@@ -9,6 +9,7 @@ include(CLI/CLITest.cmake) # cm_add_cli_test(), for every test folder
 add_subdirectory(Cxx)
 add_subdirectory(Layering)
 add_subdirectory(CLI)
+add_subdirectory(Corpus) # scripts/corpus.py on the CI subset (label corpus)
 if (CM_PYTHON_DIR)
   add_subdirectory(Python)
 endif ()
