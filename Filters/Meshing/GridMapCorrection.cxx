@@ -77,6 +77,10 @@ bool FindZeroDisks(const MeshTopology& topology, const Eigen::MatrixXd& alpha, c
       disk[v] = owner[v];
     }
   }
+  // Every zero's one-ring is rigid with it. The one-rings must be disjoint (QuadMeshFromForms separates zeros
+  // whose one-rings touch); a one-ring vertex that only lies in another zero's grid-metric disk (zeros close in
+  // grid units on a coarse mesh) is taken out of that disk: a smaller rigid disk changes nothing exact.
+  std::vector<int> ringOwner(n, -1);
   for (size_t k = 0; k < zeros.size(); ++k)
   {
     const int z = zeros[k].Vertex;
@@ -84,13 +88,21 @@ bool FindZeroDisks(const MeshTopology& topology, const Eigen::MatrixXd& alpha, c
     {
       const auto& ev = topology.EdgeVertices(topology.VertexEdge(z, i));
       const int w = ev[0] == z ? ev[1] : ev[0];
-      if (disk[w] >= 0 && disk[w] != static_cast<int>(k))
+      const int other = ringOwner[w] >= 0 ? ringOwner[w] : (owner[w] >= 0 && dist[w] == 0.0 ? owner[w] : -1);
+      if (other >= 0 && other != static_cast<int>(k))
       {
-        error = "zeros at vertices " + std::to_string(z) + " and " + std::to_string(zeros[disk[w]].Vertex) +
+        error = "zeros at vertices " + std::to_string(z) + " and " + std::to_string(zeros[other].Vertex) +
           " are adjacent: refine the mesh";
         return false;
       }
-      disk[w] = static_cast<int>(k);
+      ringOwner[w] = static_cast<int>(k);
+    }
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    if (ringOwner[v] >= 0)
+    {
+      disk[v] = ringOwner[v];
     }
   }
   return true;

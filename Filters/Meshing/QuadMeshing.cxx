@@ -137,10 +137,10 @@ bool WidestStarEdge(const std::vector<Eigen::Vector3d>& points, const std::vecto
   return widest >= 0;
 }
 
-// Splits the edge opposite `corner` of face `widest` where the bisector of the angle it subtends at z meets it,
-// with the charts and the barycentric coordinates interpolated linearly. False when the edge has no second face.
-bool SplitAtBisector(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& faces, int z, int widest,
-  int corner)
+// Splits the edge opposite `corner` of face `widest`, from a = V[corner + 1] to b = V[corner + 2], at
+// a + t (b − a), with the charts and the barycentric coordinates interpolated linearly (the forms stay exactly
+// closed with the same periods). False when the edge has no second face.
+bool SplitEdge(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& faces, int widest, int corner, double t)
 {
   const int a = faces[widest].V[(corner + 1) % 3], b = faces[widest].V[(corner + 2) % 3];
   int other = -1, otherCorner = -1; // the face (b, a, x)
@@ -159,8 +159,6 @@ bool SplitAtBisector(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFa
   {
     return false;
   }
-  const double la = (points[a] - points[z]).norm(), lb = (points[b] - points[z]).norm();
-  const double t = la / (la + lb); // the bisector meets ab at a + t (b − a)
   const int p = static_cast<int>(points.size());
   points.push_back((1.0 - t) * points[a] + t * points[b]);
   // (z, a, b) → (z, a, p), (z, p, b) and (b, a, x) → (b, p, x), (p, a, x).
@@ -185,6 +183,15 @@ bool SplitAtBisector(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFa
   splitFace(widest, corner, true);
   splitFace(other, otherCorner, false);
   return true;
+}
+
+// Splits the edge opposite `corner` of face `widest` where the bisector of the angle it subtends at z meets it.
+bool SplitAtBisector(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& faces, int z, int widest,
+  int corner)
+{
+  const int a = faces[widest].V[(corner + 1) % 3], b = faces[widest].V[(corner + 2) % 3];
+  const double la = (points[a] - points[z]).norm(), lb = (points[b] - points[z]).norm();
+  return SplitEdge(points, faces, widest, corner, la / (la + lb)); // the bisector meets ab at a + t (b − a)
 }
 
 // The refined mesh, its topology, parents and corner coordinates, and the forms read off the face charts.
@@ -215,6 +222,71 @@ void AssembleRefinedMesh(const std::vector<Eigen::Vector3d>& points, const std::
       refined.DV[e] = d[1];
     }
   }
+}
+
+// The grid map keeps each zero's one-ring rigid, so the one-rings of two zeros must be disjoint (the zeros at
+// least three edges apart). Where they are not, split an edge from a zero to a vertex it shares with another
+// zero (or to that zero) at its midpoint, a regular point of the linearly refined forms, until none is left; the
+// zeros keep their vertex ids. At most 16 splits per zero. False when there was nothing to split.
+bool SeparateAdjacentZeros(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
+  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, RefinedMesh& refined)
+{
+  std::vector<RefinedFace> faces = InitialFaces(topology, du, dv);
+  std::vector<Eigen::Vector3d> points = mesh.Points;
+  refined.Splits = 0;
+  const int maximumSplits = 16 * static_cast<int>(zeros.size());
+  while (refined.Splits < maximumSplits)
+  {
+    // Per vertex: the zero it is (or -1), and the zero whose one-ring it is in (-2 when in two).
+    std::vector<int> zeroAt(points.size(), -1), ringOf(points.size(), -1);
+    for (size_t k = 0; k < zeros.size(); ++k)
+    {
+      zeroAt[zeros[k].Vertex] = static_cast<int>(k);
+    }
+    for (const RefinedFace& face : faces)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const int z = zeroAt[face.V[c]];
+        for (int other : { face.V[(c + 1) % 3], face.V[(c + 2) % 3] })
+        {
+          if (z >= 0 && ringOf[other] != z)
+          {
+            ringOf[other] = ringOf[other] == -1 ? z : -2;
+          }
+        }
+      }
+    }
+    // An edge between two zeros first (splitting an edge to a shared vertex first could go on for ever beside
+    // it), else an edge from a zero to a vertex in two one-rings.
+    int face = -1, corner = -1;
+    for (const bool betweenZeros : { true, false })
+    {
+      for (size_t f = 0; f < faces.size() && face < 0; ++f)
+      {
+        for (int c = 0; c < 3 && face < 0; ++c)
+        {
+          const int a = faces[f].V[(c + 1) % 3], b = faces[f].V[(c + 2) % 3];
+          if (zeroAt[a] >= 0 && (betweenZeros ? zeroAt[b] >= 0 : ringOf[b] == -2))
+          {
+            face = static_cast<int>(f);
+            corner = c;
+          }
+        }
+      }
+    }
+    if (face < 0 || !SplitEdge(points, faces, face, corner, 0.5))
+    {
+      break;
+    }
+    ++refined.Splits;
+  }
+  if (refined.Splits == 0)
+  {
+    return false;
+  }
+  AssembleRefinedMesh(points, faces, refined);
+  return true;
 }
 
 void RefineAroundZeros(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
@@ -506,15 +578,14 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
 
 } // namespace
 
-bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
+namespace
+{
+
+// QuadMeshFromForms on a mesh whose zeros' one-rings are disjoint.
+bool QuadMeshOnSeparatedZeros(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
   const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
   QuadMeshingResult& result, std::string& error)
 {
-  if (!(options.TargetEdgeLength > 0.0) && !(options.TargetQuadCount >= 1.0))
-  {
-    error = "give a positive target edge length or a target quad count of at least 1";
-    return false;
-  }
   result.Zeros = zeros;
   result.SurfaceArea = SurfaceArea(mesh);
   result.FormArea = FormWedgeArea(topology, du, dv);
@@ -575,6 +646,40 @@ bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, co
     error += " (at this resolution some zeros of ω may be closer than two quad edges; more quads help)";
   }
   return false;
+}
+
+} // namespace
+
+bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
+  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
+  QuadMeshingResult& result, std::string& error)
+{
+  if (!(options.TargetEdgeLength > 0.0) && !(options.TargetQuadCount >= 1.0))
+  {
+    error = "give a positive target edge length or a target quad count of at least 1";
+    return false;
+  }
+  // Zeros whose one-rings touch: separate them on a refined copy of the mesh, map the quads back to the input.
+  if (auto separated = std::make_unique<RefinedMesh>();
+      SeparateAdjacentZeros(mesh, topology, du, dv, zeros, *separated))
+  {
+    const bool made = QuadMeshOnSeparatedZeros(
+      separated->Mesh, *separated->Topology, separated->DU, separated->DV, zeros, options, result, error);
+    for (size_t p = 0; p < result.Quads.PointFace.size(); ++p)
+    {
+      const int f = result.Quads.PointFace[p];
+      result.Quads.PointBarycentric[p] = separated->Corners[f].transpose() * result.Quads.PointBarycentric[p];
+      result.Quads.PointFace[p] = separated->Parent[f];
+    }
+    for (int& f : result.Quads.QuadFace)
+    {
+      f = separated->Parent[f];
+    }
+    result.SeparatingSplits = separated->Splits;
+    result.RefinedFaces += separated->Mesh.NumberOfFaces() - mesh.NumberOfFaces();
+    return made;
+  }
+  return QuadMeshOnSeparatedZeros(mesh, topology, du, dv, zeros, options, result, error);
 }
 
 bool QuadMeshFromSurface(const SurfaceMesh& mesh, const MeshTopology& topology, const QuadMeshingOptions& options,

@@ -55,6 +55,9 @@ struct QuadMeshingResult
   /// PointBarycentric and QuadFace always refer to the input faces.
   IntegerGridMap Map;
   int RefinedFaces = 0;
+  /// Edges split at their midpoints before the map because two zeros' one-rings touched (SeparateAdjacentZeros;
+  /// the refined mesh then carries the map, RefinedFaces counts its extra faces).
+  int SeparatingSplits = 0;
   QuadMesh Quads;
   QuadMeshCheck Check;
   /// The validation gate (QuadMeshGate.h) the returned quads passed; on failure, that of the last attempt.

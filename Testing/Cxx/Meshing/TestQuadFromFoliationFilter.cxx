@@ -261,6 +261,34 @@ TEST(QuadFromFoliation, ReportsProgressAndHonoursAbortExecute)
   }
 }
 
+// g24_thingi129110: two zeros of ω (vertices 293 and 300) have touching one-rings, which used to stop the grid map
+// with "are adjacent: refine the mesh". They are now separated by splitting edges (the forms refined linearly,
+// exactly), and the map goes on. It still fails further on, honestly: the discrete forms of this mesh fold 127
+// triangles before any rounding (issue 12: intrinsic Delaunay and a fold-free map are not done yet).
+TEST(QuadFromFoliation, AdjacentZerosAreSeparatedNotReported)
+{
+  CM_REQUIRE_SHARED_FILE(path, "g24_thingi129110.obj");
+  auto surface = Read(path);
+  vtkNew<vtkQuadFromFoliation> filter;
+  cmtest::ErrorCatcher errors(filter);
+  filter->SetInputData(surface);
+  filter->SetTargetQuadCount(4000);
+  filter->Update();
+  EXPECT_EQ(errors.Messages.find("are adjacent"), std::string::npos) << errors.Messages;
+  if (!filter->GetResult())
+  {
+    EXPECT_NE(errors.Messages.find("no quad mesh passed the validation gate"), std::string::npos) << errors.Messages;
+    std::cout << "g24: " << errors.Messages << "\n";
+  }
+  else
+  {
+    EXPECT_GT(filter->GetResult()->SeparatingSplits, 0);
+    cmtest::CheckQuadInvariants(filter, 24);
+    std::cout << "g24: " << filter->GetOutput(0)->GetNumberOfCells() << " quads after "
+              << filter->GetResult()->SeparatingSplits << " separating splits\n";
+  }
+}
+
 TEST(QuadFromFoliation, GateRefusesQuadsTooCoarseForThinArms)
 {
   CM_REQUIRE_SHARED_FILE(path, "g4_fertility.off");
