@@ -17,6 +17,7 @@ packages=(
   # libFuzzer targets (scripts/fuzz.sh): clang 14 with its sanitizer and fuzzer runtimes
   clang libclang-rt-14-dev
   gmsh  # only for the test that Gmsh reads our .msh files back
+  python3-numpy  # scripts/corpus.py (the damaged surfaces of the corpus)
   xvfb xauth
 )
 
