@@ -412,8 +412,8 @@ int vtkQuadFromFoliation::RequestData(
   quadMesh->GetCellData()->AddArray(jacobianArray);
   const double meanJacobian = numQuads > 0 ? sumJacobian / numQuads : 0.0;
 
-  // The input's bounding-box diagonal, the unit of the relative figures, is 1 in the normalized frame.
-  const double diagonal = 1.0;
+  // Lengths here are in the normalized frame, whose unit is the input's bounding-box diagonal: they are the
+  // relative figures as they stand.
   // Quad sizes: the largest diagonal, and the quads whose larger diagonal exceeds 5 target edge lengths (the
   // grid map's quads are s / |ω| across, so they grow where |ω| is small).
   const double targetEdge = this->TargetEdgeLength > 0.0
@@ -472,11 +472,6 @@ int vtkQuadFromFoliation::RequestData(
     {
       backwardWhere = mesh.Points[where];
     }
-    if (diagonal > 0.0)
-    {
-      forward /= diagonal;
-      backward /= diagonal;
-    }
     hausdorff = std::max(forward, backward);
   }
 
@@ -516,7 +511,7 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldValue(fd, "HausdorffInputToQuadRelative", backward);
   cm::SetFieldArray(fd, "HausdorffQuadToInputPoint", 3, { forwardWhere[0], forwardWhere[1], forwardWhere[2] });
   cm::SetFieldArray(fd, "HausdorffInputToQuadPoint", 3, { backwardWhere[0], backwardWhere[1], backwardWhere[2] });
-  cm::SetFieldValue(fd, "MaxQuadDiameterRelative", diagonal > 0.0 ? maxQuadDiameter / diagonal : 0.0);
+  cm::SetFieldValue(fd, "MaxQuadDiameterRelative", maxQuadDiameter);
   cm::SetFieldValue(fd, "OversizedQuads", oversized);
   cm::SetFieldArray(fd, "GridScale", 2, { result->Map.ScaleU, result->Map.ScaleV });
   cm::SetFieldArray(fd, "GridShift", 2, { result->GridShift[0], result->GridShift[1] });
