@@ -163,9 +163,19 @@ bool CheckXMLCounts(const std::string& path, std::string& error)
         ++j;
       }
       long long n = 0;
-      if (!ParseInteger(markup.substr(i, j - i), n))
+      const std::string_view value = markup.substr(i, j - i);
+      if (!ParseInteger(value, n))
       {
-        continue; // the reader reports it
+        // A run of digits too long for a long long (fuzz finding: NumberOfComponents="3666…6" kept VTK busy
+        // for seconds) is a count far too large; anything else the reader reports.
+        const size_t digits = value.find_first_not_of("0123456789", value.empty() || value[0] != '+' ? 0 : 1);
+        if (!(value.size() >= 19 && (digits == std::string_view::npos || digits >= 19)))
+        {
+          continue;
+        }
+        error = "cannot read '" + path + "': " + attribute + "=\"" + std::string(value) +
+          "...\" is more than a file of " + std::to_string(text.size()) + " bytes can hold";
+        return false;
       }
       if (n < 0 || static_cast<unsigned long long>(n) > limit)
       {
