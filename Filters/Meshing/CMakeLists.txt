@@ -13,7 +13,15 @@ target_link_libraries(ConformalMeshingSweepMath PUBLIC ConformalMeshing::Core Co
   ConformalMeshingTopologyMath)
 install(TARGETS ConformalMeshingSweepMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
+# The hex mesh of a genus-0 solid from its cube-map quads, over Filters/Volume.
+add_library(ConformalMeshingBallMath STATIC BallHexMesh.cxx)
+target_include_directories(ConformalMeshingBallMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(ConformalMeshingBallMath PUBLIC ConformalMeshing::Core ConformalMeshing::Volume
+  ConformalMeshingMeshingMath)
+install(TARGETS ConformalMeshingBallMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+
 vtk_module_add_module(ConformalMeshing::FiltersMeshing
-  CLASSES vtkQuadFromFoliation vtkHexSweep vtkQuadFromCubeMap)
+  CLASSES vtkQuadFromFoliation vtkHexSweep vtkQuadFromCubeMap vtkBallHexMesh)
 # PUBLIC: GetResult() exposes the core types (QuadMeshing.h) to C++ users such as cmesh.
-vtk_module_link(ConformalMeshing::FiltersMeshing PUBLIC ConformalMeshingMeshingMath ConformalMeshingSweepMath)
+vtk_module_link(ConformalMeshing::FiltersMeshing PUBLIC ConformalMeshingMeshingMath ConformalMeshingSweepMath
+  ConformalMeshingBallMath)
