@@ -593,18 +593,36 @@ bool ComputeCubeMapQuads(const SurfaceMesh& mesh, const std::vector<Eigen::Vecto
     error = "AreaBalance must lie in [0, 1]";
     return false;
   }
+  // The sphere the layout samples: area-equalized so that equal image areas are equal surface areas.
+  result.VertexSphere = sphere;
+  if (options.AreaEqualizing)
+  {
+    DensityEqualizingMap equalized;
+    std::string equalizingError;
+    if (ComputeAreaEqualizingMap(mesh, sphere, options.AreaEqualizingOptions, equalized, equalizingError) &&
+      equalized.Bijective)
+    {
+      result.VertexSphere = std::move(equalized.Sphere);
+      result.AreaEqualized = true;
+      result.AreaEqualizingIterations = equalized.Iterations;
+      result.MinAreaRatioBefore = equalized.InitialMinAreaRatio;
+      result.MinAreaRatio = equalized.MinAreaRatio;
+      result.AreaEqualizingMs = equalized.TotalMs;
+    }
+  }
+  const std::vector<Eigen::Vector3d>& layoutSphere = result.VertexSphere;
   SurfaceFrame frame;
-  if (!MeasureSurface(mesh, sphere, frame, error))
+  if (!MeasureSurface(mesh, layoutSphere, frame, error))
   {
     return false;
   }
   PrincipalBox(mesh, frame, result);
-  AlignSphere(mesh, sphere, frame, result);
+  AlignSphere(mesh, layoutSphere, frame, result);
   const bool given = options.Counts[0] > 0 && options.Counts[1] > 0 && options.Counts[2] > 0;
   result.Counts = given ? options.Counts : CubeCounts(result.Extents, options.TargetQuadCount);
-  BalanceGridAngles(sphere, frame, options, result);
+  BalanceGridAngles(layoutSphere, frame, options, result);
   BuildBoxQuads(result);
-  if (!LocateGridPoints(mesh, sphere, frame, result, error))
+  if (!LocateGridPoints(mesh, layoutSphere, frame, result, error))
   {
     return false;
   }

@@ -15,6 +15,7 @@
 //    bands through the ears more grid lines.
 #pragma once
 
+#include "DensityEqualizingMap.h"
 #include "SurfaceMesh.h"
 
 #include <Eigen/Core>
@@ -34,6 +35,17 @@ struct CubeMapOptions
   std::array<int, 3> Counts{ 0, 0, 0 };
   /// 0: the plain equiangular grid; 1: full per-axis area balancing; in between, a blend.
   double AreaBalance = 1.0;
+  /// Compose the given spherical map with the area-equalizing map of the sphere (DensityEqualizingMap.h) before
+  /// the layout, so that the grid samples the surface area-uniformly (protrusions that the conformal map shrinks
+  /// to specks get their share). Off: the layout on the given (conformal) map.
+  bool AreaEqualizing = true;
+  /// By default only the zonal speck steps: on the shared models the diffusion flow changed the quads' Hausdorff
+  /// distance by < 0.1% at 200–500 ms (Documentation/GenusZero.md).
+  DensityEqualizingOptions AreaEqualizingOptions = [] {
+    DensityEqualizingOptions o;
+    o.MaxIterations = 0;
+    return o;
+  }();
 };
 
 struct CubeMapQuadMesh
@@ -52,6 +64,13 @@ struct CubeMapQuadMesh
   Eigen::Vector3d Extents = Eigen::Vector3d::Zero();   // the surface's extents along them
   Eigen::Matrix3d Frame = Eigen::Matrix3d::Identity(); // the box axes on the sphere (columns, det +1)
   std::array<std::vector<double>, 3> GridAngles;       // t_axis(i), i = 0..n_axis
+  /// The spherical map of the input vertices that the layout used (the given one, or its area-equalized image);
+  /// SpherePoints are located in its triangles.
+  std::vector<Eigen::Vector3d> VertexSphere;
+  bool AreaEqualized = false;       // AreaEqualizing asked for and the equalizing map succeeded
+  int AreaEqualizingIterations = 0;
+  double MinAreaRatioBefore = 0.0, MinAreaRatio = 0.0; // min over faces of image fraction / surface fraction
+  double AreaEqualizingMs = 0.0;
 
   int Valence3Vertices = 0;
   int IrregularVertices = 0; // valence ≠ 4

@@ -27,3 +27,10 @@ cm_add_gtest(cmSphericalMapTests
   LIBRARIES ConformalMeshing::FiltersConformal ConformalMeshing::IO ConformalMeshing::Common
     ConformalMeshing::Sources ConformalMeshingConformalMath VTK::CommonCore VTK::CommonDataModel
   LABELS conformal)
+
+# Genus 0: the density-equalizing map of the sphere (analytic zonal maps, the models' specks).
+cm_add_gtest(cmDensityEqualizingTests
+  SOURCES TestDensityEqualizingMap.cxx
+  LIBRARIES ConformalMeshingConformalMath ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources
+    VTK::CommonCore VTK::CommonDataModel
+  LABELS conformal)

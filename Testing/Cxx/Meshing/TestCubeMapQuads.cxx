@@ -192,7 +192,9 @@ TEST_P(SharedCubeMap, BoxQuadsAtSixThousand)
             << 100.0 * field("HausdorffRelative") << "% (quads->input " << 100.0 * field("HausdorffQuadToInputRelative")
             << "%, input->quads " << 100.0 * field("HausdorffInputToQuadRelative") << "%), patch area spread "
             << quads->PatchQuadAreaSpread << ", fallbacks " << quads->LocationFallbacks << ", sphere map "
-            << field("SphereMapMs") << " ms, quads " << field("QuadsMs") << " ms, filter total " << ms << " ms\n";
+            << field("SphereMapMs") << " ms, quads " << field("QuadsMs") << " ms (area equalizing "
+            << quads->AreaEqualizingMs << " ms, " << quads->AreaEqualizingIterations << " steps, min area ratio "
+            << quads->MinAreaRatioBefore << " -> " << quads->MinAreaRatio << "), filter total " << ms << " ms\n";
   CheckBoxStructure(*quads);
   EXPECT_EQ(out->GetNumberOfCells(), static_cast<vtkIdType>(quads->Quads.size()));
   EXPECT_EQ(field("IrregularVertices"), 8.0);
@@ -205,8 +207,9 @@ TEST_P(SharedCubeMap, BoxQuadsAtSixThousand)
 }
 
 // The geometric targets at 6000 quads. Not met yet (Documentation/GenusZero.md has the figures): the
-// conformal map shrinks protrusions by up to 1e-12 in area (cactus arms, bunny ears), and per-axis balancing
-// cannot give them their share; the quads there are too few and some fold.
+// conformal map shrinks protrusions by up to 1e-12 in area (cactus arms, bunny ears). With the zonal speck steps of
+// the area-equalizing map (default) measured: folded / Hausdorff bunny 17 / 3.2%, spot 4 / 1.7%, cactus 37 / 21.5%,
+// cheburashka 100 / 7.6%, knight 51 / 17.4% (without: 5 / 19.9%, 6 / 5.2%, 8 / 22.5%, 96 / 8.3%, 42 / 18.2%).
 TEST_P(SharedCubeMap, DISABLED_NoFoldsAndHausdorffWithinOnePointFivePercent)
 {
   CM_REQUIRE_SHARED_FILE(path, GetParam());
