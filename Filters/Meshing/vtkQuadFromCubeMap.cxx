@@ -100,6 +100,7 @@ int vtkQuadFromCubeMap::RequestData(
   options.TargetQuadCount = this->TargetQuadCount;
   options.Counts = { this->Counts[0], this->Counts[1], this->Counts[2] };
   options.AreaBalance = this->AreaBalance;
+  options.AreaEqualizing = this->AreaEqualizing;
   auto result = std::make_unique<cm::CubeMapQuadMesh>();
   if (!cm::ComputeCubeMapQuads(mesh, sphere, options, *result, error))
   {
@@ -208,6 +209,9 @@ int vtkQuadFromCubeMap::RequestData(
   cm::SetFieldValue(fd, "SphereMapFlippedFaces", flipped);
   cm::SetFieldValue(fd, "SphereMapMs", sphereMs);
   cm::SetFieldValue(fd, "QuadsMs", result->TotalMs);
+  cm::SetFieldValue(fd, "AreaEqualized", result->AreaEqualized ? 1 : 0);
+  cm::SetFieldValue(fd, "AreaEqualizingMs", result->AreaEqualizingMs);
+  cm::SetFieldValue(fd, "MinAreaRatio", result->AreaEqualized ? result->MinAreaRatio : -1.0);
   if (!result->ClosedManifold || result->FoldedQuads > 0)
   {
     vtkWarningMacro(<< "vtkQuadFromCubeMap: " << result->FoldedQuads << " quads fold against the surface"
@@ -223,6 +227,7 @@ void vtkQuadFromCubeMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetQuadCount: " << this->TargetQuadCount << "\n";
   os << indent << "Counts: " << this->Counts[0] << " " << this->Counts[1] << " " << this->Counts[2] << "\n";
   os << indent << "AreaBalance: " << this->AreaBalance << "\n";
+  os << indent << "AreaEqualizing: " << this->AreaEqualizing << "\n";
   os << indent << "UseInputSphere: " << this->UseInputSphere << "\n";
   os << indent << "ComputeHausdorff: " << this->ComputeHausdorff << "\n";
 }

@@ -63,6 +63,15 @@ public:
   ///@}
 
   ///@{
+  /// Lay the grid out on the area-equalized image of the spherical map (cm::DensityEqualizingMap's zonal speck
+  /// steps), so that protrusions the conformal map shrinks to specks get grid points. Default on; off: the
+  /// layout on the conformal map itself.
+  vtkSetMacro(AreaEqualizing, bool);
+  vtkGetMacro(AreaEqualizing, bool);
+  vtkBooleanMacro(AreaEqualizing, bool);
+  ///@}
+
+  ///@{
   /// Use the input's `SphereCoordinates` point array (vtkSphericalConformalMap) when present. Default on.
   vtkSetMacro(UseInputSphere, bool);
   vtkGetMacro(UseInputSphere, bool);
@@ -94,6 +103,7 @@ protected:
   int TargetQuadCount = 6000;
   int Counts[3] = { 0, 0, 0 };
   double AreaBalance = 1.0;
+  bool AreaEqualizing = true;
   bool UseInputSphere = true;
   bool ComputeHausdorff = true;
   bool InvalidInput = false;
