@@ -246,6 +246,7 @@ int RunQuad(const cmesh::Arguments& args)
     json["grid_shift"] = { result->GridShift[0], result->GridShift[1] };
     json["untangled_faces"] = result->Map.UntangledFaces;
     json["untangled_regions"] = result->Map.UntangledRegions;
+    json["work_used"] = result->WorkUsed;
     json["refined_faces"] = result->RefinedFaces;
     json["even_leaves"] = args.Has("--even-leaves");
     json["sweepable"] = args.Has("--sweepable");

@@ -21,10 +21,6 @@ namespace
 
 using C = std::complex<double>;
 
-// The untangling's work budget (see UntangleFolds): measured, the shared meshes and the tests use at most a few
-// per vertex; a 41k-vertex genus-5 vase with 666 folded faces ran 796 s without a bound.
-constexpr long long UntangleWorkPerVertex = 40;
-constexpr long long UntangleWorkFloor = 200000;
 
 // The k-ring of a vertex where the map folds, to be re-embedded. Everything is stored per region vertex (its
 // position in Order), so that one attempt costs in proportion to the region, not to the mesh: Index maps a mesh
@@ -250,7 +246,7 @@ bool UniformizingCoordinates(const MeshTopology& topology, const FoldRegion& reg
 // free vertices are those strictly inside (the centre too unless it is a zero); with `pinRing` the one-ring
 // of the zero keeps the ξ values given in `xiOut`.
 bool MeanValueEmbedding(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
-  const FoldRegion& region, bool pinRing, bool uniform, std::vector<C>& xiOut)
+  const FoldRegion& region, bool pinRing, bool uniform, GridMapWorkBudget& budget, std::vector<C>& xiOut)
 {
   const FaceList& faces = topology.GetFaces();
   const std::vector<int>& ring = region.Rings; // per region vertex
@@ -269,6 +265,7 @@ bool MeanValueEmbedding(const MeshTopology& topology, const std::vector<Eigen::V
   {
     return true;
   }
+  budget.Used += static_cast<long long>(inner.size());
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<int>(inner.size()), 2);
   for (int f : region.Faces)
@@ -372,7 +369,7 @@ bool AcceptEmbedding(const MeshTopology& topology, const FoldRegion& region, con
 // rest with the one-ring pinned. Returns whether an embedding was accepted (then it is in `map`).
 bool SpreadOneRingAndEmbed(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
   const FoldRegion& region, const std::vector<C>& w, const std::vector<C>& xi, const std::vector<C>& first,
-  bool uniform, Eigen::MatrixXd& map)
+  bool uniform, GridMapWorkBudget& budget, Eigen::MatrixXd& map)
 {
   std::vector<std::pair<double, int>> around; // per region vertex of ring 1
   double radius = 0.0;
@@ -402,7 +399,7 @@ bool SpreadOneRingAndEmbed(const MeshTopology& topology, const std::vector<Eigen
       const double r = (1.0 - blend) * std::abs(first[around[i].second]) + blend * radius;
       second[around[i].second] = std::polar(r, angle);
     }
-    ok = MeanValueEmbedding(topology, points, region, true, uniform, second) &&
+    ok = MeanValueEmbedding(topology, points, region, true, uniform, budget, second) &&
       AcceptEmbedding(topology, region, w, second, map);
   }
   return ok;
@@ -415,16 +412,16 @@ bool SpreadOneRingAndEmbed(const MeshTopology& topology, const std::vector<Eigen
 // ξ = 0; then w = w_z + ξ^{m+1}, so the zero keeps its value and its cone angle 2π(m + 1). The change is d of a
 // function supported on the inner vertices: closedness, all periods and every zero value are unchanged.
 // Returns true when every face of the region is then positively oriented (and commits the change). `index` is the
-// shared vertex index (all -1, and so again on return); `work` grows by the region's size.
+// shared vertex index (all -1, and so again on return); `budget` is charged the region's size and every solve.
 bool UntangleRegion(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
   const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros, int center, int k, std::vector<int>& index,
-  long long& work, Eigen::MatrixXd& map)
+  GridMapWorkBudget& budget, Eigen::MatrixXd& map)
 {
   FoldRegion region;
   region.Index = &index;
   const RegionIndexClear clear{ region };
   const bool grown = GrowFoldRegion(topology, zeroIndex, zeros, center, k, region);
-  work += region.Size();
+  budget.Used += region.Size();
   if (!grown)
   {
     return false;
@@ -438,12 +435,12 @@ bool UntangleRegion(const MeshTopology& topology, const std::vector<Eigen::Vecto
   for (const bool uniform : { false, true })
   {
     std::vector<C> first = xi;
-    if (!MeanValueEmbedding(topology, points, region, false, uniform, first))
+    if (!MeanValueEmbedding(topology, points, region, false, uniform, budget, first))
     {
       return false;
     }
     if (AcceptEmbedding(topology, region, w, first, map) ||
-      (region.Zero >= 0 && SpreadOneRingAndEmbed(topology, points, region, w, xi, first, uniform, map)))
+      (region.Zero >= 0 && SpreadOneRingAndEmbed(topology, points, region, w, xi, first, uniform, budget, map)))
     {
       return true;
     }
@@ -504,7 +501,8 @@ int UntangleCenter(const MeshTopology& topology, const std::vector<int>& zeroInd
 } // namespace
 
 int UntangleFolds(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
-  const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros, Eigen::MatrixXd& map, int& regions)
+  const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros, GridMapWorkBudget& budget,
+  Eigen::MatrixXd& map, int& regions)
 {
   const int n = topology.NumberOfVertices();
   auto countFolded = [&]() {
@@ -520,16 +518,14 @@ int UntangleFolds(const MeshTopology& topology, const std::vector<Eigen::Vector3
   };
   std::vector<int> folded = countFolded();
   std::vector<int> depth(n, -1), index(n, -1);
-  // Bounded work: the region vertices of all attempts together at most UntangleWorkPerVertex per mesh vertex (and
-  // a floor for small meshes); what is still folded then goes back to the caller (another scale is tried).
-  long long work = 0;
-  const long long budget = UntangleWorkPerVertex * static_cast<long long>(n) + UntangleWorkFloor;
-  for (int pass = 0; pass < 10 && !folded.empty() && work < budget; ++pass)
+  // Bounded work: when the budget runs out, what is still folded goes back to the caller (which may try another
+  // scale while its budget lasts).
+  for (int pass = 0; pass < 10 && !folded.empty() && !budget.Exhausted(); ++pass)
   {
     bool progress = false;
     for (int f : folded)
     {
-      if (work >= budget)
+      if (budget.Exhausted())
       {
         break;
       }
@@ -540,7 +536,7 @@ int UntangleFolds(const MeshTopology& topology, const std::vector<Eigen::Vector3
       const int center = UntangleCenter(topology, zeroIndex, f, depth);
       for (int k = zeroIndex[center] >= 0 ? 2 : 1; k <= 8; ++k)
       {
-        if (UntangleRegion(topology, points, zeroIndex, zeros, center, k, index, work, map))
+        if (UntangleRegion(topology, points, zeroIndex, zeros, center, k, index, budget, map))
         {
           ++regions;
           progress = true;

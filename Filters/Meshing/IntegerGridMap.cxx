@@ -319,6 +319,10 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
   const int n = topology.NumberOfVertices();
   const int numEdges = topology.NumberOfEdges();
 
+  if (options.Budget)
+  {
+    options.Budget->Used += GridMapWorkBudget::GridMapWorkPerVertex * n;
+  }
   const auto start = std::chrono::steady_clock::now();
   Eigen::MatrixXd alpha(numEdges, 2);
   alpha.col(0) = options.ScaleU * du;
@@ -384,8 +388,17 @@ bool ComputeIntegerGridMap(const SurfaceMesh& mesh, const MeshTopology& topology
   {
     result.UntangledFaces += gridmap::ChartPositive(topology, final, f) ? 0 : 1;
   }
+  // Without a shared budget the untangling gets its own: 40 solve unknowns per vertex and a floor for small meshes
+  // (measured, the shared meshes and the tests use a few per vertex; a 41k-vertex genus-5 vase with 666 folded
+  // faces ran 796 s without a bound).
+  GridMapWorkBudget ownBudget;
+  ownBudget.Limit = 40LL * n + 200000;
+  GridMapWorkBudget& budget = options.Budget ? *options.Budget : ownBudget;
+  const long long workBefore = budget.Used;
   const int folded =
-    gridmap::UntangleFolds(topology, mesh.Points, result.ZeroIndex, zeros, final, result.UntangledRegions);
+    gridmap::UntangleFolds(topology, mesh.Points, result.ZeroIndex, zeros, budget, final, result.UntangledRegions);
+  result.UntangleWork = budget.Used - workBefore;
+  result.UntangleStopped = folded > 0 && budget.Exhausted();
   // 5. Area balancing, of a fold-free map only.
   if (balance && folded == 0 && harmonic.NumUnknowns > 0)
   {

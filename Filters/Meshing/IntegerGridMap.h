@@ -29,11 +29,24 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
 namespace cm
 {
+
+/// A deterministic bound on the work of the grid maps and their untangling, shared by every attempt of one quad
+/// meshing (QuadMeshFromForms): a grid map charges GridMapWorkPerVertex per vertex of its mesh (the Laplacian
+/// factorization and solves), every untangling solve the number of its unknowns. Counted in work, not in seconds,
+/// so that the same input gives the same result on a busy machine.
+struct GridMapWorkBudget
+{
+  static constexpr long long GridMapWorkPerVertex = 4;
+  long long Used = 0;
+  long long Limit = std::numeric_limits<long long>::max();
+  bool Exhausted() const { return this->Used >= this->Limit; }
+};
 
 struct IntegerGridMapOptions
 {
@@ -72,6 +85,9 @@ struct IntegerGridMapOptions
   /// otherwise the generators are recomputed and their dual cochains harmonically corrected.
   const HomologyGenerators* Generators = nullptr;
   const Eigen::MatrixXd* Harmonic = nullptr;
+  /// Optional: the work budget this map charges and whose end stops its untangling. Without one the untangling
+  /// gets 40 solve unknowns per vertex (and a floor of 200 000) for itself.
+  GridMapWorkBudget* Budget = nullptr;
 };
 
 struct IntegerGridMap
@@ -113,6 +129,9 @@ struct IntegerGridMap
   /// (mean-value Tutte maps, in the uniformizing coordinate ξ = (w − w_z)^{1/(m+1)} around a zero).
   int UntangledFaces = 0;
   int UntangledRegions = 0;
+  /// Unknowns of all the untangling's solves, and whether it stopped because the work budget ran out.
+  long long UntangleWork = 0;
+  bool UntangleStopped = false;
   /// Rigid disks: radius used (grid units) and vertices pinned.
   double DiskRadius = 0.0;
   int DiskVertices = 0;

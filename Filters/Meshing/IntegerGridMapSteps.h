@@ -96,9 +96,11 @@ bool SolveHarmonicCorrection(const SurfaceMesh& mesh, const MeshTopology& topolo
 // ---- Untangling (GridMapUntangling.cxx) ----
 
 /// Untangles the folds of `map` region by region (around the nearest zero within a few rings, else around the
-/// folded face), growing each region until it embeds. Returns the number of faces still folded.
+/// folded face), growing each region until it embeds, while `budget` lasts (each solve charges its unknowns).
+/// Returns the number of faces still folded.
 int UntangleFolds(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
-  const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros, Eigen::MatrixXd& map, int& regions);
+  const std::vector<int>& zeroIndex, const std::vector<Zero>& zeros, GridMapWorkBudget& budget,
+  Eigen::MatrixXd& map, int& regions);
 
 // ---- Area balancing (AreaBalance.cxx) ----
 

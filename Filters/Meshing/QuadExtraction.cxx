@@ -675,7 +675,8 @@ bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const I
     error = "the integer grid map folds " + std::to_string(map.InvertedFaces) +
       " triangles (their charts are not positively oriented; " + std::to_string(map.RawInvertedFaces) +
       " already in the uncorrected forms; farthest " + std::to_string(map.InvertedZeroDistance) +
-      " grid steps from a zero): no valid quad mesh";
+      " grid steps from a zero)" + (map.UntangleStopped ? "; the untangling stopped at its work bound" : "") +
+      ": no valid quad mesh";
     return false;
   }
   const Extractor ex(mesh, topology, map);

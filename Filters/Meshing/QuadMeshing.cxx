@@ -484,7 +484,8 @@ void TranslateGrid(const SurfaceMesh& mesh, const MeshTopology& topology, QuadMe
 // The grid map at the given scales, refined around zeros where it folds, and its quads.
 bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
   const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
-  const std::array<double, 2>& scales, bool separateZeros, QuadMeshingResult& result, std::string& error)
+  const std::array<double, 2>& scales, bool separateZeros, GridMapWorkBudget& budget, QuadMeshingResult& result,
+  std::string& error)
 {
   auto start = std::chrono::steady_clock::now();
   result.RefinedFaces = 0;
@@ -495,6 +496,7 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
   mapOptions.EvenLeaves = options.EvenLeaves;
   mapOptions.Sweepable = options.Sweepable;
   mapOptions.AreaBalance = options.AreaBalance;
+  mapOptions.Budget = &budget;
   if (result.Forms.Genus > 0 && result.Forms.Harmonic.rows() == topology.NumberOfEdges())
   {
     mapOptions.Generators = &result.Forms.Generators; // from QuadMeshFromSurface: reuse the harmonic basis
@@ -510,7 +512,7 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
   std::vector<char> refine(mesh.NumberOfPoints(), 0);
   for (const double angleFactor : { 0.8, 0.6 })
   {
-    if (result.Map.InvertedFaces == 0)
+    if (result.Map.InvertedFaces == 0 || budget.Exhausted())
     {
       break;
     }
@@ -581,6 +583,13 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
 namespace
 {
 
+// The work bound of all grid-scale attempts together (GridMapWorkBudget: a grid map charges 4 per vertex, an
+// untangling solve its unknowns). Measured on this machine (Documentation/QuadFromFoliation.md, 10): one unit
+// costs about 1–3 µs, so 60 per vertex keeps a surface on which every attempt fails within the 10 s per 100k
+// triangles of issue 12 (50k vertices); the surfaces that pass use a small part of it.
+constexpr long long GridMapWorkPerVertex = 60;
+constexpr long long GridMapWorkFloor = 100000;
+
 // QuadMeshFromForms on a mesh whose zeros' one-rings are disjoint.
 bool QuadMeshOnSeparatedZeros(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
   const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
@@ -600,6 +609,10 @@ bool QuadMeshOnSeparatedZeros(const SurfaceMesh& mesh, const MeshTopology& topol
   // the ±10% of the target quad count; ScaleV stays an integer) rounds differently.
   std::string firstError;
   double totalGridMapMs = 0.0, totalExtractionMs = 0.0;
+  // One work budget for all attempts, so that a surface on which every attempt folds fails in bounded time.
+  GridMapWorkBudget budget;
+  budget.Limit = GridMapWorkPerVertex * mesh.NumberOfPoints() + GridMapWorkFloor;
+  int tried = 0;
   // (ScaleU factor, ScaleV step): a step of ScaleV keeps the quad count through ScaleU.
   // Each scale is tried as it is, then with the zeros kept apart (IntegerGridMapOptions::SeparateZeros).
   const std::array<std::pair<double, int>, 7> attempts{ { { 1.0, 0 }, { 1.04, 0 }, { 0.96, 0 }, { 1.0, 1 },
@@ -618,14 +631,20 @@ bool QuadMeshOnSeparatedZeros(const SurfaceMesh& mesh, const MeshTopology& topol
     {
       continue;
     }
+    if (budget.Exhausted())
+    {
+      break;
+    }
+    ++tried;
     const double scaleV = scales[1] + step;
     std::string attemptError;
     const bool made = QuadMeshAtScales(mesh, topology, du, dv, zeros, options,
-      { scales[0] * factor * scales[1] / scaleV, scaleV }, separate, result, attemptError);
+      { scales[0] * factor * scales[1] / scaleV, scaleV }, separate, budget, result, attemptError);
     totalGridMapMs += result.GridMapMs;
     totalExtractionMs += result.ExtractionMs;
     if (made && result.Gate.Passed)
     {
+      result.WorkUsed = budget.Used;
       result.ScaleFactor = factor * scales[1] / scaleV;
       result.SeparatedZeros = separate;
       result.GridMapMs = totalGridMapMs;
@@ -640,7 +659,10 @@ bool QuadMeshOnSeparatedZeros(const SurfaceMesh& mesh, const MeshTopology& topol
   // No attempt passed the gate: no quads leave, only the first attempt's reason.
   result.Quads = QuadMesh();
   result.ScaleFactor = 1.0;
-  error = "no quad mesh passed the validation gate at any grid scale tried; the first: " + firstError;
+  error = "no quad mesh passed the validation gate at any grid scale tried (" + std::to_string(tried) + " of " +
+    std::to_string(numAttempts) + (budget.Exhausted() ? ", then the work bound was reached" : "") +
+    "); the first: " + firstError;
+  result.WorkUsed = budget.Used;
   if (zeros.size() >= 2)
   {
     error += " (at this resolution some zeros of ω may be closer than two quad edges; more quads help)";

@@ -71,6 +71,8 @@ struct QuadMeshingResult
   double ScaleFactor = 1.0;
   /// Whether that attempt kept the zeros two grid steps apart (IntegerGridMapOptions::SeparateZeros).
   bool SeparatedZeros = false;
+  /// Work charged to the attempts' shared budget (GridMapWorkBudget), passed or not.
+  long long WorkUsed = 0;
   double FormsMs = 0.0, GridMapMs = 0.0, ExtractionMs = 0.0;
 };
 

@@ -515,6 +515,7 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldValue(fd, "OversizedQuads", oversized);
   cm::SetFieldArray(fd, "GridScale", 2, { result->Map.ScaleU, result->Map.ScaleV });
   cm::SetFieldArray(fd, "GridShift", 2, { result->GridShift[0], result->GridShift[1] });
+  cm::SetFieldValue(fd, "WorkUsed", static_cast<double>(result->WorkUsed));
   std::vector<double> classPeriods;
   if (fromInput)
   {

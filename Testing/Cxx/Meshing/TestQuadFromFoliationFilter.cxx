@@ -300,7 +300,7 @@ TEST(QuadFromFoliation, GateRefusesQuadsTooCoarseForThinArms)
   filter->Update();
   EXPECT_EQ(filter->GetResult(), nullptr);
   EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
-  EXPECT_NE(errors.Messages.find("no quad mesh passed the validation gate at any grid scale tried; the first: "),
+  EXPECT_NE(errors.Messages.find("no quad mesh passed the validation gate at any grid scale tried ("),
     std::string::npos)
     << errors.Messages;
   EXPECT_NE(errors.Messages.find("have a corner folded against the surface"), std::string::npos) << errors.Messages;

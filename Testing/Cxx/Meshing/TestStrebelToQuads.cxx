@@ -17,6 +17,7 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
@@ -434,4 +435,45 @@ TEST(StrebelToQuads, NoSolidFallsBackToTreeCotree)
   EXPECT_EQ(withFallback->GetResult()->CycleBasis, "solid");
   EXPECT_EQ(withFallback->GetResult()->H, plain->GetResult()->H);
   EXPECT_EQ(withFallback->GetResult()->Warnings.size(), plain->GetResult()->Warnings.size());
+}
+
+// The generated genus-2 surface stretched 3× along x, meshed as cmesh quad does (Strebel class, then quads): its
+// grid maps fold about 1100 triangles, which the untangling cannot remove. That used to cost 51–90 s (14 grid-scale
+// attempts, each untangling up to its own bound); now all attempts share one work budget (GridMapWorkBudget), so
+// it fails after the first attempt with the reason, and the same way on every run: the bound counts work, not
+// seconds.
+TEST(StrebelToQuads, EveryAttemptFoldingFailsWithinTheSharedWorkBound)
+{
+  vtkSmartPointer<vtkPolyData> surface = cmtest::GenusSurface(2, 30);
+  vtkNew<vtkPoints> stretched;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    surface->GetPoint(i, p);
+    stretched->InsertNextPoint(3.0 * p[0], p[1], p[2]);
+  }
+  surface->SetPoints(stretched);
+  auto strebel = Strebel(surface, vtkStrebelDifferential::MERIDIANS);
+  std::string first;
+  for (int run = 0; run < 2; ++run)
+  {
+    vtkNew<vtkQuadFromFoliation> quads;
+    cmtest::ErrorCatcher errors(quads);
+    quads->SetInputConnection(strebel->GetOutputPort());
+    quads->SetTargetQuadCount(4000);
+    quads->Update();
+    EXPECT_EQ(quads->GetResult(), nullptr);
+    EXPECT_EQ(quads->GetOutput(0)->GetNumberOfCells(), 0);
+    EXPECT_NE(errors.Messages.find("then the work bound was reached"), std::string::npos) << errors.Messages;
+    EXPECT_NE(errors.Messages.find("the untangling stopped at its work bound"), std::string::npos) << errors.Messages;
+    const std::string message = errors.Messages.substr(errors.Messages.find("vtkQuadFromFoliation: no quad"));
+    if (run == 0)
+    {
+      first = message;
+    }
+    else
+    {
+      EXPECT_EQ(message, first);
+    }
+  }
 }
