@@ -21,8 +21,17 @@ target_include_directories(ConformalMeshingCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ConformalMeshing>")
 target_link_libraries(ConformalMeshingCore PUBLIC Eigen3::Eigen)
-if (TARGET CHOLMOD::CHOLMOD) # SparseCholesky: CHOLMOD supernodal, else Eigen's SimplicialLDLT
-  target_link_libraries(ConformalMeshingCore PRIVATE CHOLMOD::CHOLMOD)
-  set_source_files_properties(SparseCholesky.cxx PROPERTIES COMPILE_DEFINITIONS CM_HAVE_CHOLMOD)
+if (TARGET CHOLMOD::CHOLMOD)
+  # SparseCholesky::Method::Cholmod: CHOLMOD supernodal in a module loaded on first use (CholmodBackend.h says
+  # why), else Eigen's SimplicialLDLT. Nothing links CHOLMOD (or OpenBLAS) directly.
+  add_library(ConformalMeshingCholmod MODULE CholmodBackend.cxx)
+  set_target_properties(ConformalMeshingCholmod PROPERTIES OUTPUT_NAME cmCholmodBackend PREFIX "lib"
+    CXX_VISIBILITY_PRESET hidden)
+  target_link_libraries(ConformalMeshingCholmod PRIVATE Eigen3::Eigen CHOLMOD::CHOLMOD)
+  set_source_files_properties(SparseCholesky.cxx PROPERTIES
+    COMPILE_DEFINITIONS "CM_CHOLMOD_MODULE_DIR=\"${CMAKE_LIBRARY_OUTPUT_DIRECTORY}\"")
+  target_link_libraries(ConformalMeshingCore PRIVATE ${CMAKE_DL_LIBS})
+  add_dependencies(ConformalMeshingCore ConformalMeshingCholmod)
+  install(TARGETS ConformalMeshingCholmod LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 endif ()
 install(TARGETS ConformalMeshingCore EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")

@@ -1,16 +1,17 @@
 #include "SparseCholesky.h"
 
-#include <Eigen/SparseCholesky>
-#ifdef CM_HAVE_CHOLMOD
-#include <Eigen/CholmodSupport>
-#endif
+#include "HugePages.h"
 
-#include <cstdint>
-#include <cstdlib>
+#include <Eigen/SparseCholesky>
+
+#include <memory>
 #include <stdexcept>
 #include <string>
-#ifdef __linux__
-#include <sys/mman.h>
+#include <vector>
+#ifdef CM_CHOLMOD_MODULE_DIR
+#include "CholmodBackend.h"
+
+#include <dlfcn.h>
 #endif
 
 namespace cm
@@ -19,69 +20,38 @@ namespace cm
 namespace
 {
 
-// A factor of a 100k-vertex Laplacian is tens of MB written once, page by page: a page fault every 4 kB, costly in
-// virtual machines (measured: a third of the factorization). Where the system gives transparent huge pages only on
-// request (Debian's default, "madvise"), ask for them on the factor's arrays before they are first written:
-// 346 ms instead of 489 for SimplicialLDLT on a 100k-vertex genus-2 surface (analysis + factorization).
-constexpr size_t HugePageMinimumBytes = size_t(4) << 20;
-
-void AdviseHugePages(const void* data, size_t bytes)
+#ifdef CM_CHOLMOD_MODULE_DIR
+// The CHOLMOD module's factory, looked up once (CholmodBackend.h: why it is a module): next to the library or
+// executable this code is linked into (an installed tree, or build/lib), in ../lib from there (build/bin), in
+// the build tree's library directory, then by the loader's search path. Null when none loads.
+cholmod_backend::Factory CholmodFactory()
 {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  const std::uintptr_t page = 4096;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) / page * page;
-  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) / page * page;
-  if (bytes >= HugePageMinimumBytes && end > begin)
-  {
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // advice only: failure changes nothing
-  }
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
-
-#ifdef CM_HAVE_CHOLMOD
-// CHOLMOD allocates through SuiteSparse_config's functions: the same allocation, with the advice for large blocks.
-void* AdvisedMalloc(size_t bytes)
-{
-  void* p = std::malloc(bytes);
-  if (p)
-  {
-    AdviseHugePages(p, bytes);
-  }
-  return p;
-}
-
-void* AdvisedCalloc(size_t count, size_t size)
-{
-  void* p = std::calloc(count, size);
-  if (p)
-  {
-    AdviseHugePages(p, count * size);
-  }
-  return p;
-}
-
-void* AdvisedRealloc(void* old, size_t bytes)
-{
-  void* p = std::realloc(old, bytes);
-  if (p)
-  {
-    AdviseHugePages(p, bytes);
-  }
-  return p;
-}
-
-void UseAdvisedAllocation()
-{
-  static const bool installed = [] {
-    SuiteSparse_config.malloc_func = &AdvisedMalloc;
-    SuiteSparse_config.calloc_func = &AdvisedCalloc;
-    SuiteSparse_config.realloc_func = &AdvisedRealloc;
-    return true;
+  static const cholmod_backend::Factory factory = []() -> cholmod_backend::Factory {
+    std::vector<std::string> candidates;
+    Dl_info info;
+    if (dladdr(reinterpret_cast<void*>(&CholmodFactory), &info) != 0 && info.dli_fname)
+    {
+      const std::string self = info.dli_fname;
+      const std::string dir = self.substr(0, self.find_last_of('/') + 1);
+      candidates.push_back(dir + cholmod_backend::ModuleFileName);
+      candidates.push_back(dir + "../lib/" + cholmod_backend::ModuleFileName);
+    }
+    candidates.push_back(std::string(CM_CHOLMOD_MODULE_DIR) + "/" + cholmod_backend::ModuleFileName);
+    candidates.push_back(cholmod_backend::ModuleFileName);
+    for (const std::string& path : candidates)
+    {
+      if (void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL))
+      {
+        if (void* symbol = dlsym(module, cholmod_backend::FactoryName))
+        {
+          return reinterpret_cast<cholmod_backend::Factory>(symbol);
+        }
+        dlclose(module);
+      }
+    }
+    return nullptr;
   }();
-  (void)installed;
+  return factory;
 }
 #endif
 
@@ -93,41 +63,26 @@ struct SparseCholesky::Impl
   Eigen::ComputationInfo Status = Eigen::InvalidInput;
   Eigen::Index Size = 0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> LDLT;
-#ifdef CM_HAVE_CHOLMOD
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> Cholmod;
-  Impl()
-  {
-    UseAdvisedAllocation();
-    cholmod_common& common = this->Cholmod.cholmod();
-    common.print = 0; // failures are reported through Info(), not printed
-    // AMD only: CHOLMOD's default also tries METIS when AMD's fill is high, which costs more than it saves on
-    // surface Laplacians (measured: analysis 480 ms instead of 75 for 20% less fill on 100k vertices).
-    common.nmethods = 1;
-    common.method[0].ordering = CHOLMOD_AMD;
-  }
+#ifdef CM_CHOLMOD_MODULE_DIR
+  std::unique_ptr<cholmod_backend::Factorization> Cholmod;
 #endif
 };
-
-namespace
-{
-
-SparseCholesky::Method Resolve(SparseCholesky::Method method)
-{
-#ifdef CM_HAVE_CHOLMOD
-  return method == SparseCholesky::Method::Cholmod ? SparseCholesky::Method::Cholmod
-                                                   : SparseCholesky::Method::SimplicialLDLT;
-#else
-  (void)method;
-  return SparseCholesky::Method::SimplicialLDLT;
-#endif
-}
-
-} // namespace
 
 SparseCholesky::SparseCholesky(Method method)
   : State(std::make_unique<Impl>())
 {
-  this->State->Used = Resolve(method);
+#ifdef CM_CHOLMOD_MODULE_DIR
+  if (method == Method::Cholmod)
+  {
+    if (const cholmod_backend::Factory factory = CholmodFactory())
+    {
+      this->State->Cholmod.reset(factory());
+      this->State->Used = Method::Cholmod;
+    }
+  }
+#else
+  (void)method;
+#endif
 }
 
 SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& matrix, Method method)
@@ -142,8 +97,8 @@ SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
 bool SparseCholesky::HaveCholmod()
 {
-#ifdef CM_HAVE_CHOLMOD
-  return true;
+#ifdef CM_CHOLMOD_MODULE_DIR
+  return CholmodFactory() != nullptr;
 #else
   return false;
 #endif
@@ -158,21 +113,10 @@ bool SparseCholesky::Compute(const Eigen::SparseMatrix<double>& matrix)
     s.Status = Eigen::InvalidInput;
     return false;
   }
-#ifdef CM_HAVE_CHOLMOD
-  if (s.Used == Method::Cholmod)
+#ifdef CM_CHOLMOD_MODULE_DIR
+  if (s.Cholmod)
   {
-    // CHOLMOD wants a compressed matrix; Eigen's wrapper views it without copying.
-    if (matrix.isCompressed())
-    {
-      s.Cholmod.compute(matrix);
-    }
-    else
-    {
-      Eigen::SparseMatrix<double> compressed = matrix;
-      compressed.makeCompressed();
-      s.Cholmod.compute(compressed);
-    }
-    s.Status = s.Cholmod.info();
+    s.Status = s.Cholmod->Compute(matrix);
     return s.Status == Eigen::Success;
   }
 #endif
@@ -214,10 +158,10 @@ Eigen::MatrixXd SparseCholesky::Solve(const Eigen::MatrixXd& rhs) const
   {
     return Eigen::MatrixXd(s.Size, 0);
   }
-#ifdef CM_HAVE_CHOLMOD
-  if (s.Used == Method::Cholmod)
+#ifdef CM_CHOLMOD_MODULE_DIR
+  if (s.Cholmod)
   {
-    return s.Cholmod.solve(rhs);
+    return s.Cholmod->Solve(rhs);
   }
 #endif
   return s.LDLT.solve(rhs);

@@ -1,6 +1,7 @@
 // Factor a sparse symmetric positive-definite matrix once, solve for many right-hand sides (DESIGN.md §3).
 // Eigen's SimplicialLDLT by default; CHOLMOD's supernodal Cholesky (through Eigen's CholmodSupport, with OpenBLAS)
-// when asked for and found at configure time (CM_HAVE_CHOLMOD). Pure C++: Eigen types only, no VTK and no CHOLMOD types in this header.
+// when asked for and its module loads (CholmodBackend.h). Pure C++: Eigen types only, no VTK and no CHOLMOD types in
+// this header.
 #pragma once
 
 #include <Eigen/Core>
@@ -52,7 +53,7 @@ public:
   /// transparent huge pages for the factor): a 9k-vertex kitten 18 ms with SimplicialLDLT, 38 with CHOLMOD
   /// supernodal (OpenBLAS); a 100k-vertex genus-2 surface 346 ms against 358. Without the huge pages
   /// SimplicialLDLT took 489 ms. Hence Default = SimplicialLDLT; CHOLMOD when asked for.
-  /// Whether this build links CHOLMOD.
+  /// Whether the CHOLMOD module of this build loads.
   static bool HaveCholmod();
 
 private:

@@ -81,6 +81,15 @@ TEST(SparseCholesky, CholmodMatchesSimplicialLDLTOnAPinnedCotanLaplacian)
   EXPECT_LE((x2 - reference.Solve(b2)).norm(), 1e-11 * x2.norm());
 }
 
+#ifdef CM_EXPECT_CHOLMOD_MODULE
+// CHOLMOD lives in a module loaded on first use (CholmodBackend.h); a build that made it must also load it.
+TEST(SparseCholesky, LoadsTheCholmodModuleOfThisBuild)
+{
+  EXPECT_TRUE(cm::SparseCholesky::HaveCholmod());
+  EXPECT_STREQ(cm::SparseCholesky(cm::SparseCholesky::Method::Cholmod).MethodName(), "cholmod-supernodal");
+}
+#endif
+
 TEST(SparseCholesky, ReportsMatricesThatAreNotPositiveDefinite)
 {
   Eigen::SparseMatrix<double> indefinite(3, 3);
