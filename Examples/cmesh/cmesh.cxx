@@ -3,7 +3,11 @@
 
 #include <iostream>
 #if defined(__GLIBC__)
+#include <cstdint>
+#include <cstdlib>
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 #ifndef CM_VERSION
@@ -25,15 +29,40 @@ void PrintUsage(std::ostream& out)
          "1 no valid result (the reason is printed) or internal error.\n";
 }
 
+#if defined(__GLIBC__)
+// Touching fresh pages is costly, notably in virtual machines: a page fault every 4 kB (35 000 of them in
+// `cmesh oneform` on 100k vertices, a tenth of its time). Keep freed blocks in the heap for reuse instead of
+// returning them to the system, grow the heap once by HeapReserve of address space (no memory is used until
+// touched), and ask for transparent huge pages on it (Debian gives them on request only): 2 MB per fault.
+// Blocks above glibc's largest mmap threshold (32 MB) are still mmapped; the sparse factors advise their own.
+constexpr int HeapReserve = 1 << 30;
+
+void UseHugePagesForTheHeap()
+{
+  mallopt(M_ARENA_MAX, 1); // the factorization's thread allocates from this heap too, not from an arena of its own
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, HeapReserve);
+  mallopt(M_TOP_PAD, HeapReserve);
+  // A block just below the mmap threshold comes from the heap and makes it grow, by HeapReserve more.
+  void* probe = std::malloc(31 << 20);
+  const std::uintptr_t page = 2 << 20;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(probe) + page - 1) / page * page;
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(sbrk(0)) / page * page;
+  if (end > begin)
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // advice only: failure changes nothing
+  }
+  std::free(probe);
+  mallopt(M_TOP_PAD, 16 << 20);
+}
+#endif
+
 } // namespace
 
 int main(int argc, char* argv[])
 {
 #if defined(__GLIBC__)
-  // Touching fresh pages is costly (notably in virtual machines): keep freed blocks in the heap for reuse by the
-  // next step instead of returning every large block to the system.
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  UseHugePagesForTheHeap();
 #endif
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
   {
