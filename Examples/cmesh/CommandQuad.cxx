@@ -1,6 +1,7 @@
 // cmesh quad: quad mesh of a closed surface from the foliation of an orientable Strebel differential
 // (vtkStrebelDifferential for the class, then vtkQuadFromFoliation on its output).
 #include "CommandLine.h"
+#include "GenusZero.h"
 #include "PipelineSteps.h"
 #include "SurfaceInput.h"
 
@@ -28,7 +29,10 @@ const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] 
                  [--edges-out EDGES.vtp]
                  [--no-hausdorff] [--json]
 
-Builds a quad mesh of a closed oriented triangle surface of genus >= 1 from the foliation of the Strebel
+Builds a quad mesh of a closed oriented triangle surface. Genus 0 (a sphere topologically): box-type quads of the
+cube map (vtkSphericalConformalMap, vtkQuadFromCubeMap): 6 patches of n_a x n_b quads, exactly 8 vertices of
+valence 3, counts in proportion to the shape ("method": "cube_map"; --size, --target-quads, --area-balance (default
+1 there), -o, --no-hausdorff and --json apply). Genus >= 1: from the foliation of the Strebel
 differential (omega)^2, omega = -*h + i h, h harmonic with integer periods: vtkStrebelDifferential computes h
 and *h for the class, then vtkQuadFromFoliation builds the integer grid map of the natural coordinate from them
 and reads the quads off its integer iso-lines. Singular vertices sit exactly at the zeros of omega (valence 8
@@ -85,6 +89,10 @@ int RunQuad(const cmesh::Arguments& args)
     throw cmesh::BadInput("expected one input surface (see cmesh quad --help)");
   }
   cmesh::SurfaceInput input = cmesh::ReadValidSurface(args.Positional[0]);
+  if (input.Report.Summary.Genus() == 0)
+  {
+    return cmesh::RunGenusZeroQuad(args, input, cmesh::MillisecondsSince(start));
+  }
 
   // The foliation: vtkStrebelDifferential's h and *h for the class (no picture needed here).
   const auto strebelStart = std::chrono::steady_clock::now();
@@ -220,6 +228,7 @@ int RunQuad(const cmesh::Arguments& args)
   if (args.Has("--json"))
   {
     cmesh::Json json = input.SummaryJson();
+    json["method"] = "strebel_foliation";
     json["quads"] = quads->GetNumberOfCells();
     json["vertices"] = quads->GetNumberOfPoints();
     json["singular_vertices"] = singular;

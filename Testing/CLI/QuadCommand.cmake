@@ -96,9 +96,25 @@ cm_add_cli_test(cli.quad.no_solid_meridians EXIT 2
   ARGS quad "${local}/lemniscate_tube.obj" --class meridians
   STDERR "the meridians class needs the solid the surface bounds" STDOUT_NOT "."
   LABELS quad)
-cm_add_cli_test(cli.quad.genus_zero EXIT 2
-  ARGS quad "${local}/tetra.m"
-  STDERR "genus 0" STDOUT_NOT "."
+# Genus 0: box-type cube-map quads (vtkQuadFromCubeMap), exactly 8 vertices of valence 3, counts in proportion to
+# the shape (a 3:2:1 ellipsoid: 16 : 10 : 5), held to the gate.
+cm_add_cli_test(cli.quad.genus_zero_sphere EXIT 0 JSON
+  ARGS quad "${local}/icosphere_642.obj" --target-quads 600 --json -o "${quad_dir}/sphere_quads.vtp"
+  JSON_EQUAL method=cube_map genus=0 quads=600 counts.0=10 counts.1=10 counts.2=10 valence_histogram.3=8
+    valence_histogram.4=594 closed_manifold=true gauss_bonnet_residual=0 folded_quads=0
+  LABELS quad)
+cm_add_cli_test(cli.quad.genus_zero_ellipsoid EXIT 0 JSON
+  ARGS quad "${local}/ellipsoid_321_642.obj" --target-quads 600 --json
+  JSON_EQUAL method=cube_map genus=0 counts.0=16 counts.1=10 counts.2=5 valence_histogram.3=8 closed_manifold=true
+    gauss_bonnet_residual=0 folded_quads=0
+  LABELS quad)
+cm_add_cli_test(cli.quad.genus_zero_text EXIT 0
+  ARGS quad "${local}/icosphere_642.obj" --target-quads 600 --no-hausdorff
+  STDOUT "icosphere_642\\.obj: 600 box-type quads \\(counts 10 x 10 x 10\\), 602 vertices, 8 of valence 3\n"
+  LABELS quad)
+cm_add_cli_test(cli.quad.genus_zero_class EXIT 2
+  ARGS quad "${local}/icosphere_642.obj" --class meridians
+  STDERR "--class applies to surfaces of genus >= 1" STDOUT_NOT "."
   LABELS quad)
 cm_add_cli_test(cli.quad.help EXIT 0
   ARGS quad --help

@@ -1,0 +1,34 @@
+// cmesh on closed genus-0 surfaces: box-type cube-map quads (vtkQuadFromCubeMap) held to the same validation
+// gate as the foliation quads, and their JSON report. `cmesh quad`, `hex` and `pipeline` dispatch here by genus.
+#pragma once
+
+#include "CommandLine.h"
+#include "SurfaceInput.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkPolyData;
+class vtkQuadFromCubeMap;
+
+namespace cmesh
+{
+
+/// Why the cube-map quads fail the gate (closed oriented manifold, χ = V − F = 2, exactly 8 vertices of valence 3
+/// and all others 4 — Gauss–Bonnet Σ(4 − k) = 4χ —, no corner folded against the surface), empty when they pass.
+std::string CubeMapGateFailure(vtkPolyData* quads);
+
+/// vtkQuadFromCubeMap on a validated genus-0 surface with the target of `args` (--target-quads, default
+/// `defaultTarget`, or --size H: area / H² quads) and --area-balance when given. Throws Failure when the filter
+/// fails or the quads fail the gate (no quads leave), BadInput for arguments that apply to genus ≥ 1 only.
+vtkSmartPointer<vtkQuadFromCubeMap> CubeMapQuads(
+  const SurfaceInput& input, const Arguments& args, int defaultTarget, const std::string& command);
+
+/// The figures of the cube-map quads for the JSON report ("method": "cube_map").
+Json CubeMapQuadsJson(vtkQuadFromCubeMap* filter);
+
+/// `cmesh quad` on a genus-0 surface.
+int RunGenusZeroQuad(const Arguments& args, const SurfaceInput& input, double readMs);
+
+} // namespace cmesh
