@@ -46,6 +46,12 @@ struct CubeMapOptions
     o.MaxIterations = 0;
     return o;
   }();
+  /// Post-layout untangling of the quad points on the input surface (connectivity kept, so the box structure stays
+  /// exact): at most this many sweeps over the points of folded quads and their neighbours, each moved in its
+  /// tangent plane towards its neighbours' mean or its quads' centroids' mean, projected back to the closest
+  /// surface point near it, kept only if its worst corner improves. Stops when nothing folds (so a layout without
+  /// folds, e.g. the round sphere's, is untouched); measured to stall within 5 sweeps. 0: off.
+  int SurfaceRelaxation = 10;
 };
 
 struct CubeMapQuadMesh
@@ -55,6 +61,7 @@ struct CubeMapQuadMesh
   std::vector<std::array<int, 4>> Quads;     // outward oriented, like the input
   std::vector<std::array<int, 3>> Lattice;   // (i, j, k) of each point on the box surface
   std::vector<int> PointFace;                // input triangle containing each point
+  std::vector<Eigen::Vector3d> PointBarycentric; // the point's barycentric coordinates in PointFace
   std::vector<int> QuadPatch;                // box face: 0 −x, 1 +x, 2 −y, 3 +y, 4 −z, 5 +z
   std::vector<int> Valence;                  // quads around each point
   std::vector<double> ScaledJacobian;        // per quad, min over corners (see QuadScaledJacobian)
@@ -71,6 +78,13 @@ struct CubeMapQuadMesh
   int AreaEqualizingIterations = 0;
   double MinAreaRatioBefore = 0.0, MinAreaRatio = 0.0; // min over faces of image fraction / surface fraction
   double AreaEqualizingMs = 0.0;
+
+  /// Surface relaxation: sweeps done (0 when off or nothing folded), folded quads before it, and the coverage (max
+  /// distance of a surface sample to its nearest quad point, over the mean quad edge) before and after.
+  int RelaxationIterations = 0;
+  int FoldedQuadsBeforeRelaxation = 0;
+  double CoverageBefore = 0.0, Coverage = 0.0;
+  double RelaxationMs = 0.0;
 
   int Valence3Vertices = 0;
   int IrregularVertices = 0; // valence ≠ 4

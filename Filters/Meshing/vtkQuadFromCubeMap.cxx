@@ -101,6 +101,7 @@ int vtkQuadFromCubeMap::RequestData(
   options.Counts = { this->Counts[0], this->Counts[1], this->Counts[2] };
   options.AreaBalance = this->AreaBalance;
   options.AreaEqualizing = this->AreaEqualizing;
+  options.SurfaceRelaxation = this->SurfaceRelaxation;
   auto result = std::make_unique<cm::CubeMapQuadMesh>();
   if (!cm::ComputeCubeMapQuads(mesh, sphere, options, *result, error))
   {
@@ -212,6 +213,9 @@ int vtkQuadFromCubeMap::RequestData(
   cm::SetFieldValue(fd, "AreaEqualized", result->AreaEqualized ? 1 : 0);
   cm::SetFieldValue(fd, "AreaEqualizingMs", result->AreaEqualizingMs);
   cm::SetFieldValue(fd, "MinAreaRatio", result->AreaEqualized ? result->MinAreaRatio : -1.0);
+  cm::SetFieldValue(fd, "RelaxationIterations", result->RelaxationIterations);
+  cm::SetFieldValue(fd, "FoldedQuadsBeforeRelaxation", result->FoldedQuadsBeforeRelaxation);
+  cm::SetFieldValue(fd, "RelaxationMs", result->RelaxationMs);
   if (!result->ClosedManifold || result->FoldedQuads > 0)
   {
     vtkWarningMacro(<< "vtkQuadFromCubeMap: " << result->FoldedQuads << " quads fold against the surface"
@@ -228,6 +232,7 @@ void vtkQuadFromCubeMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Counts: " << this->Counts[0] << " " << this->Counts[1] << " " << this->Counts[2] << "\n";
   os << indent << "AreaBalance: " << this->AreaBalance << "\n";
   os << indent << "AreaEqualizing: " << this->AreaEqualizing << "\n";
+  os << indent << "SurfaceRelaxation: " << this->SurfaceRelaxation << "\n";
   os << indent << "UseInputSphere: " << this->UseInputSphere << "\n";
   os << indent << "ComputeHausdorff: " << this->ComputeHausdorff << "\n";
 }

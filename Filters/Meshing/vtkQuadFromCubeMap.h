@@ -17,7 +17,8 @@
  * (n_x, n_y, n_z), `IrregularVertices`, `Valence3Vertices`, `ClosedManifold`, `FoldedQuads`,
  * `MinScaledJacobian`, `MeanScaledJacobian`, `PatchQuadAreaSpread`, `HausdorffRelative` (symmetric, over the
  * input's bounding-box diagonal; −1 when not computed), `HausdorffQuadToInputRelative`,
- * `HausdorffInputToQuadRelative`, `SphereMapBijective`, `SphereMapFlippedFaces`, `SphereMapMs`, `QuadsMs`.
+ * `HausdorffInputToQuadRelative`, `SphereMapBijective`, `SphereMapFlippedFaces`, `SphereMapMs`, `QuadsMs`, `RelaxationIterations`,
+ * `FoldedQuadsBeforeRelaxation`, `RelaxationMs`.
  *
  * Errors (empty output, RequestData returns 0): invalid surfaces, genus ≠ 0 (vtkQuadFromFoliation meshes those),
  * a `SphereCoordinates` array of the wrong shape.
@@ -72,6 +73,14 @@ public:
   ///@}
 
   ///@{
+  /// Sweeps of the post-layout untangling of the quad points near folds on the input surface (connectivity kept;
+  /// a move is kept only if it improves the worst corner); 0: off. Default 10
+  /// (cm::CubeMapOptions::SurfaceRelaxation). Nothing moves when no quad folds.
+  vtkSetClampMacro(SurfaceRelaxation, int, 0, VTK_INT_MAX);
+  vtkGetMacro(SurfaceRelaxation, int);
+  ///@}
+
+  ///@{
   /// Use the input's `SphereCoordinates` point array (vtkSphericalConformalMap) when present. Default on.
   vtkSetMacro(UseInputSphere, bool);
   vtkGetMacro(UseInputSphere, bool);
@@ -104,6 +113,7 @@ protected:
   int Counts[3] = { 0, 0, 0 };
   double AreaBalance = 1.0;
   bool AreaEqualizing = true;
+  int SurfaceRelaxation = 10;
   bool UseInputSphere = true;
   bool ComputeHausdorff = true;
   bool InvalidInput = false;

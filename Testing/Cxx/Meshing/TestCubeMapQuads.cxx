@@ -194,7 +194,10 @@ TEST_P(SharedCubeMap, BoxQuadsAtSixThousand)
             << quads->PatchQuadAreaSpread << ", fallbacks " << quads->LocationFallbacks << ", sphere map "
             << field("SphereMapMs") << " ms, quads " << field("QuadsMs") << " ms (area equalizing "
             << quads->AreaEqualizingMs << " ms, " << quads->AreaEqualizingIterations << " steps, min area ratio "
-            << quads->MinAreaRatioBefore << " -> " << quads->MinAreaRatio << "), filter total " << ms << " ms\n";
+            << quads->MinAreaRatioBefore << " -> " << quads->MinAreaRatio << "), relaxation "
+            << quads->RelaxationIterations << " sweeps, folded " << quads->FoldedQuadsBeforeRelaxation << " -> "
+            << quads->FoldedQuads << ", coverage " << quads->CoverageBefore << " -> " << quads->Coverage << ", "
+            << quads->RelaxationMs << " ms, filter total " << ms << " ms\n";
   CheckBoxStructure(*quads);
   EXPECT_EQ(out->GetNumberOfCells(), static_cast<vtkIdType>(quads->Quads.size()));
   EXPECT_EQ(field("IrregularVertices"), 8.0);
@@ -204,12 +207,44 @@ TEST_P(SharedCubeMap, BoxQuadsAtSixThousand)
   cm::SurfaceMesh mesh;
   ASSERT_TRUE(cm::FromPolyData(surface, mesh, error)) << error;
   EXPECT_GT(QuadVolume(*quads) / SurfaceVolume(mesh), 0.0);
+  // The surface relaxation never adds folds (its moves must improve the worst corner near a fold).
+  EXPECT_LE(quads->FoldedQuads, quads->FoldedQuadsBeforeRelaxation);
+  EXPECT_EQ(field("FoldedQuadsBeforeRelaxation"), quads->FoldedQuadsBeforeRelaxation);
+}
+
+// What the surface relaxation achieves (measured at 6000 quads, AreaEqualizing on): folds bunny 17 -> 12, cactus
+// 37 -> 15, cheburashka 100 -> 19, knight 51 -> 19 (spot stays at 4); fewer than half remain on cactus,
+// cheburashka and knight, and the box structure stays exact.
+TEST(CubeMapQuadsRelaxation, ReducesFoldsKeepingTheBox)
+{
+  for (const char* name : { "g0_bunny_closed_3k.off", "g0_cactus.off", "g0_cheburashka.off", "g0_knight_1k.off" })
+  {
+    CM_REQUIRE_SHARED_FILE(path, name);
+    std::string error;
+    vtkSmartPointer<vtkPolyData> surface = cm::ReadSurfaceFile(path, error);
+    ASSERT_TRUE(surface) << error;
+    vtkNew<vtkQuadFromCubeMap> filter;
+    filter->SetInputData(surface);
+    filter->SetComputeHausdorff(false);
+    filter->Update();
+    const cm::CubeMapQuadMesh* quads = filter->GetResult();
+    ASSERT_NE(quads, nullptr);
+    CheckBoxStructure(*quads);
+    EXPECT_GT(quads->RelaxationIterations, 0) << name;
+    EXPECT_LT(quads->FoldedQuads, quads->FoldedQuadsBeforeRelaxation) << name;
+    if (std::string(name) != "g0_bunny_closed_3k.off")
+    {
+      EXPECT_LT(2 * quads->FoldedQuads, quads->FoldedQuadsBeforeRelaxation) << name;
+    }
+  }
 }
 
 // The geometric targets at 6000 quads. Not met yet (Documentation/GenusZero.md has the figures): the
 // conformal map shrinks protrusions by up to 1e-12 in area (cactus arms, bunny ears). With the zonal speck steps of
 // the area-equalizing map (default) measured: folded / Hausdorff bunny 17 / 3.2%, spot 4 / 1.7%, cactus 37 / 21.5%,
 // cheburashka 100 / 7.6%, knight 51 / 17.4% (without: 5 / 19.9%, 6 / 5.2%, 8 / 22.5%, 96 / 8.3%, 42 / 18.2%).
+// After the surface relaxation (default, 10 sweeps): 12 / 6.8%, 4 / 1.7%, 15 / 21.6%, 19 / 8.7%, 19 / 19.2%
+// (AreaEqualizing off: 1 / 21.7%, 2 / 5.5%, 7 / 22.5%, 20 / 8.9%, 11 / 18.1%). Still none of the five passes.
 TEST_P(SharedCubeMap, DISABLED_NoFoldsAndHausdorffWithinOnePointFivePercent)
 {
   CM_REQUIRE_SHARED_FILE(path, GetParam());
