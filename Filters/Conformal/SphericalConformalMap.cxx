@@ -252,6 +252,19 @@ bool FactorCap(const MeshTopology& topology, const Eigen::VectorXd& weights, con
       cap.Vertices.push_back(v);
     }
   }
+  // A cap with no vertex outside it (a very coarse mesh, e.g. a tetrahedron) has no boundary values: its
+  // Laplacian is singular. Such a cap is left out (empty), the map stays the linear one there.
+  bool bounded = false;
+  for (int v = 0; v < n && !bounded; ++v)
+  {
+    bounded = topology.IsVertexUsed(v) && cap.Unknown[v] < 0;
+  }
+  if (!bounded)
+  {
+    cap.Unknown.assign(n, -1);
+    cap.Vertices.clear();
+    return true;
+  }
   const auto start = std::chrono::steady_clock::now();
   cap.Solver.compute(
     ReducedCotanLaplacian(topology, weights, cap.Unknown, static_cast<int>(cap.Vertices.size())));
@@ -305,13 +318,16 @@ bool RepairPole(const MeshTopology& topology, const Eigen::VectorXd& weights, st
     error = "the cotan Laplacian of a hemisphere could not be factored";
     return false;
   }
+  // On a very coarse mesh a cap's boundary vertex can sit at the pole of the cap's chart (a tetrahedron): the
+  // sweeps are then left out and the linear map kept (its bijectivity is checked like any other's).
+  const std::vector<Eigen::Vector3d> linear = x;
   for (int k = 0; k < iterations; ++k)
   {
     if ((!south.Vertices.empty() && !SolveCap(topology, weights, south, x)) ||
       (!north.Vertices.empty() && !SolveCap(topology, weights, north, x)))
     {
-      error = "the hemisphere maps could not be solved (non-finite solution)";
-      return false;
+      x = linear;
+      return true;
     }
   }
   return true;

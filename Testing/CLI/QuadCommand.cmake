@@ -112,6 +112,13 @@ cm_add_cli_test(cli.quad.genus_zero_text EXIT 0
   ARGS quad "${local}/icosphere_642.obj" --target-quads 600 --no-hausdorff
   STDOUT "icosphere_642\\.obj: 600 box-type quads \\(counts 10 x 10 x 10\\), 602 vertices, 8 of valence 3\n"
   LABELS quad)
+# A tetrahedron: too coarse for the spherical map's overlapping caps (a cap boundary vertex at its chart's pole);
+# the linear map is kept there and the box quads still pass the gate.
+cm_add_cli_test(cli.quad.genus_zero_tetrahedron EXIT 0 JSON
+  ARGS quad "${local}/tetra.m" --target-quads 1000 --no-hausdorff --json
+  JSON_EQUAL method=cube_map genus=0 valence_histogram.3=8 closed_manifold=true gauss_bonnet_residual=0
+    folded_quads=0
+  LABELS quad)
 cm_add_cli_test(cli.quad.genus_zero_class EXIT 2
   ARGS quad "${local}/icosphere_642.obj" --class meridians
   STDERR "--class applies to surfaces of genus >= 1" STDOUT_NOT "."
