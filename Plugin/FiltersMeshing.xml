@@ -167,5 +167,74 @@
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="BallHexMesh" class="vtkBallHexMesh" label="Ball Hex Mesh">
+      <Documentation short_help="Hex mesh of the solid bounded by a closed genus-0 surface, from its cube-map quads."
+        long_help="Spherical conformal map, cube-map quads, then the box lattice pulled back into the solid by a volumetric harmonic map onto the solid box.">
+        Input: a closed genus-0 triangle surface. The n_x x n_y x n_z lattice of the solid box is mapped into the
+        solid through the harmonic map of a TetGen tetrahedralization onto the box (the cube map as boundary
+        values), by point location; then untangled and improved with the boundary fixed. Padding (default on) adds
+        one hex layer along the boundary so that no hex has two faces on the surface. Output 0: hexahedra whose
+        boundary is exactly output 1, the cube-map quads (cell data ScaledJacobian, Padding; field data HexCount,
+        Min/MeanScaledJacobian, InvertedHexes, Volume, EnclosedVolume). Genus-1 solid tori: use Hex Sweep.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <OutputPort name="Hexes" index="0"/>
+      <OutputPort name="Quads" index="1"/>
+      <IntVectorProperty name="TargetQuadCount" command="SetTargetQuadCount" number_of_elements="1"
+        default_values="6000">
+        <IntRangeDomain name="range" min="6"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="Counts" command="SetCounts" number_of_elements="3" default_values="0 0 0">
+        <IntRangeDomain name="range" min="0 0 0"/>
+        <Documentation>Subdivision counts along the box axes (largest extent first); all three &gt; 0 override TargetQuadCount.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AreaBalance" command="SetAreaBalance" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>One layer of hexes along the boundary, so that no hex has two faces on the surface.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ParameterDomain" command="SetParameterDomain" number_of_elements="1"
+        default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Box (cube map on the solid box)"/>
+          <Entry value="1" text="Ball (spherical map on the unit ball, O-grid)"/>
+        </EnumerationDomain>
+        <Documentation>Target of the volumetric harmonic map; Ball gives the exact O-grid on a round ball.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PaddingThickness" command="SetPaddingThickness" number_of_elements="1"
+        default_values="1">
+        <DoubleRangeDomain name="range" min="0.05" max="8"/>
+        <Documentation>Thickness of the padding layer in cells of the inner lattice.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="TetGenSwitches" command="SetTetGenSwitches" number_of_elements="1"
+        default_values="pYq1.5Q">
+        <Documentation>TetGen switches of the solid's tetrahedralization; must contain p and Y.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ImprovementSweeps" command="SetImprovementSweeps" number_of_elements="1"
+        default_values="100">
+        <IntRangeDomain name="range" min="0"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ImprovementTarget" command="SetImprovementTarget" number_of_elements="1"
+        default_values="0.55">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1"
+        default_values="10">
+        <IntRangeDomain name="range" min="0"/>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -26,28 +26,78 @@ double InverseGridAngle(const std::vector<double>& t, double angle)
   return std::clamp(i + (step > 0.0 ? (angle - t[i]) / step : 0.0), 0.0, static_cast<double>(n));
 }
 
-// The lattice of the hex mesh: (n_x + 1)(n_y + 1)(n_z + 1) nodes (i, j, k), each a hex-mesh vertex id and a
-// position in the parameter box B.
+// The lattice of the hex mesh: (n_x + 1)(n_y + 1)(n_z + 1) nodes (i, j, k), each a hex-mesh vertex id.
 struct BallLattice
 {
   std::array<int, 3> N;
   std::vector<int> Vertex;
-  std::vector<Eigen::Vector3d> Parameter;
   size_t Index(int i, int j, int k) const { return (static_cast<size_t>(i) * (N[1] + 1) + j) * (N[2] + 1) + k; }
   int operator()(int i, int j, int k) const { return this->Vertex[this->Index(i, j, k)]; }
 };
 
+// tan of a grid angle, exactly ±1 at the ends (the cube's faces), as CubeMapQuads projects the lattice.
+double Tangent(const std::vector<double>& t, int i)
+{
+  const int n = static_cast<int>(t.size()) - 1;
+  return i == 0 ? -1.0 : i == n ? 1.0 : std::tan(t[i]);
+}
+
+// Where each lattice node (BallLattice::Index order) sits in the parameter domain, and the padding's offset.
+//  Box: (i, j, k) itself, or padded the shrunk box x ↦ δ + x (n − 2δ)/n with δ = t h, h = (n − 2δ)/n the shrunk
+//    box's cell on its shortest axis: the padding is then about as thick as the inner cells next to it.
+//  Ball: w = Frame (tan t_x(i), tan t_y(j), tan t_z(k)), the cube whose central projection made the quads, so a
+//    boundary node and its quad point lie on one ray. Padded: the flat inner cube a w, joined radially to the
+//    sphere (an O-grid), with a√3 (1 + t π/n) = 1: along the diagonals the gap is t of the inner cube's corner
+//    cell diagonals (√3 aπ/n at the equiangular grid's corners) — the padding cannot be thinner there and still
+//    leave the inner cube flat. Unpadded: the cube pushed radially onto the ball, w ‖w‖∞ / ‖w‖₂ (its boundary is
+//    the quads' sphere points).
+std::vector<Eigen::Vector3d> LatticeParameters(
+  const BallLattice& lattice, const CubeMapQuadMesh& quads, const BallHexOptions& options, double& offset)
+{
+  const auto& n = lattice.N;
+  const double t = options.PaddingThickness;
+  const int shortest = *std::min_element(n.begin(), n.end());
+  offset = 0.0;
+  if (options.Padding)
+  {
+    offset = options.Domain == BallParameterDomain::Box ? t * shortest / (shortest + 2.0 * t)
+                                                        : 1.0 / (std::sqrt(3.0) * (1.0 + t * M_PI / shortest));
+  }
+  std::vector<Eigen::Vector3d> parameter(lattice.Vertex.size());
+  for (int i = 0; i <= n[0]; ++i)
+  {
+    for (int j = 0; j <= n[1]; ++j)
+    {
+      for (int k = 0; k <= n[2]; ++k)
+      {
+        Eigen::Vector3d& x = parameter[lattice.Index(i, j, k)];
+        if (options.Domain == BallParameterDomain::Box)
+        {
+          const Eigen::Vector3d ijk(i, j, k), size(n[0], n[1], n[2]);
+          x = options.Padding
+            ? (Eigen::Vector3d::Constant(offset) + ijk.cwiseProduct(size - Eigen::Vector3d::Constant(2.0 * offset)).cwiseQuotient(size)).eval()
+            : ijk;
+          continue;
+        }
+        const Eigen::Vector3d cube(Tangent(quads.GridAngles[0], i), Tangent(quads.GridAngles[1], j),
+          Tangent(quads.GridAngles[2], k));
+        x = options.Padding ? (offset * quads.Frame * cube).eval()
+                            : (cube.lpNorm<Eigen::Infinity>() / cube.norm() * quads.Frame * cube).eval();
+      }
+    }
+  }
+  return parameter;
+}
+
 // Numbers the lattice nodes and builds the hexes. Without padding the nodes on ∂B are the quad points; with it
-// every node is new and sits in the shrunk box [δ, n − δ], and each quad is joined to its copy on that box.
-BallLattice BuildLatticeHexes(const CubeMapQuadMesh& quads, bool padding, double delta, HexMesh& mesh,
-  int& paddingHexes)
+// every node is new, and each quad is joined to its lattice copy on the inner box's boundary.
+BallLattice BuildLatticeHexes(const CubeMapQuadMesh& quads, bool padding, HexMesh& mesh, int& paddingHexes)
 {
   BallLattice lattice;
   const auto& n = quads.Counts;
   lattice.N = n;
   const size_t nodes = static_cast<size_t>(n[0] + 1) * (n[1] + 1) * (n[2] + 1);
   lattice.Vertex.assign(nodes, -1);
-  lattice.Parameter.resize(nodes);
   const int numQuadPoints = static_cast<int>(quads.Points.size());
   if (!padding)
   {
@@ -58,25 +108,12 @@ BallLattice BuildLatticeHexes(const CubeMapQuadMesh& quads, bool padding, double
     }
   }
   mesh.Points = quads.Points;
-  for (int i = 0; i <= n[0]; ++i)
+  for (int& v : lattice.Vertex)
   {
-    for (int j = 0; j <= n[1]; ++j)
+    if (v < 0)
     {
-      for (int k = 0; k <= n[2]; ++k)
-      {
-        const size_t index = lattice.Index(i, j, k);
-        const Eigen::Vector3d ijk(i, j, k);
-        // The shrunk box: x ↦ δ + x (n − 2δ)/n per axis.
-        lattice.Parameter[index] = padding
-          ? Eigen::Vector3d(delta + ijk[0] * (n[0] - 2.0 * delta) / n[0],
-              delta + ijk[1] * (n[1] - 2.0 * delta) / n[1], delta + ijk[2] * (n[2] - 2.0 * delta) / n[2])
-          : ijk;
-        if (lattice.Vertex[index] < 0)
-        {
-          lattice.Vertex[index] = static_cast<int>(mesh.Points.size());
-          mesh.Points.push_back(Eigen::Vector3d::Zero());
-        }
-      }
+      v = static_cast<int>(mesh.Points.size());
+      mesh.Points.push_back(Eigen::Vector3d::Zero());
     }
   }
   // VTK order, positive in lattice coordinates: the bottom face counter-clockwise about +k, the top above it.
@@ -114,14 +151,15 @@ BallLattice BuildLatticeHexes(const CubeMapQuadMesh& quads, bool padding, double
   return lattice;
 }
 
-// Steps 1–2 of BallHexMesh.h: the harmonic map u: Ω → B of the tetrahedralized solid with the cube map as
-// boundary values, as each tetrahedron's corner images.
-bool HarmonicMapToBox(const SurfaceMesh& surface, const std::vector<Eigen::Vector3d>& sphere,
-  const CubeMapQuadMesh& quads, const std::string& switches, TetrahedralMesh& tets,
-  std::vector<std::array<Eigen::Vector3d, 4>>& images, BallHexResult& result, std::string& error)
+// Steps 1–2 of BallHexMesh.h: the harmonic map u of the tetrahedralized solid onto the parameter domain (the box
+// with the cube map as boundary values, or the unit ball with the spherical map), as each tetrahedron's corner
+// images.
+bool HarmonicMapToDomain(const SurfaceMesh& boundary, const std::vector<Eigen::Vector3d>& boundaryValues,
+  const BallHexOptions& options, TetrahedralMesh& tets, std::vector<std::array<Eigen::Vector3d, 4>>& images,
+  BallHexResult& result, std::string& error)
 {
   auto clock = std::chrono::steady_clock::now();
-  tets = TetrahedralizeDomain(surface, switches); // throws on input TetGen refuses
+  tets = TetrahedralizeDomain(boundary, options.TetGenSwitches); // throws on input TetGen refuses
   result.TetGenMs = MillisecondsSince(clock);
   clock = std::chrono::steady_clock::now();
   const int numTetPoints = static_cast<int>(tets.Points.size());
@@ -133,14 +171,14 @@ bool HarmonicMapToBox(const SurfaceMesh& surface, const std::vector<Eigen::Vecto
   {
     coordinate.assign(numTetPoints, 0.0);
   }
-  for (int v = 0; v < surface.NumberOfPoints(); ++v)
+  for (int v = 0; v < boundary.NumberOfPoints(); ++v)
   {
     const int q = tets.SurfaceVertex[v];
     if (q < 0)
     {
       continue;
     }
-    const Eigen::Vector3d c = CubeBoundaryCoordinate(quads, sphere[v]);
+    const Eigen::Vector3d& c = boundaryValues[v];
     fixed[q] = 1;
     for (int axis = 0; axis < 3; ++axis)
     {
@@ -148,7 +186,7 @@ bool HarmonicMapToBox(const SurfaceMesh& surface, const std::vector<Eigen::Vecto
     }
   }
   const TetComplex complex = BuildTetComplex(tets);
-  const std::vector<double> weight = TetCotanWeights(tets, complex);
+  const std::vector<double> weight = TetCotanWeights(tets, complex, options.CotanWeightFloor);
   for (auto& coordinate : u)
   {
     if (!SolveCircleValuedHarmonic(complex, weight, fixed, {}, coordinate, error))
@@ -172,12 +210,15 @@ bool HarmonicMapToBox(const SurfaceMesh& surface, const std::vector<Eigen::Vecto
 // Step 3: the lattice nodes that are not quad points, pulled back through u; the ones no image contains are
 // left to the graph-harmonic map, starting from the solid's centroid.
 void PlaceLatticeNodes(const SurfaceMesh& surface, const TetrahedralMesh& tets,
-  const std::vector<std::array<Eigen::Vector3d, 4>>& images, const BallLattice& lattice, int numQuadPoints,
-  HexMesh& mesh, std::vector<char>& placed, BallHexResult& result)
+  const std::vector<std::array<Eigen::Vector3d, 4>>& images, const BallLattice& lattice,
+  const std::vector<Eigen::Vector3d>& parameter, BallParameterDomain domain, int numQuadPoints, HexMesh& mesh,
+  std::vector<char>& placed, BallHexResult& result)
 {
   const auto clock = std::chrono::steady_clock::now();
   const Eigen::Vector3d n(lattice.N[0], lattice.N[1], lattice.N[2]);
-  const MappedTetLocator locator(tets, images, -0.05 * n, 1.05 * n);
+  const Eigen::Vector3d high = domain == BallParameterDomain::Box ? n : Eigen::Vector3d::Ones();
+  const Eigen::Vector3d low = domain == BallParameterDomain::Box ? Eigen::Vector3d::Zero().eval() : (-high).eval();
+  const MappedTetLocator locator(tets, images, low - 0.05 * (high - low), high + 0.05 * (high - low));
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& p : surface.Points)
   {
@@ -194,7 +235,7 @@ void PlaceLatticeNodes(const SurfaceMesh& surface, const TetrahedralMesh& tets,
       continue;
     }
     Eigen::Vector3d position;
-    if (locator.Locate(lattice.Parameter[index], position) >= -1e-9)
+    if (locator.Locate(parameter[index], position) >= -1e-9)
     {
       mesh.Points[v] = position;
       placed[v] = 1;
@@ -226,9 +267,9 @@ bool CheckArguments(const SurfaceMesh& surface, const std::vector<Eigen::Vector3
     error = "the quads are not a cube-map quad mesh (counts, lattice and grid angles disagree)";
     return false;
   }
-  if (!(options.PaddingThickness > 0.0 && options.PaddingThickness <= 2.0))
+  if (!(options.PaddingThickness > 0.0 && options.PaddingThickness <= 8.0))
   {
-    error = "PaddingThickness must lie in (0, 2] cells";
+    error = "PaddingThickness must lie in (0, 8] cells";
     return false;
   }
   if (options.TetGenSwitches.find('p') == std::string::npos || options.TetGenSwitches.find('Y') == std::string::npos)
@@ -283,30 +324,52 @@ BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eig
   result.QuadPoints = static_cast<int>(quads.Points.size());
   result.QuadSurfaceVolume = EnclosedVolume(quadSurface);
 
+  // The hexes fill the solid the quads bound, so the tetrahedra are that solid's, with exact boundary values (the
+  // lattice, or the quads' sphere points). Folded quads can make the quad surface self-intersect, which TetGen
+  // does not survive (it frees its pools twice): then the input surface's solid is used, its vertices carried to
+  // the parameter domain by the layout.
+  const bool box = options.Domain == BallParameterDomain::Box;
   TetrahedralMesh tets;
   std::vector<std::array<Eigen::Vector3d, 4>> images;
+  bool mapped = false;
   try
   {
-    if (!HarmonicMapToBox(surface, sphere, quads, options.TetGenSwitches, tets, images, result, error))
+    result.TetrahedralizedQuads = SelfIntersectingFaces(quadSurface).empty();
+    std::vector<Eigen::Vector3d> values;
+    if (result.TetrahedralizedQuads)
     {
-      return BallHexStatus::Failed;
+      for (size_t p = 0; p < quads.Points.size(); ++p)
+      {
+        const auto& l = quads.Lattice[p];
+        values.push_back(box ? Eigen::Vector3d(l[0], l[1], l[2]) : quads.SpherePoints[p]);
+      }
     }
+    else
+    {
+      for (int v = 0; v < surface.NumberOfPoints(); ++v)
+      {
+        values.push_back(box ? CubeBoundaryCoordinate(quads, sphere[v]) : sphere[v]);
+      }
+    }
+    mapped = HarmonicMapToDomain(
+      result.TetrahedralizedQuads ? quadSurface : surface, values, options, tets, images, result, error);
   }
   catch (const std::exception& e)
   {
     error = std::string("TetGen could not tetrahedralize the solid: ") + e.what();
     return BallHexStatus::InvalidInput;
   }
+  if (!mapped)
+  {
+    return BallHexStatus::Failed;
+  }
 
-  // δ = t h with h = (n − 2δ)/n the shrunk box's cell on its shortest axis: the padding hexes are then about as
-  // thick as the inner cells next to them, so neither layer is squashed against the other.
-  const double t = options.PaddingThickness;
-  const int shortest = *std::min_element(quads.Counts.begin(), quads.Counts.end());
-  result.PaddingOffset = options.Padding ? t * shortest / (shortest + 2.0 * t) : 0.0;
   HexMesh& mesh = result.Mesh;
-  const BallLattice lattice = BuildLatticeHexes(quads, options.Padding, result.PaddingOffset, mesh, result.PaddingHexes);
+  const BallLattice lattice = BuildLatticeHexes(quads, options.Padding, mesh, result.PaddingHexes);
+  const std::vector<Eigen::Vector3d> parameter = LatticeParameters(lattice, quads, options, result.PaddingOffset);
   std::vector<char> placed;
-  PlaceLatticeNodes(surface, tets, images, lattice, result.QuadPoints, mesh, placed, result);
+  PlaceLatticeNodes(
+    surface, tets, images, lattice, parameter, options.Domain, result.QuadPoints, mesh, placed, result);
   const std::vector<std::vector<int>> neighbours = HexEdgeNeighbours(mesh);
   if (result.NotLocated > 0 && !PlaceByGraphHarmonicMap(mesh, neighbours, placed, error))
   {
@@ -316,11 +379,21 @@ BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eig
 
   auto clock = std::chrono::steady_clock::now();
   HexImprovementStatistics statistics;
+  const std::vector<Eigen::Vector3d> placedPoints = mesh.Points;
   ImproveHexMesh(mesh, result.QuadPoints, neighbours, options.Improvement, statistics);
   result.ImprovementSweeps = statistics.Sweeps;
   result.ImprovedVertices = statistics.ImprovedVertices;
   result.ImproveMs = MillisecondsSince(clock);
   HexQualityCensus(mesh, result.Inverted, result.MinScaledJacobian);
+  // The untangling phase may leave more inverted hexes than it found (measured on meshes whose boundary quads
+  // fold): then the harmonic placement is the better answer.
+  if (result.Inverted > result.InvertedBeforeImprovement)
+  {
+    mesh.Points = placedPoints;
+    result.Inverted = result.InvertedBeforeImprovement;
+    result.MinScaledJacobian = result.MinScaledJacobianBeforeImprovement;
+    result.ImprovementReverted = true;
+  }
   double sum = 0.0;
   for (int h = 0; h < static_cast<int>(mesh.Hexes.size()); ++h)
   {

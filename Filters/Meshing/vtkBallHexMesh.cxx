@@ -48,6 +48,7 @@ void vtkBallHexMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AreaBalance: " << this->AreaBalance << "\n";
   os << indent << "Padding: " << this->Padding << "\n";
   os << indent << "PaddingThickness: " << this->PaddingThickness << "\n";
+  os << indent << "ParameterDomain: " << (this->ParameterDomain == BALL ? "ball" : "box") << "\n";
   os << indent << "TetGenSwitches: " << (this->TetGenSwitches ? this->TetGenSwitches : "(none)") << "\n";
   os << indent << "ImprovementSweeps: " << this->ImprovementSweeps << "\n";
   os << indent << "ImprovementTarget: " << this->ImprovementTarget << "\n";
@@ -170,6 +171,7 @@ int vtkBallHexMesh::RequestData(
   cm::BallHexOptions options;
   options.Padding = this->Padding;
   options.PaddingThickness = this->PaddingThickness;
+  options.Domain = this->ParameterDomain == BALL ? cm::BallParameterDomain::Ball : cm::BallParameterDomain::Box;
   if (this->TetGenSwitches)
   {
     options.TetGenSwitches = this->TetGenSwitches;
@@ -267,8 +269,10 @@ int vtkBallHexMesh::RequestData(
   cm::SetFieldValue(fd, "FoldedQuads", quads->FoldedQuads);
   cm::SetFieldValue(fd, "InvertedBeforeImprovement", result->InvertedBeforeImprovement);
   cm::SetFieldValue(fd, "NotLocated", result->NotLocated);
+  cm::SetFieldValue(fd, "ImprovementReverted", result->ImprovementReverted ? 1 : 0);
   cm::SetFieldValue(fd, "Tetrahedra", result->Tetrahedra);
   cm::SetFieldValue(fd, "TetPoints", result->TetPoints);
+  cm::SetFieldValue(fd, "TetrahedralizedQuads", result->TetrahedralizedQuads ? 1 : 0);
   cm::SetFieldValue(fd, "SphereMapMs", sphereMs);
   cm::SetFieldValue(fd, "QuadsMs", quadsMs);
   cm::SetFieldValue(fd, "HexMs", result->TotalMs);

@@ -15,7 +15,8 @@
  * point data `OnBoundary`; field data `Genus` (0), `Method` ("cube_map"), `HexCount`, `QuadCount`,
  * `PaddingHexes`, `Counts`, `MinScaledJacobian`, `MeanScaledJacobian`, `InvertedHexes` (scaled Jacobian ≤ 0),
  * `Volume` (Σ exact trilinear volumes), `EnclosedVolume` (of the bilinear quads), `BoundaryMatchesQuads`,
- * `FoldedQuads` (of the cube-map quads), `InvertedBeforeImprovement`, `NotLocated`, `Tetrahedra`, `TetPoints`,
+ * `FoldedQuads` (of the cube-map quads), `InvertedBeforeImprovement`, `ImprovementReverted`, `NotLocated`,
+ * `Tetrahedra`, `TetPoints`, `TetrahedralizedQuads`,
  * `SphereMapMs`, `QuadsMs`, `HexMs`.
  * Output 1: the boundary quads (vtkPolyData, point data `Lattice`).
  *
@@ -67,8 +68,23 @@ public:
   vtkSetMacro(Padding, bool);
   vtkGetMacro(Padding, bool);
   vtkBooleanMacro(Padding, bool);
-  vtkSetClampMacro(PaddingThickness, double, 0.05, 2.0);
+  vtkSetClampMacro(PaddingThickness, double, 0.05, 8.0);
   vtkGetMacro(PaddingThickness, double);
+  ///@}
+
+  enum ParameterDomainType
+  {
+    BOX = 0,
+    BALL = 1,
+  };
+  ///@{
+  /// The volumetric harmonic map's target: BOX, the solid box with the cube map as boundary values (the lattice
+  /// is the box's), or BALL, the unit ball with the spherical map (the lattice is the cube that made the quads,
+  /// an O-grid when padded; the default). See Filters/Meshing/BallHexMesh.h.
+  vtkSetClampMacro(ParameterDomain, int, BOX, BALL);
+  vtkGetMacro(ParameterDomain, int);
+  void SetParameterDomainToBox() { this->SetParameterDomain(BOX); }
+  void SetParameterDomainToBall() { this->SetParameterDomain(BALL); }
   ///@}
 
   ///@{
@@ -79,7 +95,7 @@ public:
 
   ///@{
   /// Improvement: at most ImprovementSweeps sweeps (default 100; 0 disables) towards corner scaled Jacobian
-  /// ImprovementTarget (default 0.2), SmoothingIterations guarded smoothing passes (default 10).
+  /// ImprovementTarget (default 0.55, just below the O-grid's 1/√3), SmoothingIterations guarded smoothing passes (default 10).
   vtkSetClampMacro(ImprovementSweeps, int, 0, VTK_INT_MAX);
   vtkGetMacro(ImprovementSweeps, int);
   vtkSetClampMacro(ImprovementTarget, double, 0.0, 1.0);
@@ -110,9 +126,10 @@ protected:
   double AreaBalance = 1.0;
   bool Padding = true;
   double PaddingThickness = 1.0;
+  int ParameterDomain = BALL;
   char* TetGenSwitches = nullptr;
   int ImprovementSweeps = 100;
-  double ImprovementTarget = 0.2;
+  double ImprovementTarget = 0.55;
   int SmoothingIterations = 10;
   bool InvalidInput = false;
   std::unique_ptr<cm::BallHexResult> Result;

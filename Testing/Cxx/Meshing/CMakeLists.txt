@@ -44,3 +44,11 @@ cm_add_gtest(cmNormalizedFrameTests
     ConformalMeshing::Sources ConformalMeshing::IO ConformalMeshingMeshingMath VTK::CommonCore
     VTK::CommonDataModel
   LABELS meshing)
+
+# Genus 0: hex meshes of the ball from the cube-map quads (core and vtkBallHexMesh).
+cm_add_gtest(cmBallHexMeshTests
+  SOURCES TestBallHexMesh.cxx
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::FiltersTopology ConformalMeshing::FiltersConformal
+    ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources ConformalMeshingBallMath
+    ConformalMeshingMeshingMath ConformalMeshingConformalMath VTK::CommonCore VTK::CommonDataModel
+  LABELS meshing)
