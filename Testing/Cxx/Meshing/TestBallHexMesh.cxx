@@ -230,8 +230,9 @@ TEST_P(SharedBall, StructureAtSixThousandQuads)
 }
 
 // The issue's targets at 6000 quads. Not met (Documentation/GenusZero.md, "Ball hex mesh", has the figures; e.g.
-// g0_spot: 4 folded quads, 716 inverted hexes, min −0.99, mean 0.69 after 44 s of improvement; the bunny takes
-// over 200 s): the cube-map quads fold and, worse, starve the protrusions (the conformal map shrinks them to
+// g0_spot: 4 folded quads, 657 inverted hexes, min −0.72, mean 0.79, 27 s; bunny 549 inverted, −0.79 / 0.79;
+// cactus 130, −0.46 / 0.89; cheburashka 116, −0.72 / 0.91; knight 332, −0.99 / 0.82): the cube-map quads fold
+// and, worse, starve the protrusions (the conformal map shrinks them to
 // specks on the sphere), so the lattice, uniform in the parameter domain, barely reaches into the ears and legs
 // and the padding hexes there invert. Waits for the density-equalized cube map being worked on in CubeMapQuads.
 TEST_P(SharedBall, DISABLED_IssueTargetsAtSixThousandQuads)
