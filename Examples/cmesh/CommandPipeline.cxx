@@ -59,6 +59,7 @@ int RunPipeline(const cmesh::Arguments& args)
   cmesh::PipelineOptions options;
   options.TargetEdgeLength = args.GetDouble("--size", 0.0);
   options.TargetQuadCount = args.GetInt("--target-quads", 2000);
+  options.TargetGiven = args.Has("--size") || args.Has("--target-quads");
   options.AreaBalance = cmesh::AreaBalanceArgument(args);
   options.Pictures = !args.Has("--no-pictures");
   if (args.Has("--png-size"))

@@ -50,7 +50,9 @@ for a simple zero).
                      canonical basis, with a warning on stderr and in the JSON; --class meridians fails there.
   --tree-cotree      periods on the tree-cotree canonical basis of cmesh oneform (with --class P1,...,P2g, or
                      alone for 0 on a_i, 1 on b_i: the default before meridians)
-  --even-leaves      an even number of quad edges on every leaf loop
+  --even-leaves      an even number of quad edges on every leaf loop (always on for the meridians class of a
+                     surface bounding a solid: every cycle that bounds in the solid then has even length, so
+                     the quads admit a hex mesh)
   --sweepable        genus 1: 4k quad edges on every leaf loop and a twist of a multiple of k once around (what
                      the hex sweep needs); reports leaf_edges, rows, twist
   --area-balance B   B in [0, 1] (default 0): 0 keeps the natural coordinate of omega (conformal quads whose
@@ -165,12 +167,33 @@ int RunQuad(const cmesh::Arguments& args)
     }
     filter->SetTargetQuadCount(n);
   }
-  filter->SetEvenLeaves(args.Has("--even-leaves"));
+  // Meridian leaves on a solid: even periods of dU, so that every cycle bounding in the solid has even length and
+  // the quads admit a hex mesh (PipelineSteps.cxx says why); the class decides it, there is no flag for it.
+  const bool solidMeridians = foliation->BoundsSolid && foliation->CycleBasis == "solid" &&
+    foliation->Class == cm::StrebelClass::Meridians;
+  bool evenLeaves = args.Has("--even-leaves") || solidMeridians;
+  filter->SetEvenLeaves(evenLeaves);
   filter->SetSweepable(args.Has("--sweepable"));
   const double areaBalance = cmesh::AreaBalanceArgument(args);
   filter->SetAreaBalance(areaBalance);
   filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
   filter->Update();
+  std::string evenLeavesError;
+  if (!filter->GetResult() && evenLeaves && !args.Has("--even-leaves") && !args.Has("--sweepable"))
+  {
+    // The even rounding failed the gate where the plain one may pass: better quads that admit no hex mesh (said
+    // on stderr and in the JSON) than none.
+    evenLeavesError = errors.Text();
+    errors.Clear();
+    evenLeaves = false;
+    filter->SetEvenLeaves(false);
+    filter->Update();
+    if (filter->GetResult())
+    {
+      std::cerr << "cmesh quad: warning: the quads with even leaves failed (" << evenLeavesError
+                << "); these quads need not admit a hex mesh\n";
+    }
+  }
   const cm::QuadMeshingResult* result = filter->GetResult();
   if (!result)
   {
@@ -257,7 +280,11 @@ int RunQuad(const cmesh::Arguments& args)
     json["untangled_regions"] = result->Map.UntangledRegions;
     json["work_used"] = result->WorkUsed;
     json["refined_faces"] = result->RefinedFaces;
-    json["even_leaves"] = args.Has("--even-leaves");
+    json["even_leaves"] = evenLeaves || args.Has("--sweepable");
+    if (!evenLeavesError.empty())
+    {
+      json["even_leaves_error"] = evenLeavesError;
+    }
     json["sweepable"] = args.Has("--sweepable");
     if (args.Has("--sweepable"))
     {

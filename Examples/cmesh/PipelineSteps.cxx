@@ -197,10 +197,18 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   // and step 5 says why there is no hex mesh.
   Progress(options, "quad mesh from the foliation");
   clock = std::chrono::steady_clock::now();
-  const bool solidTorus = forms->Genus == 1 && foliation->BoundsSolid && foliation->CycleBasis == "solid" &&
-    foliation->Class == cm::StrebelClass::Meridians;
+  //
+  // On any solid (genus >= 1, meridian leaves) the periods of dU are rounded to even integers (EvenLeaves; sweepable
+  // implies it): then every edge cycle of the quads that bounds in the solid has even length, which is what a hex
+  // mesh needs (Erickson 2014). Length ≡ ∮dU + ∮dV (mod 2) for a grid-edge cycle; such a cycle is a sum of meridians
+  // plus twice a cycle in Z2 homology, on which ∮dV = N_V c([γ]) is even (c = 0 on the meridians) and ∮dU is even.
+  const bool solidMeridians =
+    foliation->BoundsSolid && foliation->CycleBasis == "solid" && foliation->Class == cm::StrebelClass::Meridians;
+  const bool solidTorus = forms->Genus == 1 && solidMeridians;
   vtkSmartPointer<vtkQuadFromFoliation> quad;
   std::unique_ptr<ErrorCapture> quadErrors;
+  bool evenLeaves = solidMeridians;
+  int targetQuads = options.TargetQuadCount;
   auto makeQuads = [&](bool sweepable) {
     quad = vtkSmartPointer<vtkQuadFromFoliation>::New();
     quadErrors = std::make_unique<ErrorCapture>(quad);
@@ -209,24 +217,38 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     {
       quad->SetTargetEdgeLength(options.TargetEdgeLength);
     }
-    quad->SetTargetQuadCount(options.TargetQuadCount);
+    quad->SetTargetQuadCount(targetQuads);
     quad->SetSweepable(sweepable);
+    quad->SetEvenLeaves(evenLeaves);
     quad->SetAreaBalance(options.AreaBalance);
     quad->Update();
     return quad->GetResult() != nullptr;
   };
   bool sweepable = solidTorus;
-  std::string sweepableError;
+  std::string sweepableError, evenLeavesError;
   if (!makeQuads(sweepable) && sweepable)
   {
     sweepableError = quadErrors->Text();
     sweepable = false;
     makeQuads(false);
   }
+  // The default target is a guess: where zeros of ω lie too close or quads stand up from thin parts at it, more
+  // quads help (the gate's message says so); the user's own target is kept as given.
+  for (int raise = 0; raise < 2 && !quad->GetResult() && !options.TargetGiven; ++raise)
+  {
+    targetQuads *= 2;
+    makeQuads(sweepable);
+  }
+  if (!quad->GetResult() && evenLeaves)
+  {
+    evenLeavesError = quadErrors->Text();
+    evenLeaves = false;
+    makeQuads(false);
+  }
   const cm::QuadMeshingResult* quads = quad->GetResult();
   if (!quads)
   {
-    throw std::runtime_error("quad mesh: " + quadErrors->Text());
+    throw Failure("quad mesh: " + quadErrors->Text());
   }
   vtkPolyData* quadMesh = quad->GetOutput(0);
   std::map<int, int> histogram;
@@ -255,10 +277,15 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     { "folded_quads", static_cast<int>(FieldValue(quadMesh, "FoldedQuads")) },
     { "hausdorff_relative", FieldValue(quadMesh, "HausdorffRelative") },
     { "foliation_source", quad->GetUsedInputFoliation() ? "strebel" : "computed" }, { "sweepable", sweepable },
+    { "even_leaves", evenLeaves || sweepable }, { "target_quads", targetQuads },
     { "area_balance", options.AreaBalance } };
   if (!sweepableError.empty())
   {
     report["steps"]["quad"]["sweepable_error"] = sweepableError;
+  }
+  if (!evenLeavesError.empty())
+  {
+    report["steps"]["quad"]["even_leaves_error"] = evenLeavesError;
   }
   report["timings_ms"]["quad"] = MillisecondsSince(clock);
   Write(quadMesh, prefix + "-quads.vtu", files);

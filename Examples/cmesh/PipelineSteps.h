@@ -17,6 +17,9 @@ struct PipelineOptions
 {
   double TargetEdgeLength = 0.0; // 0: use TargetQuadCount
   int TargetQuadCount = 2000;
+  /// Whether the target (count or size) is the user's: if not and no quad mesh passes the gate at it, the quad
+  /// step tries twice and four times as many quads ("more quads help"), reported as steps.quad.target_quads.
+  bool TargetGiven = false;
   double AreaBalance = 0.0; // vtkQuadFromFoliation::AreaBalance of the quad step
   bool Pictures = true;
   int PictureWidth = 800, PictureHeight = 600;

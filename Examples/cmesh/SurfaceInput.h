@@ -51,6 +51,8 @@ class ErrorCapture
 public:
   explicit ErrorCapture(vtkObject* object);
   const std::string& Text() const { return this->Messages; }
+  /// Forgets the messages so far (before running the object again).
+  void Clear() { this->Messages.clear(); }
 
 private:
   std::string Messages;

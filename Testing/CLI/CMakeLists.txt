@@ -269,7 +269,7 @@ cm_add_cli_test(cli.pipeline.default EXIT 0 JSON
   JSON_EQUAL steps.oneform.genus=2 steps.strebel.reused_forms=true steps.quad.gauss_bonnet_residual=0 steps.quad.closed_manifold=true
     steps.quad.colorable=true steps.quad.folded_quads=0 steps.quad.valence_histogram.8=2
     steps.strebel.class=meridians steps.strebel.bounds_solid=true steps.strebel.zeros=2
-    steps.hexcheck.quads=2052 steps.hexcheck.colorable=true steps.hex.made=false)
+    steps.hexcheck.quads=1944 steps.hexcheck.colorable=true steps.hexcheck.admits_hex_mesh=true steps.hex.made=false)
 cm_add_cli_test(cli.pipeline.genus_zero EXIT 2
   ARGS pipeline "${local}/tetra.m" -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline" --no-pictures
   STDERR "genus 0")

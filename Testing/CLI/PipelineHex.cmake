@@ -45,9 +45,20 @@ endif ()
 
 # No hex mesh, with the reason: genus 2 (the embedded default), and a genus-1 surface that bounds no solid (an
 # immersed tube around the lemniscate).
+# On any solid the quads are rounded to even leaves (issue 16): every cycle that bounds in the solid then has even
+# length, and the hex-existence check agrees (the default genus-2 input used to give an odd meridian of 19 edges).
 cm_add_cli_test(cli.pipeline_hex.genus2_reason EXIT 0 JSON
   ARGS pipeline -o "${pipeline_hex_dir}/default" --no-pictures --quiet
   JSON_EQUAL steps.hex.made=false "steps.hex.reason=hex sweeping needs genus 1" steps.quad.sweepable=false
+    steps.quad.even_leaves=true steps.hexcheck.admits_hex_mesh=true steps.hexcheck.reason=admits
+  LABELS hex)
+# Genus 3 at the default target: two zeros of ω too close at 2000 quads; the pipeline raises its own (default)
+# target until the quads pass the gate, and they admit a hex mesh.
+cm_add_cli_test(cli.pipeline_hex.shared.three_holes_admits EXIT 0 JSON
+  REQUIRES "${shared}/g3_3holes_2k.obj"
+  ARGS pipeline "${shared}/g3_3holes_2k.obj" -o "${pipeline_hex_dir}/three_holes" --no-pictures --quiet
+  JSON_EQUAL steps.quad.even_leaves=true steps.quad.target_quads=4000 steps.quad.closed_manifold=true
+    steps.quad.folded_quads=0 steps.hexcheck.admits_hex_mesh=true
   LABELS hex)
 cm_add_cli_test(cli.pipeline_hex.no_solid_reason EXIT 0 JSON
   ARGS pipeline "${local}/lemniscate_tube.obj" -o "${pipeline_hex_dir}/lemniscate" --no-pictures --quiet
