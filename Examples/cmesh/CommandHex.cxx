@@ -1,6 +1,7 @@
 // cmesh hex: hex mesh of the solid torus a genus-1 surface bounds — one-form → Strebel differential (Meridians)
 // → sweepable quads → sweep of the O-grid meridian disk (DESIGN.md §4.7).
 #include "CommandLine.h"
+#include "GenusZero.h"
 #include "PipelineSteps.h"
 #include "SurfaceInput.h"
 
@@ -31,7 +32,11 @@ namespace
 const char* const Usage = R"(usage: cmesh hex IN [--size H | --target-quads N] [--area-balance B] [--rings R] [-o OUT.vtu]
                 [--quads-out Q.vtp] [--json]
 
-Hex mesh of the solid torus bounded by a closed oriented genus-1 triangle surface: the Strebel differential
+Genus 0 (a ball): the box-type cube-map quads of the surface (as cmesh quad), then the padded O-grid of the ball
+(vtkBallHexMesh): the n_x x n_y x n_z lattice mapped into the solid by a volumetric harmonic map onto the unit
+ball, with one padding layer along the surface; "method": "cube_map" (--size, --target-quads, --area-balance,
+--tetgen, -o, --quads-out, --png and --json apply).
+Genus 1: hex mesh of the solid torus bounded by a closed oriented genus-1 triangle surface: the Strebel differential
 whose leaves are meridians, a sweepable quad mesh of its foliation (4k edges per meridian, a twist of a multiple
 of k), and the O-grid meridian disk swept through the quad rows, interior vertices placed by the volumetric
 harmonic map of a TetGen tetrahedralization, then untangled and smoothed. The hex mesh's boundary is the quad mesh, vertex for vertex. A closed quad surface as input
@@ -85,10 +90,19 @@ int RunHex(const cmesh::Arguments& args)
   {
     throw cmesh::BadInput("'" + name + "' is not a valid input: " + input.Report.ErrorMessage());
   }
+  if (input.Report.Topology && input.Report.Topology->Genus() == 0)
+  {
+    if (quadInput)
+    {
+      throw cmesh::BadInput("'" + name + "' is a genus-0 quad surface: cmesh hex builds the ball's hexes from the "
+                                         "triangle surface (its cube-map quads); give the triangle surface");
+    }
+    return cmesh::RunGenusZeroHex(args, input, cmesh::MillisecondsSince(start));
+  }
   if (input.Report.Topology && input.Report.Topology->Genus() != 1)
   {
     throw cmesh::BadInput("'" + name + "': the surface has genus " + std::to_string(input.Report.Topology->Genus()) +
-      "; cmesh hex sweeps solid tori (genus 1) only");
+      "; cmesh hex meshes balls (genus 0, cube-map quads) and solid tori (genus 1, swept) only");
   }
 
   // A triangle surface goes through the Strebel differential with meridian leaves and its sweepable quads; a quad

@@ -1,6 +1,7 @@
 // cmesh pipeline: the main job. Surface -> holomorphic 1-forms -> Strebel foliation -> quad mesh (from the Strebel
 // output's h and *h) -> hex-existence verdict of the quad mesh, with every figure in one report and pictures.
 #include "CommandLine.h"
+#include "GenusZero.h"
 #include "PipelineSteps.h"
 #include "SurfaceInput.h"
 
@@ -92,7 +93,17 @@ int RunPipeline(const cmesh::Arguments& args)
   }
   const std::string prefix = (outdir / name).string();
 
-  cmesh::Json report = cmesh::RunPipelineSteps(input.Surface, prefix, options);
+  // Genus 0 (checked on a valid surface; anything else goes to the steps below, which report what is wrong).
+  bool genusZero = false;
+  if (!args.Positional.empty())
+  {
+    const cm::ValidationReport validation = cm::ValidateSurface(input.Mesh);
+    genusZero = !validation.HasErrors() && validation.Topology && validation.Topology->Genus() == 0;
+  }
+  cmesh::Json report = genusZero
+    ? cmesh::RunGenusZeroPipelineSteps(input.Surface, prefix, options.TargetQuadCount, options.TargetGiven,
+        options.AreaBalance, options.Progress)
+    : cmesh::RunPipelineSteps(input.Surface, prefix, options);
   report["input"] = args.Positional.empty() ? std::string("(generated genus-2 surface)") : args.Positional[0];
   report["timings_ms"]["read"] = input.ReadMs;
   report["timings_ms"]["total"] = cmesh::MillisecondsSince(start);

@@ -1,8 +1,17 @@
 #include "GenusZero.h"
 
+#include "BallHexMesh.h"
+#include "cmMeshConversion.h"
 #include "CubeMapQuads.h"
+#include "HexMesh.h"
 #include "QuadMeshing.h"
+#include "HexExistence.h"
+#include "vtkBallHexMesh.h"
+#include "vtkHexExistenceCheck.h"
 #include "vtkQuadFromCubeMap.h"
+#ifdef CM_HAVE_RENDERING
+#include "Pictures.h"
+#endif
 
 #include "cmMeshIO.h"
 
@@ -10,6 +19,7 @@
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
 
 #include <chrono>
 #include <cmath>
@@ -22,7 +32,7 @@ namespace cmesh
 namespace
 {
 
-double Field(vtkPolyData* data, const char* name, double fallback = 0.0)
+double Field(vtkDataObject* data, const char* name, double fallback = 0.0)
 {
   vtkDataArray* array = data->GetFieldData()->GetArray(name);
   return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : fallback;
@@ -84,6 +94,39 @@ std::string CubeMapGateFailure(vtkPolyData* quads)
   return {};
 }
 
+vtkSmartPointer<vtkQuadFromCubeMap> GatedCubeMapQuads(
+  vtkPolyData* surface, int targetQuads, double areaBalance, bool hausdorff, std::string& failure, bool& invalidInput)
+{
+  auto filter = vtkSmartPointer<vtkQuadFromCubeMap>::New();
+  const ProgressLines progress(filter, "cube-map quads");
+  ErrorCapture errors(filter);
+  filter->SetInputData(surface);
+  filter->SetTargetQuadCount(targetQuads);
+  if (areaBalance >= 0.0)
+  {
+    filter->SetAreaBalance(areaBalance);
+  }
+  filter->SetComputeHausdorff(hausdorff);
+  filter->Update();
+  invalidInput = filter->GetInvalidInput();
+  if (!filter->GetResult() || filter->GetOutput()->GetNumberOfCells() == 0)
+  {
+    failure = errors.Text();
+    return nullptr;
+  }
+  failure = CubeMapGateFailure(filter->GetOutput());
+  if (!failure.empty())
+  {
+    failure = "the cube-map quads did not pass the validation gate: " + failure;
+    return nullptr;
+  }
+  if (!errors.Text().empty())
+  {
+    std::cerr << "cmesh: warning: " << errors.Text() << "\n";
+  }
+  return filter;
+}
+
 vtkSmartPointer<vtkQuadFromCubeMap> CubeMapQuads(
   const SurfaceInput& input, const Arguments& args, int defaultTarget, const std::string& command)
 {
@@ -92,13 +135,10 @@ vtkSmartPointer<vtkQuadFromCubeMap> CubeMapQuads(
     if (args.Has(option))
     {
       throw BadInput(std::string(option) + " applies to surfaces of genus >= 1 (the foliation quads); '" +
-        args.Positional[0] + "' has genus 0 and gets box-type cube-map quads");
+        args.Positional[0] + "' has genus 0 and gets box-type cube-map quads (cmesh " + command + ")");
     }
   }
-  auto filter = vtkSmartPointer<vtkQuadFromCubeMap>::New();
-  const ProgressLines progress(filter, "cube-map quads");
-  ErrorCapture errors(filter);
-  filter->SetInputData(input.Surface);
+  int target = defaultTarget;
   if (args.Has("--size"))
   {
     const double size = args.GetDouble("--size", 0.0);
@@ -107,41 +147,36 @@ vtkSmartPointer<vtkQuadFromCubeMap> CubeMapQuads(
       throw BadInput("--size must be positive");
     }
     const double quads = cm::SurfaceArea(input.Mesh) / (size * size);
-    filter->SetTargetQuadCount(static_cast<int>(std::min(std::max(std::round(quads), 6.0), 1e9)));
+    target = static_cast<int>(std::min(std::max(std::round(quads), 6.0), 1e9));
   }
   else
   {
-    const int n = args.GetInt("--target-quads", defaultTarget);
-    if (n < 6)
+    target = args.GetInt("--target-quads", defaultTarget);
+    if (target < 6)
     {
       throw BadInput("--target-quads must be at least 6 on a genus-0 surface (the six faces of the box)");
     }
-    filter->SetTargetQuadCount(n);
   }
+  double balance = -1.0; // the filter's default
   if (args.Has("--area-balance"))
   {
-    const double balance = args.GetDouble("--area-balance", 1.0);
+    balance = args.GetDouble("--area-balance", 1.0);
     if (!(balance >= 0.0 && balance <= 1.0))
     {
       throw BadInput("--area-balance must be between 0 and 1");
     }
-    filter->SetAreaBalance(balance);
   }
-  filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
-  filter->Update();
-  vtkPolyData* quads = filter->GetOutput();
-  if (!filter->GetResult() || quads->GetNumberOfCells() == 0)
+  std::string failure;
+  bool invalidInput = false;
+  auto filter = GatedCubeMapQuads(input.Surface, target, balance, !args.Has("--no-hausdorff"), failure, invalidInput);
+  if (!filter)
   {
-    ThrowFilterFailure(args.Positional[0], errors, filter->GetInvalidInput());
-  }
-  const std::string failure = CubeMapGateFailure(quads);
-  if (!failure.empty())
-  {
-    throw Failure("'" + args.Positional[0] + "': the cube-map quads did not pass the validation gate: " + failure);
-  }
-  if (!errors.Text().empty())
-  {
-    std::cerr << "cmesh " << command << ": warning: " << errors.Text() << "\n";
+    const std::string message = "'" + args.Positional[0] + "': " + failure;
+    if (invalidInput)
+    {
+      throw BadInput(message);
+    }
+    throw Failure(message);
   }
   return filter;
 }
@@ -223,6 +258,221 @@ int RunGenusZeroQuad(const Arguments& args, const SurfaceInput& input, double re
     std::cout << "time " << totalMs << " ms\n";
   }
   return ExitOk;
+}
+
+int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double readMs)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const std::string& name = args.Positional[0];
+  for (const char* option : { "--rings", "--placement" })
+  {
+    if (args.Has(option))
+    {
+      throw BadInput(std::string(option) + " applies to the sweep of solid tori; '" + name +
+        "' has genus 0 and gets the padded O-grid of the ball");
+    }
+  }
+  std::array<int, 2> pictureSize{};
+  const bool picture = PictureRequested(args, pictureSize);
+  // The quads first, held to the gate: a hex mesh is only worth building on quads that pass it.
+  vtkSmartPointer<vtkQuadFromCubeMap> quadFilter = CubeMapQuads(input, args, 2000, "hex");
+  const double quadsMs = MillisecondsSince(start);
+
+  const auto hexStart = std::chrono::steady_clock::now();
+  vtkNew<vtkBallHexMesh> ball;
+  const ProgressLines progress(ball, "ball hex mesh");
+  ErrorCapture errors(ball);
+  ball->SetInputData(input.Surface);
+  ball->SetTargetQuadCount(quadFilter->GetTargetQuadCount());
+  ball->SetAreaBalance(quadFilter->GetAreaBalance());
+  if (args.Has("--tetgen"))
+  {
+    ball->SetTetGenSwitches(args.Get("--tetgen").c_str());
+  }
+  ball->Update();
+  const cm::BallHexResult* result = ball->GetResult();
+  if (!result)
+  {
+    ThrowFilterFailure(name, errors, ball->GetInvalidInput());
+  }
+  vtkUnstructuredGrid* hexes = ball->GetOutput(0);
+  vtkPolyData* quads = vtkPolyData::SafeDownCast(ball->GetOutputDataObject(1));
+  if (result->Inverted > 0 || !result->BoundaryMatchesQuads || hexes->GetNumberOfCells() == 0)
+  {
+    throw Failure("'" + name + "': the ball hex mesh did not pass its checks: " + std::to_string(result->Inverted) +
+      " inverted hexes (min scaled Jacobian " + std::to_string(Field(hexes, "MinScaledJacobian")) + ")" +
+      (result->BoundaryMatchesQuads ? "" : ", boundary differs from the quads"));
+  }
+  const double hexMs = MillisecondsSince(hexStart);
+  for (const auto& [option, data] : { std::pair<const char*, vtkDataObject*>{ "-o", hexes },
+         std::pair<const char*, vtkDataObject*>{ "--quads-out", quads } })
+  {
+    if (args.Has(option))
+    {
+      std::string error;
+      if (!cm::WriteMeshFile(data, args.Get(option), error))
+      {
+        throw BadInput(error);
+      }
+    }
+  }
+  if (picture)
+  {
+#ifdef CM_HAVE_RENDERING
+    RenderHexPicture(hexes, args.Get("--png"), pictureSize[0], pictureSize[1]);
+#endif
+  }
+  const double surfaceVolume = cm::EnclosedVolume(input.Mesh);
+  const double volume = Field(hexes, "Volume"); // in input units (the result's is in the normalized frame)
+  const double totalMs = readMs + MillisecondsSince(start);
+  if (args.Has("--json"))
+  {
+    Json json = input.SummaryJson();
+    json["method"] = "cube_map";
+    json["input_kind"] = "triangles";
+    json["hexes"] = hexes->GetNumberOfCells();
+    json["vertices"] = hexes->GetNumberOfPoints();
+    json["boundary_quads"] = quads ? quads->GetNumberOfCells() : 0;
+    json["boundary_matches_input"] = result->BoundaryMatchesQuads;
+    json["counts"] = { result->Counts[0], result->Counts[1], result->Counts[2] };
+    json["padding_hexes"] = result->PaddingHexes;
+    json["inverted"] = result->Inverted;
+    json["min_scaled_jacobian"] = Field(hexes, "MinScaledJacobian"); // vtkMeshQuality's
+    json["mean_scaled_jacobian"] = Field(hexes, "MeanScaledJacobian");
+    json["tets"] = result->Tetrahedra;
+    json["tet_points"] = result->TetPoints;
+    json["not_located"] = result->NotLocated;
+    json["inverted_before_untangling"] = result->InvertedBeforeImprovement;
+    json["volume"] = volume;
+    json["surface_volume"] = surfaceVolume;
+    json["volume_relative_error"] = surfaceVolume != 0.0 ? (volume - surfaceVolume) / surfaceVolume : 0.0;
+    json["quads"] = CubeMapQuadsJson(quadFilter);
+    json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs }, { "quads", quadsMs },
+      { "hexes", hexMs }, { "total", totalMs } };
+    PrintJson(json);
+  }
+  else
+  {
+    std::cout << name << ": " << hexes->GetNumberOfCells() << " hexes (" << result->PaddingHexes
+              << " padding), boundary " << (quads ? quads->GetNumberOfCells() : 0)
+              << " box-type quads, 0 inverted, scaled Jacobian min " << Field(hexes, "MinScaledJacobian") << " mean "
+              << Field(hexes, "MeanScaledJacobian") << ", volume " << volume << " (surface " << surfaceVolume
+              << ")\n";
+    std::cout << "time " << totalMs << " ms\n";
+  }
+  return ExitOk;
+}
+
+Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool targetGiven,
+  double areaBalance, bool progress)
+{
+  Json report;
+  Json files = Json::array();
+  auto write = [&files](vtkDataObject* data, const std::string& path) {
+    std::string error;
+    if (!cm::WriteMeshFile(data, path, error))
+    {
+      throw std::runtime_error(error);
+    }
+    files.push_back(path);
+  };
+  auto step = [progress](const char* name) {
+    if (progress)
+    {
+      std::cerr << "cmesh pipeline: " << name << "\n";
+    }
+  };
+
+  // 1. Cube-map quads (the spherical map inside); the default target is raised when the quads fail the gate.
+  step("spherical map and cube-map quads");
+  auto clock = std::chrono::steady_clock::now();
+  std::string failure;
+  bool invalidInput = false;
+  vtkSmartPointer<vtkQuadFromCubeMap> quadFilter =
+    GatedCubeMapQuads(surface, targetQuads, areaBalance > 0.0 ? areaBalance : -1.0, true, failure, invalidInput);
+  for (int raise = 0; raise < 2 && !quadFilter && !invalidInput && !targetGiven; ++raise)
+  {
+    targetQuads *= 2;
+    quadFilter =
+      GatedCubeMapQuads(surface, targetQuads, areaBalance > 0.0 ? areaBalance : -1.0, true, failure, invalidInput);
+  }
+  if (!quadFilter)
+  {
+    if (invalidInput)
+    {
+      throw BadInput(failure);
+    }
+    throw Failure("quad mesh: " + failure);
+  }
+  vtkPolyData* quads = quadFilter->GetOutput();
+  report["steps"]["quad"] = CubeMapQuadsJson(quadFilter);
+  report["steps"]["quad"]["target_quads"] = targetQuads;
+  report["timings_ms"]["quad"] = MillisecondsSince(clock);
+  write(quads, prefix + "-quads.vtu");
+  write(quads, prefix + "-quads.vtp");
+
+  // 2. Does a hex mesh with this quad boundary exist? (Genus 0 with an even number of quads: yes.)
+  step("hex-mesh existence of the quad mesh");
+  clock = std::chrono::steady_clock::now();
+  vtkNew<vtkHexExistenceCheck> hexCheck;
+  ErrorCapture hexCheckErrors(hexCheck);
+  hexCheck->SetInputData(quads);
+  hexCheck->Update();
+  if (const cm::HexCheckResult* verdict = hexCheck->GetResult())
+  {
+    report["steps"]["hexcheck"] = { { "admits_hex_mesh", verdict->AdmitsHexMesh }, { "reason", verdict->Reason },
+      { "quads", verdict->Quads }, { "bipartite", verdict->Bipartite }, { "colorable", verdict->Colorable },
+      { "method", verdict->Method } };
+  }
+  else
+  {
+    report["steps"]["hexcheck"] = { { "error", hexCheckErrors.Text() } };
+  }
+  report["timings_ms"]["hexcheck"] = MillisecondsSince(clock);
+
+  // 3. The padded O-grid of the ball on the same quads (vtkBallHexMesh rebuilds them with the same settings).
+  step("ball hex mesh");
+  clock = std::chrono::steady_clock::now();
+  vtkNew<vtkBallHexMesh> ball;
+  ErrorCapture ballErrors(ball);
+  ball->SetInputData(surface);
+  ball->SetTargetQuadCount(quadFilter->GetTargetQuadCount());
+  ball->SetAreaBalance(quadFilter->GetAreaBalance());
+  ball->Update();
+  Json hexStep = { { "made", false } };
+  const cm::BallHexResult* result = ball->GetResult();
+  vtkUnstructuredGrid* hexes = ball->GetOutput(0);
+  if (!result)
+  {
+    hexStep["reason"] = "the ball hex mesh failed";
+    hexStep["detail"] = ballErrors.Text();
+  }
+  else if (result->Inverted > 0 || !result->BoundaryMatchesQuads)
+  {
+    hexStep["reason"] = "the ball hex mesh has inverted hexes";
+    hexStep["inverted"] = result->Inverted;
+  }
+  else
+  {
+    cm::SurfaceMesh mesh;
+    std::string error;
+    const double surfaceVolume = cm::FromPolyData(surface, mesh, error) ? cm::EnclosedVolume(mesh) : 0.0;
+    const double volume = Field(hexes, "Volume");
+    hexStep = { { "made", true }, { "method", "cube_map" }, { "hexes", hexes->GetNumberOfCells() },
+      { "vertices", hexes->GetNumberOfPoints() }, { "boundary_quads", quads->GetNumberOfCells() },
+      { "boundary_matches_input", result->BoundaryMatchesQuads }, { "padding_hexes", result->PaddingHexes },
+      { "inverted", result->Inverted }, { "min_scaled_jacobian", Field(hexes, "MinScaledJacobian") },
+      { "mean_scaled_jacobian", Field(hexes, "MeanScaledJacobian") }, { "tets", result->Tetrahedra },
+      { "volume", volume }, { "surface_volume", surfaceVolume },
+      { "volume_relative_error", surfaceVolume != 0.0 ? (volume - surfaceVolume) / surfaceVolume : 0.0 } };
+    write(hexes, prefix + "-hex.vtu");
+  }
+  report["steps"]["hex"] = hexStep;
+  report["timings_ms"]["hex"] = MillisecondsSince(clock);
+  report["files"] = files;
+  report["pictures"] = Json::array();
+  report["pictures_skipped"] = "the pipeline draws no pictures of genus-0 surfaces yet";
+  return report;
 }
 
 } // namespace cmesh

@@ -28,7 +28,21 @@ vtkSmartPointer<vtkQuadFromCubeMap> CubeMapQuads(
 /// The figures of the cube-map quads for the JSON report ("method": "cube_map").
 Json CubeMapQuadsJson(vtkQuadFromCubeMap* filter);
 
+/// vtkQuadFromCubeMap on `surface` (areaBalance < 0: the filter's default), null with `failure` set when the filter
+/// fails (`invalidInput` then says whether it blamed its input) or the quads fail the gate.
+vtkSmartPointer<vtkQuadFromCubeMap> GatedCubeMapQuads(
+  vtkPolyData* surface, int targetQuads, double areaBalance, bool hausdorff, std::string& failure, bool& invalidInput);
+
+/// `cmesh pipeline` on a genus-0 surface: cube-map quads → hex-existence verdict → ball hex mesh, the same report
+/// layout as for genus ≥ 1 (steps.quad, steps.hexcheck, steps.hex; "method": "cube_map").
+Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool targetGiven,
+  double areaBalance, bool progress);
+
 /// `cmesh quad` on a genus-0 surface.
 int RunGenusZeroQuad(const Arguments& args, const SurfaceInput& input, double readMs);
+
+/// `cmesh hex` on a genus-0 triangle surface: the gated cube-map quads, then vtkBallHexMesh (padded O-grid of the
+/// ball); exit 1 with the reason unless the hexes are all positive and their boundary is exactly the quads.
+int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double readMs);
 
 } // namespace cmesh

@@ -270,9 +270,13 @@ cm_add_cli_test(cli.pipeline.default EXIT 0 JSON
     steps.quad.colorable=true steps.quad.folded_quads=0 steps.quad.valence_histogram.8=2
     steps.strebel.class=meridians steps.strebel.bounds_solid=true steps.strebel.zeros=2
     steps.hexcheck.quads=1944 steps.hexcheck.colorable=true steps.hexcheck.admits_hex_mesh=true steps.hex.made=false)
-cm_add_cli_test(cli.pipeline.genus_zero EXIT 2
-  ARGS pipeline "${local}/tetra.m" -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline" --no-pictures
-  STDERR "genus 0")
+# Genus 0: cube-map quads, the hex verdict (genus 0 with an even number of quads: admits) and the ball's hexes.
+cm_add_cli_test(cli.pipeline.genus_zero EXIT 0 JSON
+  ARGS pipeline "${local}/ellipsoid_321_642.obj" --target-quads 600 -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline-g0"
+    --quiet
+  JSON_EQUAL steps.quad.method=cube_map steps.quad.valence_histogram.3=8 steps.quad.folded_quads=0
+    steps.hexcheck.admits_hex_mesh=true steps.hex.made=true steps.hex.inverted=0 steps.hex.boundary_matches_input=true
+    steps.hex.method=cube_map)
 cm_add_cli_test(cli.oneform.truncated_m EXIT 2
   ARGS oneform "${local}/truncated.m"
   STDERR "truncated\\.m line 7" STDOUT_NOT ".")

@@ -34,7 +34,7 @@ set_tests_properties(cli.hex.torus_text PROPERTIES FIXTURES_REQUIRED hex_torus)
 # Bad input: genus 2, a surface file that is not closed, no input.
 cm_add_cli_test(cli.hex.genus2 EXIT 2
   ARGS hex "${hex_dir}/genus2.vtp"
-  STDERR "genus 2" "solid tori \\(genus 1\\)"
+  STDERR "genus 2" "balls \\(genus 0, cube-map quads\\) and solid tori \\(genus 1, swept\\)"
   LABELS hex)
 set_tests_properties(cli.hex.genus2 PROPERTIES FIXTURES_REQUIRED hex_genus2)
 cm_add_cli_test(cli.hex.open_surface EXIT 2
@@ -96,3 +96,23 @@ cm_add_cli_test(cli.hex.bad_placement EXIT 2
   STDERR "--placement must be volumetric or grid"
   LABELS hex)
 set_tests_properties(cli.hex.bad_placement PROPERTIES FIXTURES_REQUIRED hex_torus_mesh)
+
+# Genus 0: the padded O-grid of the ball on the gated cube-map quads; boundary = the quads, no inverted hex.
+cm_add_cli_test(cli.hex.genus_zero_sphere EXIT 0 JSON
+  ARGS hex "${local}/icosphere_642.obj" --target-quads 600 --json -o "${hex_dir}/ball.vtu"
+  JSON_EQUAL method=cube_map genus=0 hexes=1600 padding_hexes=600 boundary_quads=600 boundary_matches_input=true
+    inverted=0 quads.valence_histogram.3=8 quads.folded_quads=0
+  STDOUT "\"min_scaled_jacobian\": 0\\.[5-9]"
+  LABELS hex)
+cm_add_cli_test(cli.hex.genus_zero_ellipsoid_text EXIT 0
+  ARGS hex "${local}/ellipsoid_321_642.obj" --target-quads 600
+  STDOUT "ellipsoid_321_642\\.obj: 1380 hexes \\(580 padding\\), boundary 580 box-type quads, 0 inverted"
+  LABELS hex)
+cm_add_cli_test(cli.hex.genus_zero_quad_input EXIT 2
+  ARGS hex "${local}/cube_quads.off"
+  STDERR "is a genus-0 quad surface" "give the triangle surface"
+  LABELS hex)
+cm_add_cli_test(cli.hex.genus_zero_rings EXIT 2
+  ARGS hex "${local}/icosphere_642.obj" --rings 2
+  STDERR "--rings applies to the sweep of solid tori"
+  LABELS hex)
