@@ -1,8 +1,9 @@
-"""Genus 0: spherical conformal map, then the box-type (cube-map) quad mesh.
+"""Genus 0: spherical conformal map, the box-type (cube-map) quad mesh, and the padded hex mesh of the ball.
 
     python3 genus_zero.py [SURFACE] [QUADS]     (default: a generated ellipsoid, 6000 quads)
 
-Writes sphere.vtp (the input with SphereCoordinates / ConformalDistortion) and quads.vtp. Run with Debian's
+Writes sphere.vtp (the input with SphereCoordinates / ConformalDistortion), quads.vtp and hexes.vtu (its boundary
+is quads.vtp's quads; cell data ScaledJacobian). Run with Debian's
 /usr/bin/python3 (or pvpython) and PYTHONPATH pointing at the build's site-packages."""
 import sys
 
@@ -11,7 +12,7 @@ from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter, vtkXMLUnstructuredGridWriter
 
 if len(sys.argv) > 1:
     surface = cm.read(sys.argv[1])
@@ -56,3 +57,21 @@ for data, name in ((spherical.GetOutput(), "sphere.vtp"), (quads, "quads.vtp")):
     writer.SetFileName(name)
     writer.SetInputData(data)
     writer.Write()
+
+# The solid: the n_x x n_y x n_z lattice mapped into it by a harmonic map onto the unit ball, one padding layer.
+ball = cm.vtkBallHexMesh()
+ball.SetInputData(surface)
+ball.SetTargetQuadCount(quads_wanted)
+ball.Update()
+hexes = ball.GetOutput()
+fields = hexes.GetFieldData()
+print("hexes:", hexes.GetNumberOfCells(),
+      "inverted:", int(fields.GetArray("InvertedHexes").GetValue(0)),
+      "scaled Jacobian min %.3f mean %.3f" % (fields.GetArray("MinScaledJacobian").GetValue(0),
+                                              fields.GetArray("MeanScaledJacobian").GetValue(0)),
+      "volume %.4f (quads enclose %.4f)" % (fields.GetArray("Volume").GetValue(0),
+                                            fields.GetArray("EnclosedVolume").GetValue(0)))
+writer = vtkXMLUnstructuredGridWriter()
+writer.SetFileName("hexes.vtu")
+writer.SetInputData(hexes)
+writer.Write()
