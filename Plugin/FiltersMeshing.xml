@@ -156,6 +156,15 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>0: plain equiangular cubed sphere; 1: grid lines placed by cumulative surface area along each box axis.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="AreaEqualizing" command="SetAreaEqualizing" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Lay the grid out on the area-equalized image of the spherical map, so that protrusions the conformal map shrinks get grid points.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SurfaceRelaxation" command="SetSurfaceRelaxation" number_of_elements="1"
+        default_values="10">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Sweeps of the relaxation of the quad points on the input surface around folded corners (0: off).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UseInputSphere" command="SetUseInputSphere" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
       </IntVectorProperty>
