@@ -1,0 +1,940 @@
+#include "BoundaryQuads.h"
+
+#include "CotanOperators.h"
+#include "SparseCholesky.h"
+#include "Timing.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace cm
+{
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+/// Solves L x = b at the free vertices with x = values at the fixed ones (one factorization). x^T L x is the
+/// Dirichlet energy of the result.
+bool SolveFixed(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed,
+  const Eigen::VectorXd& values, const Eigen::VectorXd* source, Eigen::VectorXd& x, std::string& error)
+{
+  const int n = static_cast<int>(fixed.size());
+  std::vector<int> index(n, -1);
+  int free = 0;
+  for (int v = 0; v < n; ++v)
+  {
+    if (!fixed[v])
+    {
+      index[v] = free++;
+    }
+  }
+  x = values;
+  if (free == 0)
+  {
+    return true;
+  }
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(free);
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(laplacian.nonZeros());
+  for (int c = 0; c < laplacian.outerSize(); ++c)
+  {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian, c); it; ++it)
+    {
+      const int r = static_cast<int>(it.row());
+      if (index[r] < 0)
+      {
+        continue;
+      }
+      if (index[c] >= 0)
+      {
+        triplets.emplace_back(index[r], index[c], it.value());
+      }
+      else
+      {
+        rhs[index[r]] -= it.value() * values[c];
+      }
+    }
+  }
+  if (source)
+  {
+    for (int v = 0; v < n; ++v)
+    {
+      if (index[v] >= 0)
+      {
+        rhs[index[v]] += (*source)[v];
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> a(free, free);
+  a.setFromTriplets(triplets.begin(), triplets.end());
+  SparseCholesky cholesky(a);
+  if (!cholesky.ok())
+  {
+    error = "the cotan Laplacian with the boundary conditions could not be factored (not positive definite)";
+    return false;
+  }
+  const Eigen::VectorXd solution = cholesky.Solve(rhs);
+  for (int v = 0; v < n; ++v)
+  {
+    if (index[v] >= 0)
+    {
+      x[v] = solution[index[v]];
+    }
+  }
+  return true;
+}
+
+double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+struct ImageTriangle
+{
+  std::array<Eigen::Vector2d, 3> P;
+  int Face;
+};
+
+/// Point location in the image triangles over the unit square: a uniform bucket grid, about one triangle per cell.
+class ImageLocator
+{
+public:
+  explicit ImageLocator(std::vector<ImageTriangle> triangles)
+    : Triangles(std::move(triangles))
+  {
+    this->N = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(this->Triangles.size()))));
+    std::vector<std::vector<int>> cells(this->N * this->N);
+    for (int t = 0; t < static_cast<int>(this->Triangles.size()); ++t)
+    {
+      Eigen::Vector2d lo = this->Triangles[t].P[0], hi = lo;
+      for (const auto& p : this->Triangles[t].P)
+      {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      const int x0 = this->Cell(lo.x()), x1 = this->Cell(hi.x()), y0 = this->Cell(lo.y()), y1 = this->Cell(hi.y());
+      for (int y = y0; y <= y1; ++y)
+      {
+        for (int x = x0; x <= x1; ++x)
+        {
+          cells[y * this->N + x].push_back(t);
+        }
+      }
+    }
+    this->Start.assign(1, 0);
+    for (const auto& c : cells)
+    {
+      this->Items.insert(this->Items.end(), c.begin(), c.end());
+      this->Start.push_back(static_cast<int>(this->Items.size()));
+    }
+  }
+
+  /// The triangle whose smallest barycentric coordinate of q is largest (≥ 0 when q is inside), searched in q's
+  /// cell and, when q is in none of its triangles, in the two rings around it.
+  double Locate(const Eigen::Vector2d& q, int& best, Eigen::Vector3d& bary) const
+  {
+    best = -1;
+    double score = -std::numeric_limits<double>::infinity();
+    const int cx = this->Cell(q.x()), cy = this->Cell(q.y());
+    for (int ring = 0; ring <= 2 && score < -1e-12; ++ring)
+    {
+      for (int y = std::max(0, cy - ring); y <= std::min(this->N - 1, cy + ring); ++y)
+      {
+        for (int x = std::max(0, cx - ring); x <= std::min(this->N - 1, cx + ring); ++x)
+        {
+          if (std::max(std::abs(x - cx), std::abs(y - cy)) != ring)
+          {
+            continue;
+          }
+          for (int k = this->Start[y * this->N + x]; k < this->Start[y * this->N + x + 1]; ++k)
+          {
+            Eigen::Vector3d b;
+            const double s = this->Barycentric(this->Items[k], q, b);
+            if (s > score)
+            {
+              score = s;
+              best = this->Items[k];
+              bary = b;
+            }
+          }
+        }
+      }
+    }
+    return score;
+  }
+
+  const ImageTriangle& Triangle(int t) const { return this->Triangles[t]; }
+
+private:
+  int Cell(double s) const { return std::clamp(static_cast<int>(std::floor(s * this->N)), 0, this->N - 1); }
+
+  double Barycentric(int t, const Eigen::Vector2d& q, Eigen::Vector3d& b) const
+  {
+    const auto& p = this->Triangles[t].P;
+    const Eigen::Vector2d d1 = p[1] - p[0], d2 = p[2] - p[0], r = q - p[0];
+    const double det = Cross2(d1, d2);
+    if (!(std::abs(det) > 1e-300))
+    {
+      return -std::numeric_limits<double>::infinity();
+    }
+    b[1] = Cross2(r, d2) / det;
+    b[2] = Cross2(d1, r) / det;
+    b[0] = 1.0 - b[1] - b[2];
+    return b.minCoeff();
+  }
+
+  std::vector<ImageTriangle> Triangles;
+  int N = 1;
+  std::vector<int> Start, Items;
+};
+
+/// h along the oriented vertex pair a → b (edges are oriented low → high).
+double Along(const MeshTopology& topology, const Eigen::VectorXd& h, int a, int b)
+{
+  const int e = topology.FindEdge(a, b);
+  return a < b ? h[e] : -h[e];
+}
+
+int BoundaryFace(const MeshTopology& topology, int a, int b)
+{
+  return topology.GetEdgeSide(topology.FindEdge(a, b), 0).Face;
+}
+
+double SegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const Eigen::Vector3d d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+/// The lattice builder's state: the points as they are added.
+struct PointAdder
+{
+  const SurfaceMesh& Mesh;
+  BoundaryQuadMesh& Result;
+
+  void Add(const Eigen::Vector3d& p, int i, int j, int face, int loop)
+  {
+    this->Result.Points.push_back(p);
+    this->Result.Lattice.push_back({ i, j });
+    this->Result.PointFace.push_back(face);
+    this->Result.PointLoop.push_back(loop);
+  }
+
+  /// The point where the coordinate t (given per vertex of `path`, a chain of boundary vertices) reaches
+  /// `target` (mod 1 when periodic): the first path edge that brackets it, interpolated linearly along that edge.
+  bool AddOnPath(const MeshTopology& topology, const std::vector<int>& path, const std::vector<double>& t,
+    double target, bool periodic, int i, int j, int loop)
+  {
+    for (size_t k = 0; k + 1 < path.size(); ++k)
+    {
+      const double a = t[k], b = t[k + 1];
+      double lambda = -1.0;
+      if (periodic)
+      {
+        const double forward = target - a - std::floor(target - a), backward = a - target - std::floor(a - target);
+        if (b > a && forward <= b - a)
+        {
+          lambda = forward / (b - a);
+        }
+        else if (b < a && backward <= a - b)
+        {
+          lambda = backward / (a - b);
+        }
+      }
+      else if (a != b && (a - target) * (b - target) <= 0.0)
+      {
+        lambda = (target - a) / (b - a);
+      }
+      if (lambda >= 0.0 && lambda <= 1.0)
+      {
+        const Eigen::Vector3d& pa = this->Mesh.Points[path[k]];
+        const Eigen::Vector3d& pb = this->Mesh.Points[path[k + 1]];
+        const Eigen::Vector3d p = lambda == 1.0 ? pb : (1.0 - lambda) * pa + lambda * pb;
+        this->Result.MaxBoundaryDistance = std::max(this->Result.MaxBoundaryDistance, SegmentDistance(p, pa, pb));
+        this->Add(p, i, j, BoundaryFace(topology, path[k], path[k + 1]), loop);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void AddInterior(const ImageLocator& locator, const Eigen::Vector2d& q, int i, int j)
+  {
+    int t = -1;
+    Eigen::Vector3d b;
+    if (locator.Locate(q, t, b) < -1e-9)
+    {
+      ++this->Result.LocationFallbacks;
+    }
+    const int f = locator.Triangle(t).Face;
+    const int* v = this->Mesh.Faces.Begin(f);
+    this->Add(b[0] * this->Mesh.Points[v[0]] + b[1] * this->Mesh.Points[v[1]] + b[2] * this->Mesh.Points[v[2]], i,
+      j, f, -1);
+  }
+};
+
+double PathLength(const SurfaceMesh& mesh, const std::vector<int>& path)
+{
+  double length = 0.0;
+  for (size_t k = 0; k + 1 < path.size(); ++k)
+  {
+    length += (mesh.Points[path[k + 1]] - mesh.Points[path[k]]).norm();
+  }
+  return length;
+}
+
+/// Loop vertices from position `from` to position `to` (inclusive), cyclically.
+std::vector<int> LoopPath(const std::vector<int>& loop, int from, int to)
+{
+  const int n = static_cast<int>(loop.size());
+  std::vector<int> path{ loop[from] };
+  for (int k = from; k != to;)
+  {
+    k = (k + 1) % n;
+    path.push_back(loop[k]);
+  }
+  return path;
+}
+
+/// Image triangles (u, v) of the faces, v lifted per face along h when `h` is given (the annulus), with copies
+/// shifted by ±1 in v where they overlap the unit square; counts the flipped ones.
+std::vector<ImageTriangle> ImageTriangles(const MeshTopology& topology, const std::vector<Eigen::Vector2d>& map,
+  const Eigen::VectorXd* h, int& flipped)
+{
+  std::vector<ImageTriangle> triangles;
+  triangles.reserve(topology.NumberOfFaces());
+  flipped = 0;
+  const FaceList& faces = topology.GetFaces();
+  for (int f = 0; f < faces.Size(); ++f)
+  {
+    const int* v = faces.Begin(f);
+    ImageTriangle t{ { map[v[0]], map[v[1]], map[v[2]] }, f };
+    if (h)
+    {
+      t.P[1].y() = t.P[0].y() + topology.FaceEdgeSign(f, 0) * (*h)[topology.FaceEdge(f, 0)];
+      t.P[2].y() = t.P[1].y() + topology.FaceEdgeSign(f, 1) * (*h)[topology.FaceEdge(f, 1)];
+    }
+    if (!(Cross2(t.P[1] - t.P[0], t.P[2] - t.P[0]) > 0.0))
+    {
+      ++flipped;
+    }
+    if (!h)
+    {
+      triangles.push_back(t);
+      continue;
+    }
+    const double lo = std::min({ t.P[0].y(), t.P[1].y(), t.P[2].y() });
+    const double hi = std::max({ t.P[0].y(), t.P[1].y(), t.P[2].y() });
+    for (int shift = -1; shift <= 1; ++shift)
+    {
+      if (hi + shift >= 0.0 && lo + shift <= 1.0)
+      {
+        ImageTriangle s = t;
+        for (auto& p : s.P)
+        {
+          p.y() += shift;
+        }
+        triangles.push_back(s);
+      }
+    }
+  }
+  return triangles;
+}
+
+void MarkUnused(const MeshTopology& topology, std::vector<char>& fixed)
+{
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    if (!topology.IsVertexUsed(v))
+    {
+      fixed[v] = 1;
+    }
+  }
+}
+
+/// The disk's map onto the unit square (u, v) (the rectangle [0, M] × [0, 1] scaled by 1/M in u) and its lattice.
+bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian,
+  const BoundaryQuadOptions& options, BoundaryQuadMesh& result, std::string& error)
+{
+  const std::vector<int>& loop = topology.BoundaryLoops()[0];
+  const int n = static_cast<int>(loop.size());
+  const std::vector<double> turning = BoundaryTurningAngles(mesh, topology);
+  std::array<int, 4> at{};
+  if (options.Corners[0] >= 0 && options.Corners[1] >= 0 && options.Corners[2] >= 0 && options.Corners[3] >= 0)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const auto it = std::find(loop.begin(), loop.end(), options.Corners[k]);
+      if (it == loop.end())
+      {
+        error = "corner vertex " + std::to_string(options.Corners[k]) + " is not on the boundary";
+        return false;
+      }
+      at[k] = static_cast<int>(it - loop.begin());
+    }
+    const int s = at[0];
+    for (int k = 1; k < 4; ++k)
+    {
+      if ((at[k] - s + n) % n <= (at[k - 1] - s + n) % n)
+      {
+        error = "the 4 corners must be distinct and in boundary order";
+        return false;
+      }
+    }
+  }
+  else
+  {
+    at = ChooseDiskCorners(mesh, loop, turning, options.SharpTolerance, result.SharpCandidates,
+      result.ReflexCandidates, result.SharpCorners);
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    result.Corners.push_back(loop[at[k]]);
+  }
+  std::array<std::vector<int>, 4> sides;
+  for (int k = 0; k < 4; ++k)
+  {
+    sides[k] = LoopPath(loop, at[k], at[(k + 1) % 4]);
+  }
+  // u = 0 on side 3, 1 on side 1; v = 0 on side 0, 1 on side 2; Neumann elsewhere.
+  const int nv = mesh.NumberOfPoints();
+  std::vector<char> fixedU(nv, 0), fixedV(nv, 0);
+  MarkUnused(topology, fixedU);
+  MarkUnused(topology, fixedV);
+  Eigen::VectorXd valuesU = Eigen::VectorXd::Zero(nv), valuesV = Eigen::VectorXd::Zero(nv);
+  for (int k = 0; k < 4; ++k)
+  {
+    for (int v : sides[k])
+    {
+      (k % 2 == 1 ? fixedU : fixedV)[v] = 1;
+      (k % 2 == 1 ? valuesU : valuesV)[v] = (k == 1 || k == 2) ? 1.0 : 0.0;
+    }
+  }
+  Eigen::VectorXd u, v;
+  if (!SolveFixed(laplacian, fixedU, valuesU, nullptr, u, error) ||
+    !SolveFixed(laplacian, fixedV, valuesV, nullptr, v, error))
+  {
+    return false;
+  }
+  result.EnergyU = u.dot(laplacian * u);
+  result.EnergyV = v.dot(laplacian * v);
+  result.Modulus = std::sqrt(result.EnergyV / result.EnergyU);
+  result.Map.resize(nv);
+  for (int i = 0; i < nv; ++i)
+  {
+    result.Map[i] = Eigen::Vector2d(u[i], v[i]);
+  }
+  const ImageLocator locator(ImageTriangles(topology, result.Map, nullptr, result.MapFlippedTriangles));
+
+  const std::array<int, 2> counts = options.Counts[0] > 0 && options.Counts[1] > 0
+    ? options.Counts
+    : BoundaryQuadCounts(result.Modulus, options.TargetQuadCount, 1);
+  result.NU = counts[0];
+  result.NV = counts[1];
+  // The side coordinate along each side: u on 0 and 2, v on 1 and 3; and whether it runs backwards anywhere.
+  std::array<std::vector<double>, 4> t;
+  for (int k = 0; k < 4; ++k)
+  {
+    const Eigen::VectorXd& coordinate = k % 2 == 0 ? u : v;
+    const double direction = k < 2 ? 1.0 : -1.0;
+    for (size_t m = 0; m < sides[k].size(); ++m)
+    {
+      t[k].push_back(coordinate[sides[k][m]]);
+      if (m > 0 && direction * (t[k][m] - t[k][m - 1]) < 0.0)
+      {
+        ++result.NonMonotoneBoundary;
+      }
+    }
+  }
+  PointAdder adder{ mesh, result };
+  const int nu = result.NU, nvv = result.NV;
+  for (int j = 0; j <= nvv; ++j)
+  {
+    for (int i = 0; i <= nu; ++i)
+    {
+      const double s = double(i) / nu, r = double(j) / nvv;
+      const int corner = (j == 0 && i == 0) ? 0 : (j == 0 && i == nu) ? 1 : (j == nvv && i == nu) ? 2
+        : (j == nvv && i == 0) ? 3 : -1;
+      bool placed = true;
+      if (corner >= 0)
+      {
+        const int c = loop[at[corner]];
+        adder.Add(mesh.Points[c], i, j, BoundaryFace(topology, c, loop[(at[corner] + 1) % n]), 0);
+      }
+      else if (j == 0 || j == nvv)
+      {
+        placed = adder.AddOnPath(topology, sides[j == 0 ? 0 : 2], t[j == 0 ? 0 : 2], s, false, i, j, 0);
+      }
+      else if (i == 0 || i == nu)
+      {
+        placed = adder.AddOnPath(topology, sides[i == nu ? 1 : 3], t[i == nu ? 1 : 3], r, false, i, j, 0);
+      }
+      else
+      {
+        adder.AddInterior(locator, Eigen::Vector2d(s, r), i, j);
+      }
+      if (!placed)
+      {
+        error = "the map does not reach a boundary lattice value (degenerate map)";
+        return false;
+      }
+    }
+  }
+  for (int j = 0; j < nvv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const int p = j * (nu + 1) + i;
+      result.Quads.push_back({ p, p + 1, p + nu + 2, p + nu + 1 });
+    }
+  }
+  return true;
+}
+
+/// The closed integer 1-form dual to a shortest face path from loop `from` to loop `to`: ±1 on the edges it
+/// crosses (including the two boundary edges where it starts and ends), 0 elsewhere; period ±1 around the core.
+Eigen::VectorXd DualPathForm(const MeshTopology& topology, const std::vector<int>& edgeLoop, int from, int to)
+{
+  const int nf = topology.NumberOfFaces();
+  std::vector<int> parentFace(nf, -2), parentEdge(nf, -1), queue;
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    if (edgeLoop[e] == from)
+    {
+      const int f = topology.GetEdgeSide(e, 0).Face;
+      if (parentFace[f] == -2)
+      {
+        parentFace[f] = -1;
+        parentEdge[f] = e;
+        queue.push_back(f);
+      }
+    }
+  }
+  Eigen::VectorXd omega = Eigen::VectorXd::Zero(topology.NumberOfEdges());
+  for (size_t head = 0; head < queue.size(); ++head)
+  {
+    const int f = queue[head];
+    for (int c = 0; c < topology.GetFaces().Degree(f); ++c)
+    {
+      const int e = topology.FaceEdge(f, c);
+      if (edgeLoop[e] == to)
+      {
+        // Exit through e; then enter each face of the path through its parent edge.
+        omega[e] = topology.LeftFace(e) == f ? 1.0 : -1.0;
+        for (int g = f; g >= 0; g = parentFace[g])
+        {
+          omega[parentEdge[g]] = topology.LeftFace(parentEdge[g]) == g ? -1.0 : 1.0;
+        }
+        return omega;
+      }
+      if (topology.IsBoundaryEdge(e))
+      {
+        continue;
+      }
+      const int other = topology.LeftFace(e) == f ? topology.RightFace(e) : topology.LeftFace(e);
+      if (other >= 0 && parentFace[other] == -2)
+      {
+        parentFace[other] = f;
+        parentEdge[other] = e;
+        queue.push_back(other);
+      }
+    }
+  }
+  return omega;
+}
+
+/// The annulus's map onto the flat cylinder [0, 1] × R/Z and its lattice.
+bool AnnulusQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& weights,
+  const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
+  std::string& error)
+{
+  const auto& loops = topology.BoundaryLoops();
+  auto closed = [&](int l) {
+    std::vector<int> path = loops[l];
+    path.push_back(path.front());
+    return path;
+  };
+  const int inner = PathLength(mesh, closed(1)) < PathLength(mesh, closed(0)) ? 1 : 0, outer = 1 - inner;
+  const int nv = mesh.NumberOfPoints();
+  std::vector<char> fixed(nv, 0);
+  MarkUnused(topology, fixed);
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(nv);
+  std::vector<int> edgeLoop(topology.NumberOfEdges(), -1);
+  for (int l = 0; l < 2; ++l)
+  {
+    const std::vector<int> path = closed(l);
+    for (size_t k = 0; k + 1 < path.size(); ++k)
+    {
+      edgeLoop[topology.FindEdge(path[k], path[k + 1])] = l;
+      fixed[path[k]] = 1;
+      values[path[k]] = l == outer ? 1.0 : 0.0;
+    }
+  }
+  Eigen::VectorXd u;
+  if (!SolveFixed(laplacian, fixed, values, nullptr, u, error))
+  {
+    return false;
+  }
+  // The conjugate: h = ω + df co-closed, L f = −δω, one vertex pinned (Neumann on both loops).
+  const Eigen::VectorXd omega = DualPathForm(topology, edgeLoop, inner, outer);
+  const Eigen::VectorXd source = -CotanCodifferential(topology, weights, omega).col(0);
+  std::vector<char> pinned(nv, 0);
+  MarkUnused(topology, pinned);
+  pinned[loops[0][0]] = 1;
+  Eigen::VectorXd f;
+  if (!SolveFixed(laplacian, pinned, Eigen::VectorXd::Zero(nv), &source, f, error))
+  {
+    return false;
+  }
+  Eigen::VectorXd h = omega;
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
+  {
+    h[e] += f[topology.EdgeVertices(e)[1]] - f[topology.EdgeVertices(e)[0]];
+  }
+  result.EnergyU = u.dot(laplacian * u);
+  result.EnergyV = (weights.array() * h.array().square()).sum();
+  result.Modulus = std::sqrt(result.EnergyV / result.EnergyU);
+  result.Map.resize(nv);
+  for (int i = 0; i < nv; ++i)
+  {
+    result.Map[i] = Eigen::Vector2d(u[i], f[i] - std::floor(f[i]));
+  }
+  int flipped = 0;
+  ImageTriangles(topology, result.Map, &h, flipped);
+  if (2 * flipped > topology.NumberOfFaces())
+  {
+    h = -h; // v runs the other way round: orientation-preserving (u, v)
+    for (int i = 0; i < nv; ++i)
+    {
+      result.Map[i].y() = -f[i] - std::floor(-f[i]);
+    }
+  }
+  const ImageLocator locator(ImageTriangles(topology, result.Map, &h, result.MapFlippedTriangles));
+
+  const std::array<int, 2> counts = options.Counts[0] > 0 && options.Counts[1] > 0
+    ? options.Counts
+    : BoundaryQuadCounts(result.Modulus, options.TargetQuadCount, 3);
+  result.NU = counts[0];
+  result.NV = std::max(3, counts[1]);
+  std::array<std::vector<int>, 2> paths{ closed(inner), closed(outer) };
+  std::array<std::vector<double>, 2> t;
+  for (int s = 0; s < 2; ++s)
+  {
+    t[s].push_back(result.Map[paths[s][0]].y());
+    for (size_t k = 0; k + 1 < paths[s].size(); ++k)
+    {
+      t[s].push_back(t[s].back() + Along(topology, h, paths[s][k], paths[s][k + 1]));
+    }
+  }
+  PointAdder adder{ mesh, result };
+  const int nu = result.NU, nvv = result.NV;
+  for (int j = 0; j < nvv; ++j)
+  {
+    for (int i = 0; i <= nu; ++i)
+    {
+      const double s = double(i) / nu, r = double(j) / nvv;
+      if (i == 0 || i == nu)
+      {
+        const int side = i == 0 ? 0 : 1;
+        if (!adder.AddOnPath(topology, paths[side], t[side], r, true, i, j, side == 0 ? inner : outer))
+        {
+          error = "the conjugate does not wind once around a boundary loop (degenerate map)";
+          return false;
+        }
+      }
+      else
+      {
+        adder.AddInterior(locator, Eigen::Vector2d(s, r), i, j);
+      }
+    }
+  }
+  for (int j = 0; j < nvv; ++j)
+  {
+    const int next = (j + 1) % nvv;
+    for (int i = 0; i < nu; ++i)
+    {
+      const int p = j * (nu + 1) + i, q = next * (nu + 1) + i;
+      result.Quads.push_back({ p, p + 1, q + 1, q });
+    }
+  }
+  return true;
+}
+
+/// Valences, the formula, boundary loops and folds of the quads.
+void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
+{
+  const int np = static_cast<int>(result.Points.size());
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& q : result.Quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      ++edges[{ std::min(q[c], q[(c + 1) % 4]), std::max(q[c], q[(c + 1) % 4]) }];
+    }
+  }
+  result.Valence.assign(np, 0);
+  std::vector<int> boundaryEdges(np, 0);
+  UnionFind components(np);
+  for (const auto& [edge, count] : edges)
+  {
+    ++result.Valence[edge.first];
+    ++result.Valence[edge.second];
+    if (count == 1)
+    {
+      ++boundaryEdges[edge.first];
+      ++boundaryEdges[edge.second];
+      components.Union(edge.first, edge.second);
+    }
+  }
+  result.IsCorner.assign(np, 0);
+  result.FormulaSum = 0;
+  bool loopsOk = true;
+  std::map<int, int> loopOfComponent;
+  for (int p = 0; p < np; ++p)
+  {
+    const bool boundary = boundaryEdges[p] > 0;
+    const int k = result.Valence[p];
+    result.FormulaSum += boundary ? 3 - k : 4 - k;
+    result.InteriorSingular += !boundary && k != 4 ? 1 : 0;
+    result.BoundarySingular += boundary && k != 3 ? 1 : 0;
+    result.IsCorner[p] = boundary && k == 2 ? 1 : 0;
+    if (boundary)
+    {
+      const auto [it, inserted] = loopOfComponent.emplace(components.Find(p), result.PointLoop[p]);
+      loopsOk = loopsOk && boundaryEdges[p] == 2 && result.PointLoop[p] >= 0 && it->second == result.PointLoop[p];
+    }
+    else
+    {
+      loopsOk = loopsOk && result.PointLoop[p] < 0;
+    }
+  }
+  result.QuadBoundaryLoops = static_cast<int>(loopOfComponent.size());
+  std::vector<int> loopsSeen;
+  for (const auto& entry : loopOfComponent)
+  {
+    loopsSeen.push_back(entry.second);
+  }
+  std::sort(loopsSeen.begin(), loopsSeen.end());
+  loopsOk = loopsOk && result.QuadBoundaryLoops == result.BoundaryLoops &&
+    std::unique(loopsSeen.begin(), loopsSeen.end()) == loopsSeen.end();
+  result.ClosedBoundaryLoops = loopsOk;
+  result.FormulaHolds = result.FormulaSum == 4 * result.EulerCharacteristic;
+  // Folds: a quad corner whose normal opposes the normal of the input triangle the corner point lies in.
+  result.FoldedQuads = 0;
+  for (const auto& q : result.Quads)
+  {
+    bool folded = false;
+    for (int c = 0; c < 4; ++c)
+    {
+      const Eigen::Vector3d& p = result.Points[q[c]];
+      const Eigen::Vector3d n = (result.Points[q[(c + 1) % 4]] - p).cross(result.Points[q[(c + 3) % 4]] - p);
+      const int* v = mesh.Faces.Begin(result.PointFace[q[c]]);
+      const Eigen::Vector3d normal =
+        (mesh.Points[v[1]] - mesh.Points[v[0]]).cross(mesh.Points[v[2]] - mesh.Points[v[0]]);
+      folded = folded || n.dot(normal) < 0.0;
+    }
+    result.FoldedQuads += folded ? 1 : 0;
+  }
+}
+
+} // namespace
+
+std::vector<double> BoundaryTurningAngles(const SurfaceMesh& mesh, const MeshTopology& topology)
+{
+  std::vector<double> angleSum(mesh.NumberOfPoints(), 0.0), turning(mesh.NumberOfPoints(), 0.0);
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const int* v = mesh.Faces.Begin(f);
+    for (int c = 0; c < 3; ++c)
+    {
+      const Eigen::Vector3d a = mesh.Points[v[(c + 1) % 3]] - mesh.Points[v[c]];
+      const Eigen::Vector3d b = mesh.Points[v[(c + 2) % 3]] - mesh.Points[v[c]];
+      angleSum[v[c]] += std::atan2(a.cross(b).norm(), a.dot(b));
+    }
+  }
+  for (const auto& loop : topology.BoundaryLoops())
+  {
+    for (int v : loop)
+    {
+      turning[v] = Pi - angleSum[v];
+    }
+  }
+  return turning;
+}
+
+std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<int>& loop,
+  const std::vector<double>& turning, double tolerance, int& sharpCandidates, int& reflexCandidates, bool& sharp)
+{
+  const int n = static_cast<int>(loop.size());
+  std::vector<int> candidates;
+  sharpCandidates = reflexCandidates = 0;
+  for (int k = 0; k < n; ++k)
+  {
+    const double kappa = turning[loop[k]];
+    if (std::abs(kappa - Pi / 2) < tolerance)
+    {
+      candidates.push_back(k);
+    }
+    reflexCandidates += std::abs(kappa + Pi / 2) < tolerance ? 1 : 0;
+  }
+  sharpCandidates = static_cast<int>(candidates.size());
+  std::array<int, 4> at{};
+  std::vector<double> arc(n + 1, 0.0);
+  for (int k = 0; k < n; ++k)
+  {
+    arc[k + 1] = arc[k] + (mesh.Points[loop[(k + 1) % n]] - mesh.Points[loop[k]]).norm();
+  }
+  sharp = sharpCandidates >= 4;
+  if (sharp)
+  {
+    std::stable_sort(candidates.begin(), candidates.end(),
+      [&](int a, int b) { return turning[loop[a]] > turning[loop[b]]; });
+    std::copy(candidates.begin(), candidates.begin() + 4, at.begin());
+    std::sort(at.begin(), at.end());
+  }
+  else
+  {
+    // Principal axes of the boundary points.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int v : loop)
+    {
+      centre += mesh.Points[v];
+    }
+    centre /= n;
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (int v : loop)
+    {
+      covariance += (mesh.Points[v] - centre) * (mesh.Points[v] - centre).transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+    const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
+    double a = 0.0, b = 0.0;
+    std::vector<Eigen::Vector2d> plane(n);
+    for (int k = 0; k < n; ++k)
+    {
+      plane[k] = Eigen::Vector2d((mesh.Points[loop[k]] - centre).dot(e1), (mesh.Points[loop[k]] - centre).dot(e2));
+      a = std::max(a, std::abs(plane[k].x()));
+      b = std::max(b, std::abs(plane[k].y()));
+    }
+    b = std::max(b, 1e-300);
+    // Start at the loop vertex nearest the box corner (+a, +b) in the scaled frame.
+    auto nearest = [&](const Eigen::Vector2d& corner) {
+      int best = 0;
+      for (int k = 1; k < n; ++k)
+      {
+        if ((plane[k] - corner).squaredNorm() < (plane[best] - corner).squaredNorm())
+        {
+          best = k;
+        }
+      }
+      return best;
+    };
+    const int start = nearest(Eigen::Vector2d(a, b));
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (const double alpha : { a / (2.0 * (a + b)), b / (2.0 * (a + b)) })
+    {
+      std::array<int, 4> trial{ start, 0, 0, 0 };
+      const std::array<double, 3> fraction{ alpha, 0.5, 0.5 + alpha };
+      for (int c = 0; c < 3; ++c)
+      {
+        double target = arc[start] + fraction[c] * arc[n];
+        target -= target >= arc[n] ? arc[n] : 0.0;
+        int best = 0;
+        for (int k = 1; k < n; ++k)
+        {
+          best = std::abs(arc[k] - target) < std::abs(arc[best] - target) ? k : best;
+        }
+        trial[c + 1] = best;
+      }
+      double cost = 0.0;
+      for (int c = 1; c < 4; ++c)
+      {
+        double distance = std::numeric_limits<double>::infinity();
+        for (const Eigen::Vector2d corner : { Eigen::Vector2d(-a, b), Eigen::Vector2d(-a, -b), Eigen::Vector2d(a, -b) })
+        {
+          distance = std::min(distance, (plane[trial[c]] - corner).squaredNorm());
+        }
+        cost += distance;
+      }
+      std::array<int, 4> sorted = trial;
+      std::sort(sorted.begin(), sorted.end());
+      const bool distinct = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+      if (distinct && cost < bestCost)
+      {
+        bestCost = cost;
+        at = sorted;
+      }
+    }
+    if (!(bestCost < std::numeric_limits<double>::infinity()))
+    {
+      at = { 0, n / 4, n / 2, 3 * n / 4 };
+    }
+  }
+  // Rotate so that sides 0 and 2 are the longer pair.
+  auto side = [&](int k) {
+    const int from = at[k], to = at[(k + 1) % 4];
+    return to > from ? arc[to] - arc[from] : arc[n] - arc[from] + arc[to];
+  };
+  if (side(1) + side(3) > side(0) + side(2))
+  {
+    at = { at[1], at[2], at[3], at[0] };
+  }
+  return at;
+}
+
+std::array<int, 2> BoundaryQuadCounts(double aspect, int target, int minV)
+{
+  aspect = std::isfinite(aspect) && aspect > 0.0 ? aspect : 1.0;
+  target = std::max(1, target);
+  const int nu = std::max(1, static_cast<int>(std::lround(std::sqrt(target * aspect))));
+  const int nv = std::max(minV, static_cast<int>(std::lround(std::sqrt(target / aspect))));
+  return { nu, nv };
+}
+
+bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
+  BoundaryQuadMesh& result, std::string& error)
+{
+  const auto start = std::chrono::steady_clock::now();
+  result = BoundaryQuadMesh();
+  const int loops = static_cast<int>(topology.BoundaryLoops().size());
+  result.BoundaryLoops = loops;
+  result.EulerCharacteristic = topology.EulerCharacteristic();
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    if (mesh.Faces.Degree(f) != 3)
+    {
+      error = "face " + std::to_string(f) + " is not a triangle";
+      return false;
+    }
+  }
+  if (topology.NumberOfComponents() != 1 || topology.Genus() != 0 || loops < 1 || loops > 2)
+  {
+    error = "the surface has " + std::to_string(topology.NumberOfComponents()) + " component(s), genus " +
+      std::to_string(topology.Genus()) + " and " + std::to_string(loops) +
+      " boundary loop(s): only disks (genus 0, 1 loop) and annuli (genus 0, 2 loops) are handled yet";
+    return false;
+  }
+  const Eigen::VectorXd weights = CotanWeights(topology, mesh.Points);
+  const Eigen::SparseMatrix<double> laplacian = CotanLaplacian(topology, weights);
+  result.Domain = loops == 1 ? BoundaryDomain::Disk : BoundaryDomain::Annulus;
+  const bool ok = loops == 1 ? DiskQuads(mesh, topology, laplacian, options, result, error)
+                             : AnnulusQuads(mesh, topology, weights, laplacian, options, result, error);
+  if (!ok)
+  {
+    return false;
+  }
+  CheckQuads(mesh, result);
+  result.TotalMs = MillisecondsSince(start);
+  return true;
+}
+
+} // namespace cm

@@ -1,0 +1,125 @@
+// Boundary-aligned quads of simple open surfaces (issue 15, first piece; DESIGN.md §4.13): a topological disk is
+// mapped conformally onto a rectangle with 4 boundary corners, an annulus onto a flat cylinder; the quads are the
+// integer lattice of the scaled map, carried back to the surface by point location in the image triangles.
+// Pure C++ (Eigen), no VTK. See Documentation/BoundaryQuads.md.
+//
+// The maps (cotan Laplacian L, one sparse factorization per solve, CotanOperators.h / SparseCholesky.h):
+//  - Disk, corners c0..c3 in boundary order, sides s_k = c_k → c_{k+1}: u harmonic with u = 0 on s3, u = 1 on s1
+//    and zero Neumann on s0, s2; v harmonic with v = 0 on s0, v = 1 on s2, Neumann on s1, s3. Two mixed solves
+//    rather than the harmonic conjugate: both are vertex functions that put the whole boundary exactly on the
+//    square's sides (the conjugate of a P1 function lives on faces/edge midpoints, not on vertices). The
+//    rectangle is [0, M] × [0, 1] with M = 1/E_u = E_v in the continuum (E = ∫|∇·|²); the discrete modulus is
+//    their geometric mean M = sqrt(E_v / E_u) (exact for linear u, v; exactly 1 on a 4-fold symmetric disk).
+//  - Annulus, loops A (shorter, u = 0) and B (u = 1): u harmonic; v the circle-valued harmonic conjugate,
+//    normalized to period 1: h = ω + df with ω the closed integer 1-form dual to a face path from A to B (period 1
+//    around the core) and L f = −δω (one vertex pinned, Neumann on both loops), v = f mod 1. The flux of *du is
+//    P = E_u = 1/E_h; the cylinder is [0, 1] × R/PZ, ConformalModulus = height/circumference = sqrt(E_h / E_u)
+//    (log 2 / 2π for r ∈ [1, 2]).
+// The map is checked fold-free: MapFlippedTriangles counts image triangles of signed area ≤ 0.
+//
+// The quads: n_u × n_v lattice cells of (n_u u, n_v v) with n_u / n_v ≈ the modulus and n_u n_v ≈ the target.
+// Interior lattice points are located in the image triangles (uniform bucket grid) and interpolated
+// barycentrically on the surface; boundary lattice points are interpolated along the input boundary edges at the
+// point where u or v reaches the lattice value, so they lie on the input boundary to rounding; the disk's 4 lattice
+// corners are the corner vertices themselves.
+//
+// The formula checked (Gauss–Bonnet of a quad mesh with boundary, each quad a unit square; IMR 2017 / seed 003):
+//     Σ_interior (4 − k) + Σ_boundary (3 − k) = 4χ,
+// k the edge valence (on the boundary 3 − k = 2 − (incident quads): seed 003's boundary term 2 − n_c with n_c the
+// number of quads at the corner). χ = 1 for the disk: 4 corners of valence 2 give 4; χ = 0 for the annulus.
+#pragma once
+
+#include "MeshTopology.h"
+#include "SurfaceMesh.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace cm
+{
+
+enum class BoundaryDomain
+{
+  Disk,    // genus 0, 1 boundary loop → rectangle
+  Annulus, // genus 0, 2 boundary loops → flat cylinder
+};
+
+struct BoundaryQuadOptions
+{
+  /// Quads wanted: n_u n_v ≈ this.
+  int TargetQuadCount = 4000;
+  /// (n_u, n_v); both > 0 override TargetQuadCount.
+  std::array<int, 2> Counts{ 0, 0 };
+  /// Disk corners (input vertex ids on the boundary); all four ≥ 0 override the choice below.
+  std::array<int, 4> Corners{ -1, -1, -1, -1 };
+  /// A boundary vertex is a sharp convex corner when its turning angle π − Σ(incident angles) is within this of
+  /// π/2 (a reflex one: within this of −π/2). With ≥ 4 sharp convex corners the 4 that turn most are the disk's
+  /// corners; otherwise the shape rule (ChooseDiskCorners).
+  double SharpTolerance = 0.7853981633974483; // π/4
+};
+
+struct BoundaryQuadMesh
+{
+  BoundaryDomain Domain = BoundaryDomain::Disk;
+  int BoundaryLoops = 0;
+  int EulerCharacteristic = 0;
+  /// Disk: the rectangle corners (input vertex ids, boundary order, c0 → (0,0), c1 → (M,0), c2 → (M,1), c3 → (0,1)).
+  std::vector<int> Corners;
+  bool SharpCorners = false;   // the corners are sharp boundary turns (else the shape rule chose them)
+  int SharpCandidates = 0;     // boundary vertices turning by π/2 ± SharpTolerance
+  int ReflexCandidates = 0;    // boundary vertices turning by −π/2 ± SharpTolerance (not represented: reported)
+  double EnergyU = 0.0, EnergyV = 0.0; // disk: E_u, E_v; annulus: E_u, E_h
+  double Modulus = 0.0;        // disk: M (rectangle width/height); annulus: height/circumference
+  /// Per input vertex: (u, v) ∈ [0, 1]² (v mod 1 on the annulus).
+  std::vector<Eigen::Vector2d> Map;
+  int MapFlippedTriangles = 0; // image triangles of signed area ≤ 0 (0: the discrete map is fold-free)
+  int NonMonotoneBoundary = 0; // boundary edges where the side coordinate goes backwards
+
+  int NU = 0, NV = 0;
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<std::array<int, 2>> Lattice; // (i, j) per point
+  std::vector<int> PointFace;              // input triangle the point was interpolated in (or next to)
+  std::vector<int> PointLoop;              // input boundary loop the point lies on, −1 inside
+  std::vector<std::array<int, 4>> Quads;   // oriented like the input
+  std::vector<int> Valence;                // edge valence per point
+  std::vector<int> IsCorner;               // 1 on boundary points of valence 2
+  int LocationFallbacks = 0;               // interior lattice points in no image triangle (nearest one used)
+
+  // Checks of the result.
+  int QuadBoundaryLoops = 0;
+  bool ClosedBoundaryLoops = false; // each input loop is exactly one closed quad boundary loop
+  int FoldedQuads = 0;              // quads with a corner whose normal opposes the input triangle's normal
+  int InteriorSingular = 0;         // interior points of valence ≠ 4
+  int BoundarySingular = 0;         // boundary points of valence ≠ 3 (the disk's 4 corners)
+  int FormulaSum = 0;               // Σ_int (4 − k) + Σ_bdry (3 − k)
+  bool FormulaHolds = false;        // FormulaSum == 4χ
+  double MaxBoundaryDistance = 0.0; // boundary quad points to the input boundary edge they were placed on
+  double TotalMs = 0.0;
+};
+
+/// Builds the boundary-aligned quads of `mesh` (triangles, a valid oriented manifold with one component, genus 0
+/// and 1 or 2 boundary loops; `topology` its connectivity). False with `error` set otherwise or when a solve fails.
+bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
+  BoundaryQuadMesh& result, std::string& error);
+
+/// Turning angle π − Σ(angles of the incident triangles at v) per boundary vertex (0 elsewhere): π/2 at a convex
+/// right-angle corner, −π/2 at a reflex one, ≈ 2π/n on a smooth boundary of n vertices.
+std::vector<double> BoundaryTurningAngles(const SurfaceMesh& mesh, const MeshTopology& topology);
+
+/// The disk's 4 corners, as positions in `loop`, increasing:
+///  - sharp rule: when ≥ 4 loop vertices turn by π/2 ± tolerance, the 4 that turn most (ties: lower loop position);
+///  - shape rule (smooth boundary): with a ≥ b the half-extents of the boundary along its two principal axes, the
+///    loop is split by arc length into arcs of fractions α, β, α, β (α + β = ½) starting at the loop vertex
+///    nearest the bounding-box corner (+a, +b), with α = a / 2(a + b) or b / 2(a + b), whichever puts the other
+///    three corners nearer the box corners: the rectangle's aspect then follows the domain's (a disk: quarters).
+/// Then rotated so that sides 0 and 2 are the longer pair (the rectangle's width M ≥ 1 on elongated domains).
+std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<int>& loop,
+  const std::vector<double>& turning, double tolerance, int& sharpCandidates, int& reflexCandidates, bool& sharp);
+
+/// (n_u, n_v) with n_u / n_v ≈ aspect and n_u n_v ≈ target, n_u ≥ 1, n_v ≥ minV.
+std::array<int, 2> BoundaryQuadCounts(double aspect, int target, int minV);
+
+} // namespace cm
