@@ -44,8 +44,9 @@ harmonic map of a TetGen tetrahedralization, then untangled and smoothed. The he
 
   --size H           target quad edge length (input units)
   --target-quads N   target number of boundary quads (default 2000)
-  --area-balance B   B in [0, 1] (default 0): deform the quads' grid map towards quads of equal surface area
-                     (as cmesh quad --area-balance; keeps the quads sweepable)
+  --area-balance B   B in [0, 1] (default 0.75 for solid tori, the cube map's 1 for balls): deform the quads'
+                     grid map towards quads of equal surface area (as cmesh quad --area-balance; keeps the
+                     quads sweepable); with 0 the quads miss thin parts and the hexes lose their volume
   --rings R          rings of the O-grid between its inner block and the boundary (default about k/2)
   --placement P      volumetric (default: TetGen tetrahedralization and the volumetric harmonic map onto the
                      solid cylinder, DESIGN.md 4.7) or grid (harmonic map of the structured grid, no tetrahedra)
@@ -149,7 +150,7 @@ int RunHex(const cmesh::Arguments& args)
       quadFilter->SetTargetQuadCount(n);
     }
     quadFilter->SetSweepable(true);
-    quadFilter->SetAreaBalance(cmesh::AreaBalanceArgument(args));
+    quadFilter->SetAreaBalance(cmesh::AreaBalanceArgument(args, cmesh::HexAreaBalance));
     quadFilter->SetComputeHausdorff(false);
     quadFilter->Update();
     if (!quadFilter->GetResult())

@@ -32,8 +32,9 @@ of the tree-cotree basis, with a warning in the report), the quad mesh read off 
 step's h and *h: the forms are not computed again), whether a hex mesh with that quad boundary exists, and, when
 the surface bounds a solid torus (genus 1), the hex mesh swept from the quads (vtkHexSweep; the quad mesh is then
 made sweepable: 4k edges per meridian, a twist of a multiple of k). Without IN it runs on the embedded default
-input, a genus-2 surface the project generates. --area-balance B (0 to 1, default 0) evens out the quads' sizes
-on the surface (as cmesh quad --area-balance).
+input, a genus-2 surface the project generates. --area-balance B (0 to 1, default 0; 0.75 on a solid torus, whose quads
+bound the hex mesh: unbalanced quads miss thin parts) evens out the quads' sizes on the surface (as cmesh quad
+--area-balance).
 
 Writes OUTDIR/<name>-oneform.vtp, <name>-foliation.vtp, <name>-foliation-leaves.vtp, <name>-quads.vtu and .vtp,
 <name>-hex.vtu (solid tori), <name>-report.json (all figures of every step; steps.hex.made is false with a
@@ -62,6 +63,7 @@ int RunPipeline(const cmesh::Arguments& args)
   options.TargetQuadCount = args.GetInt("--target-quads", 2000);
   options.TargetGiven = args.Has("--size") || args.Has("--target-quads");
   options.AreaBalance = cmesh::AreaBalanceArgument(args);
+  options.AreaBalanceGiven = args.Has("--area-balance");
   options.Pictures = !args.Has("--no-pictures");
   if (args.Has("--png-size"))
   {

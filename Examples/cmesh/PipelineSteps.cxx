@@ -106,9 +106,9 @@ void SetStrebelClass(vtkStrebelDifferential* strebel, const std::string& text)
   }
 }
 
-double AreaBalanceArgument(const Arguments& args)
+double AreaBalanceArgument(const Arguments& args, double fallback)
 {
-  const double balance = args.GetDouble("--area-balance", 0.0);
+  const double balance = args.GetDouble("--area-balance", fallback);
   if (!(balance >= 0.0 && balance <= 1.0))
   {
     throw BadInput("--area-balance must be between 0 and 1");
@@ -220,7 +220,9 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     quad->SetTargetQuadCount(targetQuads);
     quad->SetSweepable(sweepable);
     quad->SetEvenLeaves(evenLeaves);
-    quad->SetAreaBalance(options.AreaBalance);
+    // A solid torus's quads are the hex mesh's boundary: balanced by default (HexAreaBalance) so that the hexes
+    // keep the volume of thin parts.
+    quad->SetAreaBalance(solidTorus && !options.AreaBalanceGiven ? HexAreaBalance : options.AreaBalance);
     quad->Update();
     return quad->GetResult() != nullptr;
   };
@@ -278,7 +280,7 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     { "hausdorff_relative", FieldValue(quadMesh, "HausdorffRelative") },
     { "foliation_source", quad->GetUsedInputFoliation() ? "strebel" : "computed" }, { "sweepable", sweepable },
     { "even_leaves", evenLeaves || sweepable }, { "target_quads", targetQuads },
-    { "area_balance", options.AreaBalance } };
+    { "area_balance", quad->GetAreaBalance() } };
   if (!sweepableError.empty())
   {
     report["steps"]["quad"]["sweepable_error"] = sweepableError;

@@ -21,6 +21,7 @@ struct PipelineOptions
   /// step tries twice and four times as many quads ("more quads help"), reported as steps.quad.target_quads.
   bool TargetGiven = false;
   double AreaBalance = 0.0; // vtkQuadFromFoliation::AreaBalance of the quad step
+  bool AreaBalanceGiven = false; // if not, a solid torus's quads get HexAreaBalance
   bool Pictures = true;
   int PictureWidth = 800, PictureHeight = 600;
   bool Progress = false; // one line per step on stderr
@@ -30,8 +31,13 @@ struct PipelineOptions
 /// throws BadInput for anything else.
 void SetStrebelClass(vtkStrebelDifferential* strebel, const std::string& text);
 
-/// The value of `--area-balance` (cmesh quad, cmesh hex): 0 when absent; throws BadInput outside [0, 1].
-double AreaBalanceArgument(const Arguments& args);
+/// The value of `--area-balance` (cmesh quad, cmesh hex): `fallback` when absent; throws BadInput outside [0, 1].
+double AreaBalanceArgument(const Arguments& args, double fallback = 0.0);
+
+/// The area balance the hex step of a solid torus uses when none is given: with the natural coordinate of ω the
+/// quads miss thin parts and the swept hexes lose 5–7% of the volume (kitten, Bob); at 0.75 every shared solid
+/// torus is within 1.7% at 2000–5000 quads with min scaled Jacobian ≥ 0.19 and mean ≥ 0.87 (1: mean 0.83).
+constexpr double HexAreaBalance = 0.75;
 
 /// "meridians", "longitudes" or "explicit" (cmesh links the filter modules, not the Strebel math library).
 const char* ClassLabel(cm::StrebelClass c);

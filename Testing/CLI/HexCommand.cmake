@@ -116,3 +116,14 @@ cm_add_cli_test(cli.hex.genus_zero_rings EXIT 2
   ARGS hex "${local}/icosphere_642.obj" --rings 2
   STDERR "--rings applies to the sweep of solid tori"
   LABELS hex)
+
+# Solid tori at the default settings (issue 16): the quads are area-balanced (0.75) by default, so the hexes keep
+# the volume of thin parts: within 2% of the enclosed volume (|error| < 0.02), mean scaled Jacobian >= 0.85.
+foreach (model IN ITEMS g1_kitten g1_bob_small g1_torus_gu)
+  cm_add_cli_test(cli.hex.shared.${model}_default_volume EXIT 0 JSON
+    REQUIRES "${shared}/${model}.obj"
+    ARGS hex "${shared}/${model}.obj" --json
+    JSON_EQUAL inverted=0 boundary_matches_input=true
+    STDOUT "\"volume_relative_error\": -?0\\.0[01][0-9]*(e-[0-9]+)?,\n" "\"mean_scaled_jacobian\": 0\\.(8[5-9]|9)"
+    LABELS hex)
+endforeach ()
