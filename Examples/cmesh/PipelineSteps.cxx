@@ -326,6 +326,8 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
   if (forms->Genus != 1)
   {
     hexStep["reason"] = "hex sweeping needs genus 1";
+    hexStep["detail"] = "hex meshes of genus-" + std::to_string(forms->Genus) +
+      " handlebodies are not built yet; steps.hexcheck says whether these quads admit one";
   }
   else if (!solidTorus)
   {
