@@ -4,8 +4,6 @@
 #include "SparseCholesky.h"
 #include "Timing.h"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -143,7 +141,7 @@ public:
     best = -1;
     double score = -std::numeric_limits<double>::infinity();
     const int cx = this->Cell(q.x()), cy = this->Cell(q.y());
-    for (int ring = 0; ring <= 2 && score < -1e-12; ++ring)
+    for (int ring = 0; ring <= 2 && score < -1e-9; ++ring)
     {
       for (int y = std::max(0, cy - ring); y <= std::min(this->N - 1, cy + ring); ++y)
       {
@@ -187,7 +185,8 @@ private:
     b[1] = Cross2(r, d2) / det;
     b[2] = Cross2(d1, r) / det;
     b[0] = 1.0 - b[1] - b[2];
-    return b.minCoeff();
+    // A flipped image triangle overlaps the fold around it: used only where no positive triangle holds q.
+    return det > 0.0 ? b.minCoeff() : b.minCoeff() - 10.0;
   }
 
   std::vector<ImageTriangle> Triangles;
@@ -747,158 +746,6 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
 }
 
 } // namespace
-
-std::vector<double> BoundaryTurningAngles(const SurfaceMesh& mesh, const MeshTopology& topology)
-{
-  std::vector<double> angleSum(mesh.NumberOfPoints(), 0.0), turning(mesh.NumberOfPoints(), 0.0);
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    const int* v = mesh.Faces.Begin(f);
-    for (int c = 0; c < 3; ++c)
-    {
-      const Eigen::Vector3d a = mesh.Points[v[(c + 1) % 3]] - mesh.Points[v[c]];
-      const Eigen::Vector3d b = mesh.Points[v[(c + 2) % 3]] - mesh.Points[v[c]];
-      angleSum[v[c]] += std::atan2(a.cross(b).norm(), a.dot(b));
-    }
-  }
-  for (const auto& loop : topology.BoundaryLoops())
-  {
-    for (int v : loop)
-    {
-      turning[v] = Pi - angleSum[v];
-    }
-  }
-  return turning;
-}
-
-std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<int>& loop,
-  const std::vector<double>& turning, double tolerance, int& sharpCandidates, int& reflexCandidates, bool& sharp)
-{
-  const int n = static_cast<int>(loop.size());
-  std::vector<int> candidates;
-  sharpCandidates = reflexCandidates = 0;
-  for (int k = 0; k < n; ++k)
-  {
-    const double kappa = turning[loop[k]];
-    if (std::abs(kappa - Pi / 2) < tolerance)
-    {
-      candidates.push_back(k);
-    }
-    reflexCandidates += std::abs(kappa + Pi / 2) < tolerance ? 1 : 0;
-  }
-  sharpCandidates = static_cast<int>(candidates.size());
-  std::array<int, 4> at{};
-  std::vector<double> arc(n + 1, 0.0);
-  for (int k = 0; k < n; ++k)
-  {
-    arc[k + 1] = arc[k] + (mesh.Points[loop[(k + 1) % n]] - mesh.Points[loop[k]]).norm();
-  }
-  sharp = sharpCandidates >= 4;
-  if (sharp)
-  {
-    std::stable_sort(candidates.begin(), candidates.end(),
-      [&](int a, int b) { return turning[loop[a]] > turning[loop[b]]; });
-    std::copy(candidates.begin(), candidates.begin() + 4, at.begin());
-    std::sort(at.begin(), at.end());
-  }
-  else
-  {
-    // Principal axes of the boundary points.
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (int v : loop)
-    {
-      centre += mesh.Points[v];
-    }
-    centre /= n;
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (int v : loop)
-    {
-      covariance += (mesh.Points[v] - centre) * (mesh.Points[v] - centre).transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-    const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
-    double a = 0.0, b = 0.0;
-    std::vector<Eigen::Vector2d> plane(n);
-    for (int k = 0; k < n; ++k)
-    {
-      plane[k] = Eigen::Vector2d((mesh.Points[loop[k]] - centre).dot(e1), (mesh.Points[loop[k]] - centre).dot(e2));
-      a = std::max(a, std::abs(plane[k].x()));
-      b = std::max(b, std::abs(plane[k].y()));
-    }
-    b = std::max(b, 1e-300);
-    // Start at the loop vertex nearest the box corner (+a, +b) in the scaled frame.
-    auto nearest = [&](const Eigen::Vector2d& corner) {
-      int best = 0;
-      for (int k = 1; k < n; ++k)
-      {
-        if ((plane[k] - corner).squaredNorm() < (plane[best] - corner).squaredNorm())
-        {
-          best = k;
-        }
-      }
-      return best;
-    };
-    const int start = nearest(Eigen::Vector2d(a, b));
-    double bestCost = std::numeric_limits<double>::infinity();
-    for (const double alpha : { a / (2.0 * (a + b)), b / (2.0 * (a + b)) })
-    {
-      std::array<int, 4> trial{ start, 0, 0, 0 };
-      const std::array<double, 3> fraction{ alpha, 0.5, 0.5 + alpha };
-      for (int c = 0; c < 3; ++c)
-      {
-        double target = arc[start] + fraction[c] * arc[n];
-        target -= target >= arc[n] ? arc[n] : 0.0;
-        int best = 0;
-        for (int k = 1; k < n; ++k)
-        {
-          best = std::abs(arc[k] - target) < std::abs(arc[best] - target) ? k : best;
-        }
-        trial[c + 1] = best;
-      }
-      double cost = 0.0;
-      for (int c = 1; c < 4; ++c)
-      {
-        double distance = std::numeric_limits<double>::infinity();
-        for (const Eigen::Vector2d corner : { Eigen::Vector2d(-a, b), Eigen::Vector2d(-a, -b), Eigen::Vector2d(a, -b) })
-        {
-          distance = std::min(distance, (plane[trial[c]] - corner).squaredNorm());
-        }
-        cost += distance;
-      }
-      std::array<int, 4> sorted = trial;
-      std::sort(sorted.begin(), sorted.end());
-      const bool distinct = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
-      if (distinct && cost < bestCost)
-      {
-        bestCost = cost;
-        at = sorted;
-      }
-    }
-    if (!(bestCost < std::numeric_limits<double>::infinity()))
-    {
-      at = { 0, n / 4, n / 2, 3 * n / 4 };
-    }
-  }
-  // Rotate so that sides 0 and 2 are the longer pair.
-  auto side = [&](int k) {
-    const int from = at[k], to = at[(k + 1) % 4];
-    return to > from ? arc[to] - arc[from] : arc[n] - arc[from] + arc[to];
-  };
-  if (side(1) + side(3) > side(0) + side(2))
-  {
-    at = { at[1], at[2], at[3], at[0] };
-  }
-  return at;
-}
-
-std::array<int, 2> BoundaryQuadCounts(double aspect, int target, int minV)
-{
-  aspect = std::isfinite(aspect) && aspect > 0.0 ? aspect : 1.0;
-  target = std::max(1, target);
-  const int nu = std::max(1, static_cast<int>(std::lround(std::sqrt(target * aspect))));
-  const int nv = std::max(minV, static_cast<int>(std::lround(std::sqrt(target / aspect))));
-  return { nu, nv };
-}
 
 bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
   BoundaryQuadMesh& result, std::string& error)

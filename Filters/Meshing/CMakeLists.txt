@@ -1,7 +1,8 @@
 # Pure math of this module (no VTK types): the integer grid map, the quad extraction and the pipeline.
 add_library(ConformalMeshingMeshingMath STATIC IntegerGridMap.cxx GridMapRounding.cxx GridMapCorrection.cxx
   GridMapUntangling.cxx AreaBalance.cxx QuadExtraction.cxx QuadMeshGate.cxx QuadMeshing.cxx
-  SurfaceDistance.cxx CubeMapQuads.cxx)
+  SurfaceDistance.cxx CubeMapQuads.cxx BoundaryQuads.cxx
+  BoundaryQuadsCorners.cxx)
 target_include_directories(ConformalMeshingMeshingMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ConformalMeshingMeshingMath PUBLIC ConformalMeshing::Core ConformalMeshingConformalMath)
 install(TARGETS ConformalMeshingMeshingMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
@@ -21,7 +22,7 @@ target_link_libraries(ConformalMeshingBallMath PUBLIC ConformalMeshing::Core Con
 install(TARGETS ConformalMeshingBallMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(ConformalMeshing::FiltersMeshing
-  CLASSES vtkQuadFromFoliation vtkHexSweep vtkQuadFromCubeMap vtkBallHexMesh)
+  CLASSES vtkQuadFromFoliation vtkHexSweep vtkQuadFromCubeMap vtkBallHexMesh vtkQuadFromBoundaryMap)
 # PUBLIC: GetResult() exposes the core types (QuadMeshing.h) to C++ users such as cmesh.
 vtk_module_link(ConformalMeshing::FiltersMeshing PUBLIC ConformalMeshingMeshingMath ConformalMeshingSweepMath
   ConformalMeshingBallMath)

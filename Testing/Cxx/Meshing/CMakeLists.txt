@@ -52,3 +52,10 @@ cm_add_gtest(cmBallHexMeshTests
     ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources ConformalMeshingBallMath
     ConformalMeshingMeshingMath ConformalMeshingConformalMath VTK::CommonCore VTK::CommonDataModel
   LABELS meshing)
+
+# Open disks and annuli: boundary-aligned quads from the conformal rectangle / flat cylinder (core and filter).
+cm_add_gtest(cmBoundaryQuadsTests
+  SOURCES TestBoundaryQuads.cxx
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources
+    ConformalMeshingMeshingMath VTK::CommonCore VTK::CommonDataModel
+  LABELS meshing)

@@ -1,0 +1,93 @@
+/**
+ * @class   vtkQuadFromBoundaryMap
+ * @brief   Boundary-aligned quads of an open disk (a rectangle's grid, 4 corners) or annulus (a flat cylinder's
+ *          grid, no singular vertex) from the conformal map onto the rectangle / cylinder (cm::ComputeBoundaryQuads).
+ *
+ * Input: an open, connected, oriented manifold triangle surface of genus 0 with 1 boundary loop (a disk) or 2 (an
+ * annulus). Closed surfaces are refused (vtkQuadFromFoliation meshes genus >= 1, vtkQuadFromCubeMap genus 0); other
+ * surfaces with boundary are refused too (only disks and annuli are handled yet). The map is computed in the
+ * normalized frame (cm::NormalizedFrame) and the quads are mapped back to the input's units.
+ *
+ * Output: vtkPolyData of quads oriented like the input; point data `Valence` (edge valence), `Corner` (1 at the
+ * valence-2 boundary corners), `Lattice` (i, j), `InputFace`, `BoundaryLoop` (input loop index, -1 inside); cell
+ * data `ScaledJacobian` (vtkMeshQuality); field data `Method` ("boundary_map"), `Domain` ("disk"/"annulus"),
+ * `BoundaryLoops`, `Corners` (tuples (input vertex id, valence 2); none on an annulus), `SharpCorners`,
+ * `ConformalModulus` (disk: rectangle width/height; annulus: height/circumference), `QuadCount`, `Counts`
+ * (n_u, n_v), `ClosedBoundaryLoops`, `FoldedQuads`, `MapFlippedTriangles`, `InteriorSingularVertices`,
+ * `BoundaryFormulaSum` (Σ_int (4 − k) + Σ_bdry (3 − k)), `EulerCharacteristic`, `BoundaryFormula` (1 when the sum
+ * is 4χ), `MinScaledJacobian`, `MeanScaledJacobian`, `MaxBoundaryDistanceRelative`, `HausdorffRelative` (over the
+ * input's bounding-box diagonal; −1 when not computed), `QuadsMs`.
+ */
+#ifndef vtkQuadFromBoundaryMap_h
+#define vtkQuadFromBoundaryMap_h
+
+#include "cmFiltersMeshingModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+#include <memory>
+
+namespace cm
+{
+struct BoundaryQuadMesh;
+}
+
+class CMFILTERSMESHING_EXPORT vtkQuadFromBoundaryMap : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkQuadFromBoundaryMap* New();
+  vtkTypeMacro(vtkQuadFromBoundaryMap, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Quads wanted (n_u n_v is made close to it, n_u / n_v ≈ the conformal modulus). Default 4000.
+  vtkSetClampMacro(TargetQuadCount, int, 1, VTK_INT_MAX);
+  vtkGetMacro(TargetQuadCount, int);
+  ///@}
+
+  ///@{
+  /// (n_u, n_v); both > 0 override TargetQuadCount.
+  vtkSetVector2Macro(Counts, int);
+  vtkGetVector2Macro(Counts, int);
+  ///@}
+
+  ///@{
+  /// Tolerance (degrees) around a 90° boundary turn for a vertex to be a sharp corner. Default 45.
+  vtkSetClampMacro(SharpToleranceDegrees, double, 0.0, 90.0);
+  vtkGetMacro(SharpToleranceDegrees, double);
+  ///@}
+
+  ///@{
+  /// Compute the Hausdorff distance to the input (field data). Default on.
+  vtkSetMacro(ComputeHausdorff, bool);
+  vtkGetMacro(ComputeHausdorff, bool);
+  vtkBooleanMacro(ComputeHausdorff, bool);
+  ///@}
+
+  /// Whether the last update failed because of its input (invalid or unsupported surface).
+  vtkGetMacro(InvalidInput, bool);
+
+#if !defined(__VTK_WRAP__)
+  /// Everything the last successful update computed (C++ only; points in the normalized frame's units mapped back).
+  const cm::BoundaryQuadMesh* GetResult() const { return this->Result.get(); }
+#endif
+
+protected:
+  vtkQuadFromBoundaryMap();
+  ~vtkQuadFromBoundaryMap() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int TargetQuadCount = 4000;
+  int Counts[2] = { 0, 0 };
+  double SharpToleranceDegrees = 45.0;
+  bool ComputeHausdorff = true;
+  bool InvalidInput = false;
+  std::unique_ptr<cm::BoundaryQuadMesh> Result;
+
+private:
+  vtkQuadFromBoundaryMap(const vtkQuadFromBoundaryMap&) = delete;
+  void operator=(const vtkQuadFromBoundaryMap&) = delete;
+};
+
+#endif
