@@ -89,6 +89,60 @@ std::vector<Eigen::Vector3d> LatticeParameters(
   return parameter;
 }
 
+// The padding thinned to the local cell size: each padding hex's inner node (a lattice boundary node) goes to its
+// quad point moved along the inward normal of the quads by t mean quad edges there, and the lattice's interior
+// follows by the graph-harmonic extension of those displacements (the lattice hexes' edge graph, its boundary
+// fixed). The O-grid's padding edges are up to 1 − a ≈ half the radius at the inner cube's face centres (spot at
+// 4000 quads: 6.8 mean quad edges on average); in a thin part such an edge runs through the whole part, its
+// direction far from the normal, and the hex inverts (all of spot's 457 inverted hexes are padding hexes).
+bool ThinPadding(const CubeMapQuadMesh& quads, const BallLattice& lattice, double thickness, HexMesh& mesh,
+  std::string& error)
+{
+  const int numQuadPoints = static_cast<int>(quads.Points.size());
+  std::vector<double> edge(numQuadPoints, 0.0);
+  std::vector<int> count(numQuadPoints, 0);
+  std::vector<Eigen::Vector3d> normal(numQuadPoints, Eigen::Vector3d::Zero());
+  for (const auto& q : quads.Quads)
+  {
+    const auto& x = quads.Points;
+    const Eigen::Vector3d area = 0.5 * (x[q[2]] - x[q[0]]).cross(x[q[3]] - x[q[1]]); // the bilinear quad's vector area
+    for (int k = 0; k < 4; ++k)
+    {
+      normal[q[k]] += area;
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      const double length = (quads.Points[q[c]] - quads.Points[q[(c + 1) % 4]]).norm();
+      edge[q[c]] += length;
+      edge[q[(c + 1) % 4]] += length;
+      count[q[c]] += 2; // both ends of the edge, counted at its first end: each point is that once per quad
+    }
+  }
+  HexMesh displacement;
+  displacement.Points.assign(mesh.Points.size(), Eigen::Vector3d::Zero());
+  displacement.Hexes.assign(mesh.Hexes.begin(), mesh.Hexes.end() - static_cast<long>(quads.Quads.size()));
+  std::vector<char> fixed(mesh.Points.size(), 0);
+  std::fill(fixed.begin(), fixed.begin() + numQuadPoints, 1);
+  for (int p = 0; p < numQuadPoints; ++p)
+  {
+    const auto& l = quads.Lattice[p];
+    const int v = lattice(l[0], l[1], l[2]);
+    const double wanted = thickness * edge[p] / std::max(1, count[p]);
+    fixed[v] = 1;
+    const Eigen::Vector3d inward = -normal[p].normalized();
+    displacement.Points[v] = quads.Points[p] + wanted * inward - mesh.Points[v];
+  }
+  if (!PlaceByGraphHarmonicMap(displacement, HexEdgeNeighbours(displacement), fixed, error))
+  {
+    return false;
+  }
+  for (size_t v = numQuadPoints; v < mesh.Points.size(); ++v)
+  {
+    mesh.Points[v] += displacement.Points[v];
+  }
+  return true;
+}
+
 // Numbers the lattice nodes and builds the hexes. Without padding the nodes on ∂B are the quad points; with it
 // every node is new, and each quad is joined to its lattice copy on the inner box's boundary.
 BallLattice BuildLatticeHexes(const CubeMapQuadMesh& quads, bool padding, HexMesh& mesh, int& paddingHexes)
@@ -348,7 +402,9 @@ BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eig
     {
       for (int v = 0; v < surface.NumberOfPoints(); ++v)
       {
-        values.push_back(box ? CubeBoundaryCoordinate(quads, sphere[v]) : sphere[v]);
+        // The sphere the quads were laid out on (the area-equalized one), not the conformal input map.
+        const Eigen::Vector3d& s = quads.VertexSphere.size() == sphere.size() ? quads.VertexSphere[v] : sphere[v];
+        values.push_back(box ? CubeBoundaryCoordinate(quads, s) : s);
       }
     }
     mapped = HarmonicMapToDomain(
@@ -376,11 +432,38 @@ BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eig
     return BallHexStatus::Failed;
   }
   HexQualityCensus(mesh, result.InvertedBeforeImprovement, result.MinScaledJacobianBeforeImprovement);
+  result.InvertedOGrid = result.InvertedBeforeImprovement;
 
   auto clock = std::chrono::steady_clock::now();
-  HexImprovementStatistics statistics;
   const std::vector<Eigen::Vector3d> placedPoints = mesh.Points;
-  ImproveHexMesh(mesh, result.QuadPoints, neighbours, options.Improvement, statistics);
+  HexImprovementStatistics statistics;
+  // The O-grid inverts where the solid is thin (its padding edges run through the part): try the padding thinned
+  // along the inward normals, improved, and keep it only if it ends with fewer inverted hexes than the O-grid's
+  // placement; otherwise the O-grid is improved as before.
+  bool thinned = false;
+  if (result.InvertedOGrid > 0 && options.Padding && options.Domain == BallParameterDomain::Ball)
+  {
+    if (!ThinPadding(quads, lattice, options.PaddingThickness, mesh, error))
+    {
+      return BallHexStatus::Failed;
+    }
+    ImproveHexMesh(mesh, result.QuadPoints, neighbours, options.Improvement, statistics);
+    int inverted = 0;
+    double smallest = 0.0;
+    HexQualityCensus(mesh, inverted, smallest);
+    result.InvertedThinned = inverted;
+    thinned = inverted < result.InvertedOGrid;
+    if (!thinned)
+    {
+      mesh.Points = placedPoints;
+      statistics = HexImprovementStatistics();
+    }
+  }
+  result.ThinnedPadding = thinned;
+  if (!thinned)
+  {
+    ImproveHexMesh(mesh, result.QuadPoints, neighbours, options.Improvement, statistics);
+  }
   result.ImprovementSweeps = statistics.Sweeps;
   result.ImprovedVertices = statistics.ImprovedVertices;
   result.ImproveMs = MillisecondsSince(clock);
@@ -393,6 +476,7 @@ BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eig
     result.Inverted = result.InvertedBeforeImprovement;
     result.MinScaledJacobian = result.MinScaledJacobianBeforeImprovement;
     result.ImprovementReverted = true;
+    result.ThinnedPadding = false;
   }
   double sum = 0.0;
   for (int h = 0; h < static_cast<int>(mesh.Hexes.size()); ++h)

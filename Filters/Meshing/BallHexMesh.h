@@ -89,6 +89,10 @@ struct BallHexResult
   /// Hexes with a non-positive corner scaled Jacobian and the smallest corner scaled Jacobian, after the
   /// harmonic placement and after improvement; the mean over hexes of the smallest corner scaled Jacobian.
   int InvertedBeforeImprovement = 0, Inverted = 0;
+  /// Inverted hexes of the O-grid placement and, when it inverts, of the thinned padding after improvement (−1:
+  /// not tried); ThinnedPadding: that one was kept (BallHexMesh.cxx, ThinPadding).
+  int InvertedOGrid = 0, InvertedThinned = -1;
+  bool ThinnedPadding = false;
   double MinScaledJacobianBeforeImprovement = 0.0, MinScaledJacobian = 0.0, MeanScaledJacobian = 0.0;
   int ImprovementSweeps = 0, ImprovedVertices = 0;
   /// The improvement left more inverted hexes than the placement, which was kept instead.

@@ -248,6 +248,32 @@ TEST_P(SharedBall, DISABLED_IssueTargetsAtSixThousandQuads)
   EXPECT_LE(f.VolumeError, 0.01);
 }
 
+// g0_spot at 4000 quads, where its cube-map quads pass cmesh's gate (0 folded): the O-grid's padding edges run
+// through the legs and ears (457 inverted hexes, all padding); the padding thinned along the inward normals and
+// improved is kept and ends with fewer (measured 103; the issue's 0 is not met, the disabled test above states it).
+TEST(BallHexMesh, SpotThinnedPaddingInvertsLessThanTheOGrid)
+{
+  CM_REQUIRE_SHARED_FILE(path, "g0_spot.obj");
+  vtkSmartPointer<vtkPolyData> surface = ReadShared(path);
+  ASSERT_TRUE(surface);
+  vtkNew<vtkBallHexMesh> ball;
+  ball->SetInputData(surface);
+  ball->SetTargetQuadCount(4000);
+  ball->Update();
+  const cm::BallHexResult* result = ball->GetResult();
+  ASSERT_NE(result, nullptr);
+  ASSERT_NE(ball->GetQuads(), nullptr);
+  EXPECT_EQ(ball->GetQuads()->FoldedQuads, 0);
+  EXPECT_TRUE(result->BoundaryMatchesQuads);
+  EXPECT_GT(result->InvertedOGrid, 0);
+  EXPECT_TRUE(result->ThinnedPadding);
+  EXPECT_LT(result->Inverted, result->InvertedOGrid);
+  EXPECT_LE(std::abs(result->Volume / result->QuadSurfaceVolume - 1.0), 0.01);
+  std::cout << "spot 4000: O-grid placement " << result->InvertedOGrid << " inverted, thinned and improved "
+            << result->Inverted << ", min " << result->MinScaledJacobian << " mean " << result->MeanScaledJacobian
+            << ", " << result->TotalMs << " ms\n";
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, SharedBall,
   ::testing::Values("g0_bunny_closed_3k.off", "g0_spot.obj", "g0_cactus.off", "g0_cheburashka.off",
     "g0_knight_1k.off"),
