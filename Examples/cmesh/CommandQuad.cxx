@@ -2,6 +2,7 @@
 // (vtkStrebelDifferential for the class, then vtkQuadFromFoliation on its output).
 #include "CommandLine.h"
 #include "GenusZero.h"
+#include "OpenSurface.h"
 #include "PipelineSteps.h"
 #include "SurfaceInput.h"
 
@@ -29,7 +30,10 @@ const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] 
                  [--edges-out EDGES.vtp]
                  [--no-hausdorff] [--json]
 
-Builds a quad mesh of a closed oriented triangle surface. Genus 0 (a sphere topologically): box-type quads of the
+Builds a quad mesh of an oriented triangle surface. With boundary (a disk or an annulus; other surfaces with
+boundary are not handled yet): boundary-aligned quads of its conformal rectangle (4 corners at the sharpest
+boundary turns) or flat cylinder, 0 interior singular vertices ("method": "boundary_map"; reports corners,
+boundary_formula, conformal_modulus). Closed, genus 0 (a sphere topologically): box-type quads of the
 cube map (vtkSphericalConformalMap, vtkQuadFromCubeMap): 6 patches of n_a x n_b quads, exactly 8 vertices of
 valence 3, counts in proportion to the shape ("method": "cube_map"; --size, --target-quads, --area-balance (default
 1 there), -o, --no-hausdorff and --json apply). Genus >= 1: from the foliation of the Strebel
@@ -90,7 +94,13 @@ int RunQuad(const cmesh::Arguments& args)
   {
     throw cmesh::BadInput("expected one input surface (see cmesh quad --help)");
   }
-  cmesh::SurfaceInput input = cmesh::ReadValidSurface(args.Positional[0]);
+  cm::ValidationOptions validation;
+  validation.RequireClosed = false; // disks and annuli get boundary-aligned quads
+  cmesh::SurfaceInput input = cmesh::ReadValidSurface(args.Positional[0], validation);
+  if (input.Report.Summary.BoundaryLoops > 0)
+  {
+    return cmesh::RunBoundaryQuad(args, input, cmesh::MillisecondsSince(start));
+  }
   if (input.Report.Summary.Genus() == 0)
   {
     return cmesh::RunGenusZeroQuad(args, input, cmesh::MillisecondsSince(start));

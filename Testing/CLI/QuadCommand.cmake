@@ -150,3 +150,40 @@ cm_add_cli_test(cli.quad.shared.three_holes_meridians EXIT 0 JSON
     valence_histogram.8=4
   STDERR_NOT "warning"
   LABELS quad)
+
+# Surfaces with boundary: disks and annuli get boundary-aligned quads of their conformal rectangle / cylinder
+# (vtkQuadFromBoundaryMap), held to a gate (each boundary loop one closed quad loop, the boundary formula
+# Σ_int (4 − k) + Σ_bdry (3 − k) = 4χ, no interior singular vertex, boundary points on the input boundary, no fold).
+cm_add_cli_test(cli.quad.boundary_rectangle EXIT 0 JSON
+  ARGS quad "${local}/rectangle_3x1.obj" --target-quads 300 --json
+  JSON_EQUAL method=boundary_map domain=disk quads=300 counts.0=30 counts.1=10 boundary_loops=1
+    corners.0.vertex=0 corners.1.vertex=30 corners.2.vertex=340 corners.3.vertex=310 corners.0.valence=2
+    valence_histogram.2=4 interior_singular_vertices=0 boundary_formula.holds=true boundary_formula.sum=4
+    boundary_formula.euler_characteristic=1 closed_boundary_loops=true folded_quads=0
+  STDOUT "\"conformal_modulus\": (2\\.99999|3\\.00000)"
+  LABELS quad)
+cm_add_cli_test(cli.quad.boundary_annulus EXIT 0 JSON
+  ARGS quad "${local}/annulus_1_2.obj" --target-quads 300 --json
+  JSON_EQUAL method=boundary_map domain=annulus boundary_loops=2 corners=[] interior_singular_vertices=0
+    boundary_formula.holds=true boundary_formula.sum=0 closed_boundary_loops=true folded_quads=0
+  STDOUT "\"conformal_modulus\": 0\\.110[0-9]*"
+  LABELS quad)
+cm_add_cli_test(cli.quad.boundary_foliation_option EXIT 2
+  ARGS quad "${local}/annulus_1_2.obj" --class meridians
+  STDERR "--class applies to closed surfaces"
+  LABELS quad)
+cm_add_cli_test(cli.quad.boundary_open_square_text EXIT 0
+  ARGS quad "${local}/open_square.obj" --target-quads 100 --no-hausdorff
+  STDOUT "open_square\\.obj: [0-9]+ boundary-aligned quads \\(disk, modulus 1"
+  LABELS quad)
+cm_add_cli_test(cli.quad.shared.chipped_torus_not_yet EXIT 2
+  REQUIRES "${shared}/b_chipped_torus.obj"
+  ARGS quad "${shared}/b_chipped_torus.obj"
+  STDERR "only disks \\(genus 0, 1 loop\\) and annuli \\(genus 0, 2 loops\\) are handled yet"
+  LABELS quad)
+cm_add_cli_test(cli.quad.shared.vase_disk EXIT 0 JSON
+  REQUIRES "${shared}/b_vase.off"
+  ARGS quad "${shared}/b_vase.off" --target-quads 4000 --json
+  JSON_EQUAL domain=disk interior_singular_vertices=0 boundary_formula.holds=true closed_boundary_loops=true
+    folded_quads=0 valence_histogram.2=4
+  LABELS quad)

@@ -1,0 +1,202 @@
+#include "OpenSurface.h"
+
+#include "BoundaryQuads.h"
+#include "QuadMeshing.h"
+#include "vtkQuadFromBoundaryMap.h"
+
+#include "cmMeshIO.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+
+namespace cmesh
+{
+
+namespace
+{
+
+double Field(vtkPolyData* data, const char* name, double fallback = 0.0)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : fallback;
+}
+
+std::string FieldString(vtkPolyData* data, const char* name)
+{
+  auto* array = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return array && array->GetNumberOfValues() > 0 ? array->GetValue(0) : std::string();
+}
+
+// The boundary points are interpolated on the input's boundary edges: only rounding may separate them from it.
+constexpr double BoundaryDistanceTolerance = 1e-9;
+
+} // namespace
+
+std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
+{
+  if (quads->GetNumberOfCells() == 0)
+  {
+    return "no quads";
+  }
+  if (Field(quads, "ClosedBoundaryLoops") != 1.0)
+  {
+    return "an input boundary loop is not exactly one closed quad boundary loop";
+  }
+  if (Field(quads, "BoundaryFormula") != 1.0)
+  {
+    return "the boundary formula sum(4 - k) + sum_boundary(3 - k) = 4 chi does not hold (sum " +
+      std::to_string(static_cast<long long>(Field(quads, "BoundaryFormulaSum"))) + ", chi " +
+      std::to_string(static_cast<long long>(Field(quads, "EulerCharacteristic"))) + ")";
+  }
+  if (Field(quads, "InteriorSingularVertices") != 0.0)
+  {
+    return std::to_string(static_cast<long long>(Field(quads, "InteriorSingularVertices"))) +
+      " interior singular vertices (a disk or an annulus needs none)";
+  }
+  if (!(Field(quads, "MaxBoundaryDistanceRelative", 1.0) <= BoundaryDistanceTolerance))
+  {
+    return "boundary points lie " + std::to_string(Field(quads, "MaxBoundaryDistanceRelative")) +
+      " of the diagonal off the input boundary";
+  }
+  const int folded = static_cast<int>(Field(quads, "FoldedQuads"));
+  if (folded > 0)
+  {
+    return std::to_string(folded) + " quads have a corner folded against the surface (the conformal map flips " +
+      std::to_string(static_cast<long long>(Field(quads, "MapFlippedTriangles"))) +
+      " triangles where the input's cotan weights are negative; Documentation/BoundaryQuads.md)";
+  }
+  return {};
+}
+
+int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double readMs)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const std::string& name = args.Positional[0];
+  for (const char* option : { "--class", "--tree-cotree", "--even-leaves", "--sweepable", "--area-balance",
+         "--edges-out" })
+  {
+    if (args.Has(option))
+    {
+      throw BadInput(std::string(option) + " applies to closed surfaces (the foliation quads); '" + name +
+        "' has boundary and gets boundary-aligned quads of its conformal rectangle or cylinder");
+    }
+  }
+  vtkNew<vtkQuadFromBoundaryMap> filter;
+  const ProgressLines progress(filter, "boundary quads");
+  ErrorCapture errors(filter);
+  filter->SetInputData(input.Surface);
+  if (args.Has("--size"))
+  {
+    const double size = args.GetDouble("--size", 0.0);
+    if (!(size > 0.0))
+    {
+      throw BadInput("--size must be positive");
+    }
+    const double quads = cm::SurfaceArea(input.Mesh) / (size * size);
+    filter->SetTargetQuadCount(static_cast<int>(std::min(std::max(std::round(quads), 1.0), 1e9)));
+  }
+  else
+  {
+    const int n = args.GetInt("--target-quads", 1000);
+    if (n < 1)
+    {
+      throw BadInput("--target-quads must be at least 1");
+    }
+    filter->SetTargetQuadCount(n);
+  }
+  filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
+  filter->Update();
+  vtkPolyData* quads = filter->GetOutput();
+  if (!filter->GetResult() || quads->GetNumberOfCells() == 0)
+  {
+    ThrowFilterFailure(name, errors, filter->GetInvalidInput());
+  }
+  const std::string failure = BoundaryQuadsGateFailure(quads);
+  if (!failure.empty())
+  {
+    throw Failure("'" + name + "': the boundary quads did not pass the validation gate: " + failure);
+  }
+  if (!errors.Text().empty())
+  {
+    std::cerr << "cmesh quad: warning: " << errors.Text() << "\n";
+  }
+  if (args.Has("-o"))
+  {
+    std::string error;
+    if (!cm::WriteMeshFile(quads, args.Get("-o"), error))
+    {
+      throw BadInput(error);
+    }
+  }
+  std::map<int, int> histogram;
+  vtkDataArray* valence = quads->GetPointData()->GetArray("Valence");
+  for (vtkIdType p = 0; valence && p < valence->GetNumberOfTuples(); ++p)
+  {
+    ++histogram[static_cast<int>(valence->GetComponent(p, 0))];
+  }
+  Json valences = Json::object();
+  for (const auto& [k, n] : histogram)
+  {
+    valences[std::to_string(k)] = n;
+  }
+  Json corners = Json::array();
+  if (vtkDataArray* array = quads->GetFieldData()->GetArray("Corners"))
+  {
+    for (vtkIdType c = 0; c < array->GetNumberOfTuples(); ++c)
+    {
+      corners.push_back({ { "vertex", static_cast<long long>(array->GetComponent(c, 0)) },
+        { "valence", static_cast<int>(array->GetComponent(c, 1)) } });
+    }
+  }
+  const double totalMs = readMs + MillisecondsSince(start);
+  const double hausdorff = Field(quads, "HausdorffRelative", -1.0);
+  if (args.Has("--json"))
+  {
+    Json json = input.SummaryJson();
+    json["method"] = "boundary_map";
+    json["domain"] = FieldString(quads, "Domain");
+    json["quads"] = quads->GetNumberOfCells();
+    json["vertices"] = quads->GetNumberOfPoints();
+    json["counts"] = { static_cast<int>(quads->GetFieldData()->GetArray("Counts")->GetComponent(0, 0)),
+      static_cast<int>(quads->GetFieldData()->GetArray("Counts")->GetComponent(0, 1)) };
+    json["conformal_modulus"] = Field(quads, "ConformalModulus");
+    json["corners"] = corners;
+    json["sharp_corners"] = Field(quads, "SharpCorners") == 1.0;
+    json["valence_histogram"] = valences;
+    json["interior_singular_vertices"] = static_cast<int>(Field(quads, "InteriorSingularVertices"));
+    json["boundary_formula"] = { { "sum", static_cast<long long>(Field(quads, "BoundaryFormulaSum")) },
+      { "euler_characteristic", static_cast<long long>(Field(quads, "EulerCharacteristic")) },
+      { "holds", Field(quads, "BoundaryFormula") == 1.0 } };
+    json["closed_boundary_loops"] = Field(quads, "ClosedBoundaryLoops") == 1.0;
+    json["max_boundary_distance_relative"] = Field(quads, "MaxBoundaryDistanceRelative");
+    json["folded_quads"] = static_cast<int>(Field(quads, "FoldedQuads"));
+    json["min_scaled_jacobian"] = Field(quads, "MinScaledJacobian");
+    json["mean_scaled_jacobian"] = Field(quads, "MeanScaledJacobian");
+    json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);
+    json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
+      { "quads", Field(quads, "QuadsMs") }, { "total", totalMs } };
+    PrintJson(json);
+  }
+  else
+  {
+    std::cout << name << ": " << quads->GetNumberOfCells() << " boundary-aligned quads ("
+              << FieldString(quads, "Domain") << ", modulus " << Field(quads, "ConformalModulus") << "), "
+              << corners.size() << " corners, 0 interior singular vertices\n";
+    std::cout << "scaled Jacobian min " << Field(quads, "MinScaledJacobian") << " mean "
+              << Field(quads, "MeanScaledJacobian") << ", folded quads 0, Hausdorff/diagonal " << hausdorff << "\n";
+    std::cout << "time " << totalMs << " ms\n";
+  }
+  return ExitOk;
+}
+
+} // namespace cmesh
