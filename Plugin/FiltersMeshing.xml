@@ -245,5 +245,44 @@
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="QuadFromBoundaryMap" class="vtkQuadFromBoundaryMap" label="Quad From Boundary Map">
+      <Documentation short_help="Boundary-aligned quads of an open disk (rectangle grid, 4 corners) or annulus (flat cylinder grid)."
+        long_help="Conformal map onto a rectangle (two mixed Dirichlet/Neumann cotan solves) or a flat cylinder (a harmonic function and its circle-valued conjugate); the lattice read off by point location.">
+        Input: an open genus-0 triangle surface with 1 boundary loop (a disk) or 2 (an annulus). Output: the quads
+        (point data Valence, Corner, Lattice, InputFace, BoundaryLoop; cell data ScaledJacobian; field data
+        Method = boundary_map, Domain, Corners, ConformalModulus, Counts, BoundaryFormula, FoldedQuads,
+        HausdorffRelative). Closed surfaces are refused (Quad From Foliation, Quad From Cube Map); other
+        surfaces with boundary are not handled yet.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <IntVectorProperty name="TargetQuadCount" command="SetTargetQuadCount" number_of_elements="1"
+        default_values="4000">
+        <IntRangeDomain name="range" min="1"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="Counts" command="SetCounts" number_of_elements="2" default_values="0 0">
+        <IntRangeDomain name="range" min="0 0"/>
+        <Documentation>(n_u, n_v); both &gt; 0 override TargetQuadCount.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SharpToleranceDegrees" command="SetSharpToleranceDegrees" number_of_elements="1"
+        default_values="45">
+        <DoubleRangeDomain name="range" min="0" max="90"/>
+        <Documentation>Tolerance around a 90 degree boundary turn for a vertex to be a sharp corner.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ComputeHausdorff" command="SetComputeHausdorff" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

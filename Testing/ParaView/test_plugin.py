@@ -75,4 +75,28 @@ assert h.GetNumberOfCells() > 0 and h.GetCellType(0) == 12, h.GetNumberOfCells()
 assert hfd.GetArray("BoundaryMatchesInput").GetValue(0) == 1
 assert hfd.GetArray("InvertedHexes").GetValue(0) == 0
 assert hfd.GetArray("MinScaledJacobian").GetValue(0) > 0.5, hfd.GetArray("MinScaledJacobian").GetValue(0)
+
+# Genus 0: a sphere through Quad From Cube Map (8 valence-3 corners) and Ball Hex Mesh (no inverted hex).
+sphere = Sphere(ThetaResolution=48, PhiResolution=24)
+triangles = Triangulate(Input=sphere)
+clean = Clean(Input=triangles)
+cube = QuadFromCubeMap(Input=clean, TargetQuadCount=600, ComputeHausdorff=0)
+cube.UpdatePipeline()
+cq = servermanager.Fetch(cube)
+assert cq.GetFieldData().GetArray("Valence3Vertices").GetValue(0) == 8
+assert cq.GetFieldData().GetArray("FoldedQuads").GetValue(0) == 0
+ball = BallHexMesh(Input=clean, TargetQuadCount=600)
+ball.UpdatePipeline()
+bh = servermanager.Fetch(ball)
+assert bh.GetNumberOfCells() > 0 and bh.GetFieldData().GetArray("InvertedHexes").GetValue(0) == 0
+
+# With boundary: a plane (a disk) through Quad From Boundary Map: 4 corners, no interior singular vertex.
+plane = Plane(XResolution=20, YResolution=10)
+plane_triangles = Triangulate(Input=plane)
+disk = QuadFromBoundaryMap(Input=plane_triangles, TargetQuadCount=200)
+disk.UpdatePipeline()
+d = servermanager.Fetch(disk)
+dfd = d.GetFieldData()
+assert d.GetNumberOfCells() > 0 and dfd.GetArray("InteriorSingularVertices").GetValue(0) == 0
+assert dfd.GetArray("BoundaryFormula").GetValue(0) == 1 and dfd.GetArray("Corners").GetNumberOfTuples() == 4
 print("ok")
