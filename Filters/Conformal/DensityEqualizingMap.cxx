@@ -179,80 +179,20 @@ double ZonalEqualization(const Triangles& triangles, const std::vector<double>& 
   return 0.0;
 }
 
-} // namespace
-
-bool ComputeDensityEqualizingMap(const SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& sphere,
-  const std::vector<double>& target, const DensityEqualizingOptions& options, DensityEqualizingMap& result,
-  std::string& error)
+// One step of the diffusion flow (Choi–Rycroft) on the sphere: the density ρ = target / image per vertex, one
+// implicit step (M + δt L) ρ̃ = M ρ on the current image, the vertices moved by −δt ∇ρ̃ / ρ̃ (shortened, then
+// halved until no chord triangle flips; `halvings` counts the halvings). False with `error` when the step cannot
+// be factored.
+bool DiffusionStep(const Triangles& triangles, const std::vector<double>& targetFraction,
+  const DensityEqualizingOptions& options, std::vector<Eigen::Vector3d>& x, std::vector<double>& image,
+  int& halvings, std::string& error)
 {
-  const auto start = std::chrono::steady_clock::now();
-  result = DensityEqualizingMap();
-  const int numPoints = mesh.NumberOfPoints(), numFaces = mesh.NumberOfFaces();
-  if (static_cast<int>(sphere.size()) != numPoints || static_cast<int>(target.size()) != numFaces || numFaces < 4)
-  {
-    error = "the density-equalizing map needs one sphere point per vertex and one target per face";
-    return false;
-  }
-  if (!(options.TimeStep > 0.0) || options.MaxIterations < 0)
-  {
-    error = "the density-equalizing map needs a positive time step";
-    return false;
-  }
-  Triangles triangles(numFaces);
-  std::vector<double> targetFraction(numFaces);
-  double targetTotal = 0.0;
-  for (int f = 0; f < numFaces; ++f)
-  {
-    if (mesh.Faces.Degree(f) != 3 || !(target[f] > 0.0) || !std::isfinite(target[f]))
-    {
-      error = "the density-equalizing map needs triangles with positive finite targets";
-      return false;
-    }
-    triangles[f] = Triangle(mesh, f);
-    targetTotal += target[f];
-  }
-  for (int f = 0; f < numFaces; ++f)
-  {
-    targetFraction[f] = target[f] / targetTotal;
-  }
-
-  std::vector<Eigen::Vector3d> x = sphere;
-  int flipped = 0;
-  std::vector<double> image = ChordAreas(triangles, x, flipped);
-  if (flipped > 0)
-  {
-    error = "the density-equalizing map needs a bijective start (" + std::to_string(flipped) + " flipped faces)";
-    return false;
-  }
-  Deviation deviation = AreaRatios(image, targetFraction, result.AreaRatio);
-  result.InitialLogDeviation = deviation.MeanLog;
-  result.InitialMinAreaRatio = deviation.Min;
-
-  // Specks: zonal equalization about the image of the most shrunken face, while any face is shrunken more than
-  // SpeckRatio.
-  for (int zonal = 0; zonal < options.MaxZonalSteps && deviation.Min < options.SpeckRatio; ++zonal)
-  {
-    const int worst = static_cast<int>(
-      std::min_element(result.AreaRatio.begin(), result.AreaRatio.end()) - result.AreaRatio.begin());
-    const auto& t = triangles[worst];
-    const Eigen::Vector3d pole = (x[t[0]] + x[t[1]] + x[t[2]]).normalized();
-    const double blend = ZonalEqualization(triangles, targetFraction, pole, x);
-    ++result.ZonalSteps;
-    image = ChordAreas(triangles, x, flipped);
-    deviation = AreaRatios(image, targetFraction, result.AreaRatio);
-    if (blend == 0.0)
-    {
-      break;
-    }
-  }
-
+  const int numPoints = static_cast<int>(x.size()), numFaces = static_cast<int>(triangles.size());
   const double dt = options.TimeStep;
   Eigen::VectorXd rho(numPoints), mass(numPoints);
   std::vector<Eigen::Vector3d> gradient(numPoints), moved(numPoints);
   std::vector<double> star(numPoints);
-  while (result.Iterations < options.MaxIterations && deviation.MeanLog > options.Tolerance)
-  {
-    ++result.Iterations;
+  int flipped = 0;
     // 1. Density per vertex: target mass of the star over its image area (both as fractions).
     double imageTotal = 0.0;
     for (double a : image)
@@ -360,7 +300,84 @@ bool ComputeDensityEqualizingMap(const SurfaceMesh& mesh, const std::vector<Eige
         break; // no move keeps the map bijective: stay
       }
       step *= 0.5;
-      ++result.StepHalvings;
+      ++halvings;
+    }
+  return true;
+}
+
+} // namespace
+
+bool ComputeDensityEqualizingMap(const SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& sphere,
+  const std::vector<double>& target, const DensityEqualizingOptions& options, DensityEqualizingMap& result,
+  std::string& error)
+{
+  const auto start = std::chrono::steady_clock::now();
+  result = DensityEqualizingMap();
+  const int numPoints = mesh.NumberOfPoints(), numFaces = mesh.NumberOfFaces();
+  if (static_cast<int>(sphere.size()) != numPoints || static_cast<int>(target.size()) != numFaces || numFaces < 4)
+  {
+    error = "the density-equalizing map needs one sphere point per vertex and one target per face";
+    return false;
+  }
+  if (!(options.TimeStep > 0.0) || options.MaxIterations < 0)
+  {
+    error = "the density-equalizing map needs a positive time step";
+    return false;
+  }
+  Triangles triangles(numFaces);
+  std::vector<double> targetFraction(numFaces);
+  double targetTotal = 0.0;
+  for (int f = 0; f < numFaces; ++f)
+  {
+    if (mesh.Faces.Degree(f) != 3 || !(target[f] > 0.0) || !std::isfinite(target[f]))
+    {
+      error = "the density-equalizing map needs triangles with positive finite targets";
+      return false;
+    }
+    triangles[f] = Triangle(mesh, f);
+    targetTotal += target[f];
+  }
+  for (int f = 0; f < numFaces; ++f)
+  {
+    targetFraction[f] = target[f] / targetTotal;
+  }
+
+  std::vector<Eigen::Vector3d> x = sphere;
+  int flipped = 0;
+  std::vector<double> image = ChordAreas(triangles, x, flipped);
+  if (flipped > 0)
+  {
+    error = "the density-equalizing map needs a bijective start (" + std::to_string(flipped) + " flipped faces)";
+    return false;
+  }
+  Deviation deviation = AreaRatios(image, targetFraction, result.AreaRatio);
+  result.InitialLogDeviation = deviation.MeanLog;
+  result.InitialMinAreaRatio = deviation.Min;
+
+  // Specks: zonal equalization about the image of the most shrunken face, while any face is shrunken more than
+  // SpeckRatio.
+  for (int zonal = 0; zonal < options.MaxZonalSteps && deviation.Min < options.SpeckRatio; ++zonal)
+  {
+    const int worst = static_cast<int>(
+      std::min_element(result.AreaRatio.begin(), result.AreaRatio.end()) - result.AreaRatio.begin());
+    const auto& t = triangles[worst];
+    const Eigen::Vector3d pole = (x[t[0]] + x[t[1]] + x[t[2]]).normalized();
+    const double blend = ZonalEqualization(triangles, targetFraction, pole, x);
+    ++result.ZonalSteps;
+    image = ChordAreas(triangles, x, flipped);
+    deviation = AreaRatios(image, targetFraction, result.AreaRatio);
+    if (blend == 0.0)
+    {
+      break;
+    }
+  }
+
+  while (result.Iterations < options.MaxIterations && deviation.MeanLog > options.Tolerance)
+  {
+    ++result.Iterations;
+    if (!DiffusionStep(triangles, targetFraction, options, x, image, result.StepHalvings, error))
+    {
+      return false;
     }
     deviation = AreaRatios(image, targetFraction, result.AreaRatio);
   }

@@ -1,7 +1,7 @@
 # Pure math of this module (no VTK types): the integer grid map, the quad extraction and the pipeline.
 add_library(ConformalMeshingMeshingMath STATIC IntegerGridMap.cxx GridMapRounding.cxx GridMapCorrection.cxx
   GridMapUntangling.cxx AreaBalance.cxx QuadExtraction.cxx QuadMeshGate.cxx QuadMeshing.cxx
-  SurfaceDistance.cxx CubeMapQuads.cxx BoundaryQuads.cxx
+  SurfaceDistance.cxx CubeMapQuads.cxx CubeMapRelaxation.cxx BoundaryQuads.cxx
   BoundaryQuadsCorners.cxx)
 target_include_directories(ConformalMeshingMeshingMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ConformalMeshingMeshingMath PUBLIC ConformalMeshing::Core ConformalMeshingConformalMath)
