@@ -71,9 +71,10 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
   const int folded = static_cast<int>(Field(quads, "FoldedQuads"));
   if (folded > 0)
   {
-    return std::to_string(folded) + " quads have a corner folded against the surface (the conformal map flips " +
+    return std::to_string(folded) + " quads have a corner folded against the surface (" +
       std::to_string(static_cast<long long>(Field(quads, "MapFlippedTriangles"))) +
-      " triangles where the input's cotan weights are negative; Documentation/BoundaryQuads.md)";
+      " triangles are degenerate or flipped in the conformal map, e.g. boundary ears with all three vertices on "
+      "one side; Documentation/BoundaryQuads.md)";
   }
   return {};
 }
