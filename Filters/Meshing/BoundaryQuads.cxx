@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 
 namespace cm
 {
@@ -745,6 +746,83 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
   }
 }
 
+// Boundary ears: triangles whose three vertices all lie on the boundary. With Dirichlet data on the boundary they
+// can map to a segment (all three on one side of the rectangle, or on one loop of the annulus), which no weights
+// change. Each gets one of its interior edges split at the midpoint (a new interior vertex; the surface, a
+// piecewise-linear one, is unchanged), an edge chosen so that no face has two split edges; `parent` maps the
+// refined faces back. Returns false when there is no ear.
+bool SplitBoundaryEars(const SurfaceMesh& mesh, const MeshTopology& topology, SurfaceMesh& refined,
+  std::vector<int>& parent)
+{
+  const FaceList& faces = topology.GetFaces();
+  std::vector<char> onBoundary(mesh.NumberOfPoints(), 0);
+  for (const auto& loop : topology.BoundaryLoops())
+  {
+    for (int v : loop)
+    {
+      onBoundary[v] = 1;
+    }
+  }
+  std::vector<int> splitEdgeOfFace(faces.Size(), -1);
+  std::vector<int> split; // edges
+  for (int f = 0; f < faces.Size(); ++f)
+  {
+    const int* t = faces.Begin(f);
+    if (!(onBoundary[t[0]] && onBoundary[t[1]] && onBoundary[t[2]]) || splitEdgeOfFace[f] >= 0)
+    {
+      continue;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      const int e = topology.FaceEdge(f, c);
+      const int left = topology.LeftFace(e), right = topology.RightFace(e);
+      if (left >= 0 && right >= 0 && splitEdgeOfFace[left] < 0 && splitEdgeOfFace[right] < 0)
+      {
+        splitEdgeOfFace[left] = splitEdgeOfFace[right] = e;
+        split.push_back(e);
+        break;
+      }
+    }
+  }
+  if (split.empty())
+  {
+    return false;
+  }
+  refined.Points = mesh.Points;
+  refined.Faces = FaceList();
+  std::map<int, int> midpoint;
+  for (int e : split)
+  {
+    const auto& ev = topology.EdgeVertices(e);
+    midpoint[e] = static_cast<int>(refined.Points.size());
+    refined.Points.push_back(0.5 * (mesh.Points[ev[0]] + mesh.Points[ev[1]]));
+  }
+  parent.clear();
+  for (int f = 0; f < faces.Size(); ++f)
+  {
+    const int* t = faces.Begin(f);
+    const int e = splitEdgeOfFace[f];
+    int c = 0;
+    while (e >= 0 && topology.FaceEdge(f, c) != e)
+    {
+      ++c;
+    }
+    if (e < 0)
+    {
+      refined.Faces.Add({ t[0], t[1], t[2] });
+      parent.push_back(f);
+      continue;
+    }
+    // Edge (t[c], t[c+1]) split at m: (t[c], m, t[c+2]) and (m, t[c+1], t[c+2]), orientation kept.
+    const int a = t[c], b = t[(c + 1) % 3], d = t[(c + 2) % 3], m = midpoint[e];
+    refined.Faces.Add({ a, m, d });
+    refined.Faces.Add({ m, b, d });
+    parent.push_back(f);
+    parent.push_back(f);
+  }
+  return true;
+}
+
 } // namespace
 
 bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
@@ -770,16 +848,36 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
       " boundary loop(s): only disks (genus 0, 1 loop) and annuli (genus 0, 2 loops) are handled yet";
     return false;
   }
-  const Eigen::VectorXd weights = CotanWeights(topology, mesh.Points);
-  const Eigen::SparseMatrix<double> laplacian = CotanLaplacian(topology, weights);
+  // Ears are split on a refined copy; the quads are reported on the input's faces.
+  SurfaceMesh refined;
+  std::vector<int> parent;
+  const bool split = SplitBoundaryEars(mesh, topology, refined, parent);
+  std::unique_ptr<MeshTopology> refinedTopology;
+  if (split)
+  {
+    refinedTopology = std::make_unique<MeshTopology>(refined.NumberOfPoints(), refined.Faces);
+  }
+  const SurfaceMesh& work = split ? refined : mesh;
+  const MeshTopology& workTopology = split ? *refinedTopology : topology;
+  result.SplitEars = split ? static_cast<int>(refined.NumberOfFaces() - mesh.NumberOfFaces()) / 2 : 0;
+  const Eigen::VectorXd weights = CotanWeights(workTopology, work.Points);
+  const Eigen::SparseMatrix<double> laplacian = CotanLaplacian(workTopology, weights);
   result.Domain = loops == 1 ? BoundaryDomain::Disk : BoundaryDomain::Annulus;
-  const bool ok = loops == 1 ? DiskQuads(mesh, topology, laplacian, options, result, error)
-                             : AnnulusQuads(mesh, topology, weights, laplacian, options, result, error);
+  const bool ok = loops == 1 ? DiskQuads(work, workTopology, laplacian, options, result, error)
+                             : AnnulusQuads(work, workTopology, weights, laplacian, options, result, error);
   if (!ok)
   {
     return false;
   }
-  CheckQuads(mesh, result);
+  CheckQuads(work, result); // the children lie in their parents' planes: the same normals
+  if (split)
+  {
+    for (int& f : result.PointFace)
+    {
+      f = f >= 0 ? parent[f] : f;
+    }
+    result.Map.resize(mesh.NumberOfPoints());
+  }
   result.TotalMs = MillisecondsSince(start);
   return true;
 }

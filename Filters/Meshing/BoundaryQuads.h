@@ -76,6 +76,9 @@ struct BoundaryQuadMesh
   /// Per input vertex: (u, v) ∈ [0, 1]² (v mod 1 on the annulus).
   std::vector<Eigen::Vector2d> Map;
   int MapFlippedTriangles = 0; // image triangles of signed area ≤ 0 (0: the discrete map is fold-free)
+  /// Boundary ears (triangles with all three vertices on the boundary) whose interior edge was split before the map
+  /// (a refined copy; PointFace refers to the input faces).
+  int SplitEars = 0;
   int NonMonotoneBoundary = 0; // boundary edges where the side coordinate goes backwards
 
   int NU = 0, NV = 0;

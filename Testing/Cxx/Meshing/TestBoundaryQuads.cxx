@@ -208,6 +208,28 @@ TEST(BoundaryQuads, RectangleIsTheGrid)
             << r.NU << " x " << r.NV << " quads, max grid deviation " << worst / 10.0 << "\n";
 }
 
+// A boundary ear: a flat triangle (5, E, 6) hung below the bottom side of a 2 × 1 rectangle. Its three vertices lie
+// on that side, so the Dirichlet data v = 0 maps it to a segment whatever the weights; before the ears were split
+// this degenerate image triangle was counted as flipped and the quads over it folded. Its interior edge (5, 6) is
+// now split on a refined copy, and the quads refer to the input's faces.
+TEST(BoundaryQuads, BoundaryEarIsSplitNotDegenerate)
+{
+  cm::SurfaceMesh mesh = Rectangle(2.0, 1.0, 20, 10);
+  const int ear = static_cast<int>(mesh.Points.size());
+  mesh.Points.emplace_back(0.55, -0.01, 0.0); // turns the boundary by about 23°: not a corner
+  mesh.Faces.Add({ 5, ear, 6 });
+  const cm::BoundaryQuadMesh r = Quads(mesh, 200);
+  ExpectStructure(r, 1);
+  EXPECT_GE(r.SplitEars, 1);
+  for (int f : r.PointFace)
+  {
+    EXPECT_LT(f, mesh.NumberOfFaces());
+  }
+  EXPECT_EQ(static_cast<int>(r.Map.size()), mesh.NumberOfPoints());
+  int count = 0;
+  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+}
+
 TEST(BoundaryQuads, UnitDiskFourCorners)
 {
   const cm::SurfaceMesh mesh = UnitDisk(128);
