@@ -71,10 +71,12 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
   const int folded = static_cast<int>(Field(quads, "FoldedQuads"));
   if (folded > 0)
   {
+    const long long flipped = static_cast<long long>(Field(quads, "MapFlippedTriangles"));
     return std::to_string(folded) + " quads have a corner folded against the surface (" +
-      std::to_string(static_cast<long long>(Field(quads, "MapFlippedTriangles"))) +
-      " triangles are degenerate or flipped in the conformal map, e.g. boundary ears with all three vertices on "
-      "one side; Documentation/BoundaryQuads.md)";
+      (flipped > 0 ? std::to_string(flipped) + " triangles flip in the conformal map"
+                   : std::string("the conformal map is fold-free; a corner of the rectangle on a smooth stretch of boundary gives "
+                               "its quad an angle near 180 degrees")) +
+      "; Documentation/BoundaryQuads.md)";
   }
   return {};
 }
