@@ -24,37 +24,9 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <map>
 
 namespace cmesh
 {
-
-namespace
-{
-
-double Field(vtkDataObject* data, const char* name, double fallback = 0.0)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : fallback;
-}
-
-// Valence histogram and the non-regular vertices of the `Valence` point array.
-void Valences(vtkPolyData* quads, std::map<int, int>& histogram, Json& singular)
-{
-  singular = Json::array();
-  vtkDataArray* valence = quads->GetPointData()->GetArray("Valence");
-  for (vtkIdType p = 0; valence && p < valence->GetNumberOfTuples(); ++p)
-  {
-    const int k = static_cast<int>(valence->GetComponent(p, 0));
-    ++histogram[k];
-    if (k != 4)
-    {
-      singular.push_back({ { "vertex", p }, { "valence", k } });
-    }
-  }
-}
-
-} // namespace
 
 std::string CubeMapGateFailure(vtkPolyData* quads)
 {
@@ -63,7 +35,7 @@ std::string CubeMapGateFailure(vtkPolyData* quads)
   {
     return "no quads";
   }
-  if (Field(quads, "ClosedManifold") != 1.0)
+  if (FieldNumber(quads, "ClosedManifold") != 1.0)
   {
     return "the quads are not a closed oriented manifold";
   }
@@ -71,21 +43,21 @@ std::string CubeMapGateFailure(vtkPolyData* quads)
   {
     return "the quads have Euler characteristic " + std::to_string(v - f) + " instead of 2";
   }
-  std::map<int, int> histogram;
-  Json singular;
-  Valences(quads, histogram, singular);
+  Json histogram, singular;
+  ValenceCensus(quads, histogram, singular);
   long long curvature = 0; // Σ (4 − valence) = 4χ = 8 by Gauss–Bonnet
-  for (const auto& [k, n] : histogram)
+  for (const auto& [k, n] : histogram.items())
   {
-    curvature += static_cast<long long>(4 - k) * n;
+    curvature += static_cast<long long>(4 - std::stoi(k)) * n.get<long long>();
   }
-  if (curvature != 8 || histogram[3] != 8 || singular.size() != 8)
+  const long long valence3 = histogram.contains("3") ? histogram["3"].get<long long>() : 0;
+  if (curvature != 8 || valence3 != 8 || singular.size() != 8)
   {
     return "the quads have " + std::to_string(singular.size()) + " irregular vertices (" +
-      std::to_string(histogram[3]) + " of valence 3; Gauss-Bonnet residual " + std::to_string(curvature - 8) +
+      std::to_string(valence3) + " of valence 3; Gauss-Bonnet residual " + std::to_string(curvature - 8) +
       "), not exactly the 8 box corners";
   }
-  const int folded = static_cast<int>(Field(quads, "FoldedQuads"));
+  const int folded = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
   if (folded > 0)
   {
     return std::to_string(folded) + " quads have a corner folded against the surface (the spherical map " +
@@ -138,25 +110,8 @@ vtkSmartPointer<vtkQuadFromCubeMap> CubeMapQuads(
         args.Positional[0] + "' has genus 0 and gets box-type cube-map quads (cmesh " + command + ")");
     }
   }
-  int target = defaultTarget;
-  if (args.Has("--size"))
-  {
-    const double size = args.GetDouble("--size", 0.0);
-    if (!(size > 0.0))
-    {
-      throw BadInput("--size must be positive");
-    }
-    const double quads = cm::SurfaceArea(input.Mesh) / (size * size);
-    target = static_cast<int>(std::min(std::max(std::round(quads), 6.0), 1e9));
-  }
-  else
-  {
-    target = args.GetInt("--target-quads", defaultTarget);
-    if (target < 6)
-    {
-      throw BadInput("--target-quads must be at least 6 on a genus-0 surface (the six faces of the box)");
-    }
-  }
+  // At least the six faces of the box.
+  const int target = TargetQuadsArgument(args, cm::SurfaceArea(input.Mesh), defaultTarget, 6);
   double balance = -1.0; // the filter's default
   if (args.Has("--area-balance"))
   {
@@ -184,14 +139,8 @@ vtkSmartPointer<vtkQuadFromCubeMap> CubeMapQuads(
 Json CubeMapQuadsJson(vtkQuadFromCubeMap* filter)
 {
   vtkPolyData* quads = filter->GetOutput();
-  std::map<int, int> histogram;
-  Json singular;
-  Valences(quads, histogram, singular);
-  Json valences = Json::object();
-  for (const auto& [k, n] : histogram)
-  {
-    valences[std::to_string(k)] = n;
-  }
+  Json valences, singular;
+  ValenceCensus(quads, valences, singular);
   const cm::CubeMapQuadMesh& result = *filter->GetResult();
   Json json = Json::object();
   json["method"] = "cube_map";
@@ -201,20 +150,20 @@ Json CubeMapQuadsJson(vtkQuadFromCubeMap* filter)
   json["singular_vertices"] = singular;
   json["valence_histogram"] = valences;
   json["gauss_bonnet_residual"] = 0; // held to it by CubeMapGateFailure
-  json["closed_manifold"] = Field(quads, "ClosedManifold") == 1.0;
-  json["folded_quads"] = static_cast<int>(Field(quads, "FoldedQuads"));
-  json["min_scaled_jacobian"] = Field(quads, "MinScaledJacobian");
-  json["mean_scaled_jacobian"] = Field(quads, "MeanScaledJacobian");
-  const double hausdorff = Field(quads, "HausdorffRelative", -1.0);
+  json["closed_manifold"] = FieldNumber(quads, "ClosedManifold") == 1.0;
+  json["folded_quads"] = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
+  json["min_scaled_jacobian"] = FieldNumber(quads, "MinScaledJacobian");
+  json["mean_scaled_jacobian"] = FieldNumber(quads, "MeanScaledJacobian");
+  const double hausdorff = FieldNumber(quads, "HausdorffRelative", -1.0);
   json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);
   if (hausdorff >= 0.0)
   {
-    json["hausdorff_quad_to_input"] = Field(quads, "HausdorffQuadToInputRelative");
-    json["hausdorff_input_to_quad"] = Field(quads, "HausdorffInputToQuadRelative");
+    json["hausdorff_quad_to_input"] = FieldNumber(quads, "HausdorffQuadToInputRelative");
+    json["hausdorff_input_to_quad"] = FieldNumber(quads, "HausdorffInputToQuadRelative");
   }
-  json["sphere_map_bijective"] = Field(quads, "SphereMapBijective") == 1.0;
-  json["area_equalized"] = Field(quads, "AreaEqualized") == 1.0;
-  json["timings_ms"] = { { "sphere_map", Field(quads, "SphereMapMs") }, { "quads", Field(quads, "QuadsMs") } };
+  json["sphere_map_bijective"] = FieldNumber(quads, "SphereMapBijective") == 1.0;
+  json["area_equalized"] = FieldNumber(quads, "AreaEqualized") == 1.0;
+  json["timings_ms"] = { { "sphere_map", FieldNumber(quads, "SphereMapMs") }, { "quads", FieldNumber(quads, "QuadsMs") } };
   return json;
 }
 
@@ -300,7 +249,7 @@ int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double rea
   if (result->Inverted > 0 || !result->BoundaryMatchesQuads || hexes->GetNumberOfCells() == 0)
   {
     throw Failure("'" + name + "': the ball hex mesh did not pass its checks: " + std::to_string(result->Inverted) +
-      " inverted hexes (min scaled Jacobian " + std::to_string(Field(hexes, "MinScaledJacobian")) + ")" +
+      " inverted hexes (min scaled Jacobian " + std::to_string(FieldNumber(hexes, "MinScaledJacobian")) + ")" +
       (result->BoundaryMatchesQuads ? "" : ", boundary differs from the quads"));
   }
   const double hexMs = MillisecondsSince(hexStart);
@@ -323,7 +272,7 @@ int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double rea
 #endif
   }
   const double surfaceVolume = cm::EnclosedVolume(input.Mesh);
-  const double volume = Field(hexes, "Volume"); // in input units (the result's is in the normalized frame)
+  const double volume = FieldNumber(hexes, "Volume"); // in input units (the result's is in the normalized frame)
   const double totalMs = readMs + MillisecondsSince(start);
   if (args.Has("--json"))
   {
@@ -337,8 +286,8 @@ int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double rea
     json["counts"] = { result->Counts[0], result->Counts[1], result->Counts[2] };
     json["padding_hexes"] = result->PaddingHexes;
     json["inverted"] = result->Inverted;
-    json["min_scaled_jacobian"] = Field(hexes, "MinScaledJacobian"); // vtkMeshQuality's
-    json["mean_scaled_jacobian"] = Field(hexes, "MeanScaledJacobian");
+    json["min_scaled_jacobian"] = FieldNumber(hexes, "MinScaledJacobian"); // vtkMeshQuality's
+    json["mean_scaled_jacobian"] = FieldNumber(hexes, "MeanScaledJacobian");
     json["tets"] = result->Tetrahedra;
     json["tet_points"] = result->TetPoints;
     json["not_located"] = result->NotLocated;
@@ -355,8 +304,8 @@ int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double rea
   {
     std::cout << name << ": " << hexes->GetNumberOfCells() << " hexes (" << result->PaddingHexes
               << " padding), boundary " << (quads ? quads->GetNumberOfCells() : 0)
-              << " box-type quads, 0 inverted, scaled Jacobian min " << Field(hexes, "MinScaledJacobian") << " mean "
-              << Field(hexes, "MeanScaledJacobian") << ", volume " << volume << " (surface " << surfaceVolume
+              << " box-type quads, 0 inverted, scaled Jacobian min " << FieldNumber(hexes, "MinScaledJacobian") << " mean "
+              << FieldNumber(hexes, "MeanScaledJacobian") << ", volume " << volume << " (surface " << surfaceVolume
               << ")\n";
     std::cout << "time " << totalMs << " ms\n";
   }
@@ -457,12 +406,12 @@ Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, 
     cm::SurfaceMesh mesh;
     std::string error;
     const double surfaceVolume = cm::FromPolyData(surface, mesh, error) ? cm::EnclosedVolume(mesh) : 0.0;
-    const double volume = Field(hexes, "Volume");
+    const double volume = FieldNumber(hexes, "Volume");
     hexStep = { { "made", true }, { "method", "cube_map" }, { "hexes", hexes->GetNumberOfCells() },
       { "vertices", hexes->GetNumberOfPoints() }, { "boundary_quads", quads->GetNumberOfCells() },
       { "boundary_matches_input", result->BoundaryMatchesQuads }, { "padding_hexes", result->PaddingHexes },
-      { "inverted", result->Inverted }, { "min_scaled_jacobian", Field(hexes, "MinScaledJacobian") },
-      { "mean_scaled_jacobian", Field(hexes, "MeanScaledJacobian") }, { "tets", result->Tetrahedra },
+      { "inverted", result->Inverted }, { "min_scaled_jacobian", FieldNumber(hexes, "MinScaledJacobian") },
+      { "mean_scaled_jacobian", FieldNumber(hexes, "MeanScaledJacobian") }, { "tets", result->Tetrahedra },
       { "volume", volume }, { "surface_volume", surfaceVolume },
       { "volume_relative_error", surfaceVolume != 0.0 ? (volume - surfaceVolume) / surfaceVolume : 0.0 } };
     write(hexes, prefix + "-hex.vtu");

@@ -17,19 +17,12 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <map>
 
 namespace cmesh
 {
 
 namespace
 {
-
-double Field(vtkPolyData* data, const char* name, double fallback = 0.0)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : fallback;
-}
 
 std::string FieldString(vtkPolyData* data, const char* name)
 {
@@ -48,30 +41,30 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
   {
     return "no quads";
   }
-  if (Field(quads, "ClosedBoundaryLoops") != 1.0)
+  if (FieldNumber(quads, "ClosedBoundaryLoops") != 1.0)
   {
     return "an input boundary loop is not exactly one closed quad boundary loop";
   }
-  if (Field(quads, "BoundaryFormula") != 1.0)
+  if (FieldNumber(quads, "BoundaryFormula") != 1.0)
   {
     return "the boundary formula sum(4 - k) + sum_boundary(3 - k) = 4 chi does not hold (sum " +
-      std::to_string(static_cast<long long>(Field(quads, "BoundaryFormulaSum"))) + ", chi " +
-      std::to_string(static_cast<long long>(Field(quads, "EulerCharacteristic"))) + ")";
+      std::to_string(static_cast<long long>(FieldNumber(quads, "BoundaryFormulaSum"))) + ", chi " +
+      std::to_string(static_cast<long long>(FieldNumber(quads, "EulerCharacteristic"))) + ")";
   }
-  if (Field(quads, "InteriorSingularVertices") != 0.0)
+  if (FieldNumber(quads, "InteriorSingularVertices") != 0.0)
   {
-    return std::to_string(static_cast<long long>(Field(quads, "InteriorSingularVertices"))) +
+    return std::to_string(static_cast<long long>(FieldNumber(quads, "InteriorSingularVertices"))) +
       " interior singular vertices (a disk or an annulus needs none)";
   }
-  if (!(Field(quads, "MaxBoundaryDistanceRelative", 1.0) <= BoundaryDistanceTolerance))
+  if (!(FieldNumber(quads, "MaxBoundaryDistanceRelative", 1.0) <= BoundaryDistanceTolerance))
   {
-    return "boundary points lie " + std::to_string(Field(quads, "MaxBoundaryDistanceRelative")) +
+    return "boundary points lie " + std::to_string(FieldNumber(quads, "MaxBoundaryDistanceRelative")) +
       " of the diagonal off the input boundary";
   }
-  const int folded = static_cast<int>(Field(quads, "FoldedQuads"));
+  const int folded = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
   if (folded > 0)
   {
-    const long long flipped = static_cast<long long>(Field(quads, "MapFlippedTriangles"));
+    const long long flipped = static_cast<long long>(FieldNumber(quads, "MapFlippedTriangles"));
     return std::to_string(folded) + " quads have a corner folded against the surface (" +
       (flipped > 0 ? std::to_string(flipped) + " triangles flip in the conformal map"
                    : std::string("the conformal map is fold-free; a corner of the rectangle on a smooth stretch of boundary gives "
@@ -98,25 +91,7 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
   const ProgressLines progress(filter, "boundary quads");
   ErrorCapture errors(filter);
   filter->SetInputData(input.Surface);
-  if (args.Has("--size"))
-  {
-    const double size = args.GetDouble("--size", 0.0);
-    if (!(size > 0.0))
-    {
-      throw BadInput("--size must be positive");
-    }
-    const double quads = cm::SurfaceArea(input.Mesh) / (size * size);
-    filter->SetTargetQuadCount(static_cast<int>(std::min(std::max(std::round(quads), 1.0), 1e9)));
-  }
-  else
-  {
-    const int n = args.GetInt("--target-quads", 1000);
-    if (n < 1)
-    {
-      throw BadInput("--target-quads must be at least 1");
-    }
-    filter->SetTargetQuadCount(n);
-  }
+  filter->SetTargetQuadCount(TargetQuadsArgument(args, cm::SurfaceArea(input.Mesh), 1000, 1));
   filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
   filter->Update();
   vtkPolyData* quads = filter->GetOutput();
@@ -141,17 +116,8 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
       throw BadInput(error);
     }
   }
-  std::map<int, int> histogram;
-  vtkDataArray* valence = quads->GetPointData()->GetArray("Valence");
-  for (vtkIdType p = 0; valence && p < valence->GetNumberOfTuples(); ++p)
-  {
-    ++histogram[static_cast<int>(valence->GetComponent(p, 0))];
-  }
-  Json valences = Json::object();
-  for (const auto& [k, n] : histogram)
-  {
-    valences[std::to_string(k)] = n;
-  }
+  Json valences, singular;
+  ValenceCensus(quads, valences, singular);
   Json corners = Json::array();
   if (vtkDataArray* array = quads->GetFieldData()->GetArray("Corners"))
   {
@@ -162,7 +128,7 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
     }
   }
   const double totalMs = readMs + MillisecondsSince(start);
-  const double hausdorff = Field(quads, "HausdorffRelative", -1.0);
+  const double hausdorff = FieldNumber(quads, "HausdorffRelative", -1.0);
   if (args.Has("--json"))
   {
     Json json = input.SummaryJson();
@@ -172,31 +138,31 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
     json["vertices"] = quads->GetNumberOfPoints();
     json["counts"] = { static_cast<int>(quads->GetFieldData()->GetArray("Counts")->GetComponent(0, 0)),
       static_cast<int>(quads->GetFieldData()->GetArray("Counts")->GetComponent(0, 1)) };
-    json["conformal_modulus"] = Field(quads, "ConformalModulus");
+    json["conformal_modulus"] = FieldNumber(quads, "ConformalModulus");
     json["corners"] = corners;
-    json["sharp_corners"] = Field(quads, "SharpCorners") == 1.0;
+    json["sharp_corners"] = FieldNumber(quads, "SharpCorners") == 1.0;
     json["valence_histogram"] = valences;
-    json["interior_singular_vertices"] = static_cast<int>(Field(quads, "InteriorSingularVertices"));
-    json["boundary_formula"] = { { "sum", static_cast<long long>(Field(quads, "BoundaryFormulaSum")) },
-      { "euler_characteristic", static_cast<long long>(Field(quads, "EulerCharacteristic")) },
-      { "holds", Field(quads, "BoundaryFormula") == 1.0 } };
-    json["closed_boundary_loops"] = Field(quads, "ClosedBoundaryLoops") == 1.0;
-    json["max_boundary_distance_relative"] = Field(quads, "MaxBoundaryDistanceRelative");
-    json["folded_quads"] = static_cast<int>(Field(quads, "FoldedQuads"));
-    json["min_scaled_jacobian"] = Field(quads, "MinScaledJacobian");
-    json["mean_scaled_jacobian"] = Field(quads, "MeanScaledJacobian");
+    json["interior_singular_vertices"] = static_cast<int>(FieldNumber(quads, "InteriorSingularVertices"));
+    json["boundary_formula"] = { { "sum", static_cast<long long>(FieldNumber(quads, "BoundaryFormulaSum")) },
+      { "euler_characteristic", static_cast<long long>(FieldNumber(quads, "EulerCharacteristic")) },
+      { "holds", FieldNumber(quads, "BoundaryFormula") == 1.0 } };
+    json["closed_boundary_loops"] = FieldNumber(quads, "ClosedBoundaryLoops") == 1.0;
+    json["max_boundary_distance_relative"] = FieldNumber(quads, "MaxBoundaryDistanceRelative");
+    json["folded_quads"] = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
+    json["min_scaled_jacobian"] = FieldNumber(quads, "MinScaledJacobian");
+    json["mean_scaled_jacobian"] = FieldNumber(quads, "MeanScaledJacobian");
     json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);
     json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
-      { "quads", Field(quads, "QuadsMs") }, { "total", totalMs } };
+      { "quads", FieldNumber(quads, "QuadsMs") }, { "total", totalMs } };
     PrintJson(json);
   }
   else
   {
     std::cout << name << ": " << quads->GetNumberOfCells() << " boundary-aligned quads ("
-              << FieldString(quads, "Domain") << ", modulus " << Field(quads, "ConformalModulus") << "), "
+              << FieldString(quads, "Domain") << ", modulus " << FieldNumber(quads, "ConformalModulus") << "), "
               << corners.size() << " corners, 0 interior singular vertices\n";
-    std::cout << "scaled Jacobian min " << Field(quads, "MinScaledJacobian") << " mean "
-              << Field(quads, "MeanScaledJacobian") << ", folded quads 0, Hausdorff/diagonal " << hausdorff << "\n";
+    std::cout << "scaled Jacobian min " << FieldNumber(quads, "MinScaledJacobian") << " mean "
+              << FieldNumber(quads, "MeanScaledJacobian") << ", folded quads 0, Hausdorff/diagonal " << hausdorff << "\n";
     std::cout << "time " << totalMs << " ms\n";
   }
   return ExitOk;

@@ -28,7 +28,6 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <iostream>
-#include <map>
 #include <memory>
 #include <sstream>
 
@@ -44,12 +43,6 @@ void Progress(const PipelineOptions& options, const std::string& step)
   {
     std::cerr << "cmesh pipeline: " << step << std::endl;
   }
-}
-
-double FieldValue(vtkDataObject* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array ? array->GetComponent(0, 0) : 0.0;
 }
 
 void Write(vtkDataObject* data, const std::string& path, Json& files)
@@ -253,31 +246,16 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     throw Failure("quad mesh: " + quadErrors->Text());
   }
   vtkPolyData* quadMesh = quad->GetOutput(0);
-  std::map<int, int> histogram;
-  Json singular = Json::array();
-  vtkDataArray* valence = quadMesh->GetPointData()->GetArray("Valence");
-  for (vtkIdType v = 0; valence && v < quadMesh->GetNumberOfPoints(); ++v)
-  {
-    const int k = static_cast<int>(valence->GetComponent(v, 0));
-    ++histogram[k];
-    if (k != 4)
-    {
-      singular.push_back({ { "vertex", v }, { "valence", k } });
-    }
-  }
-  Json valences;
-  for (const auto& [k, count] : histogram)
-  {
-    valences[std::to_string(k)] = count;
-  }
+  Json valences, singular;
+  ValenceCensus(quadMesh, valences, singular);
   report["steps"]["quad"] = { { "quads", quadMesh->GetNumberOfCells() }, { "vertices", quadMesh->GetNumberOfPoints() },
     { "singular_vertices", singular }, { "valence_histogram", valences },
     { "gauss_bonnet_residual", quads->Check.GaussBonnetResidual }, { "colorable", quads->Check.Colorable },
     { "closed_manifold", quads->Check.ClosedManifold },
-    { "min_scaled_jacobian", FieldValue(quadMesh, "MinScaledJacobian") },
-    { "mean_scaled_jacobian", FieldValue(quadMesh, "MeanScaledJacobian") },
-    { "folded_quads", static_cast<int>(FieldValue(quadMesh, "FoldedQuads")) },
-    { "hausdorff_relative", FieldValue(quadMesh, "HausdorffRelative") },
+    { "min_scaled_jacobian", FieldNumber(quadMesh, "MinScaledJacobian") },
+    { "mean_scaled_jacobian", FieldNumber(quadMesh, "MeanScaledJacobian") },
+    { "folded_quads", static_cast<int>(FieldNumber(quadMesh, "FoldedQuads")) },
+    { "hausdorff_relative", FieldNumber(quadMesh, "HausdorffRelative") },
     { "foliation_source", quad->GetUsedInputFoliation() ? "strebel" : "computed" }, { "sweepable", sweepable },
     { "even_leaves", evenLeaves || sweepable }, { "target_quads", targetQuads },
     { "area_balance", quad->GetAreaBalance() } };
@@ -366,9 +344,9 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
       hexStep = { { "made", true }, { "hexes", hexMesh->GetNumberOfCells() },
         { "vertices", hexMesh->GetNumberOfPoints() }, { "boundary_quads", quadMesh->GetNumberOfCells() },
         { "boundary_matches_input", swept->BoundaryMatchesInput },
-        { "inverted", static_cast<int>(FieldValue(hexMesh, "InvertedHexes")) },
-        { "min_scaled_jacobian", FieldValue(hexMesh, "MinScaledJacobian") },
-        { "mean_scaled_jacobian", FieldValue(hexMesh, "MeanScaledJacobian") }, { "tets", swept->Tetrahedra },
+        { "inverted", static_cast<int>(FieldNumber(hexMesh, "InvertedHexes")) },
+        { "min_scaled_jacobian", FieldNumber(hexMesh, "MinScaledJacobian") },
+        { "mean_scaled_jacobian", FieldNumber(hexMesh, "MeanScaledJacobian") }, { "tets", swept->Tetrahedra },
         { "tet_points", swept->TetPoints }, { "not_located", swept->NotLocated },
         { "meridian_edges", swept->Structure.LeafEdges }, { "rows", swept->Structure.Rows },
         { "twist", swept->Structure.Twist }, { "block_size", swept->BlockSize }, { "rings", swept->Rings },

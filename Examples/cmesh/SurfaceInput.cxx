@@ -4,11 +4,17 @@
 #include "cmMeshIO.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <map>
 #include <unistd.h>
 
 namespace cmesh
@@ -135,6 +141,53 @@ ErrorCapture::ErrorCapture(vtkObject* object)
   {
     algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Silence);
   }
+}
+
+double FieldNumber(vtkDataObject* data, const char* name, double fallback)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0) : fallback;
+}
+
+void ValenceCensus(vtkPolyData* quads, Json& histogram, Json& singular, int regular)
+{
+  std::map<int, int> counts;
+  singular = Json::array();
+  vtkDataArray* valence = quads->GetPointData()->GetArray("Valence");
+  for (vtkIdType p = 0; valence && p < valence->GetNumberOfTuples(); ++p)
+  {
+    const int k = static_cast<int>(valence->GetComponent(p, 0));
+    ++counts[k];
+    if (k != regular)
+    {
+      singular.push_back({ { "vertex", p }, { "valence", k } });
+    }
+  }
+  histogram = Json::object();
+  for (const auto& [k, n] : counts)
+  {
+    histogram[std::to_string(k)] = n;
+  }
+}
+
+int TargetQuadsArgument(const Arguments& args, double surfaceArea, int defaultTarget, int minimum)
+{
+  if (args.Has("--size"))
+  {
+    const double size = args.GetDouble("--size", 0.0);
+    if (!(size > 0.0))
+    {
+      throw BadInput("--size must be positive");
+    }
+    const double quads = surfaceArea / (size * size);
+    return static_cast<int>(std::min(std::max(std::round(quads), static_cast<double>(minimum)), 1e9));
+  }
+  const int n = args.GetInt("--target-quads", defaultTarget);
+  if (n < minimum)
+  {
+    throw BadInput("--target-quads must be at least " + std::to_string(minimum));
+  }
+  return n;
 }
 
 } // namespace cmesh

@@ -14,6 +14,7 @@
 
 #include <string>
 
+class vtkDataObject;
 class vtkObject;
 class vtkPolyData;
 
@@ -38,6 +39,17 @@ SurfaceInput ReadValidSurface(const std::string& path, const cm::ValidationOptio
 
 /// A complex matrix as rows of [re, im] pairs.
 Json ComplexMatrixJson(const Eigen::MatrixXcd& m);
+
+/// The first component of the field-data array `name` of `data`, or `fallback` when it is absent.
+double FieldNumber(vtkDataObject* data, const char* name, double fallback = 0.0);
+
+/// The `Valence` point array of a quad mesh as a JSON histogram {"k": count} and the list of the vertices whose
+/// valence is not `regular` ({vertex, valence}).
+void ValenceCensus(vtkPolyData* quads, Json& histogram, Json& singular, int regular = 4);
+
+/// The target quad count of `--size H` (surface area / H², at least `minimum`) or `--target-quads N` (default
+/// `defaultTarget`, at least `minimum`); throws BadInput otherwise.
+int TargetQuadsArgument(const Arguments& args, double surfaceArea, int defaultTarget, int minimum);
 
 class ErrorCapture;
 
