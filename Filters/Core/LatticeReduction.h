@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <complex>
 #include <vector>
 
 namespace cm
@@ -68,5 +69,13 @@ Eigen::VectorXd ClosestLatticeCoefficients(const ReducedLatticeBasis& lattice, c
 
 /// Length of the shortest non-zero lattice vector (exact).
 double ShortestLatticeVectorLength(const ReducedLatticeBasis& lattice);
+
+/// The Jacobian lattice Z^g + Ω Z^g of a g × g Riemann matrix Ω (the b-periods of forms normalised on the
+/// a-cycles): μ reduced modulo it. Returns the distance to the nearest lattice point in the flat metric
+/// ‖z‖² = z* (Im Ω)⁻¹ z and writes the reduced vector.
+double LatticeDistance(const Eigen::MatrixXcd& omega, const Eigen::VectorXcd& mu, Eigen::VectorXcd* reduced);
+/// Length of the shortest non-zero vector of Z^g + Ω Z^g in the same metric (exact: LLL reduction and
+/// Fincke–Pohst enumeration).
+double ShortestLatticeVector(const Eigen::MatrixXcd& omega);
 
 } // namespace cm

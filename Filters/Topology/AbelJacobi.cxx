@@ -55,69 +55,6 @@ std::string FormLabel(int i)
 {
   return "zeta" + std::to_string(i + 1);
 }
-// The lattice Z^g + Ω Z^g ⊂ C^g with the flat metric ‖z‖² = Re zᵀ Y⁻¹ Re z + Im zᵀ Y⁻¹ Im z (Y = Im Ω), as a
-// Euclidean lattice in R^2g: a basis LLL-reduced (δ = 0.99), kept both as Euclidean vectors (Reduced.Basis,
-// columns) and as the corresponding complex lattice vectors (Complex, columns), plus the map z ↦ R^2g.
-struct JacobianLattice
-{
-  ReducedLatticeBasis Reduced;
-  Eigen::MatrixXcd Complex;
-  Eigen::MatrixXd Embed; // 2g × 2g: x = Embed · (Re z, Im z)
-
-  Eigen::VectorXd ToEuclid(const Eigen::VectorXcd& z) const
-  {
-    Eigen::VectorXd x(2 * z.size());
-    x << z.real(), z.imag();
-    return this->Embed * x;
-  }
-};
-
-JacobianLattice ReduceJacobianLattice(const Eigen::MatrixXcd& omega)
-{
-  const int g = static_cast<int>(omega.rows());
-  const int n = 2 * g;
-  const Eigen::MatrixXd Y = 0.5 * (omega.imag() + omega.imag().transpose());
-  // ‖z‖² = xᵀ diag(Y⁻¹, Y⁻¹) x; with Y⁻¹ = L Lᵀ (Cholesky of Y⁻¹) the Euclidean image is Lᵀ applied blockwise.
-  const Eigen::MatrixXd Yinv = Y.inverse();
-  const Eigen::MatrixXd Lt = Eigen::LLT<Eigen::MatrixXd>(0.5 * (Yinv + Yinv.transpose())).matrixU();
-  JacobianLattice lattice;
-  lattice.Embed = Eigen::MatrixXd::Zero(n, n);
-  lattice.Embed.topLeftCorner(g, g) = Lt;
-  lattice.Embed.bottomRightCorner(g, g) = Lt;
-  lattice.Complex.resize(g, n);
-  lattice.Complex.leftCols(g) = Eigen::MatrixXcd::Identity(g, g);
-  lattice.Complex.rightCols(g) = omega;
-  Eigen::MatrixXd euclid(n, n);
-  for (int i = 0; i < n; ++i)
-  {
-    euclid.col(i) = lattice.ToEuclid(lattice.Complex.col(i));
-  }
-  lattice.Reduced = ReduceLatticeBasis(euclid, 0.99);
-  ApplyColumnOperations(lattice.Reduced.Operations, lattice.Complex);
-  return lattice;
-}
-
-} // namespace
-
-double LatticeDistance(const Eigen::MatrixXcd& omega, const Eigen::VectorXcd& mu, Eigen::VectorXcd* reduced)
-{
-  const JacobianLattice lattice = ReduceJacobianLattice(omega);
-  const Eigen::VectorXd best = ClosestLatticeCoefficients(lattice.Reduced, lattice.ToEuclid(mu));
-  const Eigen::VectorXcd r = mu - lattice.Complex * best.cast<std::complex<double>>();
-  if (reduced)
-  {
-    *reduced = r;
-  }
-  return lattice.ToEuclid(r).norm();
-}
-
-double ShortestLatticeVector(const Eigen::MatrixXcd& omega)
-{
-  return ShortestLatticeVectorLength(ReduceJacobianLattice(omega).Reduced);
-}
-
-namespace
-{
 
 // The canonical basis a_1..a_g, b_1..b_g as closed vertex walks: options.CanonicalCycles, else tree-cotree on
 // the quad mesh reduced to a symplectic basis.

@@ -179,13 +179,6 @@ SurfaceMesh RefineQuads(const SurfaceMesh& quads);
 /// Closed vertex walks of `quads` as walks of RefineQuads(quads) (every edge through its midpoint).
 std::vector<std::vector<int>> RefineWalks(const SurfaceMesh& quads, const std::vector<std::vector<int>>& walks);
 
-/// μ reduced modulo Z^g + Ω Z^g: returns the distance to the nearest lattice point in the metric
-/// ‖z‖² = z* (Im Ω)⁻¹ z and writes the reduced vector.
-double LatticeDistance(const Eigen::MatrixXcd& omega, const Eigen::VectorXcd& mu, Eigen::VectorXcd* reduced);
-/// Length of the shortest non-zero vector of Z^g + Ω Z^g in the same metric (exact: LLL reduction and
-/// Fincke–Pohst enumeration).
-double ShortestLatticeVector(const Eigen::MatrixXcd& omega);
-
 /// dz of the quad charts as an edge cochain (oriented from lower to higher vertex id; each value ±1 or ±i), when
 /// the quads of this closed connected mesh are glued by translations (trivial holonomy); empty otherwise.
 Eigen::VectorXcd TranslationForm(const MeshTopology& topology);

@@ -1,6 +1,7 @@
 // cm::AnalyzeQuadMesh on hand-made quad meshes: valences, curvature, Gauss–Bonnet, colorability, bipartiteness,
 // the IMR 2017 formula on planar faces with boundary, the Abel–Jacobi residual of a flat torus and of square-tiled
 // surfaces of genus 3 (accuracy, convergence, negative controls), and the exact lattice reduction.
+#include "LatticeReduction.h"
 #include "QuadMeshAnalysis.h"
 #include "QuadTestMeshes.h"
 
