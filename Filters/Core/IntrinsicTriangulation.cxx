@@ -221,6 +221,31 @@ bool IntrinsicTriangulation::FlipEdge(int e)
   {
     return false;
   }
+  this->ReplaceDiagonal(e, newLength);
+  return true;
+}
+
+bool IntrinsicTriangulation::PtolemyFlip(int e)
+{
+  const int h = 2 * e, t = 2 * e + 1;
+  if (this->HalfedgeFace[h] < 0 || this->HalfedgeFace[t] < 0 || this->HalfedgeFace[h] == this->HalfedgeFace[t])
+  {
+    return false;
+  }
+  const int h1 = this->Next(h), h2 = this->Next(h1), t1 = this->Next(t), t2 = this->Next(t1);
+  // Quad i, l, j, k with diagonal ij: |kl| |ij| = |ki| |lj| + |jk| |il|.
+  const double newLength = (this->Lengths[Edge(h2)] * this->Lengths[Edge(t2)] +
+                             this->Lengths[Edge(h1)] * this->Lengths[Edge(t1)]) / this->Lengths[e];
+  if (!(std::isfinite(newLength) && newLength > 0.0))
+  {
+    return false;
+  }
+  this->ReplaceDiagonal(e, newLength);
+  return true;
+}
+
+void IntrinsicTriangulation::ReplaceDiagonal(int e, double newLength)
+{
   // Triangles (i, j, k) = (h, h1, h2) and (j, i, l) = (t, t1, t2) become (k, l, j) = (h, t2, h1) and
   // (l, k, i) = (t, h2, t1): the flip rotates the edge inside the quad, the orientation of both faces kept.
   const int h = 2 * e, t = 2 * e + 1;
@@ -249,7 +274,6 @@ bool IntrinsicTriangulation::FlipEdge(int e)
   this->Lengths[e] = newLength;
   this->Flipped[e] = 1;
   this->Chains[e] = std::move(chain);
-  return true;
 }
 
 IntrinsicDelaunayReport IntrinsicTriangulation::FlipToDelaunay(const IntrinsicDelaunayOptions& options)

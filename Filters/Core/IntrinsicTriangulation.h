@@ -89,6 +89,13 @@ public:
   /// new edge would not cross ij strictly inside it (the quad is not convex at i or j). A degenerate triangle with
   /// its apex on ij (angle π) may be flipped: both new triangles have positive area.
   bool FlipEdge(int e);
+  /// Flips edge e in Penner coordinates (Ptolemy: |kl| = (|ki| |lj| + |jk| |il|) / |ij|), the flip of a discrete
+  /// conformal class (Springborn 2019; Gillespie–Springborn–Crane 2021): it commutes with the scaling
+  /// l_ij ↦ e^{(u_i + u_j)/2} l_ij, and equals FlipEdge on a cyclic quad. Returns false, changing nothing, on a
+  /// boundary edge or an edge with one face on both sides. The lengths need not be Euclidean for the current u.
+  bool PtolemyFlip(int e);
+  /// Lengths of all intrinsic edges (Penner coordinates after Ptolemy flips).
+  const std::vector<double>& GetLengths() const { return this->Lengths; }
   /// Flips non-Delaunay edges (a FIFO queue seeded with every edge, each flip re-queues the quad's four sides)
   /// until every interior edge is Delaunay or the flip bound is reached.
   IntrinsicDelaunayReport FlipToDelaunay(const IntrinsicDelaunayOptions& options = {});
@@ -127,6 +134,8 @@ private:
   void Build(const MeshTopology& topology);
   /// Lays out the quad of interior edge e in the plane; false when it cannot be flipped. `newLength`: |kl|.
   bool FlipLength(int e, double& newLength) const;
+  /// Rotates edge e inside its quad to the other diagonal, with this length; keeps its chain homotopic.
+  void ReplaceDiagonal(int e, double newLength);
   /// Chain of halfedge h (the edge's chain, negated for odd halfedges), appended with coefficient `sign`.
   void AppendHalfedgeChain(int h, int sign, std::vector<ChainTerm>& out) const;
 

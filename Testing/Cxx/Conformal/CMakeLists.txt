@@ -34,3 +34,9 @@ cm_add_gtest(cmDensityEqualizingTests
   LIBRARIES ConformalMeshingConformalMath ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources
     VTK::CommonCore VTK::CommonDataModel
   LABELS conformal)
+
+# Flat cone metrics (discrete conformal factor, holonomy, Abel–Jacobi residual of the divisor).
+cm_add_gtest(cmConeMetricTests
+  SOURCES TestConeMetric.cxx
+  LIBRARIES ConformalMeshingConformalMath
+  LABELS conformal)

@@ -1,0 +1,238 @@
+// cm::ComputeConeMetric: the cube metric on a sphere with 8 valence-3 cones, a torus of revolution with a
+// symmetric valence 3-3-5-5 divisor (Abel–Jacobi holds: holonomy in quarter turns, zero residual) and with a
+// single 3/5 pair (no quad mesh exists: the residual matches the analytic μ(p5) − μ(p3)), and invalid divisors.
+#include "ConeMetric.h"
+#include "MeshTopology.h"
+#include "TestSurfaces.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace
+{
+
+// A sphere with the vertices of the cube [-1, 1]³ among its points: every face of the cube an n × n grid of
+// cells cut by one diagonal, projected radially. Corners first in `corners`.
+cm::SurfaceMesh CubedSphere(int n, std::vector<int>& corners)
+{
+  cm::SurfaceMesh mesh;
+  std::map<std::array<long, 3>, int> ids;
+  const auto point = [&](const Eigen::Vector3d& p) {
+    const std::array<long, 3> key{ std::lround(p.x() * n), std::lround(p.y() * n), std::lround(p.z() * n) };
+    const auto found = ids.find(key);
+    if (found != ids.end())
+    {
+      return found->second;
+    }
+    const int id = mesh.NumberOfPoints();
+    ids[key] = id;
+    mesh.Points.push_back(p.normalized());
+    if (std::abs(std::abs(key[0]) - n) + std::abs(std::abs(key[1]) - n) + std::abs(std::abs(key[2]) - n) == 0)
+    {
+      corners.push_back(id);
+    }
+    return id;
+  };
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+  // (normal, t1, t2) with t1 × t2 = normal: counterclockwise cells seen from outside.
+  const std::array<std::array<Eigen::Vector3d, 3>, 6> faces{ { { x, y, z }, { -x, z, y }, { y, z, x }, { -y, x, z },
+    { z, x, y }, { -z, y, x } } };
+  for (const auto& [normal, t1, t2] : faces)
+  {
+    const auto at = [&](int i, int j) { return point(normal + (-1.0 + 2.0 * i / n) * t1 + (-1.0 + 2.0 * j / n) * t2); };
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        mesh.Faces.Add({ at(i, j), at(i + 1, j), at(i + 1, j + 1) });
+        mesh.Faces.Add({ at(i, j), at(i + 1, j + 1), at(i, j + 1) });
+      }
+    }
+  }
+  return mesh;
+}
+
+std::vector<cm::Cone> Cones(const std::vector<std::pair<int, int>>& list)
+{
+  std::vector<cm::Cone> cones;
+  for (const auto& [vertex, valence] : list)
+  {
+    cones.push_back({ vertex, valence });
+  }
+  return cones;
+}
+
+} // namespace
+
+namespace
+{
+
+// Solves the cube divisor on CubedSphere(n) and returns the largest |cube edge length − s| / s.
+double CubeEdgeError(int n)
+{
+  double worst = 0.0;
+  std::vector<int> corners;
+  const cm::SurfaceMesh sphere = CubedSphere(n, corners);
+  EXPECT_EQ(corners.size(), 8u);
+  const cm::MeshTopology topology(sphere.NumberOfPoints(), sphere.Faces);
+  std::vector<cm::Cone> cones;
+  for (int c : corners)
+  {
+    cones.push_back({ c, 3 });
+  }
+  cm::ConeMetric metric;
+  std::string error;
+  EXPECT_TRUE(cm::ComputeConeMetric(sphere, topology, cones, {}, metric, error)) << error;
+  if (!metric.Converged)
+  {
+    return 1.0;
+  }
+  EXPECT_TRUE(metric.Converged);
+  EXPECT_LE(metric.CurvatureError, 1e-10);
+  EXPECT_EQ(metric.DivisorIndex, 8);
+  EXPECT_EQ(metric.FourChi, 8);
+  EXPECT_FALSE(metric.AbelJacobiComputed);
+
+  // A cube of area A (the flat metric keeps the input's area) has edge s = √(A/6). Each cube edge of the mesh is
+  // (up to the diagonals' direction) fixed by a reflection that maps the divisor to itself, so it is a geodesic
+  // of the flat metric: its grid edges, measured in the flat metric, add up to the distance of the two cones.
+  double area = 0.0, inputArea = 0.0;
+  for (int f = 0; f < metric.Triangulation->NumberOfFaces(); ++f)
+  {
+    const int h0 = metric.Triangulation->FaceHalfedge(f), h1 = metric.Triangulation->Next(h0);
+    const int h2 = metric.Triangulation->Next(h1);
+    const double a = metric.FlatLengths[h0 / 2], b = metric.FlatLengths[h1 / 2], c = metric.FlatLengths[h2 / 2];
+    area += 0.25 * std::sqrt((a + b + c) * (-a + b + c) * (a - b + c) * (a + b - c));
+  }
+  for (int f = 0; f < sphere.NumberOfFaces(); ++f)
+  {
+    const auto t = cm::Triangle(sphere, f);
+    inputArea += 0.5 * (sphere.Points[t[1]] - sphere.Points[t[0]]).cross(sphere.Points[t[2]] - sphere.Points[t[0]]).norm();
+  }
+  EXPECT_NEAR(area, inputArea, 1e-12 * inputArea);
+  const double s = std::sqrt(area / 6.0);
+  int measured = 0;
+  for (size_t i = 0; i < corners.size(); ++i)
+  {
+    for (size_t j = i + 1; j < corners.size(); ++j)
+    {
+      const Eigen::Vector3d p = sphere.Points[corners[i]] * std::sqrt(3.0), q = sphere.Points[corners[j]] * std::sqrt(3.0);
+      if ((p - q).norm() > 2.0 + 1e-9)
+      {
+        continue; // not joined by a cube edge
+      }
+      double length = 0.0;
+      int previous = corners[i];
+      for (int k = 1; k <= n; ++k)
+      {
+        const Eigen::Vector3d onEdge = p + (q - p) * (static_cast<double>(k) / n);
+        int next = -1;
+        for (int v = 0; v < sphere.NumberOfPoints(); ++v)
+        {
+          if ((sphere.Points[v] - onEdge.normalized()).norm() < 1e-9)
+          {
+            next = v;
+          }
+        }
+        EXPECT_GE(next, 0);
+        const int e = topology.FindEdge(previous, next);
+        const auto chain = metric.Triangulation->EdgeChain(e);
+        if (e < 0 || chain.size() != 1 || chain[0].first != e)
+        {
+          ADD_FAILURE() << "a grid edge on a cube edge was flipped";
+          return 1.0;
+        }
+        length += metric.FlatLengths[e];
+        previous = next;
+      }
+      worst = std::max(worst, std::abs(length - s) / s);
+      ++measured;
+    }
+  }
+  EXPECT_EQ(measured, 12);
+  return worst;
+}
+
+} // namespace
+
+TEST(ConeMetric, EightValenceThreeConesOnASphereGiveTheCube)
+{
+  // The twelve cone-to-cone distances along the cube edges are those of a cube, to second order in the mesh size.
+  const double coarse = CubeEdgeError(12), fine = CubeEdgeError(24);
+  EXPECT_LE(coarse, 1e-4);
+  EXPECT_GE(coarse / fine, 3.5) << coarse << " then " << fine;
+}
+
+TEST(ConeMetric, SymmetricThreeFiveDivisorOnATorusSatisfiesAbelJacobi)
+{
+  // (θ, φ) ↦ (−θ, −φ) is a rotation of the torus of revolution that maps the grid to itself and acts by −1 on
+  // homology. A divisor invariant under it (p, −p of valence 3; q, −q of valence 5) has μ(D) = 0, and its flat
+  // metric is invariant, so the holonomy h of every loop equals that of its image, −h: quarter turns exactly.
+  const int nu = 64, nv = 32;
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, nu, nv);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  const auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  const auto cones = Cones({ { id(8, 5), 3 }, { id(-8, -5), 3 }, { id(24, 12), 5 }, { id(-24, -12), 5 } });
+  cm::ConeMetric metric;
+  std::string error;
+  ASSERT_TRUE(cm::ComputeConeMetric(torus, topology, cones, {}, metric, error)) << error;
+  EXPECT_LE(metric.CurvatureError, 1e-10);
+  ASSERT_EQ(metric.Holonomy.size(), 2u);
+  EXPECT_LE(metric.MaxHolonomyDeviation, 1e-8);
+  ASSERT_TRUE(metric.AbelJacobiComputed) << metric.AbelJacobiReason;
+  EXPECT_LE(metric.AbelJacobiResidual, 1e-3);
+}
+
+TEST(ConeMetric, ThreeFivePairOnATorusIsRefusedWithTheAnalyticResidual)
+{
+  // No quad mesh of a torus has exactly one valence-3 and one valence-5 vertex (seed 001). In the conformal
+  // coordinate θ + i s(φ), s(φ) = ∫₀^φ r / (R + r cos t) dt, of the torus (R, r) = (3, 1), the lattice is
+  // 2π Z + i S Z with S = 2π r / √(R² − r²), and p3 = (0, 0), p5 = (π/2, π/2) give μ = π/2 + i s(π/2).
+  const int nu = 96, nv = 48;
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, nu, nv);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  const auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  cm::ConeMetric metric;
+  std::string error;
+  ASSERT_TRUE(cm::ComputeConeMetric(torus, topology, Cones({ { id(0, 0), 3 }, { id(nu / 4, nv / 4), 5 } }), {},
+    metric, error))
+    << error;
+  EXPECT_LE(metric.CurvatureError, 1e-10);
+  EXPECT_GE(metric.MaxHolonomyDeviation, 0.05) << "the holonomy of a 3/5 pair is not in quarter turns";
+  const double sHalf = (2.0 / std::sqrt(8.0)) * std::atan(std::sqrt(2.0 / 4.0) * std::tan(M_PI / 4.0));
+  const double S = 2.0 * M_PI / std::sqrt(8.0);
+  const double expected = std::hypot(M_PI / 2.0, sHalf) / std::min(2.0 * M_PI, S);
+  ASSERT_TRUE(metric.AbelJacobiComputed) << metric.AbelJacobiReason;
+  EXPECT_NEAR(metric.AbelJacobiResidual, expected, 2e-3 * expected); // measured: 6.5e-4
+}
+
+TEST(ConeMetric, TorusWithoutConesIsFlatWithTrivialHolonomy)
+{
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, 48, 24, 0.2);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  cm::ConeMetric metric;
+  std::string error;
+  ASSERT_TRUE(cm::ComputeConeMetric(torus, topology, {}, {}, metric, error)) << error;
+  EXPECT_LE(metric.CurvatureError, 1e-10);
+  EXPECT_LE(metric.MaxHolonomyDeviation, 1e-8);
+  EXPECT_LE(metric.AbelJacobiResidual, 1e-12);
+}
+
+TEST(ConeMetric, InvalidDivisorsAreRefusedWithTheReason)
+{
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, 24, 12);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  cm::ConeMetric metric;
+  std::string error;
+  EXPECT_FALSE(cm::ComputeConeMetric(torus, topology, Cones({ { 5, 3 } }), {}, metric, error));
+  EXPECT_NE(error.find("Gauss–Bonnet"), std::string::npos) << error;
+  EXPECT_NE(error.find("is 1"), std::string::npos) << error;
+  EXPECT_FALSE(cm::ComputeConeMetric(torus, topology, Cones({ { 5, 3 }, { 5, 5 } }), {}, metric, error));
+  EXPECT_NE(error.find("listed twice"), std::string::npos) << error;
+  EXPECT_FALSE(cm::ComputeConeMetric(torus, topology, Cones({ { 100000, 3 } }), {}, metric, error));
+  EXPECT_NE(error.find("not a vertex"), std::string::npos) << error;
+  EXPECT_FALSE(cm::ComputeConeMetric(torus, topology, Cones({ { 5, 0 }, { 6, 8 } }), {}, metric, error));
+  EXPECT_NE(error.find("k ≥ 1"), std::string::npos) << error;
+}
