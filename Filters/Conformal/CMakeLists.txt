@@ -13,5 +13,5 @@ target_link_libraries(ConformalMeshingStrebelMath PUBLIC ConformalMeshingConform
 install(TARGETS ConformalMeshingStrebelMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(ConformalMeshing::FiltersConformal
-  CLASSES vtkHolomorphicOneForm vtkStrebelDifferential vtkSphericalConformalMap)
+  CLASSES vtkHolomorphicOneForm vtkStrebelDifferential vtkSphericalConformalMap vtkConeMetric)
 vtk_module_link(ConformalMeshing::FiltersConformal PRIVATE ConformalMeshingConformalMath ConformalMeshingStrebelMath)

@@ -313,10 +313,12 @@ bool ComputeConeMetric(const SurfaceMesh& mesh, const MeshTopology& topology, co
   {
     error = "the surface has " + std::to_string(topology.NumberOfComponents()) +
       " connected components: compute the cone metric of each";
+    result.InvalidInput = true;
     return false;
   }
   if (!ValidateDivisor(topology, cones, result, error))
   {
+    result.InvalidInput = true;
     return false;
   }
   const auto start = std::chrono::steady_clock::now();

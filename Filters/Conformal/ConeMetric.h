@@ -55,10 +55,14 @@ struct LoopHolonomy
 {
   std::string Name; // "a1", ..., "bg"
   double Rotation = 0.0;
+  /// The loop on the input as a closed vertex walk (HolomorphicForms::ACycles / BCycles).
+  std::vector<int> Walk;
 };
 
 struct ConeMetric
 {
+  /// Set when ComputeConeMetric refused its input (several components, an invalid divisor) rather than failed.
+  bool InvalidInput = false;
   /// Target valence per vertex (Θ_v = Valence[v] π/2).
   std::vector<int> Valence;
   /// Σ_inside (4 − k) + Σ_boundary (2 − k), and 4χ: equal for a divisor that satisfies Gauss–Bonnet.

@@ -224,6 +224,7 @@ bool CanonicalHolonomy(const HolomorphicForms& forms, ConeMetric& result, std::s
     LoopHolonomy loop;
     loop.Name = (i < forms.Genus ? "a" : "b") + std::to_string(i % forms.Genus + 1);
     loop.Rotation = ReduceQuarterTurns(canonical[i]);
+    loop.Walk = i < forms.Genus ? forms.ACycles[i] : forms.BCycles[i - forms.Genus];
     result.MaxHolonomyDeviation = std::max(result.MaxHolonomyDeviation, std::abs(loop.Rotation));
     result.Holonomy.push_back(loop);
   }

@@ -40,3 +40,9 @@ cm_add_gtest(cmConeMetricTests
   SOURCES TestConeMetric.cxx
   LIBRARIES ConformalMeshingConformalMath
   LABELS conformal)
+
+cm_add_gtest(cmConeMetricFilterTests
+  SOURCES TestConeMetricFilter.cxx
+  LIBRARIES ConformalMeshing::FiltersConformal ConformalMeshing::IO ConformalMeshing::Common
+    ConformalMeshing::Sources ConformalMeshingConformalMath VTK::IOGeometry VTK::CommonCore VTK::CommonDataModel
+  LABELS conformal)

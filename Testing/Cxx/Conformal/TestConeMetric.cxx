@@ -208,6 +208,55 @@ TEST(ConeMetric, ThreeFivePairOnATorusIsRefusedWithTheAnalyticResidual)
   EXPECT_NEAR(metric.AbelJacobiResidual, expected, 2e-3 * expected); // measured: 6.5e-4
 }
 
+TEST(ConeMetric, HolonomyIsReportedOnTheRightLoops)
+{
+  // Cones on the outer equator φ = 0: the reflection φ ↦ −φ maps the divisor to itself and reverses orientation,
+  // so it turns the holonomy h of the inner equator (which it fixes) into −h: the longitude class has quarter-turn
+  // holonomy, the meridian class does not. A canonical loop's class is (winding in θ, winding in φ); loops with
+  // no φ-winding must have no rotation, loops with the same φ-winding the same rotation.
+  const int nu = 64, nv = 32;
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, nu, nv);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  cm::ConeMetric metric;
+  std::string error;
+  ASSERT_TRUE(cm::ComputeConeMetric(torus, topology, Cones({ { 0, 3 }, { (nu / 4) * nv, 5 } }), {}, metric, error))
+    << error;
+  ASSERT_EQ(metric.Holonomy.size(), 2u);
+  std::array<int, 2> phiWinding{};
+  for (int i = 0; i < 2; ++i)
+  {
+    const std::vector<int>& walk = metric.Holonomy[i].Walk;
+    ASSERT_GE(walk.size(), 2u);
+    int steps = 0;
+    for (size_t k = 0; k < walk.size(); ++k) // closed: the last vertex steps back to the first
+    {
+      const int dj = (walk[(k + 1) % walk.size()] % nv) - (walk[k] % nv);
+      steps += dj > nv / 2 ? dj - nv : (dj < -nv / 2 ? dj + nv : dj);
+    }
+    ASSERT_EQ(steps % nv, 0);
+    phiWinding[i] = steps / nv;
+  }
+  ASSERT_TRUE(phiWinding[0] != 0 || phiWinding[1] != 0);
+  double meridian = 0.0;
+  for (int i = 0; i < 2; ++i)
+  {
+    if (phiWinding[i] == 0)
+    {
+      EXPECT_LE(std::abs(metric.Holonomy[i].Rotation), 1e-8) << metric.Holonomy[i].Name;
+    }
+    else if (std::abs(phiWinding[i]) == 1)
+    {
+      EXPECT_GE(std::abs(metric.Holonomy[i].Rotation), 0.01) << metric.Holonomy[i].Name;
+      const double rotation = phiWinding[i] * metric.Holonomy[i].Rotation;
+      if (meridian != 0.0)
+      {
+        EXPECT_NEAR(rotation, meridian, 1e-8);
+      }
+      meridian = rotation;
+    }
+  }
+}
+
 TEST(ConeMetric, TorusWithoutConesIsFlatWithTrivialHolonomy)
 {
   const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, 48, 24, 0.2);

@@ -1,0 +1,235 @@
+// vtkConeMetric: the divisor from point data or AddCone, the output arrays, the refusal of a divisor with no quad
+// mesh (the loop named), and the shared models: a flat kitten, the zeros of a holomorphic form on genus 2
+// (convergence), a cube divisor on a sphere with 1° triangles.
+#include "ConeMetric.h"
+#include "HolomorphicForms.h"
+#include "MeshValidation.h"
+#include "SharedData.h"
+#include "TestSurfaces.h"
+#include "VTKTestUtilities.h"
+#include "cmMeshConversion.h"
+#include "cmMeshIO.h"
+#include "vtkConeMetric.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace
+{
+
+double Field(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return array ? array->GetComponent(0, 0) : std::nan("");
+}
+
+vtkSmartPointer<vtkPolyData> Torus(int nu, int nv)
+{
+  return cm::ToPolyData(cmtest::TorusOfRevolution(3.0, 1.0, nu, nv));
+}
+
+vtkSmartPointer<vtkPolyData> ReadShared(const std::string& path)
+{
+  std::string error;
+  vtkSmartPointer<vtkPolyData> surface = cm::ReadSurfaceFile(path, error);
+  EXPECT_TRUE(surface) << error;
+  return surface;
+}
+
+// Every triangle split into four at its edge midpoints: the same polyhedral surface, a finer mesh.
+cm::SurfaceMesh MidpointSubdivision(const cm::SurfaceMesh& mesh)
+{
+  cm::SurfaceMesh out;
+  out.Points = mesh.Points;
+  std::map<std::pair<int, int>, int> midpoint;
+  const auto at = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    const auto found = midpoint.find(key);
+    if (found != midpoint.end())
+    {
+      return found->second;
+    }
+    out.Points.push_back(0.5 * (mesh.Points[a] + mesh.Points[b]));
+    return midpoint[key] = out.NumberOfPoints() - 1;
+  };
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const auto t = cm::Triangle(mesh, f);
+    const int ab = at(t[0], t[1]), bc = at(t[1], t[2]), ca = at(t[2], t[0]);
+    out.Faces.Add({ t[0], ab, ca });
+    out.Faces.Add({ ab, t[1], bc });
+    out.Faces.Add({ ca, bc, t[2] });
+    out.Faces.Add({ ab, bc, ca });
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(ConeMetricFilter, ValenceArrayWithAThreeFivePairIsRefusedNamingTheLoop)
+{
+  const int nu = 48, nv = 24;
+  vtkSmartPointer<vtkPolyData> torus = Torus(nu, nv);
+  vtkNew<vtkIntArray> valence;
+  valence->SetName("ConeValence");
+  valence->SetNumberOfTuples(nu * nv);
+  valence->Fill(0);
+  valence->SetValue(0, 3);
+  valence->SetValue((nu / 4) * nv + nv / 4, 5);
+  torus->GetPointData()->AddArray(valence);
+  vtkNew<vtkConeMetric> filter;
+  filter->SetInputData(torus);
+  cmtest::ErrorCatcher errors(filter);
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(filter->GetInvalidInput());
+  EXPECT_NE(errors.Messages.find("no quad mesh has these cones"), std::string::npos) << errors.Messages;
+  EXPECT_NE(errors.Messages.find("canonical loop"), std::string::npos) << errors.Messages;
+  EXPECT_NE(errors.Messages.find("Abel-Jacobi residual is 0.7"), std::string::npos) << errors.Messages;
+
+  // Without the requirement the metric comes out, with a warning.
+  filter->RequireQuadHolonomyOff();
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), nu * nv);
+  EXPECT_LE(Field(out, "CurvatureError"), 1e-10);
+  EXPECT_GE(Field(out, "MaxHolonomyDeviation"), 0.05);
+  EXPECT_NEAR(Field(out, "AbelJacobiResidual"), 0.7337, 0.01);
+  ASSERT_NE(out->GetPointData()->GetArray("ConformalFactor"), nullptr);
+  vtkDataArray* target = out->GetPointData()->GetArray("ConeValence");
+  ASSERT_NE(target, nullptr);
+  EXPECT_EQ(target->GetComponent(0, 0), 3);
+  EXPECT_EQ(target->GetComponent(1, 0), 4);
+}
+
+TEST(ConeMetricFilter, SymmetricDivisorByAddConePasses)
+{
+  const int nu = 48, nv = 24;
+  const auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  vtkNew<vtkConeMetric> filter;
+  filter->SetInputData(Torus(nu, nv));
+  filter->AddCone(id(6, 4), 3);
+  filter->AddCone(id(-6, -4), 3);
+  filter->AddCone(id(18, 9), 5);
+  filter->AddCone(id(-18, -9), 5);
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), nu * nv);
+  EXPECT_LE(Field(out, "MaxHolonomyDeviation"), 1e-8);
+  EXPECT_LE(Field(out, "AbelJacobiResidual"), 1e-3);
+  EXPECT_EQ(Field(out, "DivisorIndex"), 0);
+  vtkStringArray* loops = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("HolonomyLoops"));
+  ASSERT_NE(loops, nullptr);
+  EXPECT_EQ(loops->GetValue(0), "a1 b1");
+  // e^{2u} is largest where the torus of revolution is most curved inwards... and is the exponent of u.
+  vtkDataArray* u = out->GetPointData()->GetArray("ConformalFactor");
+  vtkDataArray* area = out->GetPointData()->GetArray("AreaFactor");
+  EXPECT_NEAR(area->GetComponent(7, 0), std::exp(2.0 * u->GetComponent(7, 0)), 1e-12);
+}
+
+TEST(ConeMetricFilter, GaussBonnetViolationIsAnInputError)
+{
+  vtkNew<vtkConeMetric> filter;
+  filter->SetInputData(Torus(24, 12));
+  filter->AddCone(3, 5);
+  cmtest::ErrorCatcher errors(filter);
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(filter->GetInvalidInput());
+  EXPECT_NE(errors.Messages.find("Gauss–Bonnet"), std::string::npos) << errors.Messages;
+}
+
+TEST(ConeMetricFilter, SharedKittenWithoutConesIsAFlatTorus)
+{
+  CM_REQUIRE_SHARED_FILE(path, "g1_kitten.obj");
+  vtkNew<vtkConeMetric> filter;
+  filter->SetInputData(ReadShared(path));
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  ASSERT_GT(out->GetNumberOfPoints(), 0);
+  EXPECT_LE(Field(out, "CurvatureError"), 1e-10);
+  EXPECT_LE(Field(out, "MaxHolonomyDeviation"), 1e-8); // a flat torus has translations only
+}
+
+TEST(ConeMetricFilter, SharedGenusTwoConesAtTheZerosOfAFormConvergeToTrivialHolonomy)
+{
+  // D = 4 (ζ_1): valence 4 + 4·order at the zeros of the first normalised form. The flat metric with these cones
+  // is |ζ_1|² (unique up to scale), whose holonomy is trivial; on the mesh the zeros sit at vertices, the true
+  // zeros of the discrete form between them, so a rotation of the order of the edge length is left and shrinks
+  // under refinement (measured: 0.135, 0.063, 0.007 rad on the eight and its two midpoint subdivisions).
+  CM_REQUIRE_SHARED_FILE(path, "g2_eight_gu.obj");
+  vtkSmartPointer<vtkPolyData> surface = ReadShared(path);
+  cm::SurfaceMesh mesh;
+  cm::ValidationReport report;
+  std::string error;
+  ASSERT_TRUE(cm::ToValidSurface(surface, {}, mesh, report, error)) << error;
+  std::array<double, 2> deviation{};
+  for (int level = 0; level < 2; ++level)
+  {
+    const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+    cm::HolomorphicFormsOptions options;
+    options.IntrinsicDelaunay = true;
+    cm::HolomorphicForms forms;
+    ASSERT_TRUE(cm::ComputeHolomorphicForms(mesh, topology, options, forms, error)) << error;
+    std::vector<cm::Cone> cones;
+    for (const cm::Zero& zero : forms.Zeros[0])
+    {
+      cones.push_back({ zero.Vertex, 4 + 4 * zero.Order });
+    }
+    cm::ConeMetric metric;
+    ASSERT_TRUE(cm::ComputeConeMetric(mesh, topology, cones, {}, metric, error)) << error;
+    EXPECT_LE(metric.CurvatureError, 1e-10);
+    ASSERT_TRUE(metric.AbelJacobiComputed);
+    EXPECT_LE(metric.AbelJacobiResidual, 1e-12); // D − 4(φ) = 0 as divisors
+    deviation[level] = metric.MaxHolonomyDeviation;
+    mesh = MidpointSubdivision(mesh);
+  }
+  EXPECT_LE(deviation[1], 0.1);
+  EXPECT_LE(deviation[1], 0.6 * deviation[0]) << deviation[0] << " then " << deviation[1];
+}
+
+TEST(ConeMetricFilter, SharedSphereWithOneDegreeTrianglesTakesACubeDivisor)
+{
+  // Eight valence-3 cones at the vertices extreme in the directions (±1, ±1, ±1); Cheburashka's smallest angle is
+  // 1°, which the Ptolemy flips absorb.
+  CM_REQUIRE_SHARED_FILE(path, "g0_cheburashka.off");
+  vtkSmartPointer<vtkPolyData> surface = ReadShared(path);
+  vtkNew<vtkConeMetric> filter;
+  filter->SetInputData(surface);
+  double centre[3];
+  surface->GetCenter(centre);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double d[3] = { corner & 1 ? 1.0 : -1.0, corner & 2 ? 1.0 : -1.0, corner & 4 ? 1.0 : -1.0 };
+    vtkIdType best = 0;
+    double bestValue = -1e300;
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      surface->GetPoint(i, p);
+      const double value = (p[0] - centre[0]) * d[0] + (p[1] - centre[1]) * d[1] + (p[2] - centre[2]) * d[2];
+      if (value > bestValue)
+      {
+        bestValue = value;
+        best = i;
+      }
+    }
+    filter->AddCone(best, 3);
+  }
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  ASSERT_GT(out->GetNumberOfPoints(), 0);
+  EXPECT_LE(Field(out, "CurvatureError"), 1e-10);
+  EXPECT_EQ(Field(out, "DivisorIndex"), 8);
+  EXPECT_GT(Field(out, "PtolemyFlips"), 0);
+}
