@@ -232,8 +232,7 @@ int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double rea
   const ProgressLines progress(ball, "ball hex mesh");
   ErrorCapture errors(ball);
   ball->SetInputData(input.Surface);
-  ball->SetTargetQuadCount(quadFilter->GetTargetQuadCount());
-  ball->SetAreaBalance(quadFilter->GetAreaBalance());
+  ball->SetQuadsConnection(quadFilter->GetOutputPort()); // the gated quads themselves: not computed a second time
   if (args.Has("--tetgen"))
   {
     ball->SetTetGenSwitches(args.Get("--tetgen").c_str());
@@ -379,14 +378,13 @@ Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, 
   }
   report["timings_ms"]["hexcheck"] = MillisecondsSince(clock);
 
-  // 3. The padded O-grid of the ball on the same quads (vtkBallHexMesh rebuilds them with the same settings).
+  // 3. The padded O-grid of the ball on the same quads (input 1 of vtkBallHexMesh: they are not computed again).
   step("ball hex mesh");
   clock = std::chrono::steady_clock::now();
   vtkNew<vtkBallHexMesh> ball;
   ErrorCapture ballErrors(ball);
   ball->SetInputData(surface);
-  ball->SetTargetQuadCount(quadFilter->GetTargetQuadCount());
-  ball->SetAreaBalance(quadFilter->GetAreaBalance());
+  ball->SetQuadsConnection(quadFilter->GetOutputPort());
   ball->Update();
   Json hexStep = { { "made", false } };
   const cm::BallHexResult* result = ball->GetResult();

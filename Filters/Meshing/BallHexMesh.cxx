@@ -448,6 +448,7 @@ BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eig
       return BallHexStatus::Failed;
     }
     ImproveHexMesh(mesh, result.QuadPoints, neighbours, options.Improvement, statistics);
+    result.ThinnedImprovement = statistics;
     int inverted = 0;
     double smallest = 0.0;
     HexQualityCensus(mesh, inverted, smallest);
@@ -464,6 +465,7 @@ BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eig
   {
     ImproveHexMesh(mesh, result.QuadPoints, neighbours, options.Improvement, statistics);
   }
+  result.Improvement = statistics;
   result.ImprovementSweeps = statistics.Sweeps;
   result.ImprovedVertices = statistics.ImprovedVertices;
   result.ImproveMs = MillisecondsSince(clock);
@@ -493,6 +495,12 @@ BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eig
     return BallHexStatus::Failed;
   }
   return BallHexStatus::Ok;
+}
+
+BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const CubeMapQuadMesh& quads,
+  const BallHexOptions& options, BallHexResult& result, std::string& error)
+{
+  return BuildBallHexMesh(surface, quads.VertexSphere, quads, options, result, error);
 }
 
 } // namespace cm

@@ -102,6 +102,9 @@ struct BallHexResult
   /// Σ of the trilinear hexes' exact volumes; the volume the bilinear quads enclose.
   double Volume = 0.0, QuadSurfaceVolume = 0.0;
   double TetGenMs = 0.0, HarmonicMapMs = 0.0, LocateMs = 0.0, ImproveMs = 0.0, TotalMs = 0.0;
+  /// Per phase of the improvement: the thinned padding's run (zero when not tried) and the one kept or, when the
+  /// thinned padding lost, the O-grid's (ImproveMs is both).
+  HexImprovementStatistics ThinnedImprovement, Improvement;
 };
 
 enum class BallHexStatus
@@ -119,5 +122,12 @@ Eigen::Vector3d CubeBoundaryCoordinate(const CubeMapQuadMesh& layout, const Eige
 /// mesh `quads` (ComputeCubeMapQuads of `surface` and its spherical map `sphere`, one unit vector per vertex).
 BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eigen::Vector3d>& sphere,
   const CubeMapQuadMesh& quads, const BallHexOptions& options, BallHexResult& result, std::string& error);
+
+/// The same on quads computed before (ComputeCubeMapQuads of `surface`, e.g. the ones cmesh already gated): the
+/// spherical map is the one the quads were laid out on, `quads.VertexSphere`; nothing of the quads is recomputed
+/// and the hex mesh's boundary is exactly `quads` (its first points are `quads.Points`, its boundary faces
+/// `quads.Quads`).
+BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const CubeMapQuadMesh& quads,
+  const BallHexOptions& options, BallHexResult& result, std::string& error);
 
 } // namespace cm

@@ -6,11 +6,13 @@
 #include "SphericalConformalMap.h"
 #include "Timing.h"
 #include "cmMeshConversion.h"
+#include "vtkQuadFromCubeMap.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -31,6 +33,7 @@ vtkStandardNewMacro(vtkBallHexMesh);
 
 vtkBallHexMesh::vtkBallHexMesh()
 {
+  this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
   this->SetTetGenSwitches("pYq1.5Q");
 }
@@ -53,12 +56,17 @@ void vtkBallHexMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImprovementSweeps: " << this->ImprovementSweeps << "\n";
   os << indent << "ImprovementTarget: " << this->ImprovementTarget << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "QuadsGiven: " << this->QuadsGiven << "\n";
   os << indent << "InvalidInput: " << this->InvalidInput << "\n";
 }
 
-int vtkBallHexMesh::FillInputPortInformation(int, vtkInformation* info)
+int vtkBallHexMesh::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
 }
 
@@ -137,35 +145,22 @@ int vtkBallHexMesh::RequestData(
     return 0;
   }
 
-  auto clock = std::chrono::steady_clock::now();
-  cm::SphericalMap map;
-  if (!cm::ComputeSphericalConformalMap(mesh, *report.Topology, cm::SphericalMapOptions(), map, error))
+  // The quads: input 1's (vtkQuadFromCubeMap's result on this surface), or computed here.
+  vtkPolyData* givenQuads = this->GetNumberOfInputConnections(1) > 0 ? vtkPolyData::GetData(inputVector[1]) : nullptr;
+  double sphereMs = 0.0, quadsMs = 0.0;
+  this->QuadsGiven = givenQuads != nullptr;
+  const bool haveQuads =
+    givenQuads ? this->GivenQuads(givenQuads, mesh, frame, error) : this->ComputeQuads(mesh, report, sphereMs, quadsMs);
+  if (!haveQuads)
   {
-    this->InvalidInput = false;
-    vtkErrorMacro(<< "vtkBallHexMesh: " << error);
+    if (givenQuads)
+    {
+      vtkErrorMacro(<< "vtkBallHexMesh: " << error);
+    }
+    this->Quads.reset();
     return 0;
   }
-  if (!map.Bijective)
-  {
-    vtkWarningMacro(<< "vtkBallHexMesh: the spherical map flips " << map.FlippedFaces
-                    << " triangles; quads and hexes there may fold");
-  }
-  const double sphereMs = cm::MillisecondsSince(clock);
-  this->UpdateProgress(0.2);
-
-  clock = std::chrono::steady_clock::now();
-  cm::CubeMapOptions cubeOptions;
-  cubeOptions.TargetQuadCount = this->TargetQuadCount;
-  cubeOptions.Counts = { this->Counts[0], this->Counts[1], this->Counts[2] };
-  cubeOptions.AreaBalance = this->AreaBalance;
-  auto quads = std::make_unique<cm::CubeMapQuadMesh>();
-  if (!cm::ComputeCubeMapQuads(mesh, map.Sphere, cubeOptions, *quads, error))
-  {
-    this->InvalidInput = false;
-    vtkErrorMacro(<< "vtkBallHexMesh: " << error);
-    return 0;
-  }
-  const double quadsMs = cm::MillisecondsSince(clock);
+  const cm::CubeMapQuadMesh* quads = this->Quads.get();
   this->UpdateProgress(0.3);
 
   cm::BallHexOptions options;
@@ -180,11 +175,12 @@ int vtkBallHexMesh::RequestData(
   options.Improvement.Target = this->ImprovementTarget;
   options.Improvement.SmoothingIterations = this->SmoothingIterations;
   auto result = std::make_unique<cm::BallHexResult>();
-  const cm::BallHexStatus status = cm::BuildBallHexMesh(mesh, map.Sphere, *quads, options, *result, error);
+  const cm::BallHexStatus status = cm::BuildBallHexMesh(mesh, *quads, options, *result, error);
   this->InvalidInput = status == cm::BallHexStatus::InvalidInput;
   if (status != cm::BallHexStatus::Ok)
   {
     vtkErrorMacro(<< "vtkBallHexMesh: " << error);
+    this->Quads.reset();
     return 0;
   }
   this->UpdateProgress(0.9);
@@ -226,9 +222,13 @@ int vtkBallHexMesh::RequestData(
     padding->SetValue(h, h >= numHexes - result->PaddingHexes ? 1 : 0);
   }
 
-  // Back to the input's units; the quad points are the same numbers in both outputs.
+  // Back to the input's units; the quad points are the same numbers in both outputs (input 1's own, when given).
   std::vector<Eigen::Vector3d> world = hexes.Points;
   cm::ToWorld(frame, world);
+  for (int p = 0; givenQuads && p < result->QuadPoints; ++p)
+  {
+    givenQuads->GetPoint(p, world[p].data());
+  }
   vtkSmartPointer<vtkPoints> points = ToVtkPoints(world);
   output->SetPoints(points);
   output->SetCells(VTK_HEXAHEDRON, cells);
@@ -249,7 +249,14 @@ int vtkBallHexMesh::RequestData(
   {
     quadPoints->SetPoint(p, world[p].data());
   }
-  quadOutput->ShallowCopy(QuadPolyData(*quads, quadPoints));
+  if (givenQuads)
+  {
+    quadOutput->ShallowCopy(givenQuads);
+  }
+  else
+  {
+    quadOutput->ShallowCopy(QuadPolyData(*quads, quadPoints));
+  }
 
   const double cube = frame.Scale * frame.Scale * frame.Scale;
   vtkFieldData* fd = output->GetFieldData();
@@ -273,6 +280,7 @@ int vtkBallHexMesh::RequestData(
   cm::SetFieldValue(fd, "Tetrahedra", result->Tetrahedra);
   cm::SetFieldValue(fd, "TetPoints", result->TetPoints);
   cm::SetFieldValue(fd, "TetrahedralizedQuads", result->TetrahedralizedQuads ? 1 : 0);
+  cm::SetFieldValue(fd, "QuadsGiven", givenQuads ? 1 : 0);
   cm::SetFieldValue(fd, "SphereMapMs", sphereMs);
   cm::SetFieldValue(fd, "QuadsMs", quadsMs);
   cm::SetFieldValue(fd, "HexMs", result->TotalMs);
@@ -282,6 +290,100 @@ int vtkBallHexMesh::RequestData(
                     << " boundary quads fold against the surface)");
   }
   this->Result = std::move(result);
-  this->Quads = std::move(quads);
   return 1;
+}
+
+bool vtkBallHexMesh::ComputeQuads(
+  const cm::SurfaceMesh& mesh, const cm::ValidationReport& report, double& sphereMs, double& quadsMs)
+{
+  std::string error;
+  auto clock = std::chrono::steady_clock::now();
+  cm::SphericalMap map;
+  this->InvalidInput = false;
+  if (!cm::ComputeSphericalConformalMap(mesh, *report.Topology, cm::SphericalMapOptions(), map, error))
+  {
+    vtkErrorMacro(<< "vtkBallHexMesh: " << error);
+    return false;
+  }
+  if (!map.Bijective)
+  {
+    vtkWarningMacro(<< "vtkBallHexMesh: the spherical map flips " << map.FlippedFaces
+                    << " triangles; quads and hexes there may fold");
+  }
+  sphereMs = cm::MillisecondsSince(clock);
+  this->UpdateProgress(0.2);
+
+  clock = std::chrono::steady_clock::now();
+  cm::CubeMapOptions cubeOptions;
+  cubeOptions.TargetQuadCount = this->TargetQuadCount;
+  cubeOptions.Counts = { this->Counts[0], this->Counts[1], this->Counts[2] };
+  cubeOptions.AreaBalance = this->AreaBalance;
+  this->Quads = std::make_unique<cm::CubeMapQuadMesh>();
+  if (!cm::ComputeCubeMapQuads(mesh, map.Sphere, cubeOptions, *this->Quads, error))
+  {
+    vtkErrorMacro(<< "vtkBallHexMesh: " << error);
+    return false;
+  }
+  quadsMs = cm::MillisecondsSince(clock);
+  return true;
+}
+
+bool vtkBallHexMesh::GivenQuads(
+  vtkPolyData* quads, const cm::SurfaceMesh& surface, const cm::NormalizedFrame& frame, std::string& error)
+{
+  // The polydata has the points and quads but not the layout (frame on the sphere, grid angles): that is the
+  // producing vtkQuadFromCubeMap's result, which must describe this very polydata.
+  vtkQuadFromCubeMap* producer = vtkQuadFromCubeMap::SafeDownCast(this->GetInputAlgorithm(1, 0));
+  const cm::CubeMapQuadMesh* layout = producer ? producer->GetResult() : nullptr;
+  if (!layout || producer->GetOutputDataObject(0) != quads)
+  {
+    error = "input 1 must be the output port of a vtkQuadFromCubeMap (SetInputConnection(1, "
+            "quadFromCubeMap->GetOutputPort())): the hexes need its layout, which the polydata alone does not carry";
+    return false;
+  }
+  const vtkIdType numPoints = quads->GetNumberOfPoints();
+  bool same = static_cast<size_t>(numPoints) == layout->Points.size() &&
+    static_cast<size_t>(quads->GetNumberOfCells()) == layout->Quads.size() &&
+    static_cast<int>(layout->VertexSphere.size()) == surface.NumberOfPoints() &&
+    layout->PointFace.size() == layout->Points.size() && layout->PointBarycentric.size() == layout->Points.size();
+  // The quads must be the polydata's cells and its points the result's: else they were edited after the cube map.
+  for (vtkIdType c = 0; same && c < quads->GetNumberOfCells(); ++c)
+  {
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    quads->GetPolys()->GetCellAtId(c, count, ids);
+    const auto& q = layout->Quads[c];
+    same = count == 4 && ids[0] == q[0] && ids[1] == q[1] && ids[2] == q[2] && ids[3] == q[3];
+  }
+  for (vtkIdType p = 0; same && p < numPoints; ++p)
+  {
+    Eigen::Vector3d world;
+    quads->GetPoint(p, world.data());
+    same = world == layout->Points[p]; // vtkQuadFromCubeMap's result is in the input's units, like its output
+    // ... and on this surface: at its barycentric coordinates in its input triangle (normalized frame, diagonal 1).
+    const int face = layout->PointFace[p];
+    if (same && face >= 0 && face < surface.NumberOfFaces())
+    {
+      const auto corner = cm::Triangle(surface, face);
+      const Eigen::Vector3d& b = layout->PointBarycentric[p];
+      const Eigen::Vector3d onSurface =
+        b[0] * surface.Points[corner[0]] + b[1] * surface.Points[corner[1]] + b[2] * surface.Points[corner[2]];
+      same = (frame.ToNormalized(world) - onSurface).norm() <= 1e-9;
+    }
+    else
+    {
+      same = false;
+    }
+  }
+  if (!same || quads->GetPolys()->GetNumberOfCells() != quads->GetNumberOfCells())
+  {
+    error = "the quads of input 1 are not vtkQuadFromCubeMap's quads of input 0 (points, quads or surface "
+            "differ); connect the cube map of the same surface";
+    return false;
+  }
+  // Into this filter's normalized frame, which is the cube map's too (both normalize the same input).
+  this->Quads = std::make_unique<cm::CubeMapQuadMesh>(*layout);
+  cm::ToNormalized(frame, this->Quads->Points);
+  this->Quads->Extents /= frame.Scale;
+  return true;
 }

@@ -5,6 +5,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 
@@ -272,6 +273,8 @@ void UntangleInvertedHexes(HexMesh& mesh, int numFixed, const std::vector<std::v
     const std::vector<int> active = ActiveVertices(mesh, numFixed, neighbours, candidates, 0.0, false, true);
     candidates = stars.HexesAround(active);
     ++statistics.Sweeps;
+    ++statistics.UntangleSweeps;
+    statistics.UntangleVisits += static_cast<long long>(active.size());
     bool moved = false;
     for (int v : active)
     {
@@ -308,10 +311,11 @@ void UntangleInvertedHexes(HexMesh& mesh, int numFixed, const std::vector<std::v
 // Smart Laplacian smoothing: move each movable vertex halfway to the mean of its grid neighbours when that does
 // not lower the worst scaled Jacobian of its hexes (the grid-harmonic placement is the fixed point; the guard
 // keeps a volumetric placement's good behaviour in concave cross-sections).
-void GuardedSmoothing(HexMesh& mesh, int numFixed, const std::vector<std::vector<int>>& neighbours,
+int GuardedSmoothing(HexMesh& mesh, int numFixed, const std::vector<std::vector<int>>& neighbours,
   const HexStars& stars, int iterations)
 {
-  for (int iteration = 0; iteration < iterations; ++iteration)
+  int passes = 0;
+  for (int iteration = 0; iteration < iterations; ++iteration, ++passes)
   {
     int accepted = 0;
     for (size_t v = numFixed; v < mesh.Points.size(); ++v)
@@ -339,6 +343,7 @@ void GuardedSmoothing(HexMesh& mesh, int numFixed, const std::vector<std::vector
       break;
     }
   }
+  return passes;
 }
 
 // Phase 2, quality: descent on the scaled-Jacobian shortfall below the target (numerical gradient; the objective
@@ -359,6 +364,8 @@ void RaiseQualityToTarget(HexMesh& mesh, int numFixed, const std::vector<std::ve
     }
     candidates = stars.HexesAround(active);
     ++statistics.Sweeps;
+    ++statistics.QualitySweeps;
+    statistics.QualityVisits += static_cast<long long>(active.size());
     bool moved = false;
     for (int v : active)
     {
@@ -417,9 +424,20 @@ void ImproveHexMesh(HexMesh& mesh, int numFixed, const std::vector<std::vector<i
   const HexImprovementOptions& options, HexImprovementStatistics& statistics)
 {
   const HexStars stars(mesh, numFixed, neighbours);
+  auto clock = std::chrono::steady_clock::now();
+  auto lap = [&clock] {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - clock).count();
+    clock = now;
+    return ms;
+  };
   UntangleInvertedHexes(mesh, numFixed, neighbours, stars, 10 * options.Sweeps, statistics);
-  GuardedSmoothing(mesh, numFixed, neighbours, stars, options.SmoothingIterations);
+  statistics.UntangleMs += lap();
+  statistics.SmoothingPasses +=
+    GuardedSmoothing(mesh, numFixed, neighbours, stars, options.SmoothingIterations);
+  statistics.SmoothingMs += lap();
   RaiseQualityToTarget(mesh, numFixed, neighbours, stars, options, statistics);
+  statistics.QualityMs += lap();
 }
 
 } // namespace cm

@@ -34,6 +34,10 @@ struct HexImprovementStatistics
 {
   int Sweeps = 0;            // sweeps of both descents
   int ImprovedVertices = 0;  // vertices the quality descent moved
+  int UntangleSweeps = 0, SmoothingPasses = 0, QualitySweeps = 0;
+  /// Σ over sweeps of the vertices visited (the work done), per phase.
+  long long UntangleVisits = 0, QualityVisits = 0;
+  double UntangleMs = 0.0, SmoothingMs = 0.0, QualityMs = 0.0;
 };
 
 /// Untangles, smooths and improves the hex mesh in place, vertices below `numFixed` fixed. `neighbours` as

@@ -15,6 +15,7 @@
 #include "vtkHexExistenceCheck.h"
 #include "vtkQuadFromCubeMap.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -23,9 +24,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <set>
 
 namespace
 {
@@ -126,6 +130,13 @@ BallFigures RunBall(vtkPolyData* surface, int targetQuads, bool padding = true, 
             << ", TetGen " << result->TetGenMs << " ms, harmonic "
             << result->HarmonicMapMs << " ms, locate " << result->LocateMs << " ms, improve " << result->ImproveMs
             << " ms, filter total " << figures.Ms << " ms\n";
+  for (const auto* s : { &result->ThinnedImprovement, &result->Improvement })
+  {
+    std::cout << "  improvement" << (s == &result->Improvement ? "" : " (thinned padding)") << ": untangle "
+              << s->UntangleSweeps << " sweeps, " << s->UntangleVisits << " visits, " << s->UntangleMs
+              << " ms; smoothing " << s->SmoothingPasses << " passes, " << s->SmoothingMs << " ms; quality "
+              << s->QualitySweeps << " sweeps, " << s->QualityVisits << " visits, " << s->QualityMs << " ms\n";
+  }
   return figures;
 }
 
@@ -190,6 +201,166 @@ TEST(BallHexMesh, WithoutPaddingTheBoxEdgesFlatten)
   const BallFigures bare = RunBall(sphere, 1500, false);
   EXPECT_LT(bare.Min, padded.Min);
   EXPECT_LE(bare.VolumeError, 0.01);
+}
+
+// Input 1: the quads of a vtkQuadFromCubeMap already run (cmesh gates them first) are used as they are: the cube
+// map runs once, output 1 is that polydata, the hex mesh's first points are its points bit for bit, the faces of
+// exactly one hex are its cells, and the hexes are those the filter makes when it computes the same quads itself.
+TEST(BallHexMesh, GivenQuadsAreTheBoundaryExactly)
+{
+  // Translated and scaled so that the normalized frame is not the identity (the points go through it and back).
+  cm::SurfaceMesh ellipsoid = cmtest::Ellipsoid(3.0, 2.0, 1.0, 16);
+  for (auto& x : ellipsoid.Points)
+  {
+    x = 7.3 * x + Eigen::Vector3d(100.0, -3.0, 0.25);
+  }
+  vtkSmartPointer<vtkPolyData> surface = cm::ToPolyData(ellipsoid);
+  vtkNew<vtkQuadFromCubeMap> cubeMap;
+  cubeMap->SetInputData(surface);
+  cubeMap->SetTargetQuadCount(1200);
+  int cubeMapRuns = 0;
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&cubeMapRuns);
+  counter->SetCallback([](vtkObject*, unsigned long, void* runs, void*) { ++*static_cast<int*>(runs); });
+  cubeMap->AddObserver(vtkCommand::EndEvent, counter);
+  cubeMap->Update();
+  vtkPolyData* quads = cubeMap->GetOutput();
+  ASSERT_GT(quads->GetNumberOfCells(), 0);
+
+  vtkNew<vtkBallHexMesh> ball;
+  ball->SetInputData(surface);
+  ball->SetQuadsConnection(cubeMap->GetOutputPort());
+  ball->SetTargetQuadCount(6000); // ignored: the given quads decide
+  ball->Update();
+  ASSERT_NE(ball->GetResult(), nullptr);
+  EXPECT_EQ(cubeMapRuns, 1);
+  EXPECT_TRUE(ball->GetQuadsGiven());
+  vtkUnstructuredGrid* hexes = ball->GetOutput();
+  EXPECT_EQ(Field(hexes, "QuadsGiven"), 1.0);
+  vtkPolyData* boundaryOutput = vtkPolyData::SafeDownCast(ball->GetOutputDataObject(1));
+  ASSERT_NE(boundaryOutput, nullptr);
+  EXPECT_EQ(boundaryOutput->GetPoints(), quads->GetPoints()); // the given polydata itself
+  EXPECT_EQ(boundaryOutput->GetPolys(), quads->GetPolys());
+  const vtkIdType numQuadPoints = quads->GetNumberOfPoints();
+  ASSERT_EQ(ball->GetResult()->QuadPoints, numQuadPoints);
+  int differing = 0;
+  for (vtkIdType p = 0; p < numQuadPoints; ++p)
+  {
+    double a[3], b[3];
+    quads->GetPoint(p, a);
+    hexes->GetPoint(p, b);
+    differing += a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+  }
+  EXPECT_EQ(differing, 0) << "hex-mesh points that are not bit for bit the given quad points";
+  // The faces of exactly one hex, as sorted vertex sets, are the given cells (and no hex face is in three hexes).
+  std::map<std::array<vtkIdType, 4>, int> faceUses;
+  static const int hexFaces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 },
+    { 2, 3, 7, 6 }, { 3, 0, 4, 7 } };
+  for (vtkIdType h = 0; h < hexes->GetNumberOfCells(); ++h)
+  {
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    hexes->GetCellPoints(h, count, ids);
+    ASSERT_EQ(count, 8);
+    for (const auto& f : hexFaces)
+    {
+      std::array<vtkIdType, 4> key{ ids[f[0]], ids[f[1]], ids[f[2]], ids[f[3]] };
+      std::sort(key.begin(), key.end());
+      ++faceUses[key];
+    }
+  }
+  std::set<std::array<vtkIdType, 4>> boundary, given;
+  for (const auto& [face, uses] : faceUses)
+  {
+    EXPECT_LE(uses, 2);
+    if (uses == 1)
+    {
+      boundary.insert(face);
+    }
+  }
+  for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
+  {
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    quads->GetCellPoints(c, count, ids);
+    ASSERT_EQ(count, 4);
+    std::array<vtkIdType, 4> key{ ids[0], ids[1], ids[2], ids[3] };
+    std::sort(key.begin(), key.end());
+    given.insert(key);
+  }
+  EXPECT_EQ(static_cast<vtkIdType>(given.size()), quads->GetNumberOfCells());
+  EXPECT_TRUE(boundary == given) << boundary.size() << " boundary faces, " << given.size() << " quads";
+  EXPECT_EQ(Field(hexes, "InvertedHexes"), 0.0);
+  EXPECT_GE(Field(hexes, "MinScaledJacobian"), 0.5);
+
+  // The same mesh as when the filter computes the same quads itself: same quad points, same connectivity, about
+  // the same quality. Not the same interior points: the given quad points come back into the normalized frame from
+  // the input's units, and that round-off changes TetGen's quality refinement (measured: placement min scaled
+  // Jacobian 0.4465 against 0.4473) and is amplified by the improvement's accept/reject tests (interior points
+  // up to 0.38 apart, final min 0.55001 against 0.55005).
+  vtkNew<vtkBallHexMesh> own;
+  own->SetInputData(surface);
+  own->SetTargetQuadCount(1200);
+  own->Update();
+  ASSERT_NE(own->GetResult(), nullptr);
+  ASSERT_EQ(own->GetOutput()->GetNumberOfPoints(), hexes->GetNumberOfPoints());
+  ASSERT_EQ(own->GetOutput()->GetNumberOfCells(), hexes->GetNumberOfCells());
+  int moved = 0;
+  for (vtkIdType p = 0; p < numQuadPoints; ++p)
+  {
+    double a[3], b[3];
+    own->GetOutput()->GetPoint(p, a);
+    hexes->GetPoint(p, b);
+    moved += a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+  }
+  EXPECT_EQ(moved, 0);
+  int rewired = 0;
+  for (vtkIdType h = 0; h < hexes->GetNumberOfCells(); ++h)
+  {
+    vtkIdType n1 = 0, n2 = 0;
+    const vtkIdType *a = nullptr, *b = nullptr;
+    own->GetOutput()->GetCellPoints(h, n1, a);
+    hexes->GetCellPoints(h, n2, b);
+    rewired += n1 != n2 || !std::equal(a, a + n1, b);
+  }
+  EXPECT_EQ(rewired, 0);
+  EXPECT_EQ(own->GetResult()->InvertedBeforeImprovement, ball->GetResult()->InvertedBeforeImprovement);
+  EXPECT_NEAR(
+    own->GetResult()->MinScaledJacobianBeforeImprovement, ball->GetResult()->MinScaledJacobianBeforeImprovement, 0.01);
+  EXPECT_NEAR(Field(own->GetOutput(), "MeanScaledJacobian"), Field(hexes, "MeanScaledJacobian"), 1e-3);
+}
+
+TEST(BallHexMesh, RefusesQuadsWithoutTheirLayoutOrOfAnotherSurface)
+{
+  vtkSmartPointer<vtkPolyData> sphere = cm::ToPolyData(cmtest::Icosphere(12));
+  vtkNew<vtkQuadFromCubeMap> cubeMap;
+  cubeMap->SetInputData(sphere);
+  cubeMap->SetTargetQuadCount(600);
+  cubeMap->Update();
+  {
+    // The polydata alone (a trivial producer): no frame or grid angles.
+    vtkNew<vtkBallHexMesh> ball;
+    cmtest::ErrorCatcher errors(ball);
+    ball->SetInputData(sphere);
+    ball->SetInputData(1, cubeMap->GetOutput());
+    ball->Update();
+    EXPECT_EQ(ball->GetResult(), nullptr);
+    EXPECT_TRUE(ball->GetInvalidInput());
+    EXPECT_NE(errors.Messages.find("vtkQuadFromCubeMap"), std::string::npos) << errors.Messages;
+  }
+  {
+    // The sphere's quads on an ellipsoid.
+    vtkNew<vtkBallHexMesh> ball;
+    cmtest::ErrorCatcher errors(ball);
+    ball->SetInputData(cm::ToPolyData(cmtest::Ellipsoid(3.0, 2.0, 1.0, 12)));
+    ball->SetQuadsConnection(cubeMap->GetOutputPort());
+    ball->Update();
+    EXPECT_EQ(ball->GetResult(), nullptr);
+    EXPECT_EQ(ball->GetOutput()->GetNumberOfCells(), 0);
+    EXPECT_TRUE(ball->GetInvalidInput());
+    EXPECT_NE(errors.Messages.find("not vtkQuadFromCubeMap's quads of input 0"), std::string::npos)
+      << errors.Messages;
+  }
 }
 
 TEST(BallHexMesh, RefusesGenusOneNamingHexSweep)
@@ -272,6 +443,42 @@ TEST(BallHexMesh, SpotThinnedPaddingInvertsLessThanTheOGrid)
   std::cout << "spot 4000: O-grid placement " << result->InvertedOGrid << " inverted, thinned and improved "
             << result->Inverted << ", min " << result->MinScaledJacobian << " mean " << result->MeanScaledJacobian
             << ", " << result->TotalMs << " ms\n";
+}
+
+// The speed benchmark: the bunny subdivided 1:4 (midpoint, 13934 vertices; the shared data has no 14k
+// bunny), padded ball hexes at 6000 quads. Prints the timings and the quality; asserts the structure.
+TEST(BallHexMesh, SubdividedBunnyBenchmark)
+{
+  CM_REQUIRE_SHARED_FILE(path, "g0_bunny_closed_3k.off");
+  vtkSmartPointer<vtkPolyData> coarse = ReadShared(path);
+  ASSERT_TRUE(coarse);
+  cm::SurfaceMesh mesh, fine;
+  std::string error;
+  ASSERT_TRUE(cm::FromPolyData(coarse, mesh, error)) << error;
+  fine.Points = mesh.Points;
+  std::map<std::pair<int, int>, int> midpoint;
+  auto middle = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    const auto [it, inserted] = midpoint.emplace(key, static_cast<int>(fine.Points.size()));
+    if (inserted)
+    {
+      fine.Points.push_back(0.5 * (mesh.Points[a] + mesh.Points[b]));
+    }
+    return it->second;
+  };
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const auto [a, b, c] = cm::Triangle(mesh, f);
+    const int ab = middle(a, b), bc = middle(b, c), ca = middle(c, a);
+    for (const std::array<int, 3>& t : { std::array<int, 3>{ a, ab, ca }, { ab, b, bc }, { ca, bc, c }, { ab, bc, ca } })
+    {
+      fine.Faces.Add(t.begin(), t.end());
+    }
+  }
+  ASSERT_EQ(fine.NumberOfPoints(), 13934);
+  std::cout << "bunny subdivided to " << fine.NumberOfPoints() << " vertices: ";
+  const BallFigures f = RunBall(cm::ToPolyData(fine), 6000);
+  EXPECT_LE(f.VolumeError, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, SharedBall,
