@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <sstream>
 
 namespace cm
@@ -201,6 +202,8 @@ bool ValidateDivisor(const MeshTopology& topology, const std::vector<Cone>& cone
   return true;
 }
 
+} // namespace
+
 // Newton's method with a line search on the directional derivative of the convex energy, g(u + tδ)·δ (it
 // increases with t): the first t = 1, ½, ¼, ... where it is ≤ 0 decreases the energy by at least half of what
 // the exact line search would.
@@ -208,7 +211,8 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
   const ConeMetricOptions& options, ConeMetric& result, std::string& error)
 {
   const int n = triangulation.NumberOfVertices();
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), sums, weights, trial;
+  Eigen::VectorXd u = result.U.size() == n ? result.U : Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd sums, weights, trial;
   // u is fixed at one vertex (the energy is invariant under u + const; the area is normalised afterwards), and
   // points used by no face are not unknowns.
   std::vector<int> unknown(n, -1);
@@ -303,7 +307,52 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
   return true;
 }
 
-} // namespace
+void NormalizeConeMetric(double inputArea, const std::vector<Cone>& cones, ConeMetric& result)
+{
+  const IntrinsicTriangulation& triangulation = *result.Triangulation;
+  // Adding c to u multiplies every length by e^c.
+  double flatArea = 0.0;
+  for (int f = 0; f < triangulation.NumberOfFaces(); ++f)
+  {
+    const int h0 = triangulation.FaceHalfedge(f), h1 = triangulation.Next(h0), h2 = triangulation.Next(h1);
+    const double a = FlatLength(triangulation, result.U, IntrinsicTriangulation::Edge(h0));
+    const double b = FlatLength(triangulation, result.U, IntrinsicTriangulation::Edge(h1));
+    const double c = FlatLength(triangulation, result.U, IntrinsicTriangulation::Edge(h2));
+    const double s = 0.5 * (a + b + c);
+    flatArea += std::sqrt(std::max(0.0, s * (s - a) * (s - b) * (s - c)));
+  }
+  result.U.array() += 0.5 * std::log(inputArea / flatArea);
+  result.FlatLengths.resize(triangulation.NumberOfEdges());
+  for (int e = 0; e < triangulation.NumberOfEdges(); ++e)
+  {
+    result.FlatLengths[e] = FlatLength(triangulation, result.U, e);
+  }
+  result.LogAreaFactorSpread = AreaFactorSpread(triangulation, result.U, cones);
+}
+
+double AreaFactorSpread(const IntrinsicTriangulation& triangulation, const Eigen::VectorXd& u,
+  const std::vector<Cone>& cones)
+{
+  std::vector<char> skip(u.size(), 1);
+  for (int h = 0; h < 2 * triangulation.NumberOfEdges(); ++h)
+  {
+    skip[triangulation.Tail(h)] = 0;
+  }
+  for (const Cone& cone : cones)
+  {
+    skip[cone.Vertex] = 1;
+  }
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (Eigen::Index v = 0; v < u.size(); ++v)
+  {
+    if (!skip[v])
+    {
+      low = std::min(low, u[v]);
+      high = std::max(high, u[v]);
+    }
+  }
+  return high >= low ? 2.0 * (high - low) : 0.0;
+}
 
 bool ComputeConeMetric(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<Cone>& cones,
   const ConeMetricOptions& options, ConeMetric& result, std::string& error)
@@ -339,24 +388,7 @@ bool ComputeConeMetric(const SurfaceMesh& mesh, const MeshTopology& topology, co
   {
     return false;
   }
-  // Scale to the input's area: adding c to u multiplies every length by e^c.
-  double flatArea = 0.0;
-  for (int f = 0; f < triangulation.NumberOfFaces(); ++f)
-  {
-    const int h0 = triangulation.FaceHalfedge(f), h1 = triangulation.Next(h0), h2 = triangulation.Next(h1);
-    const double a = FlatLength(triangulation, result.U, IntrinsicTriangulation::Edge(h0));
-    const double b = FlatLength(triangulation, result.U, IntrinsicTriangulation::Edge(h1));
-    const double c = FlatLength(triangulation, result.U, IntrinsicTriangulation::Edge(h2));
-    const double s = 0.5 * (a + b + c);
-    flatArea += std::sqrt(std::max(0.0, s * (s - a) * (s - b) * (s - c)));
-  }
-  result.U.array() += 0.5 * std::log(inputArea / flatArea);
-  result.FlatLengths.resize(triangulation.NumberOfEdges());
-  for (int e = 0; e < triangulation.NumberOfEdges(); ++e)
-  {
-    result.FlatLengths[e] = FlatLength(triangulation, result.U, e);
-  }
-  result.LogAreaFactorSpread = 2.0 * (result.U.maxCoeff() - result.U.minCoeff());
+  NormalizeConeMetric(inputArea, cones, result);
   result.SolveMs = MillisecondsSince(start);
   return ComputeConeHolonomy(mesh, topology, cones, options, result, error);
 }

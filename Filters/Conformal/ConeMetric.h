@@ -79,7 +79,8 @@ struct ConeMetric
   long long Flips = 0;
   /// max_v |Θ_v − angle sum at v| of the flat metric (radians).
   double CurvatureError = 0.0;
-  /// ln(max e^{2u} / min e^{2u}): how unevenly the flat metric scales area (what cone placement reduces).
+  /// ln(max e^{2u} / min e^{2u}) over the vertices that are not cones: how unevenly the flat metric scales area
+  /// (what cone placement reduces).
   double LogAreaFactorSpread = 0.0;
   /// Genus ≥ 1, closed: the holonomy on a_1..a_g, b_1..b_g and the largest |Rotation|.
   std::vector<LoopHolonomy> Holonomy;

@@ -319,6 +319,14 @@ bool ComputeConeHolonomy(const SurfaceMesh& mesh, const MeshTopology& topology, 
     return false;
   }
   result.FormsMs = MillisecondsSince(start);
+  return ConeHolonomyFromForms(topology, forms, options, result, error);
+}
+
+bool ConeHolonomyFromForms(const MeshTopology& topology, const HolomorphicForms& forms,
+  const ConeMetricOptions& options, ConeMetric& result, std::string& error)
+{
+  result.Holonomy.clear();
+  result.MaxHolonomyDeviation = 0.0;
   if (options.ComputeHolonomy && !CanonicalHolonomy(forms, result, error))
   {
     return false;
@@ -332,6 +340,20 @@ bool ComputeConeHolonomy(const SurfaceMesh& mesh, const MeshTopology& topology, 
     result.AbelJacobiReason = "not requested";
   }
   return true;
+}
+
+Eigen::VectorXcd AbelJacobiFromHolonomy(const HolomorphicForms& forms, const ConeMetric& metric)
+{
+  // hol(a_i) ≡ −(π/2) Y_i and hol(b_i) ≡ (π/2) X_i (mod π/2) for r = X + Ω Y: the quarter-turn holonomy of a
+  // loop is its intersection with the real cycle Σ X_j a_j + Y_j b_j of r (measured on the torus tests).
+  const int g = forms.Genus;
+  Eigen::VectorXd X(g), Y(g);
+  for (int i = 0; i < g; ++i)
+  {
+    Y[i] = -metric.Holonomy[i].Rotation / (0.5 * M_PI);
+    X[i] = metric.Holonomy[g + i].Rotation / (0.5 * M_PI);
+  }
+  return X.cast<std::complex<double>>() + forms.PeriodsB * Y.cast<std::complex<double>>();
 }
 
 } // namespace cm

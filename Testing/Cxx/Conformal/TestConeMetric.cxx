@@ -1,12 +1,16 @@
-// cm::ComputeConeMetric: the cube metric on a sphere with 8 valence-3 cones, a torus of revolution with a
+// cm::ComputeConeMetric and cm::PlaceCones: the cube metric on a sphere with 8 valence-3 cones, a torus of revolution with a
 // symmetric valence 3-3-5-5 divisor (Abel–Jacobi holds: holonomy in quarter turns, zero residual) and with a
 // single 3/5 pair (no quad mesh exists: the residual matches the analytic μ(p5) − μ(p3)), and invalid divisors.
 #include "ConeMetric.h"
+#include "ConeMetricSteps.h"
+#include "ConePlacement.h"
+#include "LatticeReduction.h"
 #include "MeshTopology.h"
 #include "TestSurfaces.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -266,6 +270,9 @@ TEST(ConeMetric, TorusWithoutConesIsFlatWithTrivialHolonomy)
   ASSERT_TRUE(cm::ComputeConeMetric(torus, topology, {}, {}, metric, error)) << error;
   EXPECT_LE(metric.CurvatureError, 1e-10);
   EXPECT_LE(metric.MaxHolonomyDeviation, 1e-8);
+  // The flat metric is |dθ + i ds|² = e^{2u} g with e^{2u} = 1 / (R + r cos φ)²: the area factors spread by
+  // ((R + r) / (R − r))².
+  EXPECT_NEAR(metric.LogAreaFactorSpread, 2.0 * std::log(4.0 / 2.0), 0.02);
   EXPECT_LE(metric.AbelJacobiResidual, 1e-12);
 }
 
@@ -284,4 +291,84 @@ TEST(ConeMetric, InvalidDivisorsAreRefusedWithTheReason)
   EXPECT_NE(error.find("not a vertex"), std::string::npos) << error;
   EXPECT_FALSE(cm::ComputeConeMetric(torus, topology, Cones({ { 5, 0 }, { 6, 8 } }), {}, metric, error));
   EXPECT_NE(error.find("k ≥ 1"), std::string::npos) << error;
+}
+
+TEST(ConeMetric, HolonomyMeasuresTheAbelJacobiResidual)
+{
+  // Seed 001's two conditions agree: with r = X + Ω Y the Abel–Jacobi value of the divisor, the holonomy is
+  // hol(a_i) ≡ −(π/2) Y_i and hol(b_i) ≡ (π/2) X_i modulo π/2. On a torus (no zeros of φ to place) the r read
+  // back from the holonomy equals the Abel–Jacobi value modulo the lattice, to discretization accuracy.
+  const int nu = 96, nv = 48;
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, nu, nv);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  const auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  for (const auto& divisor : { Cones({ { id(0, 0), 3 }, { id(nu / 4, nv / 4), 5 } }),
+         Cones({ { id(3, 40), 3 }, { id(50, 7), 5 }, { id(70, 20), 3 }, { id(20, 30), 5 } }) })
+  {
+    cm::ConeMetric metric;
+    std::string error;
+    ASSERT_TRUE(cm::ComputeConeMetric(torus, topology, divisor, {}, metric, error)) << error;
+    cm::HolomorphicFormsOptions options;
+    options.IntrinsicDelaunay = true;
+    cm::HolomorphicForms forms;
+    ASSERT_TRUE(cm::ComputeHolomorphicForms(torus, topology, options, forms, error)) << error;
+    const Eigen::VectorXcd fromHolonomy = cm::AbelJacobiFromHolonomy(forms, metric);
+    EXPECT_GE(metric.AbelJacobiResidual, 0.05);
+    EXPECT_LE(cm::LatticeDistance(forms.PeriodsB, fromHolonomy - metric.AbelJacobiValue, nullptr) /
+        cm::ShortestLatticeVector(forms.PeriodsB),
+      2e-3);
+  }
+}
+
+TEST(ConePlacement, SphereGetsEightSeparatedValenceThreeCones)
+{
+  const cm::SurfaceMesh sphere = cmtest::Icosphere(12);
+  const cm::MeshTopology topology(sphere.NumberOfPoints(), sphere.Faces);
+  cm::ConePlacement placement;
+  std::string error;
+  ASSERT_TRUE(cm::PlaceCones(sphere, topology, {}, placement, error)) << error;
+  ASSERT_GE(placement.Cones.size(), 8u);
+  int threes = 0, fives = 0;
+  for (const cm::Cone& cone : placement.Cones)
+  {
+    threes += cone.Valence == 3;
+    fives += cone.Valence == 5;
+  }
+  EXPECT_EQ(threes - fives, 8); // Gauss–Bonnet: Σ (4 − k) = 4χ = 8
+  EXPECT_EQ(threes + fives, static_cast<int>(placement.Cones.size()));
+  EXPECT_TRUE(placement.Metric.Converged);
+  EXPECT_LE(placement.Metric.CurvatureError, 1e-10);
+  // The round sphere is homogeneous: each cone goes where the remaining constant-curvature metric shrinks most,
+  // far from the cones before it (measured 52.6°; a cube's corners are 70.5° apart; MinSeparation is 16°).
+  double closest = M_PI;
+  for (int i = 0; i < 8; ++i)
+  {
+    for (int j = i + 1; j < 8; ++j)
+    {
+      const Eigen::Vector3d p = sphere.Points[placement.Cones[i].Vertex], q = sphere.Points[placement.Cones[j].Vertex];
+      closest = std::min(closest, std::acos(std::clamp(p.normalized().dot(q.normalized()), -1.0, 1.0)));
+    }
+  }
+  EXPECT_GE(closest * 180.0 / M_PI, 45.0);
+}
+
+TEST(ConePlacement, FatTorusGetsPairsThatEvenTheAreaAndMovesThemToAbelJacobi)
+{
+  // A torus of revolution (R, r) = (3, 1.8) flattens with area factors up to (R + r)² / (R − r)² = 16 apart;
+  // 3/5 pairs shrink the spread, and the Abel–Jacobi moves bring the holonomy to quarter turns up to the vertex spacing.
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.8, 96, 48);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  cm::ConePlacementOptions options;
+  options.MaxSingularities = 4;
+  cm::ConePlacement placement;
+  std::string error;
+  ASSERT_TRUE(cm::PlaceCones(torus, topology, options, placement, error)) << error;
+  ASSERT_FALSE(placement.SpreadHistory.empty());
+  EXPECT_GE(placement.Cones.size(), 2u);
+  EXPECT_LE(placement.Cones.size(), 4u);
+  EXPECT_LE(placement.Spread, 0.8 * placement.SpreadHistory.front());
+  EXPECT_EQ(placement.Metric.DivisorIndex, 0);
+  ASSERT_GE(placement.HolonomyHistory.size(), 2u);
+  EXPECT_GE(placement.HolonomyHistory.front(), 0.05);
+  EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.01);
 }
