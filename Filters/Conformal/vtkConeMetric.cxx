@@ -1,6 +1,7 @@
 #include "vtkConeMetric.h"
 
 #include "ConeMetric.h"
+#include "ConePlacement.h"
 #include "MeshValidation.h"
 #include "cmMeshConversion.h"
 
@@ -200,25 +201,16 @@ int vtkConeMetric::RequestData(vtkInformation*, vtkInformationVector** inputVect
   {
     vtkWarningMacro(<< warning.Message);
   }
-  std::vector<cm::Cone> cones;
-  if (!CollectCones(input, this->ConeValenceArrayName, this->Cones, *report.Topology, cones, error))
-  {
-    vtkErrorMacro(<< "vtkConeMetric: " << error);
-    return 0;
-  }
-  cm::ConeMetricOptions options;
-  options.Tolerance = this->Tolerance;
-  options.MaxIterations = this->MaxIterations;
   auto metric = std::make_unique<cm::ConeMetric>();
-  if (!cm::ComputeConeMetric(mesh, *report.Topology, cones, options, *metric, error))
+  bool placed = false;
+  if (!this->ComputeMetric(input, mesh, *report.Topology, *metric, placed, error))
   {
-    this->InvalidInput = metric->InvalidInput;
     vtkErrorMacro(<< "vtkConeMetric: " << error);
     return 0;
   }
   if (!metric->Holonomy.empty() && metric->MaxHolonomyDeviation > this->HolonomyTolerance)
   {
-    if (this->RequireQuadHolonomy)
+    if (this->RequireQuadHolonomy && !placed)
     {
       vtkErrorMacro(<< "vtkConeMetric: " << HolonomyMessage(*metric));
       return 0;
@@ -228,8 +220,49 @@ int vtkConeMetric::RequestData(vtkInformation*, vtkInformationVector** inputVect
   this->InvalidInput = false;
   output->ShallowCopy(input);
   WriteOutput(*metric, output);
+  if (placed)
+  {
+    cm::SetFieldValue(output->GetFieldData(), "AreaSpread", this->AreaSpread);
+  }
   this->Result = std::move(metric);
   return 1;
+}
+
+bool vtkConeMetric::ComputeMetric(vtkPolyData* input, const cm::SurfaceMesh& mesh, const cm::MeshTopology& topology,
+  cm::ConeMetric& metric, bool& placed, std::string& error)
+{
+  cm::ConeMetricOptions options;
+  options.Tolerance = this->Tolerance;
+  options.MaxIterations = this->MaxIterations;
+  placed = this->PlaceCones;
+  if (placed)
+  {
+    cm::ConePlacementOptions placement;
+    placement.Metric = options;
+    placement.MaxSingularities = this->MaxSingularities;
+    placement.TargetAreaDistortion = this->TargetAreaDistortion;
+    placement.HolonomyTolerance = this->HolonomyTolerance;
+    cm::ConePlacement result;
+    if (!cm::PlaceCones(mesh, topology, placement, result, error))
+    {
+      this->InvalidInput = !topology.BoundaryLoops().empty();
+      return false;
+    }
+    this->AreaSpread = result.Spread;
+    metric = std::move(result.Metric);
+    return true;
+  }
+  std::vector<cm::Cone> cones;
+  if (!CollectCones(input, this->ConeValenceArrayName, this->Cones, topology, cones, error))
+  {
+    return false;
+  }
+  if (!cm::ComputeConeMetric(mesh, topology, cones, options, metric, error))
+  {
+    this->InvalidInput = metric.InvalidInput;
+    return false;
+  }
+  return true;
 }
 
 void vtkConeMetric::PrintSelf(ostream& os, vtkIndent indent)
@@ -242,4 +275,7 @@ void vtkConeMetric::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "RequireQuadHolonomy: " << this->RequireQuadHolonomy << "\n";
   os << indent << "HolonomyTolerance: " << this->HolonomyTolerance << "\n";
+  os << indent << "PlaceCones: " << this->PlaceCones << "\n";
+  os << indent << "MaxSingularities: " << this->MaxSingularities << "\n";
+  os << indent << "TargetAreaDistortion: " << this->TargetAreaDistortion << "\n";
 }

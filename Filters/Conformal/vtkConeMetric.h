@@ -19,6 +19,12 @@
  * (Springborn–Schröder–Pinkall 2008) from the intrinsic Delaunay triangulation, kept Delaunay by Ptolemy flips
  * (Gillespie–Springborn–Crane 2021), so it converges for every divisor that satisfies Gauss–Bonnet.
  *
+ * With PlaceCones on, the filter chooses the divisor itself (closed surfaces; cm::PlaceCones,
+ * Documentation/ConeMetric.md): the cones Gauss–Bonnet needs, valence-3/5 pairs where the area factor spreads
+ * most (at most MaxSingularities cones, until the spread is within TargetAreaDistortion), then moves towards the
+ * Abel–Jacobi condition. The given cones are ignored then; field data adds `AreaSpread` (the placement's
+ * percentile spread) and the output's `ConeValence` holds the cones chosen.
+ *
  * Errors (empty output, RequestData returns 0): invalid surfaces, several components, an invalid divisor (with
  * the reason: a point id out of range, a valence < 1, Gauss–Bonnet violated with both sides given), and, with
  * RequireQuadHolonomy (default on), a divisor whose holonomy is not in quarter turns: no quad mesh has these
@@ -39,6 +45,8 @@
 namespace cm
 {
 struct ConeMetric;
+struct SurfaceMesh;
+class MeshTopology;
 }
 
 class CMFILTERSCONFORMAL_EXPORT vtkConeMetric : public vtkPolyDataAlgorithm
@@ -79,6 +87,20 @@ public:
   vtkGetMacro(HolonomyTolerance, double);
   ///@}
 
+  ///@{
+  /// Choose the cones instead of taking them (default off), with at most MaxSingularities cones (−1: those
+  /// Gauss–Bonnet needs and 12 more) and the spread ln(e^{2u} at the 95th / 5th area percentile) to aim for
+  /// (default ln 4). The holonomy requirement applies with HolonomyTolerance unless RequireQuadHolonomy is off;
+  /// cones at vertices leave a rotation of the order of the edge length, so PlaceCones warns instead of failing.
+  vtkSetMacro(PlaceCones, bool);
+  vtkGetMacro(PlaceCones, bool);
+  vtkBooleanMacro(PlaceCones, bool);
+  vtkSetClampMacro(MaxSingularities, int, -1, VTK_INT_MAX);
+  vtkGetMacro(MaxSingularities, int);
+  vtkSetClampMacro(TargetAreaDistortion, double, 0.0, 1e3);
+  vtkGetMacro(TargetAreaDistortion, double);
+  ///@}
+
   /// Whether the last update failed because of its input (surface or divisor) rather than numerically.
   vtkGetMacro(InvalidInput, bool);
 
@@ -99,8 +121,16 @@ protected:
   int MaxIterations = 100;
   bool RequireQuadHolonomy = true;
   double HolonomyTolerance = 1e-3;
+  bool PlaceCones = false;
+  int MaxSingularities = -1;
+  double TargetAreaDistortion = 1.3862943611198906;
+  double AreaSpread = 0.0;
   bool InvalidInput = false;
   std::unique_ptr<cm::ConeMetric> Result;
+
+  /// The metric of the given cones, or of the cones PlaceCones chooses (then `placed` is set).
+  bool ComputeMetric(vtkPolyData* input, const cm::SurfaceMesh& mesh, const cm::MeshTopology& topology,
+    cm::ConeMetric& metric, bool& placed, std::string& error);
 
 private:
   vtkConeMetric(const vtkConeMetric&) = delete;

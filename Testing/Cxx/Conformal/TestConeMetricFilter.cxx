@@ -233,3 +233,28 @@ TEST(ConeMetricFilter, SharedSphereWithOneDegreeTrianglesTakesACubeDivisor)
   EXPECT_EQ(Field(out, "DivisorIndex"), 8);
   EXPECT_GT(Field(out, "PtolemyFlips"), 0);
 }
+
+TEST(ConeMetricFilter, SharedKittenPlacesConesThatEvenTheAreaAndNearlySatisfyAbelJacobi)
+{
+  // Without cones the kitten's flat metric scales area by up to e^9.7; twelve placed cones bring the middle 90%
+  // within e^3 and the holonomy to quarter turns up to the vertex spacing.
+  CM_REQUIRE_SHARED_FILE(path, "g1_kitten.obj");
+  vtkNew<vtkConeMetric> filter;
+  filter->SetInputData(ReadShared(path));
+  filter->PlaceConesOn();
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  ASSERT_GT(out->GetNumberOfPoints(), 0);
+  EXPECT_LE(Field(out, "CurvatureError"), 1e-10);
+  EXPECT_LE(Field(out, "AreaSpread"), 3.0);
+  EXPECT_LE(Field(out, "MaxHolonomyDeviation"), 0.01);
+  EXPECT_EQ(Field(out, "DivisorIndex"), 0);
+  vtkDataArray* valence = out->GetPointData()->GetArray("ConeValence");
+  int cones = 0;
+  for (vtkIdType i = 0; i < valence->GetNumberOfTuples(); ++i)
+  {
+    cones += valence->GetComponent(i, 0) != 4;
+  }
+  EXPECT_GE(cones, 2);
+  EXPECT_LE(cones, 12);
+}
