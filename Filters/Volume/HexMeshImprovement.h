@@ -41,7 +41,14 @@ struct HexImprovementStatistics
 };
 
 /// Untangles, smooths and improves the hex mesh in place, vertices below `numFixed` fixed. `neighbours` as
-/// HexEdgeNeighbours. Moves never lower the worst scaled Jacobian of a vertex's hexes in the last two phases.
+/// HexEdgeNeighbours. Moves never lower the worst scaled Jacobian of a vertex's hexes in the last two phases, nor
+/// invert a hex that was not. The untangling stops when its count of inverted hexes has stalled for 50 sweeps, the
+/// quality descent when its penalty fell by less than 2.5% over 10 sweeps (or at their sweep limits).
+///
+/// Speed (HexMeshImprovement.cxx): each hex's corner scaled Jacobians are cached and only the four corners a move
+/// changes are recomputed; a vertex whose step failed is skipped until a vertex of its hexes moves (the step is a
+/// function of those positions only); the quality descent has the analytic gradient of its penalty over the
+/// corners that depend on the vertex, and starts its line search at twice the step last taken there.
 void ImproveHexMesh(HexMesh& mesh, int numFixed, const std::vector<std::vector<int>>& neighbours,
   const HexImprovementOptions& options, HexImprovementStatistics& statistics);
 
