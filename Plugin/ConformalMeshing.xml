@@ -134,6 +134,60 @@
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="ConeMetric" class="vtkConeMetric" label="Cone Metric">
+      <Documentation short_help="Flat metric with cone angles k pi/2 (a quad-mesh metric) in the surface's conformal class."
+        long_help="Newton on the discrete conformal energy with Ptolemy flips; holonomy and Abel-Jacobi checks of the divisor; optional automatic cone placement.">
+        The divisor is point data ConeValence (valence k per point: angle k pi/2; 0, 4 inside and 2 on the boundary
+        mean no cone), or chosen by the filter with Place Cones. Output: point data ConformalFactor, AreaFactor and
+        ConeValence, field data CurvatureError, HolonomyRotation (per canonical loop, modulo pi/2),
+        MaxHolonomyDeviation and AbelJacobiResidual. A divisor without quarter-turn holonomy admits no quad mesh
+        and is refused (the loop is named) unless Require Quad Holonomy is off.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A connected, consistently oriented manifold triangle surface (closed or with boundary).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ConeValenceArrayName" command="SetConeValenceArrayName" number_of_elements="1"
+        default_values="ConeValence">
+        <Documentation>Point data array with the valence of each point.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="PlaceCones" command="SetPlaceCones" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Choose the cones (closed surfaces): the ones Gauss-Bonnet needs, valence-3/5 pairs where the area factor spreads, then Abel-Jacobi moves.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxSingularities" command="SetMaxSingularities" number_of_elements="1"
+        default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="1000"/>
+        <Documentation>At most this many placed cones (-1: those Gauss-Bonnet needs and 12 more).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TargetAreaDistortion" command="SetTargetAreaDistortion" number_of_elements="1"
+        default_values="1.3862943611198906">
+        <DoubleRangeDomain name="range" min="0" max="20"/>
+        <Documentation>Stop adding cone pairs when ln(area factor at the 95th / 5th area percentile) is at most this.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RequireQuadHolonomy" command="SetRequireQuadHolonomy" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Refuse a given divisor whose holonomy is not a multiple of pi/2 on every canonical loop.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="HolonomyTolerance" command="SetHolonomyTolerance" number_of_elements="1"
+        default_values="1e-3">
+        <DoubleRangeDomain name="range" min="0" max="0.7854"/>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-10">
+        <DoubleRangeDomain name="range" min="1e-15" max="1"/>
+        <Documentation>Newton stops when every angle sum is within this of its target (radians).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="sources">

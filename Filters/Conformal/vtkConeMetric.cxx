@@ -192,14 +192,19 @@ int vtkConeMetric::RequestData(vtkInformation*, vtkInformationVector** inputVect
   cm::NormalizedFrame frame; // u is scale free; the normalized frame keeps the numbers near 1
   cm::ValidationReport report;
   std::string error;
-  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error, &frame))
+  cm::ValidationOptions validation;
+  validation.RequireClosed = false; // boundary vertices take valences too (straight sides, corners)
+  if (!cm::ToValidSurface(input, validation, mesh, report, error, &frame))
   {
     vtkErrorMacro(<< "vtkConeMetric: " << error);
     return 0;
   }
   for (const cm::MeshProblem& warning : report.Problems)
   {
-    vtkWarningMacro(<< warning.Message);
+    if (warning.Kind != cm::ProblemKind::OpenSurface) // a boundary is welcome here
+    {
+      vtkWarningMacro(<< warning.Message);
+    }
   }
   auto metric = std::make_unique<cm::ConeMetric>();
   bool placed = false;

@@ -506,7 +506,7 @@ void ReportComponentsAndBoundary(const MeshTopology& topology, const ValidationO
     Add(report, ProblemKind::OpenSurface, loops,
       "surface is open: " + Plural(loops, "boundary loop", "boundary loops") + " (" +
         Plural(boundaryEdges, "boundary edge", "boundary edges") + "), first at vertices " + std::to_string(v0) +
-        "-" + std::to_string(v1) + "; this filter needs a closed surface",
+        "-" + std::to_string(v1) + (options.RequireClosed ? "; this filter needs a closed surface" : ""),
       { v0, v1 }, options.RequireClosed);
   }
 

@@ -165,6 +165,43 @@ set_tests_properties(cli.driver.catches_wrong_exit_code cli.driver.catches_stder
   cli.driver.catches_json_mismatch cli.driver.catches_missing_json_member cli.driver.catches_text_that_is_not_json
   PROPERTIES WILL_FAIL TRUE)
 
+# --- cmesh cones -----------------------------------------------------------------------------------------------
+# A flat rectangle with its four corners as valence-1 cones is its own cone metric (u constant).
+cm_add_cli_test(cli.cones.rectangle_corners EXIT 0 JSON
+  ARGS cones "${local}/rectangle_3x1.obj" --cones 0:1,30:1,310:1,340:1 --json
+  JSON_EQUAL method=given divisor_index=4 four_chi=4 cones.3.vertex=340 cones.3.valence=1 holonomy=[]
+    abel_jacobi_residual=null boundary_loops=1)
+cm_add_cli_test(cli.cones.icosphere_placed EXIT 0 JSON
+  ARGS cones "${local}/icosphere_642.obj" --json
+  JSON_EQUAL method=placed divisor_index=8 four_chi=8 genus=0 abel_jacobi_residual=null)
+cm_add_cli_test(cli.cones.gauss_bonnet EXIT 2
+  ARGS cones "${local}/rectangle_3x1.obj" --cones 0:1
+  STDERR "violates Gauss–Bonnet: .* on the boundary is 1, but a quad mesh of this surface \\(χ = 1\\) needs 4χ = 4" STDOUT_NOT ".")
+cm_add_cli_test(cli.cones.bad_cone_syntax EXIT 2
+  ARGS cones "${local}/rectangle_3x1.obj" --cones 0x1
+  STDERR "--cones: '0x1' is not POINT:VALENCE" STDOUT_NOT ".")
+cm_add_cli_test(cli.cones.point_out_of_range EXIT 2
+  ARGS cones "${local}/rectangle_3x1.obj" --cones 0:1,30:1,310:1,9999:1
+  STDERR "cone at point 9999: the surface has 341 points" STDOUT_NOT ".")
+cm_add_cli_test(cli.cones.placement_needs_closed EXIT 2
+  ARGS cones "${local}/rectangle_3x1.obj" --place
+  STDERR "cone placement needs a closed connected surface" STDOUT_NOT ".")
+# A torus has no quad mesh with one valence-3 and one valence-5 vertex (seed 001): refused, the loop named.
+cm_add_cli_test(cli.cones.torus_three_five_refused EXIT 2
+  ARGS cones "${shared}/g1_torus_gu.obj" --cones 0:3,500:5
+  STDERR "no quad mesh has these cones: parallel transport around the canonical loop [ab]1 rotates by"
+  STDOUT_NOT "."
+  REQUIRES "${shared}/g1_torus_gu.obj")
+cm_add_cli_test(cli.cones.torus_three_five_allowed EXIT 0 JSON
+  ARGS cones "${shared}/g1_torus_gu.obj" --cones 0:3,500:5 --allow-any-holonomy --json
+  JSON_EQUAL method=given divisor_index=0 genus=1 holonomy.0.loop=a1 holonomy.1.loop=b1
+  STDERR "warning: vtkConeMetric: no quad mesh has these cones"
+  REQUIRES "${shared}/g1_torus_gu.obj")
+cm_add_cli_test(cli.cones.kitten_placed EXIT 0 JSON
+  ARGS cones "${shared}/g1_kitten.obj" --json
+  JSON_EQUAL method=placed divisor_index=0 four_chi=0 genus=1
+  REQUIRES "${shared}/g1_kitten.obj")
+
 # --- cmesh oneform --------------------------------------------------------------------------------------------
 cm_add_cli_test(cli.oneform.eight EXIT 0 JSON
   ARGS oneform "${shared}/g2_eight_gu.obj" --json

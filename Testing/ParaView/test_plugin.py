@@ -99,4 +99,13 @@ d = servermanager.Fetch(disk)
 dfd = d.GetFieldData()
 assert d.GetNumberOfCells() > 0 and dfd.GetArray("InteriorSingularVertices").GetValue(0) == 0
 assert dfd.GetArray("BoundaryFormula").GetValue(0) == 1 and dfd.GetArray("Corners").GetNumberOfTuples() == 4
+# Cone metric of the genus-2 surface with cones placed by the filter: flat up to Newton's tolerance, the
+# divisor's Gauss-Bonnet index 4 chi = -8.
+cones = ConeMetric(Input=surface, PlaceCones=1)
+cones.UpdatePipeline()
+cm = servermanager.Fetch(cones)
+cfd = cm.GetFieldData()
+assert cfd.GetArray("CurvatureError").GetValue(0) < 1e-9
+assert cfd.GetArray("DivisorIndex").GetValue(0) == -8
+assert cm.GetPointData().GetArray("ConformalFactor") is not None
 print("ok")

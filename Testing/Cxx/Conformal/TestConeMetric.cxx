@@ -372,3 +372,65 @@ TEST(ConePlacement, FatTorusGetsPairsThatEvenTheAreaAndMovesThemToAbelJacobi)
   EXPECT_GE(placement.HolonomyHistory.front(), 0.05);
   EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.01);
 }
+
+TEST(ConeMetric, DiskWithFourRightAngledCornersBecomesASquare)
+{
+  // A round disk with valence-1 cones (angle π/2) at four boundary points 90° apart and straight boundary
+  // elsewhere (valence 2, angle π): the flat metric is a rectangle of the disk's area (its sides are boundary
+  // paths between two corners, never flipped). The mesh is symmetric under x ↔ y and under the half turn, which
+  // map the four sides onto each other: a square, every side √area, exactly.
+  const int n = 32;
+  cm::SurfaceMesh disk;
+  std::vector<int> corners;
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      const double x = -1.0 + 2.0 * i / n, y = -1.0 + 2.0 * j / n;
+      disk.Points.emplace_back(x * std::sqrt(1.0 - 0.5 * y * y), y * std::sqrt(1.0 - 0.5 * x * x), 0.0);
+      if ((i == 0 || i == n) && (j == 0 || j == n))
+      {
+        corners.push_back(i * (n + 1) + j);
+      }
+    }
+  }
+  const auto id = [&](int i, int j) { return i * (n + 1) + j; };
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      disk.Faces.Add({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      disk.Faces.Add({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  const cm::MeshTopology topology(disk.NumberOfPoints(), disk.Faces);
+  std::vector<cm::Cone> cones;
+  for (int c : corners)
+  {
+    cones.push_back({ c, 1 });
+  }
+  cm::ConeMetric metric;
+  std::string error;
+  ASSERT_TRUE(cm::ComputeConeMetric(disk, topology, cones, {}, metric, error)) << error;
+  EXPECT_LE(metric.CurvatureError, 1e-10);
+  EXPECT_EQ(metric.DivisorIndex, 4);
+  EXPECT_FALSE(metric.AbelJacobiComputed);
+  double area = 0.0;
+  for (int f = 0; f < disk.NumberOfFaces(); ++f)
+  {
+    const auto t = cm::Triangle(disk, f);
+    area += 0.5 * (disk.Points[t[1]] - disk.Points[t[0]]).cross(disk.Points[t[2]] - disk.Points[t[0]]).norm();
+  }
+  // The four sides: i = 0, i = n, j = 0, j = n of the grid.
+  for (int side = 0; side < 4; ++side)
+  {
+    double length = 0.0;
+    for (int k = 0; k < n; ++k)
+    {
+      const int a = side == 0 ? id(0, k) : side == 1 ? id(n, k) : side == 2 ? id(k, 0) : id(k, n);
+      const int b = side == 0 ? id(0, k + 1) : side == 1 ? id(n, k + 1) : side == 2 ? id(k + 1, 0) : id(k + 1, n);
+      length += metric.FlatLengths[topology.FindEdge(a, b)];
+    }
+    EXPECT_NEAR(length, std::sqrt(area), 1e-8 * std::sqrt(area)) << "side " << side;
+  }
+}
