@@ -206,7 +206,8 @@ bool ValidateDivisor(const MeshTopology& topology, const std::vector<Cone>& cone
 
 // Newton's method with a line search on the directional derivative of the convex energy, g(u + tδ)·δ (it
 // increases with t): the first t = 1, ½, ¼, ... where it is ≤ 0 decreases the energy by at least half of what
-// the exact line search would.
+// the exact line search would; the full step is also accepted when it shrinks the gradient (quadratic
+// convergence near the solution).
 bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::VectorXd& theta,
   const ConeMetricOptions& options, ConeMetric& result, std::string& error)
 {
@@ -287,7 +288,12 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
       const long long trialFlips = MakeDelaunay(triangulation, trial);
       result.Flips += std::max(0LL, trialFlips);
       AngleSums(triangulation, trial, sums, nullptr);
-      if (trialFlips >= 0 && (theta - sums).dot(step) <= 0.0)
+      const Eigen::VectorXd trialGradient = theta - sums;
+      // The full step is also taken when it shrinks the gradient: at the Newton step the directional derivative
+      // is only zero to second order and may be slightly positive, and halving it there would make the
+      // convergence linear.
+      if (trialFlips >= 0 &&
+        (trialGradient.dot(step) <= 0.0 || (t == 1.0 && trialGradient.norm() < (1.0 - 1e-4) * gradient.norm())))
       {
         break;
       }
