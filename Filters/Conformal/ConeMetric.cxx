@@ -44,17 +44,29 @@ namespace
 
 constexpr double DelaunayTolerance = 1e-12;
 
-// cos α + cos β of the angles opposite interior edge e in the metric scaled by u, by the law of cosines (also
-// past the triangle inequality, where it is Springborn's Delaunay criterion in Penner coordinates).
-double OppositeCosines(const IntrinsicTriangulation& triangulation, const Eigen::VectorXd& u, int e)
+// The flat length of every edge for u (one exponential per vertex, not per lookup).
+Eigen::VectorXd FlatLengths(const IntrinsicTriangulation& triangulation, const Eigen::VectorXd& u)
+{
+  const Eigen::VectorXd scale = (0.5 * u.array()).exp();
+  Eigen::VectorXd lengths(triangulation.NumberOfEdges());
+  for (int e = 0; e < triangulation.NumberOfEdges(); ++e)
+  {
+    const auto ends = triangulation.EdgeVertices(e);
+    lengths[e] = triangulation.Length(e) * scale[ends[0]] * scale[ends[1]];
+  }
+  return lengths;
+}
+
+// cos α + cos β of the angles opposite interior edge e for these flat lengths, by the law of cosines (also past
+// the triangle inequality, where it is Springborn's Delaunay criterion in Penner coordinates).
+double OppositeCosines(const IntrinsicTriangulation& triangulation, const Eigen::VectorXd& lengths, int e)
 {
   double cosines = 0.0;
-  const double a = FlatLength(triangulation, u, e);
+  const double a = lengths[e];
   for (int side = 0; side < 2; ++side)
   {
     const int n = triangulation.Next(2 * e + side), p = triangulation.Next(n);
-    const double b = FlatLength(triangulation, u, IntrinsicTriangulation::Edge(n));
-    const double c = FlatLength(triangulation, u, IntrinsicTriangulation::Edge(p));
+    const double b = lengths[IntrinsicTriangulation::Edge(n)], c = lengths[IntrinsicTriangulation::Edge(p)];
     cosines += (b * b + c * c - a * a) / (2.0 * b * c);
   }
   return cosines;
@@ -64,6 +76,7 @@ double OppositeCosines(const IntrinsicTriangulation& triangulation, const Eigen:
 // -1 when the bound was reached.
 long long MakeDelaunay(IntrinsicTriangulation& triangulation, const Eigen::VectorXd& u)
 {
+  Eigen::VectorXd lengths = FlatLengths(triangulation, u);
   const int numEdges = triangulation.NumberOfEdges();
   const long long maxFlips = 50LL * numEdges + 1000;
   std::deque<int> queue;
@@ -82,10 +95,11 @@ long long MakeDelaunay(IntrinsicTriangulation& triangulation, const Eigen::Vecto
     const int e = queue.front();
     queue.pop_front();
     queued[e] = 0;
-    if (!(OppositeCosines(triangulation, u, e) < -DelaunayTolerance) || !triangulation.PtolemyFlip(e))
+    if (!(OppositeCosines(triangulation, lengths, e) < -DelaunayTolerance) || !triangulation.PtolemyFlip(e))
     {
       continue;
     }
+    lengths[e] = FlatLength(triangulation, u, e);
     if (++flips > maxFlips)
     {
       return -1;
@@ -117,6 +131,7 @@ void AngleSums(const IntrinsicTriangulation& triangulation, const Eigen::VectorX
   {
     weights->setZero(triangulation.NumberOfEdges());
   }
+  const Eigen::VectorXd lengths = FlatLengths(triangulation, u);
   for (int f = 0; f < triangulation.NumberOfFaces(); ++f)
   {
     const int h0 = triangulation.FaceHalfedge(f), h1 = triangulation.Next(h0), h2 = triangulation.Next(h1);
@@ -124,7 +139,7 @@ void AngleSums(const IntrinsicTriangulation& triangulation, const Eigen::VectorX
     std::array<double, 3> l;
     for (int i = 0; i < 3; ++i)
     {
-      l[i] = FlatLength(triangulation, u, IntrinsicTriangulation::Edge(h[i]));
+      l[i] = lengths[IntrinsicTriangulation::Edge(h[i])];
     }
     const std::array<double, 3> angle = TriangleAngles(l[0], l[1], l[2]);
     const double s = 0.5 * (l[0] + l[1] + l[2]);

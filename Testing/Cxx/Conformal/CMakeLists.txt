@@ -46,3 +46,12 @@ cm_add_gtest(cmConeMetricFilterTests
   LIBRARIES ConformalMeshing::FiltersConformal ConformalMeshing::IO ConformalMeshing::Common
     ConformalMeshing::Sources ConformalMeshingConformalMath VTK::IOGeometry VTK::CommonCore VTK::CommonDataModel
   LABELS conformal)
+
+# Benchmark (not a ctest test): cmConeMetricBenchmark, the cone metric and the placement on generated tori.
+if (CM_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if (benchmark_FOUND)
+    add_executable(cmConeMetricBenchmark BenchmarkConeMetric.cxx)
+    target_link_libraries(cmConeMetricBenchmark PRIVATE ConformalMeshingConformalMath cmTestSupport benchmark::benchmark)
+  endif ()
+endif ()

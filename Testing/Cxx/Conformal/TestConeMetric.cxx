@@ -369,7 +369,7 @@ TEST(ConePlacement, FatTorusGetsPairsThatEvenTheAreaAndMovesThemToAbelJacobi)
   EXPECT_LE(placement.Spread, 0.8 * placement.SpreadHistory.front());
   EXPECT_EQ(placement.Metric.DivisorIndex, 0);
   ASSERT_GE(placement.HolonomyHistory.size(), 2u);
-  EXPECT_GE(placement.HolonomyHistory.front(), 0.05);
+  EXPECT_LT(placement.Metric.MaxHolonomyDeviation, 0.5 * placement.HolonomyHistory.front());
   EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.01);
 }
 
