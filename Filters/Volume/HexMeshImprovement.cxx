@@ -225,7 +225,51 @@ public:
     return true;
   }
 
-  /// v has moved (to where LocalMinimumAtLeast(v, ·) just returned true, or anywhere with `measured` false): the
+  /// Both tests of a quality step at v's trial position in one pass over the corners whose frames contain v (the
+  /// same values in the same order as QualityObjective and LocalMinimumAtLeast, half the corner evaluations):
+  /// QualityObjective(v, target) < before and LocalMinimumAtLeast(v, floor, true). When true, Commit(v, true)
+  /// stores the values computed.
+  bool QualityStepAccepted(int v, double target, double before, double floor)
+  {
+    const auto& corners = this->Corners[v];
+    this->Trial.resize(corners.size());
+    double total = 0.0;
+    for (size_t i = 0; i < corners.size(); ++i)
+    {
+      const auto [h, c] = corners[i];
+      std::array<double, 8>& trial = this->Trial[i];
+      trial = this->CornerScaled[h];
+      for (int cc : DependentCorners[c])
+      {
+        const Eigen::Matrix3d frame = HexCornerFrame(this->Mesh, h, cc);
+        const double lengths = frame.col(0).norm() * frame.col(1).norm() * frame.col(2).norm();
+        if (!(lengths > 0.0))
+        {
+          trial[cc] = -1.0; // as HexCornerScaledJacobian; CornerPenalty's degenerate cost
+          total += 1e6;
+          continue;
+        }
+        trial[cc] = frame.determinant() / lengths;
+        const double shortfall = std::max(0.0, target - trial[cc]);
+        total += shortfall * shortfall;
+      }
+    }
+    if (!(total < before))
+    {
+      return false;
+    }
+    for (size_t i = 0; i < corners.size(); ++i)
+    {
+      const double trialMinimum = MinimumOf(this->Trial[i]);
+      if (!(trialMinimum >= floor) || (trialMinimum <= 0.0 && this->HexMinimum[corners[i].first] > 0.0))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// v has moved (to where LocalMinimumAtLeast or QualityStepAccepted just returned true, or anywhere with `measured` false): the
   /// cached minima of its hexes are updated and the vertices of those hexes are marked changed.
   void Commit(int v, bool measured)
   {
@@ -338,6 +382,46 @@ public:
           *gradient -= 2.0 * shortfall * dAlpha;
         }
       }
+    }
+    return total;
+  }
+
+  /// Each corner determinant that depends on v along the ray x_v − s·u: α(s) = α + s·k exactly (α is
+  /// multilinear in the edge vectors and a determinant with two columns u vanishes), k = −(∂α/∂x_v)·u. So the
+  /// line search evaluates UntangleOnRay instead of the 32 determinants.
+  void UntangleRay(int v, const Eigen::Vector3d& u, std::vector<double>& alpha, std::vector<double>& slope) const
+  {
+    alpha.clear();
+    slope.clear();
+    const auto& p = this->Mesh.Points;
+    for (const auto& hc : this->Corners[v])
+    {
+      const auto& hex = this->Mesh.Hexes[hc.first];
+      for (int cc : DependentCorners[hc.second])
+      {
+        const int corner = hex[cc];
+        const int n[3] = { hex[HexCornerNeighbours[cc][0]], hex[HexCornerNeighbours[cc][1]],
+          hex[HexCornerNeighbours[cc][2]] };
+        const Eigen::Vector3d e[3] = { p[n[0]] - p[corner], p[n[1]] - p[corner], p[n[2]] - p[corner] };
+        Eigen::Vector3d dAlpha = Eigen::Vector3d::Zero();
+        for (int i = 0; i < 3; ++i)
+        {
+          const Eigen::Vector3d d = e[(i + 1) % 3].cross(e[(i + 2) % 3]);
+          dAlpha += n[i] == v ? d : Eigen::Vector3d::Zero();
+          dAlpha -= corner == v ? d : Eigen::Vector3d::Zero();
+        }
+        alpha.push_back(e[0].dot(e[1].cross(e[2])));
+        slope.push_back(-dAlpha.dot(u));
+      }
+    }
+  }
+  static double UntangleOnRay(const std::vector<double>& alpha, const std::vector<double>& slope, double beta, double s)
+  {
+    double total = 0.0;
+    for (size_t c = 0; c < alpha.size(); ++c)
+    {
+      const double shortfall = beta - (alpha[c] + s * slope[c]);
+      total += shortfall > 0.0 ? shortfall * shortfall : 0.0;
     }
     return total;
   }
@@ -463,6 +547,7 @@ void UntangleInvertedHexes(HexMesh& mesh, int numFixed, const std::vector<std::v
   std::vector<int> candidates(mesh.Hexes.size());
   std::iota(candidates.begin(), candidates.end(), 0);
   int fewest = stars.Inverted, fewestSweep = 0;
+  std::vector<double> alpha, slope;
   for (int sweep = 0; sweep < maxSweeps && !candidates.empty(); ++sweep)
   {
     if (stars.Inverted < fewest)
@@ -499,13 +584,14 @@ void UntangleInvertedHexes(HexMesh& mesh, int numFixed, const std::vector<std::v
         // twice the step last taken at v instead halved the evaluations but left more hexes inverted: 311 against
         // 265 on the subdivided bunny.)
         double step = std::min(0.5 * length, 2.0 * before / norm);
-        for (int attempt = 0; attempt < 20 && !improved; ++attempt, step *= 0.5)
+        stars.UntangleRay(v, gradient / norm, alpha, slope);
+        for (int attempt = 0; attempt < 20; ++attempt, step *= 0.5)
         {
-          mesh.Points[v] = origin - step * gradient / norm;
-          improved = stars.UntangleObjective(v, beta, nullptr) < (1.0 - 1e-9) * before;
-          if (!improved)
+          if (HexStars::UntangleOnRay(alpha, slope, beta, step) < (1.0 - 1e-9) * before)
           {
-            mesh.Points[v] = origin;
+            mesh.Points[v] = origin - step * gradient / norm;
+            improved = true;
+            break;
           }
         }
       }
@@ -635,7 +721,7 @@ void RaiseQualityToTarget(HexMesh& mesh, int numFixed, const std::vector<std::ve
         for (double step = from; step >= to && norm > 0.0; step *= 0.5)
         {
           mesh.Points[v] = origin - step * gradient / norm;
-          if (stars.QualityObjective(v, options.Target) < before && stars.LocalMinimumAtLeast(v, floor, true))
+          if (stars.QualityStepAccepted(v, options.Target, before, floor))
           {
             hint = step;
             return true;

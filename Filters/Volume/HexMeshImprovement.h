@@ -47,7 +47,8 @@ struct HexImprovementStatistics
 ///
 /// Speed (HexMeshImprovement.cxx): each hex's corner scaled Jacobians are cached and only the four corners a move
 /// changes are recomputed; a vertex whose step failed is skipped until a vertex of its hexes moves (the step is a
-/// function of those positions only); the quality descent has the analytic gradient of its penalty over the
+/// function of those positions only); the untangling's line search evaluates each corner determinant as the
+/// linear function of the step it is; the quality descent has the analytic gradient of its penalty over the
 /// corners that depend on the vertex, and starts its line search at twice the step last taken there.
 void ImproveHexMesh(HexMesh& mesh, int numFixed, const std::vector<std::vector<int>>& neighbours,
   const HexImprovementOptions& options, HexImprovementStatistics& statistics);
