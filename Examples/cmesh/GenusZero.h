@@ -33,16 +33,18 @@ Json CubeMapQuadsJson(vtkQuadFromCubeMap* filter);
 vtkSmartPointer<vtkQuadFromCubeMap> GatedCubeMapQuads(
   vtkPolyData* surface, int targetQuads, double areaBalance, bool hausdorff, std::string& failure, bool& invalidInput);
 
-/// `cmesh pipeline` on a genus-0 surface: cube-map quads → hex-existence verdict → ball hex mesh, the same report
-/// layout as for genus ≥ 1 (steps.quad, steps.hexcheck, steps.hex; "method": "cube_map").
+/// `cmesh pipeline` on a genus-0 surface: cube-map quads → hex-existence verdict → ball hex mesh on those quads
+/// (vtkBallHexMesh's input 1), the same report layout as for genus ≥ 1 (steps.quad, steps.hexcheck, steps.hex;
+/// "method": "cube_map").
 Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool targetGiven,
   double areaBalance, bool progress);
 
 /// `cmesh quad` on a genus-0 surface.
 int RunGenusZeroQuad(const Arguments& args, const SurfaceInput& input, double readMs);
 
-/// `cmesh hex` on a genus-0 triangle surface: the gated cube-map quads, then vtkBallHexMesh (padded O-grid of the
-/// ball); exit 1 with the reason unless the hexes are all positive and their boundary is exactly the quads.
+/// `cmesh hex` on a genus-0 triangle surface: the gated cube-map quads, then vtkBallHexMesh on those very quads
+/// (its input 1: they are not computed again; padded O-grid of the ball); exit 1 with the reason unless the hexes
+/// are all positive and their boundary is exactly the quads.
 int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double readMs);
 
 } // namespace cmesh

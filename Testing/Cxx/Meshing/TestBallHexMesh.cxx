@@ -37,7 +37,7 @@ namespace
 struct BallFigures
 {
   int Hexes = 0, Quads = 0, Inverted = 0;
-  double Min = 0.0, Mean = 0.0, CoreMin = 0.0, VolumeError = 0.0, Ms = 0.0;
+  double Min = 0.0, Mean = 0.0, CoreMin = 0.0, VolumeError = 0.0, Ms = 0.0, HexMs = 0.0;
 };
 
 double Field(vtkDataObject* data, const char* name)
@@ -118,6 +118,7 @@ BallFigures RunBall(vtkPolyData* surface, int targetQuads, bool padding = true, 
   figures.Min = Field(hexes, "MinScaledJacobian");
   figures.Mean = Field(hexes, "MeanScaledJacobian");
   figures.CoreMin = result->MinScaledJacobian;
+  figures.HexMs = result->TotalMs;
   figures.VolumeError = std::abs(Field(hexes, "Volume") / Field(hexes, "EnclosedVolume") - 1.0);
   std::cout << "counts " << n[0] << " " << n[1] << " " << n[2] << ", " << figures.Quads << " quads ("
             << quads->FoldedQuads << " folded), " << figures.Hexes << " hexes (" << result->PaddingHexes
@@ -129,7 +130,8 @@ BallFigures RunBall(vtkPolyData* surface, int targetQuads, bool padding = true, 
             << ", tets " << result->Tetrahedra << (result->TetrahedralizedQuads ? " (of the quads)" : " (of the input)")
             << ", TetGen " << result->TetGenMs << " ms, harmonic "
             << result->HarmonicMapMs << " ms, locate " << result->LocateMs << " ms, improve " << result->ImproveMs
-            << " ms, filter total " << figures.Ms << " ms\n";
+            << " ms, hex mesh " << result->TotalMs << " ms, filter total (with the spherical map and quads) "
+            << figures.Ms << " ms\n";
   for (const auto* s : { &result->ThinnedImprovement, &result->Improvement })
   {
     std::cout << "  improvement" << (s == &result->Improvement ? "" : " (thinned padding)") << ": untangle "
@@ -401,8 +403,8 @@ TEST_P(SharedBall, StructureAtSixThousandQuads)
 }
 
 // The issue's targets at 6000 quads. Not met (Documentation/GenusZero.md, "Ball hex mesh", has the figures; e.g.
-// g0_spot: 4 folded quads, 657 inverted hexes, min −0.72, mean 0.79, 27 s; bunny 549 inverted, −0.79 / 0.79;
-// cactus 130, −0.46 / 0.89; cheburashka 116, −0.72 / 0.91; knight 332, −0.99 / 0.82): the cube-map quads fold
+// g0_spot: 4 folded quads, 120 inverted hexes, min −0.66, mean 0.70, 3.2 s; bunny 309 inverted, −0.97 / 0.70;
+// cactus 130, −0.46 / 0.89; cheburashka 1, −0.02 / 0.70; knight 49, −0.44 / 0.65): the cube-map quads fold
 // and, worse, starve the protrusions (the conformal map shrinks them to
 // specks on the sphere), so the lattice, uniform in the parameter domain, barely reaches into the ears and legs
 // and the padding hexes there invert. Waits for the density-equalized cube map being worked on in CubeMapQuads.
@@ -421,7 +423,8 @@ TEST_P(SharedBall, DISABLED_IssueTargetsAtSixThousandQuads)
 
 // g0_spot at 4000 quads, where its cube-map quads pass cmesh's gate (0 folded): the O-grid's padding edges run
 // through the legs and ears (457 inverted hexes, all padding); the padding thinned along the inward normals and
-// improved is kept and ends with fewer (measured 103; the issue's 0 is not met, the disabled test above states it).
+// improved is kept and ends with fewer (measured 47, 103 before the improvement's guards against inverting a hex
+// that was not; the issue's 0 is not met, the disabled test above states it).
 TEST(BallHexMesh, SpotThinnedPaddingInvertsLessThanTheOGrid)
 {
   CM_REQUIRE_SHARED_FILE(path, "g0_spot.obj");
@@ -439,6 +442,7 @@ TEST(BallHexMesh, SpotThinnedPaddingInvertsLessThanTheOGrid)
   EXPECT_GT(result->InvertedOGrid, 0);
   EXPECT_TRUE(result->ThinnedPadding);
   EXPECT_LT(result->Inverted, result->InvertedOGrid);
+  EXPECT_LE(result->Inverted, 60);
   EXPECT_LE(std::abs(result->Volume / result->QuadSurfaceVolume - 1.0), 0.01);
   std::cout << "spot 4000: O-grid placement " << result->InvertedOGrid << " inverted, thinned and improved "
             << result->Inverted << ", min " << result->MinScaledJacobian << " mean " << result->MeanScaledJacobian
@@ -479,6 +483,12 @@ TEST(BallHexMesh, SubdividedBunnyBenchmark)
   std::cout << "bunny subdivided to " << fine.NumberOfPoints() << " vertices: ";
   const BallFigures f = RunBall(cm::ToPolyData(fine), 6000);
   EXPECT_LE(f.VolumeError, 0.01);
+  // Regression bounds from the measured 281 inverted (vtkMeshQuality; 389 before the improvement's guards and
+  // stopping rules; round-off moves it by ±20: 262–283 measured across equivalent variants), mean 0.706, and a
+  // time four times the 3.7–5 s measured on the shared 2-core machine (the issue's target is 5 s; 19–24 s before).
+  EXPECT_LE(f.Inverted, 320);
+  EXPECT_GE(f.Mean, 0.69);
+  EXPECT_LE(f.HexMs, 20000.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, SharedBall,
