@@ -184,6 +184,8 @@
         <DoubleRangeDomain name="range" min="1e-15" max="1"/>
         <Documentation>Newton stops when every angle sum is within this of its target (radians).</Documentation>
       </DoubleVectorProperty>
+      <OutputPort name="Surface" index="0"/>
+      <OutputPort name="Canonical Loops" index="1"/>
       <Hints>
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>

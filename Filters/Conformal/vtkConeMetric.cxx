@@ -5,6 +5,8 @@
 #include "MeshValidation.h"
 #include "cmMeshConversion.h"
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -13,7 +15,9 @@
 #include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 #include <cmath>
 #include <map>
@@ -23,6 +27,7 @@ vtkStandardNewMacro(vtkConeMetric);
 
 vtkConeMetric::vtkConeMetric()
 {
+  this->SetNumberOfOutputPorts(2);
   this->SetConeValenceArrayName("ConeValence");
 }
 
@@ -160,6 +165,36 @@ void WriteOutput(const cm::ConeMetric& metric, vtkPolyData* output)
   }
 }
 
+// The canonical loops as polylines of input points, with their names and rotations.
+void WriteLoops(const cm::ConeMetric& metric, vtkPolyData* input, vtkPolyData* loops)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkStringArray> names;
+  names->SetName("LoopName");
+  vtkNew<vtkIntArray> indices;
+  indices->SetName("LoopIndex");
+  vtkNew<vtkDoubleArray> rotations;
+  rotations->SetName("HolonomyRotation");
+  for (size_t i = 0; i < metric.Holonomy.size(); ++i)
+  {
+    const cm::LoopHolonomy& loop = metric.Holonomy[i];
+    lines->InsertNextCell(static_cast<vtkIdType>(loop.Walk.size() + 1));
+    for (size_t k = 0; k <= loop.Walk.size(); ++k)
+    {
+      lines->InsertCellPoint(points->InsertNextPoint(input->GetPoint(loop.Walk[k % loop.Walk.size()])));
+    }
+    names->InsertNextValue(loop.Name);
+    indices->InsertNextValue(static_cast<int>(i));
+    rotations->InsertNextValue(loop.Rotation);
+  }
+  loops->SetPoints(points);
+  loops->SetLines(lines);
+  loops->GetCellData()->AddArray(names);
+  loops->GetCellData()->AddArray(indices);
+  loops->GetCellData()->AddArray(rotations);
+}
+
 // "no quad mesh has these cones: ..." naming the loop that rotates most.
 std::string HolonomyMessage(const cm::ConeMetric& metric)
 {
@@ -225,6 +260,7 @@ int vtkConeMetric::RequestData(vtkInformation*, vtkInformationVector** inputVect
   this->InvalidInput = false;
   output->ShallowCopy(input);
   WriteOutput(*metric, output);
+  WriteLoops(*metric, input, vtkPolyData::GetData(outputVector, 1));
   if (placed)
   {
     cm::SetFieldValue(output->GetFieldData(), "AreaSpread", this->AreaSpread);

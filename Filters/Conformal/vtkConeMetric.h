@@ -15,6 +15,10 @@
  * (−π/4, π/4]), `HolonomyLoops` (their names), `MaxHolonomyDeviation`, `AbelJacobiResidual` (|μ(D − 4(φ))|
  * modulo the Jacobian lattice over its shortest vector) and `AbelJacobiValue` (g complex values).
  *
+ * Output 1 (closed surfaces of genus ≥ 1): the canonical loops a1..ag, b1..bg as polylines on the surface, with
+ * cell data `LoopName` (string), `LoopIndex` (0..2g−1) and `HolonomyRotation`, so that the loop a refusal names
+ * can be seen.
+ *
  * Method (Documentation/ConeMetric.md): Newton's method on the convex discrete conformal energy
  * (Springborn–Schröder–Pinkall 2008) from the intrinsic Delaunay triangulation, kept Delaunay by Ptolemy flips
  * (Gillespie–Springborn–Crane 2021), so it converges for every divisor that satisfies Gauss–Bonnet.

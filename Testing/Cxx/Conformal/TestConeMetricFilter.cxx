@@ -11,6 +11,8 @@
 #include "cmMeshIO.h"
 #include "vtkConeMetric.h"
 
+#include <vtkCell.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -131,6 +133,19 @@ TEST(ConeMetricFilter, SymmetricDivisorByAddConePasses)
   vtkStringArray* loops = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("HolonomyLoops"));
   ASSERT_NE(loops, nullptr);
   EXPECT_EQ(loops->GetValue(0), "a1 b1");
+  // Output 1: the two loops as closed polylines on the surface, named, with their rotations.
+  vtkPolyData* lines = filter->GetOutput(1);
+  ASSERT_EQ(lines->GetNumberOfCells(), 2);
+  vtkStringArray* names = vtkStringArray::SafeDownCast(lines->GetCellData()->GetAbstractArray("LoopName"));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(1), "b1");
+  EXPECT_LE(std::abs(lines->GetCellData()->GetArray("HolonomyRotation")->GetComponent(0, 0)), 1e-8);
+  double first[3], last[3];
+  const vtkIdType n = lines->GetCell(0)->GetNumberOfPoints();
+  lines->GetPoint(lines->GetCell(0)->GetPointId(0), first);
+  lines->GetPoint(lines->GetCell(0)->GetPointId(n - 1), last);
+  EXPECT_EQ(first[0], last[0]); // closed
+  EXPECT_EQ(first[2], last[2]);
   // e^{2u} is largest where the torus of revolution is most curved inwards... and is the exponent of u.
   vtkDataArray* u = out->GetPointData()->GetArray("ConformalFactor");
   vtkDataArray* area = out->GetPointData()->GetArray("AreaFactor");
