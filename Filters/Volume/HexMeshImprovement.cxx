@@ -117,6 +117,39 @@ constexpr int DependentCorners[8][4] = { { 0, 1, 3, 4 }, { 0, 1, 2, 5 }, { 1, 2,
 // The hexes and corners at each vertex, and each movable vertex's reference edge length from the placement:
 // steps and thresholds are measured against it, not against the moving neighbourhood (which would let a vertex
 // run away).
+// The frame of corner `corner` of a hex: its three edge vectors e_i = x(neighbour i) − x(corner), with the
+// determinant α = e₀ · (e₁ × e₂) and its exact gradient with respect to one point v: ∂α/∂(neighbour i) =
+// e_{i+1} × e_{i+2} (cyclic), ∂α/∂(corner) = −Σ of those.
+struct CornerFrame
+{
+  int Corner;
+  std::array<int, 3> Neighbour;
+  std::array<Eigen::Vector3d, 3> Edge;
+
+  CornerFrame(const HexMesh& mesh, int hexIndex, int corner)
+  {
+    const auto& hex = mesh.Hexes[hexIndex];
+    this->Corner = hex[corner];
+    for (int i = 0; i < 3; ++i)
+    {
+      this->Neighbour[i] = hex[HexCornerNeighbours[corner][i]];
+      this->Edge[i] = mesh.Points[this->Neighbour[i]] - mesh.Points[this->Corner];
+    }
+  }
+  double Determinant() const { return this->Edge[0].dot(this->Edge[1].cross(this->Edge[2])); }
+  Eigen::Vector3d DeterminantGradient(int v) const
+  {
+    Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 3; ++i)
+    {
+      const Eigen::Vector3d d = this->Edge[(i + 1) % 3].cross(this->Edge[(i + 2) % 3]);
+      gradient += this->Neighbour[i] == v ? d : Eigen::Vector3d::Zero();
+      gradient -= this->Corner == v ? d : Eigen::Vector3d::Zero();
+    }
+    return gradient;
+  }
+};
+
 class HexStars
 {
 public:
@@ -348,17 +381,11 @@ public:
     }
     for (const auto& hc : this->Corners[v])
     {
-      const auto& hex = this->Mesh.Hexes[hc.first];
       // The corners whose frames contain v: its own and its three neighbours', in corner order.
       for (int cc : DependentCorners[hc.second])
       {
-        const int corner = hex[cc];
-        const int n[3] = { hex[HexCornerNeighbours[cc][0]], hex[HexCornerNeighbours[cc][1]],
-          hex[HexCornerNeighbours[cc][2]] };
-        const auto& p = this->Mesh.Points;
-        const Eigen::Vector3d e[3] = { p[n[0]] - p[corner], p[n[1]] - p[corner], p[n[2]] - p[corner] };
-        const double alpha = e[0].dot(e[1].cross(e[2]));
-        const double shortfall = beta - alpha;
+        const CornerFrame frame(this->Mesh, hc.first, cc);
+        const double shortfall = beta - frame.Determinant();
         if (shortfall <= 0.0)
         {
           continue;
@@ -366,20 +393,7 @@ public:
         total += shortfall * shortfall;
         if (gradient)
         {
-          Eigen::Vector3d dAlpha = Eigen::Vector3d::Zero();
-          for (int i = 0; i < 3; ++i)
-          {
-            const Eigen::Vector3d d = e[(i + 1) % 3].cross(e[(i + 2) % 3]);
-            if (n[i] == v)
-            {
-              dAlpha += d;
-            }
-            if (corner == v)
-            {
-              dAlpha -= d;
-            }
-          }
-          *gradient -= 2.0 * shortfall * dAlpha;
+          *gradient -= 2.0 * shortfall * frame.DeterminantGradient(v);
         }
       }
     }
@@ -393,25 +407,13 @@ public:
   {
     alpha.clear();
     slope.clear();
-    const auto& p = this->Mesh.Points;
     for (const auto& hc : this->Corners[v])
     {
-      const auto& hex = this->Mesh.Hexes[hc.first];
       for (int cc : DependentCorners[hc.second])
       {
-        const int corner = hex[cc];
-        const int n[3] = { hex[HexCornerNeighbours[cc][0]], hex[HexCornerNeighbours[cc][1]],
-          hex[HexCornerNeighbours[cc][2]] };
-        const Eigen::Vector3d e[3] = { p[n[0]] - p[corner], p[n[1]] - p[corner], p[n[2]] - p[corner] };
-        Eigen::Vector3d dAlpha = Eigen::Vector3d::Zero();
-        for (int i = 0; i < 3; ++i)
-        {
-          const Eigen::Vector3d d = e[(i + 1) % 3].cross(e[(i + 2) % 3]);
-          dAlpha += n[i] == v ? d : Eigen::Vector3d::Zero();
-          dAlpha -= corner == v ? d : Eigen::Vector3d::Zero();
-        }
-        alpha.push_back(e[0].dot(e[1].cross(e[2])));
-        slope.push_back(-dAlpha.dot(u));
+        const CornerFrame frame(this->Mesh, hc.first, cc);
+        alpha.push_back(frame.Determinant());
+        slope.push_back(-frame.DeterminantGradient(v).dot(u));
       }
     }
   }
