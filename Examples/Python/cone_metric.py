@@ -10,14 +10,17 @@ import sys
 
 import conformalmeshing as cm
 
-if len(sys.argv) > 1:
-    surface = cm.read(sys.argv[1])
-else:
+
+
+def generated(genus):
     source = cm.vtkGenusSurfaceSource()
-    source.SetGenus(2)
+    source.SetGenus(genus)
     source.SetResolution(30)
     source.Update()
-    surface = source.GetOutput()
+    return source.GetOutput()
+
+
+surface = cm.read(sys.argv[1]) if len(sys.argv) > 1 else generated(2)
 
 placed = cm.vtkConeMetric()
 placed.SetInputData(surface)
@@ -37,11 +40,7 @@ if fd.GetArray("MaxHolonomyDeviation"):
     print("largest holonomy off a quarter turn (rad):", fd.GetArray("MaxHolonomyDeviation").GetValue(0))
 
 # A torus with one valence-3 and one valence-5 vertex: refused, the loop named.
-source = cm.vtkGenusSurfaceSource()
-source.SetGenus(1)
-source.SetResolution(30)
-source.Update()
-torus = source.GetOutput()
+torus = generated(1)
 pair = cm.vtkConeMetric()
 pair.SetInputData(torus)
 pair.AddCone(0, 3)
