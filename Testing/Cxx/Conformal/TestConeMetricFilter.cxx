@@ -2,6 +2,7 @@
 // mesh (the loop named), and the shared models: a flat kitten, the zeros of a holomorphic form on genus 2
 // (convergence), a cube divisor on a sphere with 1° triangles.
 #include "ConeMetric.h"
+#include "ConePlacement.h"
 #include "HolomorphicForms.h"
 #include "MeshValidation.h"
 #include "SharedData.h"
@@ -272,4 +273,23 @@ TEST(ConeMetricFilter, SharedKittenPlacesConesThatEvenTheAreaAndNearlySatisfyAbe
   }
   EXPECT_GE(cones, 2);
   EXPECT_LE(cones, 12);
+}
+
+TEST(ConeMetricFilter, GeneratedGenusTwoPlacementMovesTowardsAbelJacobi)
+{
+  // Without shared data: a generated genus-2 surface gets the Gauss–Bonnet cones (index 4χ = −8) and the moves
+  // bring the holonomy towards quarter turns (measured 0.22 → 0.11 rad at this resolution, 7k vertices; the
+  // remainder is of the order of the vertex spacing).
+  vtkSmartPointer<vtkPolyData> surface = cmtest::GenusSurface(2, 30);
+  cm::SurfaceMesh mesh;
+  cm::ValidationReport report;
+  std::string error;
+  ASSERT_TRUE(cm::ToValidSurface(surface, {}, mesh, report, error)) << error;
+  cm::ConePlacement placement;
+  ASSERT_TRUE(cm::PlaceCones(mesh, *report.Topology, {}, placement, error)) << error;
+  EXPECT_EQ(placement.Metric.DivisorIndex, -8);
+  EXPECT_LE(placement.Metric.CurvatureError, 1e-10);
+  ASSERT_GE(placement.HolonomyHistory.size(), 2u);
+  EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.6 * placement.HolonomyHistory.front());
+  EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.15);
 }
