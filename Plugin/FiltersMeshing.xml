@@ -195,6 +195,18 @@
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
       </InputProperty>
+      <InputProperty name="Quads" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Optional: the output of a Quad From Cube Map on the same surface, used as the boundary instead of computing the quads again.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
       <OutputPort name="Hexes" index="0"/>
       <OutputPort name="Quads" index="1"/>
       <IntVectorProperty name="TargetQuadCount" command="SetTargetQuadCount" number_of_elements="1"

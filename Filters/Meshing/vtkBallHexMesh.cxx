@@ -333,9 +333,18 @@ bool vtkBallHexMesh::GivenQuads(
 {
   // The polydata has the points and quads but not the layout (frame on the sphere, grid angles): that is the
   // producing vtkQuadFromCubeMap's result, which must describe this very polydata.
-  vtkQuadFromCubeMap* producer = vtkQuadFromCubeMap::SafeDownCast(this->GetInputAlgorithm(1, 0));
+  // ParaView puts a pass-through filter (vtkPVPostFilter) after every output port: look a few filters upstream.
+  // Whatever lies between, the checks below compare the polydata with the cube map's result point by point.
+  vtkAlgorithm* upstream = this->GetInputAlgorithm(1, 0);
+  for (int depth = 0; depth < 4 && upstream && !vtkQuadFromCubeMap::SafeDownCast(upstream) &&
+       upstream->GetNumberOfInputPorts() > 0 && upstream->GetNumberOfInputConnections(0) == 1;
+       ++depth)
+  {
+    upstream = upstream->GetInputAlgorithm(0, 0);
+  }
+  vtkQuadFromCubeMap* producer = vtkQuadFromCubeMap::SafeDownCast(upstream);
   const cm::CubeMapQuadMesh* layout = producer ? producer->GetResult() : nullptr;
-  if (!layout || producer->GetOutputDataObject(0) != quads)
+  if (!layout)
   {
     error = "input 1 must be the output port of a vtkQuadFromCubeMap (SetInputConnection(1, "
             "quadFromCubeMap->GetOutputPort())): the hexes need its layout, which the polydata alone does not carry";

@@ -15,8 +15,9 @@
  * neither the spherical map nor the quads (TargetQuadCount, Counts and AreaBalance are ignored) and meshes the solid
  * those quads bound: output 1 is that very polydata and the hex mesh's first points are its points, bit for bit.
  * The layout the hexes need beyond the polydata (the box frame on the sphere and the grid angles) is read from the
- * producing filter's GetResult(), so port 1 must be connected to a vtkQuadFromCubeMap (not SetInputData); anything
- * else, or quads of another surface, is refused (InvalidInput).
+ * producing filter's GetResult(), so port 1 must be connected to a vtkQuadFromCubeMap (not SetInputData), directly
+ * or through at most three single-input filters that pass the polydata on unchanged (ParaView's post filter);
+ * anything else, or quads of another surface, is refused (InvalidInput).
  *
  * Output 0: vtkUnstructuredGrid of VTK_HEXAHEDRON cells whose first points are the quad points (output 1's, same
  * ids, same coordinates); cell data `ScaledJacobian` (vtkMeshQuality), `Padding` (1 for the padding layer);

@@ -89,6 +89,12 @@ ball = BallHexMesh(Input=clean, TargetQuadCount=600)
 ball.UpdatePipeline()
 bh = servermanager.Fetch(ball)
 assert bh.GetNumberOfCells() > 0 and bh.GetFieldData().GetArray("InvertedHexes").GetValue(0) == 0
+# The same on the cube map computed above (input 1): its quads are the boundary, not computed again.
+given = BallHexMesh(Input=clean, Quads=cube, TargetQuadCount=600)
+given.UpdatePipeline()
+gh = servermanager.Fetch(given)
+assert gh.GetFieldData().GetArray("QuadsGiven").GetValue(0) == 1
+assert gh.GetFieldData().GetArray("InvertedHexes").GetValue(0) == 0
 
 # With boundary: a plane (a disk) through Quad From Boundary Map: 4 corners, no interior singular vertex.
 plane = Plane(XResolution=20, YResolution=10)
