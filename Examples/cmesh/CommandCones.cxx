@@ -113,6 +113,7 @@ cmesh::Json MetricJson(const cm::ConeMetric& metric, bool placed, double areaSpr
   if (metric.AbelJacobiComputed)
   {
     json["abel_jacobi_residual"] = metric.AbelJacobiResidual;
+    json["holonomy_residual"] = metric.HolonomyResidual;
   }
   else
   {
@@ -196,7 +197,8 @@ int RunCones(const cmesh::Arguments& args)
   }
   if (metric->AbelJacobiComputed)
   {
-    std::cout << "Abel-Jacobi residual " << metric->AbelJacobiResidual << "\n";
+    std::cout << "Abel-Jacobi residual " << metric->HolonomyResidual << " (measured by the holonomy; "
+              << metric->AbelJacobiResidual << " from the zeros of a form at vertices)\n";
   }
   std::cout << "time " << totalMs << " ms\n";
   return cmesh::ExitOk;

@@ -92,6 +92,10 @@ struct ConeMetric
   std::string AbelJacobiReason;
   Eigen::VectorXcd AbelJacobiValue;
   double AbelJacobiResidual = 0.0;
+  /// The same residual read from the holonomy (AbelJacobiFromHolonomy: hol(a_i) ≡ −(π/2) Y_i, hol(b_i) ≡ (π/2) X_i
+  /// for r = X + Ω Y), over the shortest lattice vector: exact for the discrete metric, whereas AbelJacobiResidual
+  /// puts the zeros of φ at vertices (an error of the order of the edge length on genus ≥ 2).
+  double HolonomyResidual = 0.0;
   double SolveMs = 0.0, FormsMs = 0.0;
 };
 

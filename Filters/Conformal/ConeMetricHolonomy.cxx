@@ -334,6 +334,11 @@ bool ConeHolonomyFromForms(const MeshTopology& topology, const HolomorphicForms&
   if (options.ComputeAbelJacobi)
   {
     DivisorAbelJacobi(topology, forms, result);
+    if (!result.Holonomy.empty())
+    {
+      result.HolonomyResidual = LatticeDistance(forms.PeriodsB, AbelJacobiFromHolonomy(forms, result), nullptr) /
+        ShortestLatticeVector(forms.PeriodsB);
+    }
   }
   else
   {

@@ -151,6 +151,10 @@ void WriteOutput(const cm::ConeMetric& metric, vtkPolyData* output)
   if (metric.AbelJacobiComputed)
   {
     cm::SetFieldValue(fd, "AbelJacobiResidual", metric.AbelJacobiResidual);
+    if (!metric.Holonomy.empty())
+    {
+      cm::SetFieldValue(fd, "HolonomyResidual", metric.HolonomyResidual);
+    }
     std::vector<double> value;
     for (Eigen::Index i = 0; i < metric.AbelJacobiValue.size(); ++i)
     {
@@ -209,7 +213,8 @@ std::string HolonomyMessage(const cm::ConeMetric& metric)
           << "condition)";
   if (metric.AbelJacobiComputed)
   {
-    message << "; the divisor's Abel-Jacobi residual is " << metric.AbelJacobiResidual << " (0 is needed)";
+    message << "; the divisor's Abel-Jacobi residual is " << metric.HolonomyResidual
+            << " (0 is needed; from the zeros of a form at vertices: " << metric.AbelJacobiResidual << ")";
   }
   return message.str();
 }

@@ -13,7 +13,9 @@
  * `PtolemyFlips`, `LogAreaFactorSpread` (ln max/min e^{2u}), and on closed surfaces of genus ≥ 1
  * `HolonomyRotation` (per canonical loop a1..ag, b1..bg: the rotation of parallel transport modulo π/2 in
  * (−π/4, π/4]), `HolonomyLoops` (their names), `MaxHolonomyDeviation`, `AbelJacobiResidual` (|μ(D − 4(φ))|
- * modulo the Jacobian lattice over its shortest vector) and `AbelJacobiValue` (g complex values).
+ * modulo the Jacobian lattice over its shortest vector, with the zeros of φ at vertices), `AbelJacobiValue` (g
+ * complex values) and `HolonomyResidual` (the same residual read from the holonomy: exact for the discrete metric,
+ * and the figure the refusal message gives).
  *
  * Output 1 (closed surfaces of genus ≥ 1): the canonical loops a1..ag, b1..bg as polylines on the surface, with
  * cell data `LoopName` (string), `LoopIndex` (0..2g−1) and `HolonomyRotation`, so that the loop a refusal names

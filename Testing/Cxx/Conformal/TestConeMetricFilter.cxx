@@ -108,6 +108,7 @@ TEST(ConeMetricFilter, ValenceArrayWithAThreeFivePairIsRefusedNamingTheLoop)
   EXPECT_LE(Field(out, "CurvatureError"), 1e-10);
   EXPECT_GE(Field(out, "MaxHolonomyDeviation"), 0.05);
   EXPECT_NEAR(Field(out, "AbelJacobiResidual"), 0.7337, 0.01);
+  EXPECT_NEAR(Field(out, "HolonomyResidual"), 0.7337, 0.01); // a torus: φ has no zeros, both are exact
   ASSERT_NE(out->GetPointData()->GetArray("ConformalFactor"), nullptr);
   vtkDataArray* target = out->GetPointData()->GetArray("ConeValence");
   ASSERT_NE(target, nullptr);
@@ -189,7 +190,7 @@ TEST(ConeMetricFilter, SharedGenusTwoConesAtTheZerosOfAFormConvergeToTrivialHolo
   cm::ValidationReport report;
   std::string error;
   ASSERT_TRUE(cm::ToValidSurface(surface, {}, mesh, report, error)) << error;
-  std::array<double, 2> deviation{};
+  std::array<double, 2> deviation{}, holonomyResidual{};
   for (int level = 0; level < 2; ++level)
   {
     const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
@@ -208,10 +209,13 @@ TEST(ConeMetricFilter, SharedGenusTwoConesAtTheZerosOfAFormConvergeToTrivialHolo
     ASSERT_TRUE(metric.AbelJacobiComputed);
     EXPECT_LE(metric.AbelJacobiResidual, 1e-12); // D − 4(φ) = 0 as divisors
     deviation[level] = metric.MaxHolonomyDeviation;
+    holonomyResidual[level] = metric.HolonomyResidual; // sees the zeros' true places, unlike AbelJacobiResidual
     mesh = MidpointSubdivision(mesh);
   }
   EXPECT_LE(deviation[1], 0.1);
   EXPECT_LE(deviation[1], 0.6 * deviation[0]) << deviation[0] << " then " << deviation[1];
+  EXPECT_GT(holonomyResidual[0], 0.0);
+  EXPECT_LE(holonomyResidual[1], 0.6 * holonomyResidual[0]) << holonomyResidual[0] << " then " << holonomyResidual[1];
 }
 
 TEST(ConeMetricFilter, SharedSphereWithOneDegreeTrianglesTakesACubeDivisor)
