@@ -59,10 +59,11 @@ bool CollectCones(vtkPolyData* input, const char* arrayName, const std::vector<s
   vtkDataArray* array = arrayName ? input->GetPointData()->GetArray(arrayName) : nullptr;
   if (array)
   {
-    if (array->GetNumberOfComponents() != 1)
+    if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != topology.NumberOfVertices())
     {
-      error = std::string("point data ") + arrayName + " has " + std::to_string(array->GetNumberOfComponents()) +
-        " components; it must have 1 (the valence of each point)";
+      error = std::string("point data ") + arrayName + " has " + std::to_string(array->GetNumberOfTuples()) +
+        " tuples of " + std::to_string(array->GetNumberOfComponents()) + " components; it must have one value (the " +
+        "valence) for each of the " + std::to_string(topology.NumberOfVertices()) + " points";
       return false;
     }
     std::vector<char> onBoundary(topology.NumberOfVertices(), 0);

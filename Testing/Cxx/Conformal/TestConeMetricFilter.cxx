@@ -15,6 +15,7 @@
 #include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
@@ -152,6 +153,32 @@ TEST(ConeMetricFilter, SymmetricDivisorByAddConePasses)
   vtkDataArray* u = out->GetPointData()->GetArray("ConformalFactor");
   vtkDataArray* area = out->GetPointData()->GetArray("AreaFactor");
   EXPECT_NEAR(area->GetComponent(7, 0), std::exp(2.0 * u->GetComponent(7, 0)), 1e-12);
+}
+
+TEST(ConeMetricFilter, MalformedValenceArraysAreInputErrors)
+{
+  for (int variant = 0; variant < 3; ++variant)
+  {
+    vtkSmartPointer<vtkPolyData> torus = Torus(24, 12);
+    vtkNew<vtkDoubleArray> valence;
+    valence->SetName("ConeValence");
+    valence->SetNumberOfComponents(variant == 0 ? 2 : 1);
+    valence->SetNumberOfTuples(variant == 1 ? 10 : 24 * 12);
+    valence->Fill(4.0);
+    if (variant == 2)
+    {
+      valence->SetValue(7, std::nan(""));
+    }
+    torus->GetPointData()->AddArray(valence);
+    vtkNew<vtkConeMetric> filter;
+    filter->SetInputData(torus);
+    cmtest::ErrorCatcher errors(filter);
+    filter->Update();
+    EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0) << variant;
+    EXPECT_TRUE(filter->GetInvalidInput()) << variant;
+    EXPECT_NE(errors.Messages.find(variant == 2 ? "at point 7 is nan" : "for each of the 288 points"), std::string::npos)
+      << errors.Messages;
+  }
 }
 
 TEST(ConeMetricFilter, GaussBonnetViolationIsAnInputError)
