@@ -331,23 +331,19 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
 void NormalizeConeMetric(double inputArea, const std::vector<Cone>& cones, ConeMetric& result)
 {
   const IntrinsicTriangulation& triangulation = *result.Triangulation;
-  // Adding c to u multiplies every length by e^c.
+  Eigen::VectorXd lengths = FlatLengths(triangulation, result.U);
   double flatArea = 0.0;
   for (int f = 0; f < triangulation.NumberOfFaces(); ++f)
   {
     const int h0 = triangulation.FaceHalfedge(f), h1 = triangulation.Next(h0), h2 = triangulation.Next(h1);
-    const double a = FlatLength(triangulation, result.U, IntrinsicTriangulation::Edge(h0));
-    const double b = FlatLength(triangulation, result.U, IntrinsicTriangulation::Edge(h1));
-    const double c = FlatLength(triangulation, result.U, IntrinsicTriangulation::Edge(h2));
-    const double s = 0.5 * (a + b + c);
+    const double a = lengths[IntrinsicTriangulation::Edge(h0)], b = lengths[IntrinsicTriangulation::Edge(h1)];
+    const double c = lengths[IntrinsicTriangulation::Edge(h2)], s = 0.5 * (a + b + c);
     flatArea += std::sqrt(std::max(0.0, s * (s - a) * (s - b) * (s - c)));
   }
-  result.U.array() += 0.5 * std::log(inputArea / flatArea);
-  result.FlatLengths.resize(triangulation.NumberOfEdges());
-  for (int e = 0; e < triangulation.NumberOfEdges(); ++e)
-  {
-    result.FlatLengths[e] = FlatLength(triangulation, result.U, e);
-  }
+  // Adding c to u multiplies every length by e^c.
+  const double shift = 0.5 * std::log(inputArea / flatArea);
+  result.U.array() += shift;
+  result.FlatLengths = lengths * std::exp(shift);
   result.LogAreaFactorSpread = AreaFactorSpread(triangulation, result.U, cones);
 }
 
@@ -411,7 +407,7 @@ bool ComputeConeMetric(const SurfaceMesh& mesh, const MeshTopology& topology, co
   }
   NormalizeConeMetric(inputArea, cones, result);
   result.SolveMs = MillisecondsSince(start);
-  return ComputeConeHolonomy(mesh, topology, cones, options, result, error);
+  return ComputeConeHolonomy(mesh, topology, options, result, error);
 }
 
 } // namespace cm

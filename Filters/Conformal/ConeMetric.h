@@ -15,7 +15,6 @@
 // the Jacobian J(M) (seed 001, "Quad-Mesh Abel–Jacobi Condition"). Pure C++ (Eigen), no VTK.
 #pragma once
 
-#include "HolomorphicForms.h"
 #include "IntrinsicTriangulation.h"
 #include "MeshTopology.h"
 #include "SurfaceMesh.h"

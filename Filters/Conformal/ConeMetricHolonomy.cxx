@@ -231,57 +231,22 @@ bool CanonicalHolonomy(const HolomorphicForms& forms, ConeMetric& result, std::s
   return true;
 }
 
-// μ(D − 4(φ)) for D = Σ (k_v − 4) v and φ = ζ_1: the normalised forms integrated along a spanning tree of the
-// input from vertex 0 (any paths do: the result is taken modulo the lattice).
+// μ(D − 4(φ)) for D = Σ (k_v − 4) v and φ = ζ_1, from the Abel–Jacobi map at the vertices (any paths do: the
+// result is taken modulo the lattice).
 void DivisorAbelJacobi(const MeshTopology& topology, const HolomorphicForms& forms, ConeMetric& result)
 {
-  const int g = forms.Genus, n = topology.NumberOfVertices();
-  std::vector<Eigen::VectorXcd> mu(n);
-  std::vector<char> reached(n, 0);
-  int root = 0;
-  while (root < n && !topology.IsVertexUsed(root))
+  const Eigen::MatrixXcd mu = AbelJacobiMap(topology, forms.Holomorphic());
+  Eigen::VectorXcd value = Eigen::VectorXcd::Zero(forms.Genus);
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
   {
-    ++root;
-  }
-  mu[root] = Eigen::VectorXcd::Zero(g);
-  reached[root] = 1;
-  std::queue<int> queue;
-  queue.push(root);
-  while (!queue.empty())
-  {
-    const int v = queue.front();
-    queue.pop();
-    for (int i = 0; i < topology.VertexDegree(v); ++i)
+    if (topology.IsVertexUsed(v) && result.Valence[v] != 4)
     {
-      const int e = topology.VertexEdge(v, i);
-      const auto& ends = topology.EdgeVertices(e);
-      const int w = ends[0] == v ? ends[1] : ends[0];
-      if (reached[w])
-      {
-        continue;
-      }
-      const double sign = ends[0] == v ? 1.0 : -1.0;
-      Eigen::VectorXcd step(g);
-      for (int k = 0; k < g; ++k)
-      {
-        step[k] = sign * std::complex<double>(forms.HolomorphicReal(e, k), forms.HolomorphicImag(e, k));
-      }
-      mu[w] = mu[v] + step;
-      reached[w] = 1;
-      queue.push(w);
-    }
-  }
-  Eigen::VectorXcd value = Eigen::VectorXcd::Zero(g);
-  for (int v = 0; v < n; ++v)
-  {
-    if (reached[v] && result.Valence[v] != 4)
-    {
-      value += static_cast<double>(result.Valence[v] - 4) * mu[v];
+      value += static_cast<double>(result.Valence[v] - 4) * mu.row(v).transpose();
     }
   }
   for (const Zero& zero : forms.Zeros[0])
   {
-    value -= 4.0 * zero.Order * mu[zero.Vertex];
+    value -= 4.0 * zero.Order * mu.row(zero.Vertex).transpose();
   }
   result.AbelJacobiResidual =
     LatticeDistance(forms.PeriodsB, value, &result.AbelJacobiValue) / ShortestLatticeVector(forms.PeriodsB);
@@ -290,8 +255,8 @@ void DivisorAbelJacobi(const MeshTopology& topology, const HolomorphicForms& for
 
 } // namespace
 
-bool ComputeConeHolonomy(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<Cone>&,
-  const ConeMetricOptions& options, ConeMetric& result, std::string& error)
+bool ComputeConeHolonomy(const SurfaceMesh& mesh, const MeshTopology& topology, const ConeMetricOptions& options,
+  ConeMetric& result, std::string& error)
 {
   if (!options.ComputeHolonomy && !options.ComputeAbelJacobi)
   {

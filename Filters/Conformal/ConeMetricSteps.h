@@ -3,6 +3,7 @@
 #pragma once
 
 #include "ConeMetric.h"
+#include "HolomorphicForms.h"
 
 namespace cm
 {
@@ -26,8 +27,8 @@ double AreaFactorSpread(const IntrinsicTriangulation& triangulation, const Eigen
 /// Closed surfaces of genus ≥ 1: fills result.Holonomy, MaxHolonomyDeviation and the Abel–Jacobi fields from the
 /// solved metric (result.Triangulation, FlatLengths, Valence); otherwise says why in AbelJacobiReason. Returns
 /// false with `error` set when the holomorphic forms cannot be computed.
-bool ComputeConeHolonomy(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<Cone>& cones,
-  const ConeMetricOptions& options, ConeMetric& result, std::string& error);
+bool ComputeConeHolonomy(const SurfaceMesh& mesh, const MeshTopology& topology, const ConeMetricOptions& options,
+  ConeMetric& result, std::string& error);
 
 /// The same with the input's holomorphic forms already computed (HolomorphicFormsOptions::IntrinsicDelaunay on).
 bool ConeHolonomyFromForms(const MeshTopology& topology, const HolomorphicForms& forms,

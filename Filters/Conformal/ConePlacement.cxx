@@ -26,6 +26,8 @@ struct Placer
   std::vector<char> Used;
   double Area = 0.0;
   double Separation = 0.0;
+  /// The input's normalised holomorphic forms as one complex edge cochain (genus ≥ 1, for the Abel–Jacobi moves).
+  Eigen::MatrixXcd Zeta;
   int Index = 0; // Σ (4 − k) over the cones
 
   Placer(const SurfaceMesh& mesh, const ConePlacementOptions& options, ConePlacement& result)
@@ -167,7 +169,7 @@ struct LocalForms
   Eigen::VectorXcd A, B;
 };
 
-LocalForms FitLocalForms(const SurfaceMesh& mesh, const MeshTopology& topology, const HolomorphicForms& forms, int v)
+LocalForms FitLocalForms(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::MatrixXcd& zeta, int v)
 {
   LocalForms local;
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
@@ -187,7 +189,7 @@ LocalForms FitLocalForms(const SurfaceMesh& mesh, const MeshTopology& topology, 
   normal.normalize();
   local.E1 = normal.unitOrthogonal();
   local.E2 = normal.cross(local.E1);
-  Eigen::MatrixXcd chart(degree, 2), values(degree, forms.Genus);
+  Eigen::MatrixXcd chart(degree, 2), values(degree, zeta.cols());
   for (int i = 0; i < degree; ++i)
   {
     const int e = topology.VertexEdge(v, i);
@@ -198,10 +200,7 @@ LocalForms FitLocalForms(const SurfaceMesh& mesh, const MeshTopology& topology, 
     const std::complex<double> t(d.dot(local.E1), d.dot(local.E2));
     chart(i, 0) = t;
     chart(i, 1) = std::conj(t);
-    for (int k = 0; k < forms.Genus; ++k)
-    {
-      values(i, k) = sign * std::complex<double>(forms.HolomorphicReal(e, k), forms.HolomorphicImag(e, k));
-    }
+    values.row(i) = sign * zeta.row(e);
   }
   const Eigen::MatrixXcd ab = chart.colPivHouseholderQr().solve(values);
   local.A = ab.row(0).transpose();
@@ -255,7 +254,7 @@ void MoveConesTowardsAbelJacobi(Placer& placer, const MeshTopology& topology, co
   Eigen::MatrixXd jacobian(2 * g, 2 * n);
   for (int c = 0; c < n; ++c)
   {
-    local.push_back(FitLocalForms(placer.Mesh, topology, forms, cones[c].Vertex));
+    local.push_back(FitLocalForms(placer.Mesh, topology, placer.Zeta, cones[c].Vertex));
     const double weight = cones[c].Valence - 4;
     const std::complex<double> i(0.0, 1.0);
     const Eigen::VectorXcd dx = weight * (local[c].A + local[c].B), dy = weight * (i * local[c].A - i * local[c].B);
@@ -281,7 +280,7 @@ void MoveConesTowardsAbelJacobi(Placer& placer, const MeshTopology& topology, co
 int PolishAbelJacobi(Placer& placer, const MeshTopology& topology, const HolomorphicForms& forms)
 {
   std::vector<Cone>& cones = placer.Result.Cones;
-  const int g = forms.Genus, n = static_cast<int>(cones.size());
+  const int n = static_cast<int>(cones.size());
   const Eigen::MatrixXd Y = 0.5 * (forms.PeriodsB.imag() + forms.PeriodsB.imag().transpose());
   const Eigen::MatrixXd Yinv = Y.inverse();
   const auto norm2 = [&](const Eigen::VectorXcd& z) {
@@ -309,12 +308,7 @@ int PolishAbelJacobi(Placer& placer, const MeshTopology& topology, const Holomor
       if (allowed)
       {
         const double sign = (ends[0] == v ? 1.0 : -1.0) * (cones[c].Valence - 4);
-        Eigen::VectorXcd change(g);
-        for (int k = 0; k < g; ++k)
-        {
-          change[k] = sign * std::complex<double>(forms.HolomorphicReal(e, k), forms.HolomorphicImag(e, k));
-        }
-        steps.push_back({ w, change });
+        steps.push_back({ w, sign * placer.Zeta.row(e).transpose() });
       }
     }
     return steps;
@@ -394,7 +388,9 @@ bool Measure(Placer& placer, const MeshTopology& topology, const HolomorphicForm
   {
     metric.Valence[cone.Vertex] = cone.Valence;
   }
-  return ConeHolonomyFromForms(topology, forms, placer.Options.Metric, metric, error);
+  ConeMetricOptions measured = placer.Options.Metric; // the moves need both, whatever the caller asked for
+  measured.ComputeHolonomy = measured.ComputeAbelJacobi = true;
+  return ConeHolonomyFromForms(topology, forms, measured, metric, error);
 }
 
 // Least-norm moves while the holonomy improves; ends with the best cones solved and measured.
@@ -568,16 +564,9 @@ bool PlaceCones(const SurfaceMesh& mesh, const MeshTopology& topology, const Con
       return false;
     }
     metric.FormsMs = MillisecondsSince(formsStart);
-    ConePlacementOptions measured = options;
-    measured.Metric.ComputeHolonomy = measured.Metric.ComputeAbelJacobi = true;
-    Placer adjusting(mesh, measured, result);
-    adjusting.VertexArea = placer.VertexArea;
-    adjusting.Used = placer.Used;
-    adjusting.Area = placer.Area;
-    adjusting.Separation = placer.Separation;
-    adjusting.Index = placer.Index;
-    ok = options.AbelJacobiIterations > 0 ? MoveConesForAbelJacobi(adjusting, topology, forms, chi, error)
-                                          : Measure(adjusting, topology, forms, chi, error);
+    placer.Zeta = forms.Holomorphic();
+    ok = options.AbelJacobiIterations > 0 ? MoveConesForAbelJacobi(placer, topology, forms, chi, error)
+                                          : Measure(placer, topology, forms, chi, error);
   }
   else
   {

@@ -12,6 +12,7 @@
 #include <future>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <memory>
 #include <stdexcept>
 #include <sstream>
@@ -469,6 +470,43 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
   }
   result.SolveMs = Since(clock);
   return true;
+}
+
+Eigen::MatrixXcd AbelJacobiMap(const MeshTopology& topology, const Eigen::MatrixXcd& zeta)
+{
+  const int n = topology.NumberOfVertices();
+  Eigen::MatrixXcd mu = Eigen::MatrixXcd::Zero(n, zeta.cols());
+  int root = 0;
+  while (root < n && !topology.IsVertexUsed(root))
+  {
+    ++root;
+  }
+  if (root == n)
+  {
+    return mu;
+  }
+  std::vector<char> seen(n, 0);
+  seen[root] = 1;
+  std::queue<int> queue;
+  queue.push(root);
+  while (!queue.empty())
+  {
+    const int u = queue.front();
+    queue.pop();
+    for (int i = 0; i < topology.VertexDegree(u); ++i)
+    {
+      const int e = topology.VertexEdge(u, i);
+      const auto& ends = topology.EdgeVertices(e);
+      const int w = ends[0] == u ? ends[1] : ends[0];
+      if (!seen[w])
+      {
+        seen[w] = 1;
+        mu.row(w) = mu.row(u) + (ends[0] == u ? 1.0 : -1.0) * zeta.row(e);
+        queue.push(w);
+      }
+    }
+  }
+  return mu;
 }
 
 } // namespace cm

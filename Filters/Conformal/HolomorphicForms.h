@@ -74,6 +74,12 @@ struct HolomorphicForms
   Eigen::VectorXd Conjugate(const Eigen::VectorXd& coefficients) const { return Harmonic * (LambdaT * coefficients); }
   /// E × g real and imaginary parts of the normalised holomorphic basis ζ_i (∮_{a_j} ζ_i = δ_ij).
   Eigen::MatrixXd HolomorphicReal, HolomorphicImag;
+  /// The same as one complex E × g matrix, HolomorphicReal + i HolomorphicImag.
+  Eigen::MatrixXcd Holomorphic() const
+  {
+    return this->HolomorphicReal.cast<std::complex<double>>() +
+      std::complex<double>(0.0, 1.0) * this->HolomorphicImag.cast<std::complex<double>>();
+  }
   /// (i, j) = ∮_{a_j} ζ_i and ∮_{b_j} ζ_i; the Riemann matrix Ω is PeriodsB.
   Eigen::MatrixXcd PeriodsA, PeriodsB;
   /// Genus 1: τ = Ω_11 reduced to the fundamental domain |Re τ| ≤ ½, |τ| ≥ 1.
@@ -115,6 +121,11 @@ bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const MeshTopology& topolo
 
 /// τ reduced to the fundamental domain of SL(2, Z): |Re τ| ≤ ½ and |τ| ≥ 1 (Im τ > 0 assumed).
 std::complex<double> ReduceToFundamentalDomain(std::complex<double> tau);
+
+/// The Abel–Jacobi map at the vertices: μ(v) = ∫_{root}^{v} ζ along a breadth-first tree from the first used
+/// vertex (rows: vertices, columns: the forms; ζ an E × g complex edge cochain, oriented low → high). Any other
+/// paths change μ by periods, i.e. by lattice vectors once the forms are normalised. Unused vertices get 0.
+Eigen::MatrixXcd AbelJacobiMap(const MeshTopology& topology, const Eigen::MatrixXcd& zeta);
 
 /// Zeros of a real harmonic 1-form (edge cochain): vertices where the signs of α(v→w) change more than twice
 /// around v. Exact ties are broken by vertex id, so the orders always sum to −χ.

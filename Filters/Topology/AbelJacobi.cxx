@@ -93,39 +93,6 @@ QuadAnalysisOptions SolverOptions(const QuadAnalysisOptions& options, int quads)
   return solverOptions;
 }
 
-// μ(v) = ∫_{root}^{v} ζ along a BFS tree (nv × g).
-Eigen::MatrixXcd AbelJacobiMap(const MeshTopology& topology, int nv, const Eigen::MatrixXcd& zeta, int g)
-{
-  Eigen::MatrixXcd mu = Eigen::MatrixXcd::Zero(nv, g);
-  int root = 0;
-  while (!topology.IsVertexUsed(root))
-  {
-    ++root;
-  }
-  std::vector<char> seen(nv, 0);
-  seen[root] = 1;
-  std::queue<int> queue;
-  queue.push(root);
-  while (!queue.empty())
-  {
-    const int u = queue.front();
-    queue.pop();
-    for (int i = 0; i < topology.VertexDegree(u); ++i)
-    {
-      const int e = topology.VertexEdge(u, i);
-      const auto& ends = topology.EdgeVertices(e);
-      const int w = ends[0] == u ? ends[1] : ends[0];
-      if (!seen[w])
-      {
-        seen[w] = 1;
-        mu.row(w) = mu.row(u) + (ends[0] == u ? 1.0 : -1.0) * zeta.row(e);
-        queue.push(w);
-      }
-    }
-  }
-  return mu;
-}
-
 // μ(D) of the divisor D = D_Q = Σ (k − 4) v, or options.Divisor (checked: vertices of the mesh, degree
 // 4(2g − 2)), and the mesh's singular vertices (the zeros of φ are kept away from them). Returns false with
 // `reason` set.
@@ -511,7 +478,7 @@ void ComputeAbelJacobiResidual(const SurfaceMesh& mesh, const MeshTopology& topo
   aj.SymmetryError = solved.Forms.SymmetryError;
 
   const int nv = mesh.NumberOfPoints();
-  const Eigen::MatrixXcd mu = AbelJacobiMap(topology, nv, zeta, g);
+  const Eigen::MatrixXcd mu = AbelJacobiMap(topology, zeta);
   std::vector<int> singular;
   Eigen::VectorXcd quadDivisor;
   if (!DivisorImage(topology, result.Valence, options, mu, g, quadDivisor, singular, aj.Reason))
