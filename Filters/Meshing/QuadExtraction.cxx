@@ -85,28 +85,26 @@ struct Location
   int Index = 0;
 };
 
+// p ↦ R^r p + t, and a direction d (one of the four iso-line directions) carried along: d + r.
+inline Point Apply(const GridTransition& T, const Point& p)
+{
+  Point q = p;
+  for (int k = 0; k < (T.Rotation & 3); ++k)
+  {
+    q = { -q[1], q[0] };
+  }
+  return { q[0] + T.Translation[0], q[1] + T.Translation[1] };
+}
+
 class Extractor
 {
 public:
-  Extractor(const SurfaceMesh& mesh, const MeshTopology& topology, const IntegerGridMap& map)
+  Extractor(const SurfaceMesh& mesh, const MeshTopology& topology, const GridAtlas& atlas)
     : Mesh(mesh)
     , Topology(topology)
-    , Map(map)
+    , Atlas(atlas)
+    , Charts(atlas.Charts)
   {
-    const int numFaces = topology.NumberOfFaces();
-    this->Charts.resize(numFaces);
-    this->Shift.resize(numFaces);
-    const FaceList& faces = topology.GetFaces();
-    for (int f = 0; f < numFaces; ++f)
-    {
-      const auto chart = FaceChart(topology, map, f);
-      for (int c = 0; c < 3; ++c)
-      {
-        this->Charts[f][c] = { chart[c][0], chart[c][1] };
-        const auto& x = map.Coordinates[faces.Vertex(f, c)];
-        this->Shift[f][c] = { chart[c][0] - x[0], chart[c][1] - x[1] };
-      }
-    }
   }
 
   int Corner(int f, int v) const
@@ -122,8 +120,8 @@ public:
     return -1;
   }
 
-  // The face across the edge of corner c → c+1 of f, and the translation from f's chart to its chart.
-  int Neighbor(int f, int c, Point& shift) const
+  // The face across the edge of corner c → c+1 of f, and the transition from f's chart to its chart.
+  int Neighbor(int f, int c, GridTransition& transition) const
   {
     const int e = this->Topology.FaceEdge(f, c);
     const int g = this->Topology.LeftFace(e) == f ? this->Topology.RightFace(e) : this->Topology.LeftFace(e);
@@ -131,15 +129,14 @@ public:
     {
       return -1;
     }
-    const int v = this->Topology.GetFaces().Vertex(f, c);
-    const int cg = this->Corner(g, v);
-    shift = { this->Shift[g][cg][0] - this->Shift[f][c][0], this->Shift[g][cg][1] - this->Shift[f][c][1] };
+    transition = this->Atlas.Across[f][c];
     return g;
   }
 
   // Walks from a point of face f (whose open ray in direction d enters f's interior) along the iso-line in
-  // direction d to `target` (given in f's chart). Returns false when the walk fails.
-  bool March(int f, Point target, int d, Location& out) const
+  // direction d to `target` (given in f's chart). Returns false when the walk fails. On success d is the
+  // direction in the chart of out.Face.
+  bool March(int f, Point target, int& d, Location& out) const
   {
     for (int step = 0; step < 1000000; ++step)
     {
@@ -172,7 +169,7 @@ public:
       }
       else
       {
-        // The line leaves through a vertex (a zero): the farthest vertex on the line.
+        // The line leaves through a vertex (a singular vertex): the farthest vertex on the line.
         int corner = -1;
         for (int c = 0; c < 3; ++c)
         {
@@ -193,7 +190,7 @@ public:
         }
         if (cmp > 0)
         {
-          return false; // would pass through a zero that is not the target
+          return false; // would pass through a singular vertex that is not the target
         }
         out = { f, target, 0, 0 };
         return true;
@@ -208,20 +205,22 @@ public:
         out = { f, target, 1, exitEdge };
         return true;
       }
-      Point shift;
-      const int g = this->Neighbor(f, exitEdge, shift);
+      GridTransition transition;
+      const int g = this->Neighbor(f, exitEdge, transition);
       if (g < 0)
       {
         return false;
       }
-      target = { target[0] + shift[0], target[1] + shift[1] };
+      target = Apply(transition, target);
+      d = (d + transition.Rotation) & 3;
       f = g;
     }
     return false;
   }
 
-  // The face from which a point on an edge (Location kind 1) continues in direction d.
-  bool StartOnEdge(const Location& loc, int d, int& face, Point& p) const
+  // The face from which a point on an edge (Location kind 1) continues in direction d (of loc.Face's chart),
+  // the point and the direction in that face's chart.
+  bool StartOnEdge(const Location& loc, int& d, int& face, Point& p) const
   {
     const auto A = Rotate(this->Charts[loc.Face][loc.Index], d);
     const auto B = Rotate(this->Charts[loc.Face][(loc.Index + 1) % 3], d);
@@ -235,12 +234,14 @@ public:
     {
       return false;
     }
-    Point shift;
-    face = this->Neighbor(loc.Face, loc.Index, shift);
-    p = { loc.P[0] + shift[0], loc.P[1] + shift[1] };
+    GridTransition transition;
+    face = this->Neighbor(loc.Face, loc.Index, transition);
+    p = Apply(transition, loc.P);
+    d = (d + transition.Rotation) & 3;
     return face >= 0;
   }
 
+  // An edge point is keyed in the chart of the edge's left face (the face traversing it low → high).
   Key KeyOf(const Location& loc) const
   {
     if (loc.Kind == 0)
@@ -251,13 +252,30 @@ public:
     if (loc.Kind == 1)
     {
       const int e = this->Topology.FaceEdge(loc.Face, loc.Index);
-      const int lo = this->Topology.EdgeVertices(e)[0];
-      const int c = faces.Vertex(loc.Face, loc.Index) == lo ? loc.Index : (loc.Index + 1) % 3;
-      return { 1, e, (loc.P[0] - this->Shift[loc.Face][c][0]) / One,
-        (loc.P[1] - this->Shift[loc.Face][c][1]) / One };
+      Point p = loc.P;
+      if (this->Topology.LeftFace(e) != loc.Face)
+      {
+        GridTransition transition;
+        this->Neighbor(loc.Face, loc.Index, transition);
+        p = Apply(transition, p);
+      }
+      return { 1, e, FloorDiv(p[0], One), FloorDiv(p[1], One) };
     }
     const int v = faces.Vertex(loc.Face, loc.Index);
-    return { 2, this->Map.ZeroIndex[v], 0, 0 };
+    return { 2, this->Atlas.SingularIndex[v], 0, 0 };
+  }
+
+  // The rotation from the chart of face f to the chart of the home face of an edge point on the edge of corner c
+  // of f (0 when f is the home face).
+  int RotationToHome(int f, int c, int home) const
+  {
+    if (f == home)
+    {
+      return 0;
+    }
+    GridTransition transition;
+    this->Neighbor(f, c, transition);
+    return transition.Rotation & 3;
   }
 
   Eigen::Vector3d Barycentric(const Location& loc) const
@@ -285,9 +303,8 @@ public:
 
   const SurfaceMesh& Mesh;
   const MeshTopology& Topology;
-  const IntegerGridMap& Map;
-  std::vector<std::array<Point, 3>> Charts;
-  std::vector<std::array<Point, 3>> Shift;
+  const GridAtlas& Atlas;
+  const std::vector<std::array<Point, 3>>& Charts;
 };
 
 struct Slot
@@ -317,14 +334,14 @@ struct IsoLineGraph
 
 // 1. Grid points, with a home location each: the integer points of every face chart, inside it, on one of its
 // edges or at a corner (which must be a zero).
-bool FindGridPoints(const Extractor& ex, const IntegerGridMap& map, GridPoints& points, std::string& error)
+bool FindGridPoints(const Extractor& ex, const GridAtlas& atlas, GridPoints& points, std::string& error)
 {
   const int numFaces = ex.Topology.NumberOfFaces();
   const FaceList& faces = ex.Topology.GetFaces();
   std::unordered_map<Key, int, KeyHash>& index = points.Index;
   std::vector<Location>& home = points.Home;
   std::vector<int>& zeroPoint = points.ZeroPoint;
-  zeroPoint.assign(map.Zeros.size(), -1);
+  zeroPoint.assign(atlas.NumberOfSingular, -1);
   auto addPoint = [&](const Location& loc) {
     const Key key = ex.KeyOf(loc);
     auto [it, inserted] = index.emplace(key, static_cast<int>(home.size()));
@@ -381,9 +398,10 @@ bool FindGridPoints(const Extractor& ex, const IntegerGridMap& map, GridPoints& 
           // At a corner: the corner shared by the two edges i and i+1 is i+1.
           const int i = zeroEdges[0], j = zeroEdges[1];
           const int corner = (i + 1) % 3 == j ? j : i;
-          if (map.ZeroIndex[faces.Vertex(f, corner)] < 0)
+          if (atlas.SingularIndex[faces.Vertex(f, corner)] < 0)
           {
-            error = "grid point at vertex " + std::to_string(faces.Vertex(f, corner)) + ", which is not a zero";
+            error = "grid point at vertex " + std::to_string(faces.Vertex(f, corner)) +
+              ", which is not a singular vertex";
             return false;
           }
           addPoint({ f, q, 2, corner });
@@ -391,11 +409,11 @@ bool FindGridPoints(const Extractor& ex, const IntegerGridMap& map, GridPoints& 
       }
     }
   }
-  for (size_t z = 0; z < map.Zeros.size(); ++z)
+  for (int v = 0; v < static_cast<int>(atlas.SingularIndex.size()); ++v)
   {
-    if (zeroPoint[z] < 0)
+    if (atlas.SingularIndex[v] >= 0 && zeroPoint[atlas.SingularIndex[v]] < 0)
     {
-      error = "the zero at vertex " + std::to_string(map.Zeros[z].Vertex) + " is not a grid point";
+      error = "the singular vertex " + std::to_string(v) + " is not a grid point";
       return false;
     }
   }
@@ -404,7 +422,7 @@ bool FindGridPoints(const Extractor& ex, const IntegerGridMap& map, GridPoints& 
 
 // 2. Outgoing slots per grid point, counter-clockwise: the four directions at a point inside a face or on an edge,
 // the 4(m + 1) directions around a zero (face by face). Sets result.PointZero.
-bool CollectSlots(const Extractor& ex, const IntegerGridMap& map, const GridPoints& points, IsoLineGraph& graph,
+bool CollectSlots(const Extractor& ex, const GridAtlas& atlas, const GridPoints& points, IsoLineGraph& graph,
   QuadMesh& result, std::string& error)
 {
   const int numFaces = ex.Topology.NumberOfFaces();
@@ -432,7 +450,7 @@ bool CollectSlots(const Extractor& ex, const IntegerGridMap& map, const GridPoin
     if (loc.Kind == 2)
     {
       const int z = faces.Vertex(loc.Face, loc.Index);
-      result.PointZero[p] = map.ZeroIndex[z];
+      result.PointZero[p] = atlas.SingularIndex[z];
       const int f0 = vertexFace[z];
       int f = f0;
       for (int guard = 0; guard < 100000; ++guard)
@@ -458,11 +476,11 @@ bool CollectSlots(const Extractor& ex, const IntegerGridMap& map, const GridPoin
           }
         }
         // Next face counter-clockwise around z: across the edge of corner c+2 → c (ending at z).
-        Point shift;
-        f = ex.Neighbor(f, (c + 2) % 3, shift);
+        GridTransition transition;
+        f = ex.Neighbor(f, (c + 2) % 3, transition);
         if (f < 0)
         {
-          error = "the zero at vertex " + std::to_string(z) + " is on the boundary";
+          error = "the singular vertex " + std::to_string(z) + " is on the boundary";
           return false;
         }
         if (f == f0)
@@ -478,7 +496,7 @@ bool CollectSlots(const Extractor& ex, const IntegerGridMap& map, const GridPoin
         Slot s{ loc.Face, d, loc.P };
         if (loc.Kind == 1)
         {
-          if (!ex.StartOnEdge(loc, d, s.Face, s.P))
+          if (!ex.StartOnEdge(loc, s.Direction, s.Face, s.P))
           {
             error = "an iso-line runs along a mesh edge";
             return false;
@@ -512,7 +530,8 @@ bool TraceHalfEdges(const Extractor& ex, const GridPoints& points, IsoLineGraph&
       const Slot& s = slots[h];
       const Point goal{ s.P[0] + StepU[s.Direction] * One, s.P[1] + StepV[s.Direction] * One };
       Location end;
-      if (!ex.March(s.Face, goal, s.Direction, end))
+      int direction = s.Direction;
+      if (!ex.March(s.Face, goal, direction, end))
       {
         ++result.FailedTraces;
         continue;
@@ -524,7 +543,7 @@ bool TraceHalfEdges(const Extractor& ex, const GridPoints& points, IsoLineGraph&
         continue;
       }
       const int q = it->second;
-      const int back = (s.Direction + 2) % 4;
+      const int back = (direction + 2) % 4;
       int reverse = -1;
       if (points.Home[q].Kind == 2)
       {
@@ -538,7 +557,10 @@ bool TraceHalfEdges(const Extractor& ex, const GridPoints& points, IsoLineGraph&
       }
       else
       {
-        reverse = slotOffset[q] + back;
+        // The slots of a regular point are in the directions of its home face's chart.
+        const Location& home = points.Home[q];
+        const int rotation = home.Kind == 1 ? ex.RotationToHome(end.Face, end.Index, home.Face) : 0;
+        reverse = slotOffset[q] + (back + rotation) % 4;
       }
       target[h] = q;
       twin[h] = reverse;
@@ -611,9 +633,10 @@ void ReadQuadFaces(const Extractor& ex, IsoLineGraph& graph, QuadMesh& result)
     Location mid, centre;
     int face = -1;
     Point p;
-    bool ok = ex.March(s.Face, { s.P[0] + StepU[s.Direction] * One / 2, s.P[1] + StepV[s.Direction] * One / 2 },
-      s.Direction, mid);
-    const int left = (s.Direction + 1) % 4;
+    int direction = s.Direction;
+    bool ok = ex.March(s.Face, { s.P[0] + StepU[direction] * One / 2, s.P[1] + StepV[direction] * One / 2 },
+      direction, mid);
+    int left = (direction + 1) % 4;
     if (ok)
     {
       face = mid.Face;
@@ -665,10 +688,52 @@ void WritePointsAndEdges(const Extractor& ex, const GridPoints& points, const Is
 
 } // namespace
 
+GridAtlas AtlasOfGridMap(const MeshTopology& topology, const IntegerGridMap& map)
+{
+  GridAtlas atlas;
+  const int numFaces = topology.NumberOfFaces();
+  const FaceList& faces = topology.GetFaces();
+  atlas.Charts.resize(numFaces);
+  atlas.Across.resize(numFaces);
+  // Shift[f][c]: chart of corner c minus its vertex value (the accumulated edge jumps).
+  std::vector<std::array<Point, 3>> shift(numFaces);
+  for (int f = 0; f < numFaces; ++f)
+  {
+    const auto chart = FaceChart(topology, map, f);
+    for (int c = 0; c < 3; ++c)
+    {
+      atlas.Charts[f][c] = chart[c];
+      const auto& x = map.Coordinates[faces.Vertex(f, c)];
+      shift[f][c] = { chart[c][0] - x[0], chart[c][1] - x[1] };
+    }
+  }
+  for (int f = 0; f < numFaces; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int e = topology.FaceEdge(f, c);
+      const int g = topology.LeftFace(e) == f ? topology.RightFace(e) : topology.LeftFace(e);
+      if (g < 0)
+      {
+        continue;
+      }
+      const int v = faces.Vertex(f, c);
+      int cg = 0;
+      while (faces.Vertex(g, cg) != v)
+      {
+        ++cg;
+      }
+      atlas.Across[f][c].Translation = { shift[g][cg][0] - shift[f][c][0], shift[g][cg][1] - shift[f][c][1] };
+    }
+  }
+  atlas.SingularIndex = map.ZeroIndex;
+  atlas.NumberOfSingular = static_cast<int>(map.Zeros.size());
+  return atlas;
+}
+
 bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const IntegerGridMap& map,
   QuadMesh& result, std::string& error)
 {
-  const auto start = std::chrono::steady_clock::now();
   result = QuadMesh();
   if (map.InvertedFaces > 0)
   {
@@ -679,14 +744,22 @@ bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const I
       ": no valid quad mesh";
     return false;
   }
-  const Extractor ex(mesh, topology, map);
+  return ExtractQuads(mesh, topology, AtlasOfGridMap(topology, map), result, error);
+}
+
+bool ExtractQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const GridAtlas& atlas,
+  QuadMesh& result, std::string& error)
+{
+  const auto start = std::chrono::steady_clock::now();
+  result = QuadMesh();
+  const Extractor ex(mesh, topology, atlas);
   GridPoints points;
-  if (!FindGridPoints(ex, map, points, error))
+  if (!FindGridPoints(ex, atlas, points, error))
   {
     return false;
   }
   IsoLineGraph graph;
-  if (!CollectSlots(ex, map, points, graph, result, error) || !TraceHalfEdges(ex, points, graph, result, error))
+  if (!CollectSlots(ex, atlas, points, graph, result, error) || !TraceHalfEdges(ex, points, graph, result, error))
   {
     return false;
   }
