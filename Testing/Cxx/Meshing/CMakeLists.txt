@@ -59,3 +59,9 @@ cm_add_gtest(cmBoundaryQuadsTests
   LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources
     ConformalMeshingMeshingMath VTK::CommonCore VTK::CommonDataModel
   LABELS meshing)
+
+# Quads from a cone divisor: the seamless grid map with quarter-turn transitions and its extraction.
+cm_add_gtest(cmConeGridMapTests
+  SOURCES TestConeGridMap.cxx
+  LIBRARIES ConformalMeshingMeshingMath cmTestSupport
+  LABELS meshing)

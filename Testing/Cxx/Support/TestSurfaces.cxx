@@ -243,4 +243,43 @@ cm::SurfaceMesh SplitNearEdges(const cm::SurfaceMesh& mesh, double fraction, dou
   return out;
 }
 
+cm::SurfaceMesh CubedSphere(int n, std::vector<int>& corners)
+{
+  cm::SurfaceMesh mesh;
+  std::map<std::array<long, 3>, int> ids;
+  const auto point = [&](const Eigen::Vector3d& p) {
+    const std::array<long, 3> key{ std::lround(p.x() * n), std::lround(p.y() * n), std::lround(p.z() * n) };
+    const auto found = ids.find(key);
+    if (found != ids.end())
+    {
+      return found->second;
+    }
+    const int id = mesh.NumberOfPoints();
+    ids[key] = id;
+    mesh.Points.push_back(p.normalized());
+    if (std::abs(std::abs(key[0]) - n) + std::abs(std::abs(key[1]) - n) + std::abs(std::abs(key[2]) - n) == 0)
+    {
+      corners.push_back(id);
+    }
+    return id;
+  };
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+  // (normal, t1, t2) with t1 × t2 = normal: counterclockwise cells seen from outside.
+  const std::array<std::array<Eigen::Vector3d, 3>, 6> faces{ { { x, y, z }, { -x, z, y }, { y, z, x }, { -y, x, z },
+    { z, x, y }, { -z, y, x } } };
+  for (const auto& [normal, t1, t2] : faces)
+  {
+    const auto at = [&](int i, int j) { return point(normal + (-1.0 + 2.0 * i / n) * t1 + (-1.0 + 2.0 * j / n) * t2); };
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        mesh.Faces.Add({ at(i, j), at(i + 1, j), at(i + 1, j + 1) });
+        mesh.Faces.Add({ at(i, j), at(i + 1, j + 1), at(i, j + 1) });
+      }
+    }
+  }
+  return mesh;
+}
+
 } // namespace cmtest

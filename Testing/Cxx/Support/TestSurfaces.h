@@ -3,6 +3,8 @@
 
 #include "SurfaceMesh.h"
 
+#include <vector>
+
 namespace cmtest
 {
 
@@ -41,5 +43,9 @@ cm::SurfaceMesh FlipRandomEdges(const cm::SurfaceMesh& mesh, double fraction, un
 /// triangle against that edge is a sliver with an angle near π. The points lie on the faces: the same polyhedral
 /// surface.
 cm::SurfaceMesh SplitNearEdges(const cm::SurfaceMesh& mesh, double fraction, double closeness, unsigned seed = 13);
+
+/// A sphere with the vertices of the cube [-1, 1]³ among its points: every face of the cube an n × n grid of cells
+/// cut by one diagonal, projected radially. The ids of the eight cube corners are appended to `corners`.
+cm::SurfaceMesh CubedSphere(int n, std::vector<int>& corners);
 
 } // namespace cmtest

@@ -1,0 +1,332 @@
+// The cross field of a cone divisor (ConeGridMap.h step 1) and the affine elimination of the seamless map's
+// constraints.
+#include "ConeGridMapSteps.h"
+
+#include "CotanOperators.h"
+#include "SparseCholesky.h"
+
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+
+namespace cm
+{
+namespace conegrid
+{
+
+std::vector<FaceFrame> FaceFrames(const SurfaceMesh& mesh, const MeshTopology& topology)
+{
+  const FaceList& faces = topology.GetFaces();
+  std::vector<FaceFrame> frames(topology.NumberOfFaces());
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    const Eigen::Vector3d& p0 = mesh.Points[faces.Vertex(f, 0)];
+    const Eigen::Vector3d e1 = mesh.Points[faces.Vertex(f, 1)] - p0;
+    const Eigen::Vector3d e2 = mesh.Points[faces.Vertex(f, 2)] - p0;
+    const Eigen::Vector3d n = e1.cross(e2);
+    FaceFrame& frame = frames[f];
+    frame.Area = 0.5 * n.norm();
+    frame.X = e1.normalized();
+    frame.Y = n.normalized().cross(frame.X);
+    frame.Q[0] = Eigen::Vector2d::Zero();
+    frame.Q[1] = Eigen::Vector2d(e1.norm(), 0.0);
+    frame.Q[2] = Eigen::Vector2d(e2.dot(frame.X), e2.dot(frame.Y));
+  }
+  return frames;
+}
+
+double AngleInFrame(const FaceFrame& frame, const Eigen::Vector3d& v)
+{
+  return std::atan2(v.dot(frame.Y), v.dot(frame.X));
+}
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+constexpr double QuarterTurn = Pi / 2.0;
+
+// Angle in (−π, π].
+double Wrap(double a)
+{
+  a = std::fmod(a + Pi, 2.0 * Pi);
+  if (a < 0.0)
+  {
+    a += 2.0 * Pi;
+  }
+  return a - Pi;
+}
+
+// 2π − the angle sum at every vertex.
+Eigen::VectorXd AngleDefects(const SurfaceMesh& mesh, const MeshTopology& topology)
+{
+  const FaceList& faces = topology.GetFaces();
+  Eigen::VectorXd defect = Eigen::VectorXd::Constant(topology.NumberOfVertices(), 2.0 * Pi);
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const Eigen::Vector3d& p = mesh.Points[faces.Vertex(f, c)];
+      const Eigen::Vector3d a = mesh.Points[faces.Vertex(f, (c + 1) % 3)] - p;
+      const Eigen::Vector3d b = mesh.Points[faces.Vertex(f, (c + 2) % 3)] - p;
+      defect[faces.Vertex(f, c)] -= std::atan2(a.cross(b).norm(), a.dot(b));
+    }
+  }
+  return defect;
+}
+
+} // namespace
+
+bool ComputeCrossField(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<FaceFrame>& frames,
+  const Eigen::VectorXd& kappa, CrossField& field, std::string& error)
+{
+  const int numVertices = topology.NumberOfVertices();
+  const int numEdges = topology.NumberOfEdges();
+  const int numFaces = topology.NumberOfFaces();
+  const FaceList& faces = topology.GetFaces();
+
+  // L x = K − κ with x(0) = 0; u = −x is the log conformal factor, α_e = w_e (x_hi − x_lo) the change of the
+  // connection across e from its right face to its left face (Σ around a vertex, counter-clockwise: −(L x)_v).
+  const Eigen::VectorXd weights = CotanWeights(topology, mesh.Points);
+  const Eigen::VectorXd rhs = AngleDefects(mesh, topology) - kappa;
+  std::vector<int> unknown(numVertices);
+  for (int v = 0; v < numVertices; ++v)
+  {
+    unknown[v] = v - 1;
+  }
+  SparseCholesky laplacian(ReducedCotanLaplacian(topology, weights, unknown, numVertices - 1));
+  if (!laplacian.ok())
+  {
+    error = "the cotan Laplacian is not positive definite (degenerate triangles?)";
+    return false;
+  }
+  const Eigen::VectorXd solved = laplacian.Solve(rhs.tail(numVertices - 1));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(numVertices);
+  x.tail(numVertices - 1) = solved;
+  field.LogScale = -x;
+
+  // Transport across every edge from its left face to its right face: Levi-Civita (the angle to the shared edge
+  // is kept) plus −α_e.
+  std::vector<double> transport(numEdges, 0.0);
+  for (int e = 0; e < numEdges; ++e)
+  {
+    const int left = topology.LeftFace(e), right = topology.RightFace(e);
+    if (left < 0 || right < 0)
+    {
+      error = "the surface has a boundary edge (" + std::to_string(topology.EdgeVertices(e)[0]) + ", " +
+        std::to_string(topology.EdgeVertices(e)[1]) + ")";
+      return false;
+    }
+    const int lo = topology.EdgeVertices(e)[0], hi = topology.EdgeVertices(e)[1];
+    const Eigen::Vector3d edge = mesh.Points[hi] - mesh.Points[lo];
+    transport[e] =
+      AngleInFrame(frames[right], edge) - AngleInFrame(frames[left], edge) - weights[e] * (x[hi] - x[lo]);
+  }
+
+  // Breadth-first dual spanning tree from face 0: exact transport along the tree, quarter-turn matchings on the
+  // other edges.
+  field.Theta.assign(numFaces, 0.0);
+  field.TreeEdge.assign(numEdges, 0);
+  field.Matching.assign(numEdges, 0);
+  std::vector<char> reached(numFaces, 0);
+  std::deque<int> queue{ 0 };
+  reached[0] = 1;
+  while (!queue.empty())
+  {
+    const int f = queue.front();
+    queue.pop_front();
+    for (int c = 0; c < 3; ++c)
+    {
+      const int e = topology.FaceEdge(f, c);
+      const bool fIsLeft = topology.LeftFace(e) == f;
+      const int g = fIsLeft ? topology.RightFace(e) : topology.LeftFace(e);
+      if (reached[g])
+      {
+        continue;
+      }
+      reached[g] = 1;
+      field.TreeEdge[e] = 1;
+      field.Theta[g] = field.Theta[f] + (fIsLeft ? transport[e] : -transport[e]);
+      queue.push_back(g);
+    }
+  }
+  for (int e = 0; e < numEdges; ++e)
+  {
+    if (!field.TreeEdge[e])
+    {
+      const double m = field.Theta[topology.LeftFace(e)] + transport[e] - field.Theta[topology.RightFace(e)];
+      field.Matching[e] = static_cast<int>(std::lround(m / QuarterTurn));
+    }
+  }
+
+  // Spread the mismatch the matchings leave (the Abel–Jacobi residual on the homology loops) by least squares:
+  // min Σ_e (θ_R − θ_L − transport_e + r_e π/2)², θ_0 = 0, on the dual graph.
+  {
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(numFaces - 1);
+    for (int e = 0; e < numEdges; ++e)
+    {
+      const int l = topology.LeftFace(e) - 1, r = topology.RightFace(e) - 1;
+      const double target = transport[e] - field.Matching[e] * QuarterTurn;
+      if (l >= 0)
+      {
+        entries.emplace_back(l, l, 1.0);
+        b[l] -= target;
+      }
+      if (r >= 0)
+      {
+        entries.emplace_back(r, r, 1.0);
+        b[r] += target;
+      }
+      if (l >= 0 && r >= 0)
+      {
+        entries.emplace_back(l, r, -1.0);
+        entries.emplace_back(r, l, -1.0);
+      }
+    }
+    Eigen::SparseMatrix<double> dual(numFaces - 1, numFaces - 1);
+    dual.setFromTriplets(entries.begin(), entries.end());
+    SparseCholesky cholesky(dual);
+    if (!cholesky.ok())
+    {
+      error = "the frame smoothing failed (dual graph not connected?)";
+      return false;
+    }
+    const Eigen::VectorXd theta = cholesky.Solve(b);
+    for (int f = 1; f < numFaces; ++f)
+    {
+      field.Theta[f] = theta[f - 1];
+    }
+  }
+  field.MaxFrameMismatch = 0.0;
+  for (int e = 0; e < numEdges; ++e)
+  {
+    const double m = field.Theta[topology.LeftFace(e)] + transport[e] - field.Matching[e] * QuarterTurn -
+      field.Theta[topology.RightFace(e)];
+    field.MaxFrameMismatch = std::max(field.MaxFrameMismatch, std::abs(m));
+  }
+
+  // Holonomy of the connection around every vertex, counter-clockwise (crossing each edge v → w from its right
+  // face to its left face): κ_v modulo 2π.
+  std::vector<double> holonomy(numVertices, 0.0);
+  for (int e = 0; e < numEdges; ++e)
+  {
+    // Around lo the edge is crossed right → left (−transport), around hi left → right (+transport).
+    holonomy[topology.EdgeVertices(e)[0]] -= transport[e];
+    holonomy[topology.EdgeVertices(e)[1]] += transport[e];
+  }
+  field.VertexHolonomyError = 0.0;
+  for (int v = 0; v < numVertices; ++v)
+  {
+    if (topology.IsVertexUsed(v))
+    {
+      field.VertexHolonomyError = std::max(field.VertexHolonomyError, std::abs(Wrap(holonomy[v] - kappa[v])));
+    }
+  }
+  (void)faces;
+  return true;
+}
+
+AffineElimination::AffineElimination(std::vector<int> priority)
+  : Priority(std::move(priority))
+  , Definition(this->Priority.size(), -1)
+{
+}
+
+AffineElimination::Expression AffineElimination::Expand(int var)
+{
+  if (this->Definition[var] < 0)
+  {
+    return { { { var, 1.0 } }, 0.0 };
+  }
+  Expression& stored = this->Definitions[this->Definition[var]];
+  bool allFree = true;
+  for (const Term& t : stored.Terms)
+  {
+    allFree = allFree && this->Definition[t.Var] < 0;
+  }
+  if (allFree)
+  {
+    return stored;
+  }
+  std::map<int, double> sum;
+  double constant = stored.Constant;
+  const std::vector<Term> terms = stored.Terms;
+  for (const Term& t : terms)
+  {
+    const Expression sub = this->Expand(t.Var);
+    constant += t.Coef * sub.Constant;
+    for (const Term& s : sub.Terms)
+    {
+      sum[s.Var] += t.Coef * s.Coef;
+    }
+  }
+  Expression expanded;
+  expanded.Constant = constant;
+  for (const auto& [v, c] : sum)
+  {
+    if (std::abs(c) > 1e-12)
+    {
+      expanded.Terms.push_back({ v, c });
+    }
+  }
+  this->Definitions[this->Definition[var]] = expanded; // path compression
+  return expanded;
+}
+
+bool AffineElimination::Add(const std::vector<Term>& terms, double rhs)
+{
+  std::map<int, double> sum;
+  double constant = 0.0;
+  for (const Term& t : terms)
+  {
+    const Expression sub = this->Expand(t.Var);
+    constant += t.Coef * sub.Constant;
+    for (const Term& s : sub.Terms)
+    {
+      sum[s.Var] += t.Coef * s.Coef;
+    }
+  }
+  double largest = 0.0;
+  for (const auto& [v, c] : sum)
+  {
+    largest = std::max(largest, std::abs(c));
+  }
+  const double value = rhs - constant;
+  if (largest < 1e-9)
+  {
+    return std::abs(value) < 1e-6 * std::max(1.0, std::abs(rhs));
+  }
+  int pivot = -1;
+  for (const auto& [v, c] : sum)
+  {
+    if (std::abs(c) < 1e-6 * largest)
+    {
+      continue;
+    }
+    if (pivot < 0 || this->Priority[v] < this->Priority[pivot] ||
+      (this->Priority[v] == this->Priority[pivot] && std::abs(c) > std::abs(sum[pivot])))
+    {
+      pivot = v;
+    }
+  }
+  const double a = sum[pivot];
+  Expression definition;
+  definition.Constant = value / a;
+  for (const auto& [v, c] : sum)
+  {
+    if (v != pivot && std::abs(c) > 1e-12 * largest)
+    {
+      definition.Terms.push_back({ v, -c / a });
+    }
+  }
+  this->Definition[pivot] = static_cast<int>(this->Definitions.size());
+  this->Definitions.push_back(std::move(definition));
+  return true;
+}
+
+} // namespace conegrid
+} // namespace cm

@@ -1,0 +1,211 @@
+// cm::ComputeConeGridMap and the quad extraction on its atlas: quad meshes whose singular vertices are exactly the
+// cones. The cube divisor on a sphere, a symmetric 3-3-5-5 divisor and the empty divisor on a torus of revolution;
+// a single 3/5 pair on the torus, which no quad mesh has (seed 001), is refused.
+#include "ConeGridMap.h"
+#include "MeshTopology.h"
+#include "QuadExtraction.h"
+#include "TestSurfaces.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+
+namespace
+{
+
+struct Extracted
+{
+  cm::ConeGridMap Map;
+  cm::QuadMesh Quads;
+  cm::QuadMeshCheck Check;
+};
+
+// Computes the map and its quads; fails the test on an error.
+Extracted QuadsOfCones(const cm::SurfaceMesh& mesh, const std::vector<cm::Cone>& cones, double targetQuads)
+{
+  Extracted out;
+  const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  cm::ConeGridMapOptions options;
+  options.TargetQuadCount = targetQuads;
+  std::string error;
+  EXPECT_TRUE(cm::ComputeConeGridMap(mesh, topology, cones, options, out.Map, error)) << error;
+  EXPECT_EQ(out.Map.InvertedFaces, 0);
+  if (out.Map.InvertedFaces == 0 && error.empty())
+  {
+    EXPECT_TRUE(cm::ExtractQuads(mesh, topology, out.Map.Atlas, out.Quads, error)) << error;
+    out.Check = cm::CheckQuadMesh(out.Quads);
+  }
+  return out;
+}
+
+// The quad mesh is a closed manifold with Gauss–Bonnet exact, and its singular points are exactly the cones, each
+// of its valence, at the cone's vertex.
+void ExpectSingularitiesAreTheCones(const cm::SurfaceMesh& mesh, const Extracted& x, const std::vector<cm::Cone>& cones)
+{
+  EXPECT_TRUE(x.Check.ClosedManifold) << x.Check.BoundaryEdges << " boundary, " << x.Check.NonManifoldEdges
+                                      << " non-manifold edges, " << x.Check.BadVertexLinks << " bad links";
+  EXPECT_EQ(x.Check.GaussBonnetResidual, 0);
+  std::map<int, int> valenceAt;
+  for (const cm::Cone& c : cones)
+  {
+    valenceAt[c.Vertex] = c.Valence;
+  }
+  int singular = 0;
+  for (size_t p = 0; p < x.Quads.Points.size(); ++p)
+  {
+    if (x.Quads.Valence[p] != 4)
+    {
+      ++singular;
+      ASSERT_GE(x.Quads.PointZero[p], 0) << "irregular point " << p << " is not a cone";
+      const cm::Cone& cone = x.Map.Cones[x.Quads.PointZero[p]];
+      EXPECT_EQ(x.Quads.Valence[p], cone.Valence);
+      EXPECT_LT((x.Quads.Points[p] - mesh.Points[cone.Vertex]).norm(), 1e-12);
+    }
+  }
+  EXPECT_EQ(singular, static_cast<int>(cones.size()));
+  // The grid area is the quad count: every unit square of the charts is one quad.
+  EXPECT_NEAR(x.Map.GridArea, static_cast<double>(x.Quads.Quads.size()), 1e-6);
+}
+
+std::vector<cm::Cone> Cones(const std::vector<std::pair<int, int>>& list)
+{
+  std::vector<cm::Cone> cones;
+  for (const auto& [vertex, valence] : list)
+  {
+    cones.push_back({ vertex, valence });
+  }
+  return cones;
+}
+
+} // namespace
+
+TEST(ConeGridMap, CubeDivisorOnASphereGivesAQuadMeshWithEightValenceThreeCorners)
+{
+  std::vector<int> corners;
+  const cm::SurfaceMesh sphere = cmtest::CubedSphere(16, corners);
+  std::vector<cm::Cone> cones;
+  for (int c : corners)
+  {
+    cones.push_back({ c, 3 });
+  }
+  const Extracted x = QuadsOfCones(sphere, cones, 600.0);
+  // The connection's holonomy around every vertex is its cone's curvature (0 elsewhere).
+  EXPECT_LE(x.Map.VertexHolonomyError, 1e-9);
+  ExpectSingularitiesAreTheCones(sphere, x, cones);
+  EXPECT_NEAR(static_cast<double>(x.Quads.Quads.size()), 600.0, 60.0);
+}
+
+namespace
+{
+
+// Relative least-squares residual of the seamless fit before rounding.
+double FitResidual(const cm::SurfaceMesh& mesh, const std::vector<cm::Cone>& cones, double targetQuads)
+{
+  const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  cm::ConeGridMapOptions options;
+  options.TargetQuadCount = targetQuads;
+  cm::ConeGridMap map;
+  std::string error;
+  EXPECT_TRUE(cm::ComputeConeGridMap(mesh, topology, cones, options, map, error)) << error;
+  return map.FitResidual;
+}
+
+std::vector<cm::Cone> CubeCones(int n, cm::SurfaceMesh& sphere)
+{
+  std::vector<int> corners;
+  sphere = cmtest::CubedSphere(n, corners);
+  std::vector<cm::Cone> cones;
+  for (int c : corners)
+  {
+    cones.push_back({ c, 3 });
+  }
+  return cones;
+}
+
+// Cones on the torus (3, 1) at fixed fractions of the parameter grid, on the 2n × n grid.
+std::vector<cm::Cone> TorusCones(int n, const std::vector<std::array<double, 3>>& list, cm::SurfaceMesh& torus)
+{
+  const int nu = 2 * n, nv = n;
+  torus = cmtest::TorusOfRevolution(3.0, 1.0, nu, nv);
+  std::vector<cm::Cone> cones;
+  for (const auto& [i, j, k] : list)
+  {
+    const int a = static_cast<int>(std::lround(i * nu)), b = static_cast<int>(std::lround(j * nv));
+    cones.push_back({ ((a + nu) % nu) * nv + (b + nv) % nv, static_cast<int>(k) });
+  }
+  return cones;
+}
+
+} // namespace
+
+TEST(ConeGridMap, TheFrameAndScaleOfTheConeMetricAreIntegrable)
+{
+  // The target ∇(U, V) = s e^u (frame) is the differential of the flat metric's developing map: the seamless
+  // least-squares fit matches it up to the discretization, so the residual shrinks under refinement (the
+  // conformal factor has a log singularity at each cone: less than first order).
+  cm::SurfaceMesh mesh;
+  std::vector<cm::Cone> cones = CubeCones(8, mesh);
+  const double cubeCoarse = FitResidual(mesh, cones, 600.0);
+  cones = CubeCones(32, mesh);
+  const double cubeFine = FitResidual(mesh, cones, 600.0);
+  EXPECT_LE(cubeFine, 0.03);
+  EXPECT_GE(cubeCoarse / cubeFine, 2.2) << cubeCoarse << " then " << cubeFine; // measured 0.065 → 0.025
+  const std::vector<std::array<double, 3>> symmetric{ { 0.125, 5.0 / 32, 3 }, { -0.125, -5.0 / 32, 3 },
+    { 0.375, 12.0 / 32, 5 }, { -0.375, -12.0 / 32, 5 } };
+  cones = TorusCones(32, symmetric, mesh);
+  const double torusCoarse = FitResidual(mesh, cones, 2000.0);
+  cones = TorusCones(96, symmetric, mesh);
+  const double torusFine = FitResidual(mesh, cones, 2000.0);
+  EXPECT_LE(torusFine, 0.02);
+  EXPECT_GE(torusCoarse / torusFine, 2.0) << torusCoarse << " then " << torusFine; // measured 0.041 → 0.017
+}
+
+TEST(ConeGridMap, AThreeFivePairOnATorusHasNoSeamlessMap)
+{
+  // No quad mesh of a torus has a single valence-3 and a single valence-5 vertex (seed 001): the holonomy of the
+  // pair's flat metric is not in quarter turns, so no frame field with these cones is integrable. The fit stays
+  // far from its target at every resolution, and the rounded map folds.
+  const std::vector<std::array<double, 3>> pair{ { 0.0, 0.0, 3 }, { 0.25, 0.25, 5 } };
+  for (int n : { 32, 64 })
+  {
+    cm::SurfaceMesh torus;
+    const std::vector<cm::Cone> cones = TorusCones(n, pair, torus);
+    const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+    cm::ConeGridMapOptions options;
+    options.TargetQuadCount = 2000.0;
+    cm::ConeGridMap map;
+    std::string error;
+    if (cm::ComputeConeGridMap(torus, topology, cones, options, map, error))
+    {
+      EXPECT_GE(map.FitResidual, 0.2) << n; // measured 0.28 at both
+      EXPECT_GT(map.InvertedFaces, 0) << n;
+    }
+    else
+    {
+      EXPECT_NE(error.find("no quad mesh"), std::string::npos) << error;
+    }
+  }
+}
+
+TEST(ConeGridMap, SymmetricThreeFiveDivisorOnATorus)
+{
+  const int nu = 64, nv = 32;
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, nu, nv);
+  const auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  const auto cones = Cones({ { id(8, 5), 3 }, { id(-8, -5), 3 }, { id(24, 12), 5 }, { id(-24, -12), 5 } });
+  const Extracted x = QuadsOfCones(torus, cones, 2000.0);
+  EXPECT_LE(x.Map.VertexHolonomyError, 1e-9);
+  ExpectSingularitiesAreTheCones(torus, x, cones);
+  EXPECT_NEAR(static_cast<double>(x.Quads.Quads.size()), 2000.0, 200.0);
+}
+
+TEST(ConeGridMap, TorusWithoutConesGivesARegularGrid)
+{
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, 48, 24);
+  const Extracted x = QuadsOfCones(torus, {}, 800.0);
+  EXPECT_LE(x.Map.MaxFrameMismatch, 1e-9); // the torus of revolution's flat metric has trivial holonomy
+  ExpectSingularitiesAreTheCones(torus, x, {});
+  EXPECT_NEAR(static_cast<double>(x.Quads.Quads.size()), 800.0, 80.0);
+}
