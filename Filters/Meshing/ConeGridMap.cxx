@@ -293,44 +293,91 @@ Eigen::VectorXd VariableValues(const ReducedFit& reduced, const Eigen::VectorXd&
   return values;
 }
 
-// Greedy rounding (Bommes et al. 2009) of the integer quantities, one at a time, the closest to an integer first:
+double FitResidual(const MeshTopology& topology, const std::vector<FaceFrame>& frames, const FitProblem& fit,
+  const std::vector<int>& wedge, const Eigen::VectorXd& values)
+{
+  double sum = 0.0;
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      Eigen::Vector2d grad = Eigen::Vector2d::Zero();
+      for (int c = 0; c < 3; ++c)
+      {
+        grad += values[2 * wedge[3 * f + c] + k] * fit.Gradients[f][c];
+      }
+      sum += frames[f].Area * (grad - fit.Targets[f][k]).squaredNorm();
+    }
+  }
+  return std::sqrt(sum / fit.TargetNorm);
+}
+
+// The integer unknowns of one group of integer quantities (the cones' coordinates, or the translations): the free
+// integer variables their expansions are integer combinations of; a quantity that also depends on a real variable
+// (or with a fractional coefficient) is itself an unknown, as its expression.
+std::vector<AffineElimination::Expression> IntegerUnknowns(const std::vector<int>& quantities,
+  const AffineElimination& elimination, const ReducedFit& reduced, std::vector<char>& taken, std::string& error)
+{
+  std::vector<AffineElimination::Expression> unknowns;
+  std::map<std::vector<std::pair<int, long long>>, int> seen;
+  for (int q : quantities)
+  {
+    const auto& x = reduced.Expansion[q];
+    bool integral = std::abs(x.Constant - std::round(x.Constant)) < 1e-9;
+    for (const auto& t : x.Terms)
+    {
+      integral = integral && elimination.PriorityOf(t.Var) > 0 && std::abs(t.Coef - std::round(t.Coef)) < 1e-9;
+    }
+    if (x.Terms.empty() && !integral)
+    {
+      error = "an integer quantity of the grid map is fixed at " + std::to_string(x.Constant);
+      unknowns.clear();
+      return unknowns;
+    }
+    if (integral)
+    {
+      for (const auto& t : x.Terms)
+      {
+        if (!taken[t.Var])
+        {
+          taken[t.Var] = 1;
+          unknowns.push_back({ { { t.Var, 1.0 } }, 0.0 });
+        }
+      }
+      continue;
+    }
+    std::vector<std::pair<int, long long>> key;
+    for (const auto& t : x.Terms)
+    {
+      key.push_back({ t.Var, std::llround(t.Coef * 1e9) });
+    }
+    key.push_back({ -1, std::llround(x.Constant * 1e9) });
+    if (seen.emplace(key, q).second)
+    {
+      unknowns.push_back(x);
+    }
+  }
+  return unknowns;
+}
+
+// Greedy rounding (Bommes et al. 2009) of the integer unknowns, one at a time, the closest to an integer first:
 // each becomes a constraint a·y = n of the fit, whose minimizer is y = y0 − W μ with W = H⁻¹ Cᵀ (one solve per
-// constraint with the single factorization) and (C W) μ = C y0 − n. A quantity that the constraints before it
+// constraint with the single factorization) and (C W) μ = C y0 − n. An unknown that the constraints before it
 // already determine is not constrained again: it must be an integer, or no grid map with these cones exists.
-// `groups` are rounded in order (the cones, then the translations).
-bool RoundGreedily(const std::vector<std::vector<int>>& groups, ReducedFit& reduced, Eigen::VectorXd& y,
-  ConeGridMap& result, std::string& error)
+// `groups` of integer quantities are rounded in order (the cones, then the translations).
+bool RoundGreedily(const std::vector<std::vector<int>>& groups, const AffineElimination& elimination,
+  ReducedFit& reduced, Eigen::VectorXd& y, ConeGridMap& result, std::string& error)
 {
   std::vector<Eigen::VectorXd> rows, columns; // C's rows (dense in the free variables) and W's columns
   std::vector<double> targets;
+  std::vector<char> taken(reduced.Expansion.size(), 0);
   y = reduced.Y0;
   for (const std::vector<int>& group : groups)
   {
-    // Distinct expressions only: along a cut path every edge has the same translation.
-    std::map<std::vector<std::pair<int, long long>>, int> seen;
-    std::vector<int> open;
-    for (int v : group)
+    std::vector<AffineElimination::Expression> open = IntegerUnknowns(group, elimination, reduced, taken, error);
+    if (!error.empty())
     {
-      const auto& x = reduced.Expansion[v];
-      if (x.Terms.empty())
-      {
-        if (std::abs(x.Constant - std::round(x.Constant)) > 1e-6)
-        {
-          error = "an integer quantity of the grid map is fixed at " + std::to_string(x.Constant);
-          return false;
-        }
-        continue;
-      }
-      std::vector<std::pair<int, long long>> key;
-      for (const auto& t : x.Terms)
-      {
-        key.push_back({ t.Var, std::llround(t.Coef * 1e9) });
-      }
-      key.push_back({ -1, std::llround(x.Constant * 1e9) });
-      if (seen.emplace(key, v).second)
-      {
-        open.push_back(v);
-      }
+      return false;
     }
     while (!open.empty())
     {
@@ -338,7 +385,7 @@ bool RoundGreedily(const std::vector<std::vector<int>>& groups, ReducedFit& redu
       double bestDistance = 2.0;
       for (size_t i = 0; i < open.size(); ++i)
       {
-        const double value = Evaluate(reduced, reduced.Expansion[open[i]], y);
+        const double value = Evaluate(reduced, open[i], y);
         const double distance = std::abs(value - std::round(value));
         if (distance < bestDistance)
         {
@@ -346,9 +393,8 @@ bool RoundGreedily(const std::vector<std::vector<int>>& groups, ReducedFit& redu
           best = i;
         }
       }
-      const int v = open[best];
+      const AffineElimination::Expression x = open[best];
       open.erase(open.begin() + static_cast<long>(best));
-      const auto& x = reduced.Expansion[v];
       const double value = Evaluate(reduced, x, y);
       Eigen::VectorXd row = Eigen::VectorXd::Zero(reduced.NumFree);
       for (const auto& t : x.Terms)
@@ -357,7 +403,7 @@ bool RoundGreedily(const std::vector<std::vector<int>>& groups, ReducedFit& redu
       }
       const Eigen::VectorXd w = reduced.Cholesky.Solve(row);
       ++result.Solves;
-      // The part of the quantity's variance the constraints so far do not explain.
+      // The part of the unknown's variance the constraints so far do not explain.
       const int k = static_cast<int>(rows.size());
       Eigen::MatrixXd S(k, k);
       Eigen::VectorXd Cw(k);
@@ -405,25 +451,6 @@ bool RoundGreedily(const std::vector<std::vector<int>>& groups, ReducedFit& redu
     }
   }
   return true;
-}
-
-double FitResidual(const MeshTopology& topology, const std::vector<FaceFrame>& frames, const FitProblem& fit,
-  const std::vector<int>& wedge, const Eigen::VectorXd& values)
-{
-  double sum = 0.0;
-  for (int f = 0; f < topology.NumberOfFaces(); ++f)
-  {
-    for (int k = 0; k < 2; ++k)
-    {
-      Eigen::Vector2d grad = Eigen::Vector2d::Zero();
-      for (int c = 0; c < 3; ++c)
-      {
-        grad += values[2 * wedge[3 * f + c] + k] * fit.Gradients[f][c];
-      }
-      sum += frames[f].Area * (grad - fit.Targets[f][k]).squaredNorm();
-    }
-  }
-  return std::sqrt(sum / fit.TargetNorm);
 }
 
 // Fixed-point charts: per vertex, its corners counter-clockwise; the first gets its wedge's value
@@ -693,7 +720,7 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
     translationVariables.push_back(numWedgeVariables + i);
   }
   Eigen::VectorXd y;
-  if (!RoundGreedily({ coneVariables, translationVariables }, reduced, y, result, error))
+  if (!RoundGreedily({ coneVariables, translationVariables }, elimination, reduced, y, result, error))
   {
     return false;
   }

@@ -11,6 +11,9 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <numeric>
+#include <cstdio>
+#include <cstdlib>
 
 namespace cm
 {
@@ -295,25 +298,71 @@ bool AffineElimination::Add(const std::vector<Term>& terms, double rhs)
   {
     largest = std::max(largest, std::abs(c));
   }
-  const double value = rhs - constant;
+  double value = rhs - constant;
   if (largest < 1e-9)
   {
     return std::abs(value) < 1e-6 * std::max(1.0, std::abs(rhs));
   }
-  int pivot = -1;
-  for (const auto& [v, c] : sum)
+  // A row of integer coefficients with a common factor (a cut path that leaves and returns to the same node
+  // counts its translation twice) is divided by it.
   {
-    if (std::abs(c) < 1e-6 * largest)
+    long long common = 0;
+    bool integral = true;
+    for (const auto& [v, c] : sum)
     {
-      continue;
+      const double r = std::round(c);
+      integral = integral && std::abs(c - r) < 1e-12;
+      common = std::gcd(common, std::llabs(static_cast<long long>(r)));
     }
-    if (pivot < 0 || this->Priority[v] < this->Priority[pivot] ||
-      (this->Priority[v] == this->Priority[pivot] && std::abs(c) > std::abs(sum[pivot])))
+    if (integral && common > 1)
     {
-      pivot = v;
+      for (auto& [v, c] : sum)
+      {
+        c /= static_cast<double>(common);
+      }
+      value /= static_cast<double>(common);
+      largest /= static_cast<double>(common);
+    }
+  }
+  // The pivot: the lowest priority first. Real variables (priority 0) take any coefficient; integer ones only ±1,
+  // so that every expansion of an integer quantity stays an integer combination of free integer variables (the
+  // transitions' rotations have integer entries): rounding those variables then makes every quantity an integer.
+  int pivot = -1;
+  for (int level = 0; pivot < 0 && level <= 2; ++level)
+  {
+    for (const auto& [v, c] : sum)
+    {
+      if (this->Priority[v] != level || std::abs(c) < 1e-6 * largest)
+      {
+        continue;
+      }
+      if (level > 0 && std::abs(std::abs(c) - 1.0) > 1e-12)
+      {
+        continue;
+      }
+      if (pivot < 0 || std::abs(c) > std::abs(sum[pivot]))
+      {
+        pivot = v;
+      }
+    }
+  }
+  if (pivot < 0)
+  {
+    for (const auto& [v, c] : sum)
+    {
+      if (pivot < 0 || std::abs(c) > std::abs(sum[pivot]))
+      {
+        pivot = v;
+      }
     }
   }
   const double a = sum[pivot];
+  if (std::getenv("CM_DEBUG_ELIM") && std::abs(std::abs(a) - 1.0) > 1e-12)
+  {
+    fprintf(stderr, "non-unit pivot %d (priority %d) coef %g; terms:", pivot, this->Priority[pivot], a);
+    for (const auto& [v, c] : sum) fprintf(stderr, " %d:%g(p%d)", v, c, this->Priority[v]);
+    fprintf(stderr, " rhs %g\n", value);
+  }
   Expression definition;
   definition.Constant = value / a;
   for (const auto& [v, c] : sum)

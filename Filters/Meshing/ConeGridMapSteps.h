@@ -69,6 +69,7 @@ public:
   /// var in the free variables.
   Expression Expand(int var);
   bool IsFree(int var) const { return this->Definition[var] < 0; }
+  int PriorityOf(int var) const { return this->Priority[var]; }
   int NumberOfVariables() const { return static_cast<int>(this->Priority.size()); }
 
 private:
