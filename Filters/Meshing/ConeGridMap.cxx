@@ -175,7 +175,7 @@ struct FitProblem
 };
 
 FitProblem BuildFit(const MeshTopology& topology, const std::vector<FaceFrame>& frames, const CrossField& field,
-  double scale, const std::vector<int>& wedge, int numWedges)
+  double scale, const std::vector<int>& wedge, int numWedges, const std::vector<double>& weight)
 {
   const int numFaces = topology.NumberOfFaces();
   const FaceList& faces = topology.GetFaces();
@@ -207,11 +207,11 @@ FitProblem BuildFit(const MeshTopology& topology, const std::vector<FaceFrame>& 
       const int wi = wedge[3 * f + i];
       for (int k = 0; k < 2; ++k)
       {
-        fit.Load[2 * wi + k] += fr.Area * fit.Gradients[f][i].dot(fit.Targets[f][k]);
+        fit.Load[2 * wi + k] += weight[f] * fr.Area * fit.Gradients[f][i].dot(fit.Targets[f][k]);
         for (int j = 0; j < 3; ++j)
         {
           entries.emplace_back(2 * wi + k, 2 * wedge[3 * f + j] + k,
-            fr.Area * fit.Gradients[f][i].dot(fit.Gradients[f][j]));
+            weight[f] * fr.Area * fit.Gradients[f][i].dot(fit.Gradients[f][j]));
         }
       }
     }
@@ -364,12 +364,25 @@ std::vector<AffineElimination::Expression> IntegerUnknowns(const std::vector<int
 // each becomes a constraint a·y = n of the fit, whose minimizer is y = y0 − W μ with W = H⁻¹ Cᵀ (one solve per
 // constraint with the single factorization) and (C W) μ = C y0 − n. An unknown that the constraints before it
 // already determine is not constrained again: it must be an integer, or no grid map with these cones exists.
-// `groups` of integer quantities are rounded in order (the cones, then the translations).
+// `groups` of integer quantities are rounded in order (the cones, then the translations); `rounded` gets each
+// constrained unknown with its integer.
 bool RoundGreedily(const std::vector<std::vector<int>>& groups, const AffineElimination& elimination,
-  ReducedFit& reduced, Eigen::VectorXd& y, ConeGridMap& result, std::string& error)
+  ReducedFit& reduced, Eigen::VectorXd& y, std::vector<std::pair<AffineElimination::Expression, double>>& rounded,
+  ConeGridMap& result, std::string& error)
 {
-  std::vector<Eigen::VectorXd> rows, columns; // C's rows (dense in the free variables) and W's columns
-  std::vector<double> targets;
+  using SparseRow = std::vector<std::pair<int, double>>; // (column, coefficient)
+  auto dot = [](const SparseRow& row, const Eigen::VectorXd& x) {
+    double sum = 0.0;
+    for (const auto& [c, a] : row)
+    {
+      sum += a * x[c];
+    }
+    return sum;
+  };
+  std::vector<SparseRow> rows;           // C
+  std::vector<Eigen::VectorXd> columns;  // W = H⁻¹ Cᵀ
+  Eigen::MatrixXd S(0, 0);               // C W, grown by one row and column per constraint
+  std::vector<double> residual;          // C y0 − n
   std::vector<char> taken(reduced.Expansion.size(), 0);
   y = reduced.Y0;
   for (const std::vector<int>& group : groups)
@@ -396,26 +409,23 @@ bool RoundGreedily(const std::vector<std::vector<int>>& groups, const AffineElim
       const AffineElimination::Expression x = open[best];
       open.erase(open.begin() + static_cast<long>(best));
       const double value = Evaluate(reduced, x, y);
-      Eigen::VectorXd row = Eigen::VectorXd::Zero(reduced.NumFree);
+      SparseRow row;
+      Eigen::VectorXd dense = Eigen::VectorXd::Zero(reduced.NumFree);
       for (const auto& t : x.Terms)
       {
-        row[reduced.Column[t.Var]] += t.Coef;
+        row.push_back({ reduced.Column[t.Var], t.Coef });
+        dense[reduced.Column[t.Var]] += t.Coef;
       }
-      const Eigen::VectorXd w = reduced.Cholesky.Solve(row);
+      const Eigen::VectorXd w = reduced.Cholesky.Solve(dense);
       ++result.Solves;
       // The part of the unknown's variance the constraints so far do not explain.
       const int k = static_cast<int>(rows.size());
-      Eigen::MatrixXd S(k, k);
       Eigen::VectorXd Cw(k);
       for (int i = 0; i < k; ++i)
       {
-        Cw[i] = rows[i].dot(w);
-        for (int j = 0; j < k; ++j)
-        {
-          S(i, j) = rows[i].dot(columns[j]);
-        }
+        Cw[i] = dot(rows[i], w);
       }
-      const double total = row.dot(w);
+      const double total = dot(row, w);
       const double unexplained = k > 0 ? total - Cw.dot(S.ldlt().solve(Cw)) : total;
       if (unexplained <= 1e-9 * total)
       {
@@ -428,23 +438,18 @@ bool RoundGreedily(const std::vector<std::vector<int>>& groups, const AffineElim
         continue;
       }
       result.MaxRoundingShift = std::max(result.MaxRoundingShift, bestDistance);
+      rounded.push_back({ x, std::round(value) });
+      S.conservativeResize(k + 1, k + 1);
+      S.block(0, k, k, 1) = Cw;
+      S.block(k, 0, 1, k) = Cw.transpose();
+      S(k, k) = total;
+      residual.push_back(dot(row, reduced.Y0) - (std::round(value) - x.Constant));
       rows.push_back(std::move(row));
       columns.push_back(w);
-      targets.push_back(std::round(value) - x.Constant);
-      const int n = k + 1;
-      Eigen::MatrixXd Sn(n, n);
-      Eigen::VectorXd rhs(n);
-      for (int i = 0; i < n; ++i)
-      {
-        rhs[i] = rows[i].dot(reduced.Y0) - targets[i];
-        for (int j = 0; j < n; ++j)
-        {
-          Sn(i, j) = rows[i].dot(columns[j]);
-        }
-      }
-      const Eigen::VectorXd mu = Sn.ldlt().solve(rhs);
+      const Eigen::VectorXd mu =
+        S.ldlt().solve(Eigen::Map<const Eigen::VectorXd>(residual.data(), static_cast<Eigen::Index>(residual.size())));
       y = reduced.Y0;
-      for (int j = 0; j < n; ++j)
+      for (int j = 0; j <= k; ++j)
       {
         y -= mu[j] * columns[j];
       }
@@ -530,6 +535,34 @@ bool BuildCharts(const MeshTopology& topology, const std::vector<int>& wedge, co
     result.GridArea += 0.5 * static_cast<double>(cross) / (static_cast<double>(One) * static_cast<double>(One));
   }
   return true;
+}
+
+// The faces the map folds (its chart not positively oriented) and per face the distortion |J − target| / |target|,
+// J the map's Jacobian in the face frame (at least 4 on a folded face).
+int FoldsAndDistortion(const MeshTopology& topology, const FitProblem& fit, const std::vector<int>& wedge,
+  const Eigen::VectorXd& values, std::vector<double>& distortion)
+{
+  int folded = 0;
+  distortion.assign(topology.NumberOfFaces(), 0.0);
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    Eigen::Matrix2d J = Eigen::Matrix2d::Zero(), T;
+    for (int k = 0; k < 2; ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        J.row(k) += values[2 * wedge[3 * f + c] + k] * fit.Gradients[f][c].transpose();
+      }
+      T.row(k) = fit.Targets[f][k].transpose();
+    }
+    distortion[f] = (J - T).norm() / T.norm();
+    if (J.determinant() <= 0.0)
+    {
+      ++folded;
+      distortion[f] = std::max(distortion[f], 4.0); // the largest weight step
+    }
+  }
+  return folded;
 }
 
 } // namespace
@@ -696,7 +729,8 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
   }
 
   // 3. Fit, then round the cones and the translations.
-  const FitProblem fit = BuildFit(topology, frames, field, result.Scale, wedge, result.Wedges);
+  std::vector<double> weight(numFaces, 1.0);
+  FitProblem fit = BuildFit(topology, frames, field, result.Scale, wedge, result.Wedges, weight);
   ReducedFit reduced;
   if (!ReduceFit(fit, elimination, numWedgeVariables, reduced, error))
   {
@@ -720,12 +754,45 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
     translationVariables.push_back(numWedgeVariables + i);
   }
   Eigen::VectorXd y;
-  if (!RoundGreedily({ coneVariables, translationVariables }, elimination, reduced, y, result, error))
+  std::vector<std::pair<AffineElimination::Expression, double>> rounded;
+  if (!RoundGreedily({ coneVariables, translationVariables }, elimination, reduced, y, rounded, result, error))
   {
     return false;
   }
-  const Eigen::VectorXd values = VariableValues(reduced, y);
+  Eigen::VectorXd values = VariableValues(reduced, y);
   result.RoundedFitResidual = FitResidual(topology, frames, fit, wedge, values);
+  // Local stiffening (Bommes et al. 2009): with the integers fixed, every face's weight is multiplied by
+  // 1 + its distortion (at most 5, the factor of a folded face) and the fit is solved again, while it folds.
+  std::vector<double> distortion;
+  result.FoldedBeforeStiffening = FoldsAndDistortion(topology, fit, wedge, values, distortion);
+  if (result.FoldedBeforeStiffening > 0)
+  {
+    for (const auto& [x, n] : rounded)
+    {
+      std::vector<AffineElimination::Term> terms = x.Terms;
+      elimination.Add(terms, n - x.Constant);
+    }
+    for (int iteration = 0; iteration < options.StiffeningIterations; ++iteration)
+    {
+      for (int f = 0; f < numFaces; ++f)
+      {
+        weight[f] *= 1.0 + std::min(distortion[f], 4.0);
+      }
+      fit = BuildFit(topology, frames, field, result.Scale, wedge, result.Wedges, weight);
+      ReducedFit stiff;
+      if (!ReduceFit(fit, elimination, numWedgeVariables, stiff, error))
+      {
+        return false;
+      }
+      ++result.Solves;
+      ++result.StiffeningIterations;
+      values = VariableValues(stiff, stiff.Y0);
+      if (FoldsAndDistortion(topology, fit, wedge, values, distortion) == 0)
+      {
+        break;
+      }
+    }
+  }
   for (int v : translationVariables)
   {
     if (std::abs(values[v] - std::round(values[v])) > 1e-6)

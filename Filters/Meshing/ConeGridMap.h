@@ -37,6 +37,8 @@ struct ConeGridMapOptions
 {
   /// Quads wanted: the grid scale s makes the flat area s² ∫ e^{2u} dA equal to it.
   double TargetQuadCount = 4000.0;
+  /// Largest number of local-stiffening solves after the rounding while the map folds (0: none).
+  int StiffeningIterations = 10;
 };
 
 struct ConeGridMap
@@ -64,6 +66,9 @@ struct ConeGridMap
   /// the one factorization.
   double MaxRoundingShift = 0.0;
   int Solves = 0;
+  /// Faces the rounded map folded before the local stiffening, and the stiffening solves done.
+  int FoldedBeforeStiffening = 0;
+  int StiffeningIterations = 0;
   /// Faces whose chart is not positively oriented (0 for a map the extraction accepts).
   int InvertedFaces = 0;
   /// Σ chart areas in grid units: the number of quads.

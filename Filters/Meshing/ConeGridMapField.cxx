@@ -12,8 +12,6 @@
 #include <deque>
 #include <map>
 #include <numeric>
-#include <cstdio>
-#include <cstdlib>
 
 namespace cm
 {
@@ -79,6 +77,92 @@ Eigen::VectorXd AngleDefects(const SurfaceMesh& mesh, const MeshTopology& topolo
     }
   }
   return defect;
+}
+
+// The matchings r_e of the edges off the dual tree, so that around every vertex they add up to the holonomy H_v
+// of the transport in quarter turns (≡ 4 − k_v: the vertex is a cone exactly when it has a cone). The mismatch
+// m_e of an edge is the holonomy around its dual cycle; it is a multiple of π/2 plus a combination of the
+// homology loops' residuals, which rounding m_e edge by edge could carry into a vertex (a singularity where there
+// is no cone) when the residuals are large. So only the 2g edges that close a spanning tree of the other edges
+// are rounded; the tree's edges then follow from the vertex sums, from the leaves to the root.
+bool RoundMatchings(const MeshTopology& topology, const std::vector<double>& transport, const Eigen::VectorXd& kappa,
+  CrossField& field, std::string& error)
+{
+  const int numVertices = topology.NumberOfVertices(), numEdges = topology.NumberOfEdges();
+  // s(v, e) = −1 at the low vertex, +1 at the high one: Σ_e s(v, e) transport_e is the holonomy around v.
+  std::vector<double> holonomy(numVertices, 0.0);
+  for (int e = 0; e < numEdges; ++e)
+  {
+    holonomy[topology.EdgeVertices(e)[0]] -= transport[e];
+    holonomy[topology.EdgeVertices(e)[1]] += transport[e];
+  }
+  std::vector<int> parentEdge(numVertices, -1), order;
+  std::vector<char> reached(numVertices, 0), treeEdge(numEdges, 0);
+  for (int root = 0; root < numVertices; ++root)
+  {
+    if (reached[root] || !topology.IsVertexUsed(root))
+    {
+      continue;
+    }
+    reached[root] = 1;
+    order.push_back(root);
+    for (size_t i = order.size() - 1; i < order.size(); ++i)
+    {
+      const int v = order[i];
+      for (int j = 0; j < topology.VertexDegree(v); ++j)
+      {
+        const int e = topology.VertexEdge(v, j);
+        const int w = topology.EdgeVertices(e)[0] == v ? topology.EdgeVertices(e)[1] : topology.EdgeVertices(e)[0];
+        if (field.TreeEdge[e] || reached[w])
+        {
+          continue;
+        }
+        reached[w] = 1;
+        parentEdge[w] = e;
+        treeEdge[e] = 1;
+        order.push_back(w);
+      }
+    }
+  }
+  for (int e = 0; e < numEdges; ++e)
+  {
+    if (!field.TreeEdge[e] && !treeEdge[e])
+    {
+      const double m = field.Theta[topology.LeftFace(e)] + transport[e] - field.Theta[topology.RightFace(e)];
+      field.Matching[e] = static_cast<int>(std::lround(m / QuarterTurn));
+    }
+  }
+  auto side = [&](int v, int e) { return topology.EdgeVertices(e)[0] == v ? -1 : 1; };
+  for (size_t i = order.size(); i-- > 0;)
+  {
+    const int v = order[i];
+    long sum = 0;
+    for (int j = 0; j < topology.VertexDegree(v); ++j)
+    {
+      const int e = topology.VertexEdge(v, j);
+      if (e != parentEdge[v] && !field.TreeEdge[e])
+      {
+        sum += side(v, e) * field.Matching[e];
+      }
+    }
+    const long target = std::lround(holonomy[v] / QuarterTurn);
+    if (std::abs(holonomy[v] / QuarterTurn - static_cast<double>(target)) > 1e-6 ||
+      ((target - std::lround(kappa[v] / QuarterTurn)) % 4 + 4) % 4 != 0)
+    {
+      error = "the transport around vertex " + std::to_string(v) + " is not its cone angle";
+      return false;
+    }
+    if (parentEdge[v] >= 0)
+    {
+      field.Matching[parentEdge[v]] = static_cast<int>(side(v, parentEdge[v]) * (target - sum));
+    }
+    else if (((target - sum) % 4 + 4) % 4 != 0)
+    {
+      error = "the matchings around vertex " + std::to_string(v) + " do not add up to its cone angle";
+      return false;
+    }
+  }
+  return true;
 }
 
 } // namespace
@@ -156,13 +240,9 @@ bool ComputeCrossField(const SurfaceMesh& mesh, const MeshTopology& topology, co
       queue.push_back(g);
     }
   }
-  for (int e = 0; e < numEdges; ++e)
+  if (!RoundMatchings(topology, transport, kappa, field, error))
   {
-    if (!field.TreeEdge[e])
-    {
-      const double m = field.Theta[topology.LeftFace(e)] + transport[e] - field.Theta[topology.RightFace(e)];
-      field.Matching[e] = static_cast<int>(std::lround(m / QuarterTurn));
-    }
+    return false;
   }
 
   // Spread the mismatch the matchings leave (the Abel–Jacobi residual on the homology loops) by least squares:
@@ -357,12 +437,6 @@ bool AffineElimination::Add(const std::vector<Term>& terms, double rhs)
     }
   }
   const double a = sum[pivot];
-  if (std::getenv("CM_DEBUG_ELIM") && std::abs(std::abs(a) - 1.0) > 1e-12)
-  {
-    fprintf(stderr, "non-unit pivot %d (priority %d) coef %g; terms:", pivot, this->Priority[pivot], a);
-    for (const auto& [v, c] : sum) fprintf(stderr, " %d:%g(p%d)", v, c, this->Priority[v]);
-    fprintf(stderr, " rhs %g\n", value);
-  }
   Expression definition;
   definition.Constant = value / a;
   for (const auto& [v, c] : sum)

@@ -1,6 +1,7 @@
 #include "QuadMeshGate.h"
 
 #include <string>
+#include <vector>
 
 namespace cm
 {
@@ -16,9 +17,38 @@ Eigen::Vector3d TriangleNormal(const SurfaceMesh& surface, int f)
   return (surface.Points[t[1]] - a).cross(surface.Points[t[2]] - a);
 }
 
+// A corner at an input vertex (a zero or a cone sits there) is compared with the vertex's area-weighted normal,
+// the surface's normal at that point: one of the triangles around a sharp vertex can face away from a corner
+// that follows the surface.
 void CountFoldedCorners(const SurfaceMesh& surface, const QuadMesh& quads, QuadMeshGate& gate)
 {
   gate.FoldedQuad.assign(quads.Quads.size(), 0);
+  std::vector<Eigen::Vector3d> vertexNormal;
+  auto normalAt = [&](int p, int face) -> Eigen::Vector3d {
+    const Eigen::Vector3d& b = quads.PointBarycentric[p];
+    int corner = -1;
+    for (int c = 0; c < 3; ++c)
+    {
+      corner = b[c] >= 1.0 - 1e-12 ? c : corner;
+    }
+    if (corner < 0)
+    {
+      return TriangleNormal(surface, face);
+    }
+    if (vertexNormal.empty())
+    {
+      vertexNormal.assign(surface.NumberOfPoints(), Eigen::Vector3d::Zero());
+      for (int f = 0; f < surface.NumberOfFaces(); ++f)
+      {
+        const Eigen::Vector3d n = TriangleNormal(surface, f);
+        for (int v : Triangle(surface, f))
+        {
+          vertexNormal[v] += n;
+        }
+      }
+    }
+    return vertexNormal[Triangle(surface, face)[corner]];
+  };
   for (size_t q = 0; q < quads.Quads.size(); ++q)
   {
     const std::array<int, 4>& quad = quads.Quads[q];
@@ -32,7 +62,7 @@ void CountFoldedCorners(const SurfaceMesh& surface, const QuadMesh& quads, QuadM
       }
       const Eigen::Vector3d corner =
         (quads.Points[next] - quads.Points[p]).cross(quads.Points[previous] - quads.Points[p]);
-      if (corner.dot(TriangleNormal(surface, face)) < 0.0)
+      if (corner.dot(normalAt(p, face)) < 0.0)
       {
         ++gate.FoldedCorners;
         gate.FoldedQuad[q] = 1;
@@ -81,15 +111,10 @@ std::string CheckSingularities(const QuadMesh& quads, const std::vector<Zero>& z
   return "";
 }
 
-} // namespace
-
-QuadMeshGate GateQuadMesh(const SurfaceMesh& surface, const QuadMesh& quads, const QuadMeshCheck& check,
-  const std::vector<Zero>& zeros, int eulerCharacteristic)
+// Conditions 1–5 in order, with the singularity condition's reason `singularities`.
+void Decide(const QuadMesh& quads, const QuadMeshCheck& check, int chi, const std::string& singularities,
+  QuadMeshGate& gate)
 {
-  QuadMeshGate gate;
-  CountFoldedCorners(surface, quads, gate);
-  const std::string singularities = CheckSingularities(quads, zeros, gate);
-  const int chi = eulerCharacteristic;
   if (quads.Quads.empty())
   {
     gate.Reason = "no quads";
@@ -119,6 +144,48 @@ QuadMeshGate GateQuadMesh(const SurfaceMesh& surface, const QuadMesh& quads, con
       std::to_string(gate.FoldedCorners) + " corners)";
   }
   gate.Passed = gate.Reason.empty();
+}
+
+} // namespace
+
+QuadMeshGate GateQuadMesh(const SurfaceMesh& surface, const QuadMesh& quads, const QuadMeshCheck& check,
+  const std::vector<Zero>& zeros, int eulerCharacteristic)
+{
+  QuadMeshGate gate;
+  CountFoldedCorners(surface, quads, gate);
+  const std::string singularities = CheckSingularities(quads, zeros, gate);
+  Decide(quads, check, eulerCharacteristic, singularities, gate);
+  return gate;
+}
+
+QuadMeshGate GateConeQuadMesh(const SurfaceMesh& surface, const QuadMesh& quads, const QuadMeshCheck& check,
+  const std::vector<Cone>& cones, int eulerCharacteristic)
+{
+  QuadMeshGate gate;
+  CountFoldedCorners(surface, quads, gate);
+  // Condition 4 for cones: every irregular vertex is a cone point of the cone's valence, every cone is one.
+  std::vector<int> seen(cones.size(), 0);
+  for (size_t p = 0; p < quads.Valence.size(); ++p)
+  {
+    const int cone = p < quads.PointZero.size() ? quads.PointZero[p] : -1;
+    const bool valid = cone >= 0 && cone < static_cast<int>(cones.size());
+    if (valid)
+    {
+      ++seen[cone];
+    }
+    if (valid ? quads.Valence[p] != cones[cone].Valence : quads.Valence[p] != 4)
+    {
+      ++gate.UnexpectedSingularities;
+    }
+  }
+  for (int count : seen)
+  {
+    gate.UnexpectedSingularities += count != 1;
+  }
+  const std::string singularities = gate.UnexpectedSingularities == 0 ? "" :
+    std::to_string(gate.UnexpectedSingularities) + " vertices are irregular where there is no cone, or a cone " +
+      "does not have its valence";
+  Decide(quads, check, eulerCharacteristic, singularities, gate);
   return gate;
 }
 

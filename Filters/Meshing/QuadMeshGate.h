@@ -3,6 +3,7 @@
 // ω has zeros, and has no corner folded against the surface it lies on.
 #pragma once
 
+#include "ConeMetric.h"
 #include "HolomorphicForms.h"
 #include "QuadExtraction.h"
 #include "SurfaceMesh.h"
@@ -36,5 +37,10 @@ struct QuadMeshGate
 /// 5. no folded corner.
 QuadMeshGate GateQuadMesh(const SurfaceMesh& surface, const QuadMesh& quads, const QuadMeshCheck& check,
   const std::vector<Zero>& zeros, int eulerCharacteristic);
+
+/// The same for a quad mesh of a cone divisor (ConeQuads.h): condition 4 becomes "every vertex of valence ≠ 4 is
+/// the point of a cone (QuadMesh::PointZero), with the cone's valence, and every cone is one such point".
+QuadMeshGate GateConeQuadMesh(const SurfaceMesh& surface, const QuadMesh& quads, const QuadMeshCheck& check,
+  const std::vector<Cone>& cones, int eulerCharacteristic);
 
 } // namespace cm

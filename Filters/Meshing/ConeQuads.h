@@ -1,0 +1,56 @@
+// Quad meshes with adaptive singularities (issue 13; seed 001): cones placed where the surface needs its
+// resolution to change (ConePlacement.h) or given, their seamless grid map (ConeGridMap.h) and its quads
+// (QuadExtraction.h), passed through the same validation gate as the Strebel quads (QuadMeshGate.h).
+//
+// Where the grid map folds, it folds in the star of a cone: a cone of valence k multiplies the angles there by
+// k/4, so a star triangle wider than 4π/k at the cone cannot be a straight chart triangle. Those stars are
+// refined (StarRefinement.h: widest edge split at its bisector until every angle subtended at the cone is at
+// most f · 4π/k, f = 0.8 first, then 0.6 and 0.45 while folds remain) and the map is computed again on the
+// refined mesh; the quads always refer to the input's faces. Closed, connected, oriented triangle meshes that
+// passed ValidateSurface. Pure C++ (Eigen).
+#pragma once
+
+#include "ConeGridMap.h"
+#include "ConePlacement.h"
+#include "QuadExtraction.h"
+#include "QuadMeshGate.h"
+
+#include <string>
+#include <vector>
+
+namespace cm
+{
+
+struct ConeQuadsOptions
+{
+  /// Quads wanted (> 0).
+  double TargetQuadCount = 4000.0;
+  /// The divisor; empty: placed by PlaceCones with `Placement`.
+  std::vector<Cone> Cones;
+  ConePlacementOptions Placement;
+};
+
+struct ConeQuadsResult
+{
+  /// The cones used (placed or given, valence-4 entries dropped) and, when placed, the placement.
+  std::vector<Cone> Cones;
+  bool Placed = false;
+  ConePlacement Placement;
+  /// The grid map that gave the quads (on the refined mesh when RefinedFaces > 0).
+  ConeGridMap Map;
+  int RefinedFaces = 0;
+  /// Grid maps computed (1 + refinements).
+  int Attempts = 0;
+  /// PointFace, PointBarycentric and QuadFace refer to the input's faces; PointZero indexes Cones.
+  QuadMesh Quads;
+  QuadMeshCheck Check;
+  QuadMeshGate Gate;
+  double PlacementMs = 0.0, GridMapMs = 0.0, ExtractionMs = 0.0;
+};
+
+/// Returns false with `error` set when no quad mesh passed the gate (the reason of the last attempt), or on
+/// invalid options or a divisor that violates Gauss–Bonnet.
+bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, const ConeQuadsOptions& options,
+  ConeQuadsResult& result, std::string& error);
+
+} // namespace cm
