@@ -1,11 +1,17 @@
 #include "cmMeshConversion.h"
 
+#include <sstream>
+
+#include <cmath>
+
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkDataArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
@@ -88,6 +94,48 @@ bool ToValidSurface(vtkPolyData* input, const ValidationOptions& options, Surfac
       return false;
     }
     ToNormalized(*frame, mesh.Points);
+  }
+  return true;
+}
+
+bool ReadValenceArray(vtkPolyData* input, const char* arrayName, const MeshTopology& topology,
+  std::vector<std::pair<int, int>>& cones, std::string& error)
+{
+  vtkDataArray* array = arrayName ? input->GetPointData()->GetArray(arrayName) : nullptr;
+  if (array)
+  {
+    if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != topology.NumberOfVertices())
+    {
+      error = std::string("point data ") + arrayName + " has " + std::to_string(array->GetNumberOfTuples()) +
+        " tuples of " + std::to_string(array->GetNumberOfComponents()) + " components; it must have one value (the " +
+        "valence) for each of the " + std::to_string(topology.NumberOfVertices()) + " points";
+      return false;
+    }
+    std::vector<char> onBoundary(topology.NumberOfVertices(), 0);
+    for (const auto& loop : topology.BoundaryLoops())
+    {
+      for (int v : loop)
+      {
+        onBoundary[v] = 1;
+      }
+    }
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      const double value = array->GetComponent(i, 0);
+      if (!std::isfinite(value) || value != std::round(value) || std::abs(value) > 1e6)
+      {
+        std::ostringstream message;
+        message << "point data " << arrayName << " at point " << i << " is " << value
+                << ": a valence must be an integer";
+        error = message.str();
+        return false;
+      }
+      const int k = static_cast<int>(value);
+      if (k != 0 && k != (onBoundary[i] ? 2 : 4))
+      {
+        cones.push_back({ static_cast<int>(i), k });
+      }
+    }
   }
   return true;
 }

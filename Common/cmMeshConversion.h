@@ -2,6 +2,7 @@
 // Every filter converts vtkPolyData -> SurfaceMesh once, runs the core, and writes arrays with these helpers.
 #pragma once
 
+#include "MeshTopology.h"
 #include "MeshValidation.h"
 #include "NormalizedFrame.h"
 #include "SurfaceMesh.h"
@@ -10,6 +11,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkDataObject;
@@ -29,6 +31,13 @@ CMCOMMON_EXPORT bool FromPolyData(vtkPolyData* input, SurfaceMesh& mesh, std::st
 /// bounding-box diagonal) and `frame` maps it back: the core then computes on numbers near 1 at any input scale.
 CMCOMMON_EXPORT bool ToValidSurface(vtkPolyData* input, const ValidationOptions& options, SurfaceMesh& mesh,
   ValidationReport& report, std::string& error, NormalizedFrame* frame = nullptr);
+
+/// The cones of a point-data valence array `arrayName` (one integer per point, e.g. vtkConeMetric's
+/// `ConeValence`): every point whose value is not 0 and not the regular valence (4 inside, 2 on the boundary), as
+/// (point, valence), in point order. No array (or no name): no cones. False with `error` naming the point on a
+/// wrong shape or a value that is not an integer.
+CMCOMMON_EXPORT bool ReadValenceArray(vtkPolyData* input, const char* arrayName, const MeshTopology& topology,
+  std::vector<std::pair<int, int>>& cones, std::string& error);
 
 /// A vtkPolyData with the mesh's points and polygons.
 CMCOMMON_EXPORT vtkSmartPointer<vtkPolyData> ToPolyData(const SurfaceMesh& mesh);

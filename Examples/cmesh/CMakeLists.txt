@@ -9,7 +9,8 @@ if (TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOImage)
   # Offscreen PNG pictures (needs an X server at run time; xvfb-run on headless machines).
   set(cmesh_rendering Pictures.cxx)
 endif ()
-add_executable(cmesh cmesh.cxx CommandLine.cxx SurfaceInput.cxx PipelineSteps.cxx GenusZero.cxx OpenSurface.cxx ${cmesh_rendering} ${cmesh_commands})
+add_executable(cmesh cmesh.cxx CommandLine.cxx SurfaceInput.cxx PipelineSteps.cxx GenusZero.cxx OpenSurface.cxx
+  AdaptiveQuads.cxx ${cmesh_rendering} ${cmesh_commands})
 if (cmesh_rendering)
   target_compile_definitions(cmesh PRIVATE CM_HAVE_RENDERING)
   target_link_libraries(cmesh PRIVATE VTK::RenderingOpenGL2 VTK::RenderingCore VTK::IOImage VTK::FiltersCore

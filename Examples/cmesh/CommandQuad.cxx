@@ -1,5 +1,6 @@
 // cmesh quad: quad mesh of a closed surface from the foliation of an orientable Strebel differential
 // (vtkStrebelDifferential for the class, then vtkQuadFromFoliation on its output).
+#include "AdaptiveQuads.h"
 #include "CommandLine.h"
 #include "GenusZero.h"
 #include "OpenSurface.h"
@@ -29,6 +30,8 @@ const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] 
                  [--tree-cotree] [--even-leaves] [--sweepable] [--area-balance B] [-o OUT.vtu|OUT.vtp]
                  [--edges-out EDGES.vtp]
                  [--no-hausdorff] [--json]
+       cmesh quad IN --singularities adaptive [--size H | --target-quads N] [--max-singularities N]
+                 [--target-distortion X] [-o OUT] [--cones-out CONES.vtp] [--no-hausdorff] [--json]
 
 Builds a quad mesh of an oriented triangle surface. With boundary (a disk or an annulus; other surfaces with
 boundary are not handled yet): boundary-aligned quads of its conformal rectangle (4 corners at the sharpest
@@ -42,7 +45,18 @@ and *h for the class, then vtkQuadFromFoliation builds the integer grid map of t
 and reads the quads off its integer iso-lines. Singular vertices sit exactly at the zeros of omega (valence 8
 for a simple zero).
 
+--singularities adaptive (closed surfaces of any genus; "method": "cone_metric"): the singular vertices are cones
+placed where the surface needs its resolution to change (the Gauss-Bonnet cones at the extremes of a constant-
+curvature metric, valence-3/5 pairs where the flat metric's area factor spreads, moved towards the Abel-Jacobi
+condition), a vertex of valence k for a cone of angle k pi/2, then the seamless integer grid map of their flat
+metric and its iso-lines (vtkQuadFromConeMetric). Default target 4000 quads. The hex commands keep the zeros.
+
   IN                 surface (.vtp .vtu .vtk .stl .obj .ply .off .m)
+  --singularities S  zeros (default: the zeros of omega, or the cube map / boundary map) or adaptive (cones)
+  --max-singularities N  adaptive: at most N cones (default: the Gauss-Bonnet cones and 12 more)
+  --target-distortion X  adaptive: stop adding cone pairs when the area factor's spread (ln of the 95th over the
+                     5th percentile) is at most X (default ln 4)
+  --cones-out F      adaptive: write the cones (vertices with their Valence)
   --size H           target quad edge length (input units)
   --target-quads N   target number of quads (default 1000; ignored with --size)
   --class C          the class c of h, as in cmesh strebel: meridians (default: c = 0 on the loops that bound
@@ -97,6 +111,22 @@ int RunQuad(const cmesh::Arguments& args)
   cm::ValidationOptions validation;
   validation.RequireClosed = false; // disks and annuli get boundary-aligned quads
   cmesh::SurfaceInput input = cmesh::ReadValidSurface(args.Positional[0], validation);
+  const std::string singularities = args.Get("--singularities", "zeros");
+  if (singularities == "adaptive")
+  {
+    return cmesh::RunAdaptiveQuad(args, input, cmesh::MillisecondsSince(start));
+  }
+  if (singularities != "zeros")
+  {
+    throw cmesh::BadInput("--singularities must be zeros or adaptive, not '" + singularities + "'");
+  }
+  for (const char* option : { "--max-singularities", "--target-distortion", "--cones-out" })
+  {
+    if (args.Has(option))
+    {
+      throw cmesh::BadInput(std::string(option) + " applies to --singularities adaptive");
+    }
+  }
   if (input.Report.Summary.BoundaryLoops > 0)
   {
     return cmesh::RunBoundaryQuad(args, input, cmesh::MillisecondsSince(start));
@@ -361,7 +391,8 @@ int RunQuad(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "quad", "quad mesh from the Strebel foliation", Usage,
-  { "-o", "--size", "--target-quads", "--class", "--edges-out", "--area-balance" },
+  { "-o", "--size", "--target-quads", "--class", "--edges-out", "--area-balance", "--singularities",
+    "--max-singularities", "--target-distortion", "--cones-out" },
   { "--json", "--even-leaves", "--sweepable", "--tree-cotree", "--no-hausdorff" },
   RunQuad });
 

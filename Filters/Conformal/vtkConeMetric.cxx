@@ -56,41 +56,14 @@ bool CollectCones(vtkPolyData* input, const char* arrayName, const std::vector<s
   const cm::MeshTopology& topology, std::vector<cm::Cone>& cones, std::string& error)
 {
   std::map<vtkIdType, int> valence;
-  vtkDataArray* array = arrayName ? input->GetPointData()->GetArray(arrayName) : nullptr;
-  if (array)
+  std::vector<std::pair<int, int>> read;
+  if (!cm::ReadValenceArray(input, arrayName, topology, read, error))
   {
-    if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != topology.NumberOfVertices())
-    {
-      error = std::string("point data ") + arrayName + " has " + std::to_string(array->GetNumberOfTuples()) +
-        " tuples of " + std::to_string(array->GetNumberOfComponents()) + " components; it must have one value (the " +
-        "valence) for each of the " + std::to_string(topology.NumberOfVertices()) + " points";
-      return false;
-    }
-    std::vector<char> onBoundary(topology.NumberOfVertices(), 0);
-    for (const auto& loop : topology.BoundaryLoops())
-    {
-      for (int v : loop)
-      {
-        onBoundary[v] = 1;
-      }
-    }
-    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
-    {
-      const double value = array->GetComponent(i, 0);
-      if (!std::isfinite(value) || value != std::round(value) || std::abs(value) > 1e6)
-      {
-        std::ostringstream message;
-        message << "point data " << arrayName << " at point " << i << " is " << value
-                << ": a valence must be an integer";
-        error = message.str();
-        return false;
-      }
-      const int k = static_cast<int>(value);
-      if (k != 0 && k != (onBoundary[i] ? 2 : 4))
-      {
-        valence[i] = k;
-      }
-    }
+    return false;
+  }
+  for (const auto& [id, k] : read)
+  {
+    valence[id] = k;
   }
   for (const auto& [id, k] : added)
   {

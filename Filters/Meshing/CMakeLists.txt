@@ -2,7 +2,8 @@
 add_library(ConformalMeshingMeshingMath STATIC IntegerGridMap.cxx GridMapRounding.cxx GridMapCorrection.cxx
   GridMapUntangling.cxx AreaBalance.cxx QuadExtraction.cxx QuadMeshGate.cxx QuadMeshing.cxx
   SurfaceDistance.cxx CubeMapQuads.cxx CubeMapRelaxation.cxx BoundaryQuads.cxx
-  BoundaryQuadsCorners.cxx StarRefinement.cxx ConeGridMap.cxx ConeGridMapField.cxx ConeQuads.cxx)
+  BoundaryQuadsCorners.cxx StarRefinement.cxx ConeGridMap.cxx ConeGridMapField.cxx ConeGridMapFit.cxx
+  ConeQuads.cxx)
 target_include_directories(ConformalMeshingMeshingMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ConformalMeshingMeshingMath PUBLIC ConformalMeshing::Core ConformalMeshingConformalMath)
 install(TARGETS ConformalMeshingMeshingMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
@@ -22,7 +23,8 @@ target_link_libraries(ConformalMeshingBallMath PUBLIC ConformalMeshing::Core Con
 install(TARGETS ConformalMeshingBallMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 
 vtk_module_add_module(ConformalMeshing::FiltersMeshing
-  CLASSES vtkQuadFromFoliation vtkHexSweep vtkQuadFromCubeMap vtkBallHexMesh vtkQuadFromBoundaryMap)
+  CLASSES vtkQuadFromFoliation vtkHexSweep vtkQuadFromCubeMap vtkBallHexMesh vtkQuadFromBoundaryMap
+    vtkQuadFromConeMetric)
 # PUBLIC: GetResult() exposes the core types (QuadMeshing.h) to C++ users such as cmesh.
 vtk_module_link(ConformalMeshing::FiltersMeshing PUBLIC ConformalMeshingMeshingMath ConformalMeshingSweepMath
   ConformalMeshingBallMath)

@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 
@@ -164,300 +166,6 @@ int CornerOf(const FaceList& faces, int f, int v)
   return -1;
 }
 
-// The least-squares problem: per face A_f (|∇U − a_f|² + |∇V − b_f|²) over the wedge values (variable 2w + k).
-struct FitProblem
-{
-  Eigen::SparseMatrix<double> Stiffness; // 2W × 2W
-  Eigen::VectorXd Load;                  // 2W
-  double TargetNorm = 0.0;               // Σ A_f |target|²
-  std::vector<std::array<Eigen::Vector2d, 3>> Gradients; // ∇φ_c per face (face frame)
-  std::vector<std::array<Eigen::Vector2d, 2>> Targets;   // target ∇U, ∇V per face
-};
-
-FitProblem BuildFit(const MeshTopology& topology, const std::vector<FaceFrame>& frames, const CrossField& field,
-  double scale, const std::vector<int>& wedge, int numWedges, const std::vector<double>& weight)
-{
-  const int numFaces = topology.NumberOfFaces();
-  const FaceList& faces = topology.GetFaces();
-  FitProblem fit;
-  fit.Gradients.resize(numFaces);
-  fit.Targets.resize(numFaces);
-  fit.Load = Eigen::VectorXd::Zero(2 * numWedges);
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(18 * numFaces);
-  for (int f = 0; f < numFaces; ++f)
-  {
-    const FaceFrame& fr = frames[f];
-    for (int c = 0; c < 3; ++c)
-    {
-      const Eigen::Vector2d d = fr.Q[(c + 2) % 3] - fr.Q[(c + 1) % 3];
-      fit.Gradients[f][c] = Eigen::Vector2d(-d.y(), d.x()) / (2.0 * fr.Area);
-    }
-    double u = 0.0;
-    for (int c = 0; c < 3; ++c)
-    {
-      u += field.LogScale[faces.Vertex(f, c)] / 3.0;
-    }
-    const double s = scale * std::exp(u), t = field.Theta[f];
-    fit.Targets[f][0] = s * Eigen::Vector2d(std::cos(t), std::sin(t));
-    fit.Targets[f][1] = s * Eigen::Vector2d(-std::sin(t), std::cos(t));
-    fit.TargetNorm += 2.0 * fr.Area * s * s;
-    for (int i = 0; i < 3; ++i)
-    {
-      const int wi = wedge[3 * f + i];
-      for (int k = 0; k < 2; ++k)
-      {
-        fit.Load[2 * wi + k] += weight[f] * fr.Area * fit.Gradients[f][i].dot(fit.Targets[f][k]);
-        for (int j = 0; j < 3; ++j)
-        {
-          entries.emplace_back(2 * wi + k, 2 * wedge[3 * f + j] + k,
-            weight[f] * fr.Area * fit.Gradients[f][i].dot(fit.Gradients[f][j]));
-        }
-      }
-    }
-  }
-  fit.Stiffness.resize(2 * numWedges, 2 * numWedges);
-  fit.Stiffness.setFromTriplets(entries.begin(), entries.end());
-  return fit;
-}
-
-// The fit in the variables left free by the transition constraints: z = M y + c for the wedge values, and
-// H y = g with H = Mᵀ K M, factored once.
-struct ReducedFit
-{
-  std::vector<int> Column; // per variable: its column if free, else -1
-  int NumFree = 0;
-  std::vector<AffineElimination::Expression> Expansion; // per variable, in the free variables
-  SparseCholesky Cholesky;
-  Eigen::VectorXd Y0; // the unconstrained minimizer
-};
-
-bool ReduceFit(const FitProblem& fit, AffineElimination& elimination, int numWedgeVariables, ReducedFit& reduced,
-  std::string& error)
-{
-  const int numVariables = elimination.NumberOfVariables();
-  reduced.Column.assign(numVariables, -1);
-  reduced.NumFree = 0;
-  for (int v = 0; v < numVariables; ++v)
-  {
-    if (elimination.IsFree(v))
-    {
-      reduced.Column[v] = reduced.NumFree++;
-    }
-  }
-  reduced.Expansion.resize(numVariables);
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::VectorXd constant = Eigen::VectorXd::Zero(numWedgeVariables);
-  for (int v = 0; v < numVariables; ++v)
-  {
-    reduced.Expansion[v] = elimination.Expand(v);
-    if (v < numWedgeVariables)
-    {
-      constant[v] = reduced.Expansion[v].Constant;
-      for (const auto& t : reduced.Expansion[v].Terms)
-      {
-        entries.emplace_back(v, reduced.Column[t.Var], t.Coef);
-      }
-    }
-  }
-  Eigen::SparseMatrix<double> M(numWedgeVariables, reduced.NumFree);
-  M.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SparseMatrix<double> H = M.transpose() * fit.Stiffness * M;
-  const Eigen::VectorXd g = M.transpose() * (fit.Load - fit.Stiffness * constant);
-  if (!reduced.Cholesky.Compute(H))
-  {
-    error = "the seamless map's least-squares system is singular";
-    return false;
-  }
-  reduced.Y0 = reduced.Cholesky.Solve(g);
-  return true;
-}
-
-double Evaluate(const ReducedFit& reduced, const AffineElimination::Expression& x, const Eigen::VectorXd& y)
-{
-  double value = x.Constant;
-  for (const auto& t : x.Terms)
-  {
-    value += t.Coef * y[reduced.Column[t.Var]];
-  }
-  return value;
-}
-
-Eigen::VectorXd VariableValues(const ReducedFit& reduced, const Eigen::VectorXd& y)
-{
-  Eigen::VectorXd values(reduced.Expansion.size());
-  for (size_t v = 0; v < reduced.Expansion.size(); ++v)
-  {
-    values[v] = Evaluate(reduced, reduced.Expansion[v], y);
-  }
-  return values;
-}
-
-double FitResidual(const MeshTopology& topology, const std::vector<FaceFrame>& frames, const FitProblem& fit,
-  const std::vector<int>& wedge, const Eigen::VectorXd& values)
-{
-  double sum = 0.0;
-  for (int f = 0; f < topology.NumberOfFaces(); ++f)
-  {
-    for (int k = 0; k < 2; ++k)
-    {
-      Eigen::Vector2d grad = Eigen::Vector2d::Zero();
-      for (int c = 0; c < 3; ++c)
-      {
-        grad += values[2 * wedge[3 * f + c] + k] * fit.Gradients[f][c];
-      }
-      sum += frames[f].Area * (grad - fit.Targets[f][k]).squaredNorm();
-    }
-  }
-  return std::sqrt(sum / fit.TargetNorm);
-}
-
-// The integer unknowns of one group of integer quantities (the cones' coordinates, or the translations): the free
-// integer variables their expansions are integer combinations of; a quantity that also depends on a real variable
-// (or with a fractional coefficient) is itself an unknown, as its expression.
-std::vector<AffineElimination::Expression> IntegerUnknowns(const std::vector<int>& quantities,
-  const AffineElimination& elimination, const ReducedFit& reduced, std::vector<char>& taken, std::string& error)
-{
-  std::vector<AffineElimination::Expression> unknowns;
-  std::map<std::vector<std::pair<int, long long>>, int> seen;
-  for (int q : quantities)
-  {
-    const auto& x = reduced.Expansion[q];
-    bool integral = std::abs(x.Constant - std::round(x.Constant)) < 1e-9;
-    for (const auto& t : x.Terms)
-    {
-      integral = integral && elimination.PriorityOf(t.Var) > 0 && std::abs(t.Coef - std::round(t.Coef)) < 1e-9;
-    }
-    if (x.Terms.empty() && !integral)
-    {
-      error = "an integer quantity of the grid map is fixed at " + std::to_string(x.Constant);
-      unknowns.clear();
-      return unknowns;
-    }
-    if (integral)
-    {
-      for (const auto& t : x.Terms)
-      {
-        if (!taken[t.Var])
-        {
-          taken[t.Var] = 1;
-          unknowns.push_back({ { { t.Var, 1.0 } }, 0.0 });
-        }
-      }
-      continue;
-    }
-    std::vector<std::pair<int, long long>> key;
-    for (const auto& t : x.Terms)
-    {
-      key.push_back({ t.Var, std::llround(t.Coef * 1e9) });
-    }
-    key.push_back({ -1, std::llround(x.Constant * 1e9) });
-    if (seen.emplace(key, q).second)
-    {
-      unknowns.push_back(x);
-    }
-  }
-  return unknowns;
-}
-
-// Greedy rounding (Bommes et al. 2009) of the integer unknowns, one at a time, the closest to an integer first:
-// each becomes a constraint a·y = n of the fit, whose minimizer is y = y0 − W μ with W = H⁻¹ Cᵀ (one solve per
-// constraint with the single factorization) and (C W) μ = C y0 − n. An unknown that the constraints before it
-// already determine is not constrained again: it must be an integer, or no grid map with these cones exists.
-// `groups` of integer quantities are rounded in order (the cones, then the translations); `rounded` gets each
-// constrained unknown with its integer.
-bool RoundGreedily(const std::vector<std::vector<int>>& groups, const AffineElimination& elimination,
-  ReducedFit& reduced, Eigen::VectorXd& y, std::vector<std::pair<AffineElimination::Expression, double>>& rounded,
-  ConeGridMap& result, std::string& error)
-{
-  using SparseRow = std::vector<std::pair<int, double>>; // (column, coefficient)
-  auto dot = [](const SparseRow& row, const Eigen::VectorXd& x) {
-    double sum = 0.0;
-    for (const auto& [c, a] : row)
-    {
-      sum += a * x[c];
-    }
-    return sum;
-  };
-  std::vector<SparseRow> rows;           // C
-  std::vector<Eigen::VectorXd> columns;  // W = H⁻¹ Cᵀ
-  Eigen::MatrixXd S(0, 0);               // C W, grown by one row and column per constraint
-  std::vector<double> residual;          // C y0 − n
-  std::vector<char> taken(reduced.Expansion.size(), 0);
-  y = reduced.Y0;
-  for (const std::vector<int>& group : groups)
-  {
-    std::vector<AffineElimination::Expression> open = IntegerUnknowns(group, elimination, reduced, taken, error);
-    if (!error.empty())
-    {
-      return false;
-    }
-    while (!open.empty())
-    {
-      size_t best = 0;
-      double bestDistance = 2.0;
-      for (size_t i = 0; i < open.size(); ++i)
-      {
-        const double value = Evaluate(reduced, open[i], y);
-        const double distance = std::abs(value - std::round(value));
-        if (distance < bestDistance)
-        {
-          bestDistance = distance;
-          best = i;
-        }
-      }
-      const AffineElimination::Expression x = open[best];
-      open.erase(open.begin() + static_cast<long>(best));
-      const double value = Evaluate(reduced, x, y);
-      SparseRow row;
-      Eigen::VectorXd dense = Eigen::VectorXd::Zero(reduced.NumFree);
-      for (const auto& t : x.Terms)
-      {
-        row.push_back({ reduced.Column[t.Var], t.Coef });
-        dense[reduced.Column[t.Var]] += t.Coef;
-      }
-      const Eigen::VectorXd w = reduced.Cholesky.Solve(dense);
-      ++result.Solves;
-      // The part of the unknown's variance the constraints so far do not explain.
-      const int k = static_cast<int>(rows.size());
-      Eigen::VectorXd Cw(k);
-      for (int i = 0; i < k; ++i)
-      {
-        Cw[i] = dot(rows[i], w);
-      }
-      const double total = dot(row, w);
-      const double unexplained = k > 0 ? total - Cw.dot(S.ldlt().solve(Cw)) : total;
-      if (unexplained <= 1e-9 * total)
-      {
-        if (bestDistance > 1e-6)
-        {
-          error = "the cones and the topology fix a translation of the grid map at the non-integer " +
-            std::to_string(value) + ": no quad mesh has these cones";
-          return false;
-        }
-        continue;
-      }
-      result.MaxRoundingShift = std::max(result.MaxRoundingShift, bestDistance);
-      rounded.push_back({ x, std::round(value) });
-      S.conservativeResize(k + 1, k + 1);
-      S.block(0, k, k, 1) = Cw;
-      S.block(k, 0, 1, k) = Cw.transpose();
-      S(k, k) = total;
-      residual.push_back(dot(row, reduced.Y0) - (std::round(value) - x.Constant));
-      rows.push_back(std::move(row));
-      columns.push_back(w);
-      const Eigen::VectorXd mu =
-        S.ldlt().solve(Eigen::Map<const Eigen::VectorXd>(residual.data(), static_cast<Eigen::Index>(residual.size())));
-      y = reduced.Y0;
-      for (int j = 0; j <= k; ++j)
-      {
-        y -= mu[j] * columns[j];
-      }
-    }
-  }
-  return true;
-}
-
 // Fixed-point charts: per vertex, its corners counter-clockwise; the first gets its wedge's value
 // (exact at a cone, odd fixed point elsewhere), the others follow by the exact transitions. Checks that the walk
 // closes.
@@ -537,34 +245,6 @@ bool BuildCharts(const MeshTopology& topology, const std::vector<int>& wedge, co
   return true;
 }
 
-// The faces the map folds (its chart not positively oriented) and per face the distortion |J − target| / |target|,
-// J the map's Jacobian in the face frame (at least 4 on a folded face).
-int FoldsAndDistortion(const MeshTopology& topology, const FitProblem& fit, const std::vector<int>& wedge,
-  const Eigen::VectorXd& values, std::vector<double>& distortion)
-{
-  int folded = 0;
-  distortion.assign(topology.NumberOfFaces(), 0.0);
-  for (int f = 0; f < topology.NumberOfFaces(); ++f)
-  {
-    Eigen::Matrix2d J = Eigen::Matrix2d::Zero(), T;
-    for (int k = 0; k < 2; ++k)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        J.row(k) += values[2 * wedge[3 * f + c] + k] * fit.Gradients[f][c].transpose();
-      }
-      T.row(k) = fit.Targets[f][k].transpose();
-    }
-    distortion[f] = (J - T).norm() / T.norm();
-    if (J.determinant() <= 0.0)
-    {
-      ++folded;
-      distortion[f] = std::max(distortion[f], 4.0); // the largest weight step
-    }
-  }
-  return folded;
-}
-
 } // namespace
 
 bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<Cone>& cones,
@@ -572,6 +252,7 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
 {
   const auto start = std::chrono::steady_clock::now();
   result = ConeGridMap();
+  error.clear();
   const int numVertices = topology.NumberOfVertices(), numEdges = topology.NumberOfEdges();
   const int numFaces = topology.NumberOfFaces();
   const FaceList& faces = topology.GetFaces();
@@ -738,6 +419,24 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
   }
   result.Solves = 1;
   result.FitResidual = FitResidual(topology, frames, fit, wedge, VariableValues(reduced, reduced.Y0));
+  // Rigid disks: rounding moves a cone by up to half a grid step, and a point constraint in a Dirichlet energy
+  // makes a logarithmic dent, steep at the scale of the mesh (it folds the cone's star on a fine mesh). Faces
+  // within ConeDiskRadius grid steps of a cone get ConeDiskWeight, so that the disk moves almost rigidly with
+  // its cone and the change is spread over the grid's scale around it.
+  if (options.ConeDiskWeight > 1.0 && !result.Cones.empty())
+  {
+    result.DiskFaces = MarkConeDisks(topology, wedge, VariableValues(reduced, reduced.Y0), result.Cones,
+      options.ConeDiskRadius, options.ConeDiskWeight, weight);
+    if (result.DiskFaces > 0)
+    {
+      fit = BuildFit(topology, frames, field, result.Scale, wedge, result.Wedges, weight);
+      if (!ReduceFit(fit, elimination, numWedgeVariables, reduced, error))
+      {
+        return false;
+      }
+      ++result.Solves;
+    }
+  }
   std::vector<int> coneVariables, translationVariables;
   for (int k = 0; k < 3 * numFaces; ++k)
   {

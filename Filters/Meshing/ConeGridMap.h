@@ -37,6 +37,11 @@ struct ConeGridMapOptions
 {
   /// Quads wanted: the grid scale s makes the flat area s² ∫ e^{2u} dA equal to it.
   double TargetQuadCount = 4000.0;
+  /// Rigid disks: the fit's weight of the faces within ConeDiskRadius grid steps of a cone (chart distance in the
+  /// map before rounding) is multiplied by ConeDiskWeight (≤ 1, the default: none), so that rounding a cone moves
+  /// its disk almost rigidly (QuadMeshFromCones tries 100 when the plain map fails).
+  double ConeDiskRadius = 1.0;
+  double ConeDiskWeight = 1.0;
   /// Largest number of local-stiffening solves after the rounding while the map folds (0: none).
   int StiffeningIterations = 10;
 };
@@ -66,6 +71,8 @@ struct ConeGridMap
   /// the one factorization.
   double MaxRoundingShift = 0.0;
   int Solves = 0;
+  /// Faces given the rigid-disk weight.
+  int DiskFaces = 0;
   /// Faces the rounded map folded before the local stiffening, and the stiffening solves done.
   int FoldedBeforeStiffening = 0;
   int StiffeningIterations = 0;

@@ -66,69 +66,88 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
   }
   result.PlacementMs = MillisecondsSince(start);
 
-  start = std::chrono::steady_clock::now();
-  ConeGridMapOptions mapOptions;
-  mapOptions.TargetQuadCount = options.TargetQuadCount;
-  std::unique_ptr<RefinedMesh> refined;
-  for (const double angleFactor : { 0.8, 0.6, 0.45 })
+  // Attempts: the input as it is, then the cones' stars refined ever finer; at the target scale and at a slightly
+  // larger one (the rounding of the cones and translations depends on the scale); without and with rigid disks
+  // around the cones (ConeGridMapOptions::ConeDiskWeight). The first whose quads pass the gate is kept.
+  struct Attempt
   {
-    std::unique_ptr<RefinedMesh> next = RefineConeStars(mesh, topology, result.Cones, angleFactor);
-    if (next->Splits == 0 && result.Attempts > 0)
+    double AngleFactor; // 0: no refinement
+    double ScaleFactor;
+    bool RigidDisks;
+  };
+  const Attempt attempts[] = { { 0.0, 1.0, false }, { 0.0, 1.0, true }, { 0.0, 1.04, false }, { 0.0, 1.04, true },
+    { 0.8, 1.0, false }, { 0.8, 1.0, true }, { 0.8, 1.04, false }, { 0.6, 1.0, false }, { 0.6, 1.0, true },
+    { 0.45, 1.0, false } };
+  double lastFactor = -1.0;
+  int lastSplits = -1;
+  std::unique_ptr<RefinedMesh> refined;
+  for (const Attempt& attempt : attempts)
+  {
+    if (attempt.AngleFactor != lastFactor)
     {
-      continue; // nothing finer to try
+      refined = attempt.AngleFactor > 0.0 ? RefineConeStars(mesh, topology, result.Cones, attempt.AngleFactor)
+                                          : nullptr;
+      const int splits = refined ? refined->Splits : 0;
+      lastFactor = attempt.AngleFactor;
+      if (splits == lastSplits)
+      {
+        continue; // the same mesh as before
+      }
+      lastSplits = splits;
+      if (refined && splits == 0)
+      {
+        refined.reset();
+      }
     }
-    const bool useRefined = next->Splits > 0;
-    ConeGridMap map;
+    const SurfaceMesh& current = refined ? refined->Mesh : mesh;
+    const MeshTopology& currentTopology = refined ? *refined->Topology : topology;
+    start = std::chrono::steady_clock::now();
+    ConeGridMapOptions mapOptions;
+    mapOptions.TargetQuadCount = options.TargetQuadCount * attempt.ScaleFactor * attempt.ScaleFactor;
+    mapOptions.ConeDiskWeight = attempt.RigidDisks ? 100.0 : 1.0;
     ++result.Attempts;
-    if (!ComputeConeGridMap(useRefined ? next->Mesh : mesh, useRefined ? *next->Topology : topology,
-          result.Cones, mapOptions, map, error))
+    if (!ComputeConeGridMap(current, currentTopology, result.Cones, mapOptions, result.Map, error))
     {
       return false;
     }
-    result.Map = std::move(map);
-    refined = useRefined ? std::move(next) : nullptr;
     result.RefinedFaces = refined ? static_cast<int>(refined->Parent.size()) - mesh.NumberOfFaces() : 0;
-    if (result.Map.InvertedFaces == 0)
+    result.GridMapMs += MillisecondsSince(start);
+    if (result.Map.InvertedFaces > 0)
     {
-      break;
+      error = "the grid map of the cones folds " + std::to_string(result.Map.InvertedFaces) + " triangles";
+      continue;
+    }
+    start = std::chrono::steady_clock::now();
+    const bool extracted = ExtractQuads(current, currentTopology, result.Map.Atlas, result.Quads, error);
+    if (extracted && refined)
+    {
+      for (size_t p = 0; p < result.Quads.PointFace.size(); ++p)
+      {
+        const int f = result.Quads.PointFace[p];
+        result.Quads.PointBarycentric[p] = refined->Corners[f].transpose() * result.Quads.PointBarycentric[p];
+        result.Quads.PointFace[p] = refined->Parent[f];
+      }
+      for (int& f : result.Quads.QuadFace)
+      {
+        f = refined->Parent[f];
+      }
+    }
+    if (extracted)
+    {
+      result.Check = CheckQuadMesh(result.Quads);
+      result.Gate =
+        GateConeQuadMesh(mesh, result.Quads, result.Check, result.Map.Cones, topology.EulerCharacteristic());
+      error = result.Gate.Passed ? "" : "the quads fail their check: " + result.Gate.Reason;
+    }
+    result.ExtractionMs += MillisecondsSince(start);
+    if (extracted && result.Gate.Passed)
+    {
+      return true;
     }
   }
-  result.GridMapMs = MillisecondsSince(start);
-  if (result.Map.InvertedFaces > 0)
-  {
-    error = "the grid map of the cones folds " + std::to_string(result.Map.InvertedFaces) +
-      " triangles after refining the cones' stars: no valid quad mesh";
-    return false;
-  }
-
-  start = std::chrono::steady_clock::now();
-  if (!ExtractQuads(refined ? refined->Mesh : mesh, refined ? *refined->Topology : topology, result.Map.Atlas,
-        result.Quads, error))
-  {
-    return false;
-  }
-  if (refined)
-  {
-    for (size_t p = 0; p < result.Quads.PointFace.size(); ++p)
-    {
-      const int f = result.Quads.PointFace[p];
-      result.Quads.PointBarycentric[p] = refined->Corners[f].transpose() * result.Quads.PointBarycentric[p];
-      result.Quads.PointFace[p] = refined->Parent[f];
-    }
-    for (int& f : result.Quads.QuadFace)
-    {
-      f = refined->Parent[f];
-    }
-  }
-  result.Check = CheckQuadMesh(result.Quads);
-  result.Gate = GateConeQuadMesh(mesh, result.Quads, result.Check, result.Map.Cones, topology.EulerCharacteristic());
-  result.ExtractionMs = MillisecondsSince(start);
-  if (!result.Gate.Passed)
-  {
-    error = "the quad mesh of the cones failed its check: " + result.Gate.Reason;
-    return false;
-  }
-  return true;
+  error = "no valid quad mesh of these cones after " + std::to_string(result.Attempts) +
+    " grid maps (the input, its cone stars refined, two scales); the last: " + error;
+  return false;
 }
 
 } // namespace cm

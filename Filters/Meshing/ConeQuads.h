@@ -3,10 +3,12 @@
 // (QuadExtraction.h), passed through the same validation gate as the Strebel quads (QuadMeshGate.h).
 //
 // Where the grid map folds, it folds in the star of a cone: a cone of valence k multiplies the angles there by
-// k/4, so a star triangle wider than 4π/k at the cone cannot be a straight chart triangle. Those stars are
-// refined (StarRefinement.h: widest edge split at its bisector until every angle subtended at the cone is at
-// most f · 4π/k, f = 0.8 first, then 0.6 and 0.45 while folds remain) and the map is computed again on the
-// refined mesh; the quads always refer to the input's faces. Closed, connected, oriented triangle meshes that
+// k/4, so a star triangle wider than 4π/k at the cone cannot be a straight chart triangle. When the map folds,
+// its extraction fails or its quads fail the gate, the map is computed again: at a 4% larger scale (the rounding
+// of cones and translations depends on it) and with rigid disks around the cones (ConeGridMap.h), then with the
+// stars of the cones of valence ≥ 5 refined
+// (StarRefinement.h: widest edge split at its bisector until every angle subtended at the cone is at most
+// f · 4π/k, f = 0.8, 0.6, 0.45). The first quads that pass are kept; they always refer to the input's faces. Closed, connected, oriented triangle meshes that
 // passed ValidateSurface. Pure C++ (Eigen).
 #pragma once
 
@@ -39,7 +41,7 @@ struct ConeQuadsResult
   /// The grid map that gave the quads (on the refined mesh when RefinedFaces > 0).
   ConeGridMap Map;
   int RefinedFaces = 0;
-  /// Grid maps computed (1 + refinements).
+  /// Grid maps computed (the attempts).
   int Attempts = 0;
   /// PointFace, PointBarycentric and QuadFace refer to the input's faces; PointZero indexes Cones.
   QuadMesh Quads;

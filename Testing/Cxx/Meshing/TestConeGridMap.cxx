@@ -2,12 +2,14 @@
 // cones. The cube divisor on a sphere, a symmetric 3-3-5-5 divisor and the empty divisor on a torus of revolution;
 // a single 3/5 pair on the torus, which no quad mesh has (seed 001), is refused.
 #include "ConeGridMap.h"
+#include "ConeQuads.h"
 #include "MeshTopology.h"
 #include "QuadExtraction.h"
 #include "TestSurfaces.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -208,4 +210,84 @@ TEST(ConeGridMap, TorusWithoutConesGivesARegularGrid)
   EXPECT_LE(x.Map.MaxFrameMismatch, 1e-9); // the torus of revolution's flat metric has trivial holonomy
   ExpectSingularitiesAreTheCones(torus, x, {});
   EXPECT_NEAR(static_cast<double>(x.Quads.Quads.size()), 800.0, 80.0);
+}
+
+namespace
+{
+
+// ln(95th / 5th percentile) of the quads' surface areas (each quad as two triangles).
+double QuadAreaSpread(const cm::QuadMesh& quads)
+{
+  std::vector<double> areas;
+  for (const auto& q : quads.Quads)
+  {
+    const auto& p = quads.Points;
+    areas.push_back(0.5 * ((p[q[1]] - p[q[0]]).cross(p[q[2]] - p[q[0]]).norm() +
+      (p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[0]]).norm()));
+  }
+  std::sort(areas.begin(), areas.end());
+  return std::log(areas[areas.size() * 95 / 100] / areas[areas.size() * 5 / 100]);
+}
+
+} // namespace
+
+TEST(ConeQuads, PlacedConesEvenTheQuadSizesOfAFatTorus)
+{
+  // Without cones the flat metric of the torus (3, 1.8) stretches the outer equator 16× against the inner one in
+  // area, and so do the quads of its grid. Placed valence-3/5 pairs change the resolution where it spreads: the
+  // quads' areas spread less, every irregular vertex is a cone, and the quads pass the gate. The vertices are
+  // jittered along the torus: on the exact grid, ties between symmetric vertices decide the placement, and one
+  // of its outcomes (at unit scale) gives a map that folds next to a cone (Documentation/ConeMetric.md §6).
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.8, 96, 48, 0.1);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  const Extracted plain = QuadsOfCones(torus, {}, 2000.0);
+  ASSERT_TRUE(plain.Check.ClosedManifold);
+  cm::ConeQuadsOptions options;
+  options.TargetQuadCount = 2000.0;
+  cm::ConeQuadsResult result;
+  std::string error;
+  ASSERT_TRUE(cm::QuadMeshFromCones(torus, topology, options, result, error)) << error;
+  EXPECT_TRUE(result.Placed);
+  EXPECT_TRUE(result.Gate.Passed) << result.Gate.Reason;
+  EXPECT_GE(result.Cones.size(), 2u);
+  int irregular = 0;
+  for (size_t p = 0; p < result.Quads.Valence.size(); ++p)
+  {
+    if (result.Quads.Valence[p] != 4)
+    {
+      ++irregular;
+      ASSERT_GE(result.Quads.PointZero[p], 0);
+      EXPECT_EQ(result.Quads.Valence[p], result.Cones[result.Quads.PointZero[p]].Valence);
+    }
+  }
+  EXPECT_EQ(irregular, static_cast<int>(result.Cones.size()));
+  EXPECT_NEAR(static_cast<double>(result.Quads.Quads.size()), 2000.0, 200.0);
+  const double spreadPlain = QuadAreaSpread(plain.Quads), spreadCones = QuadAreaSpread(result.Quads);
+  EXPECT_LE(spreadCones, 0.7 * spreadPlain) << spreadPlain << " without cones, " << spreadCones << " with";
+}
+
+TEST(ConeQuads, GivenConesAreUsedAndInvalidDivisorsRefused)
+{
+  const int nu = 64, nv = 32;
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, nu, nv);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  const auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  cm::ConeQuadsOptions options;
+  options.TargetQuadCount = 2000.0;
+  options.Cones = Cones({ { id(8, 5), 3 }, { id(-8, -5), 3 }, { id(24, 12), 5 }, { id(-24, -12), 5 } });
+  cm::ConeQuadsResult result;
+  std::string error;
+  ASSERT_TRUE(cm::QuadMeshFromCones(torus, topology, options, result, error)) << error;
+  EXPECT_FALSE(result.Placed);
+  ASSERT_EQ(result.Cones.size(), 4u);
+  for (size_t p = 0; p < result.Quads.Valence.size(); ++p)
+  {
+    if (result.Quads.PointZero[p] >= 0)
+    {
+      EXPECT_LT((result.Quads.Points[p] - torus.Points[result.Cones[result.Quads.PointZero[p]].Vertex]).norm(), 1e-12);
+    }
+  }
+  options.Cones.pop_back(); // Σ (4 − k) = 1 ≠ 4χ = 0
+  EXPECT_FALSE(cm::QuadMeshFromCones(torus, topology, options, result, error));
+  EXPECT_NE(error.find("Gauss-Bonnet"), std::string::npos) << error;
 }

@@ -1,0 +1,137 @@
+#include "AdaptiveQuads.h"
+
+#include "ConeQuads.h"
+#include "vtkQuadFromConeMetric.h"
+
+#include "cmMeshIO.h"
+
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <iostream>
+#include <map>
+
+namespace cmesh
+{
+
+int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double readMs)
+{
+  const auto start = std::chrono::steady_clock::now();
+  if (input.Report.Summary.BoundaryLoops > 0)
+  {
+    throw BadInput("'" + args.Positional[0] + "': --singularities adaptive needs a closed surface (this one has " +
+      std::to_string(input.Report.Summary.BoundaryLoops) + " boundary loops); surfaces with boundary get "
+      "boundary-aligned quads without it");
+  }
+  for (const char* option : { "--class", "--tree-cotree", "--even-leaves", "--sweepable", "--area-balance" })
+  {
+    if (args.Has(option))
+    {
+      throw BadInput(std::string(option) + " applies to the Strebel quads (--singularities zeros), not to adaptive ones");
+    }
+  }
+  vtkNew<vtkQuadFromConeMetric> filter;
+  const ProgressLines progress(filter, "cone quads");
+  ErrorCapture errors(filter);
+  filter->SetInputData(input.Surface);
+  double area = 0.0;
+  for (int f = 0; f < input.Mesh.NumberOfFaces(); ++f)
+  {
+    const auto t = cm::Triangle(input.Mesh, f);
+    area += 0.5 * (input.Mesh.Points[t[1]] - input.Mesh.Points[t[0]]).cross(input.Mesh.Points[t[2]] - input.Mesh.Points[t[0]]).norm();
+  }
+  filter->SetTargetQuadCount(TargetQuadsArgument(args, area, 4000, 1));
+  if (args.Has("--max-singularities"))
+  {
+    const int n = args.GetInt("--max-singularities", -1);
+    if (n < 0)
+    {
+      throw BadInput("--max-singularities must be at least 0");
+    }
+    filter->SetMaxSingularities(n);
+  }
+  if (args.Has("--target-distortion"))
+  {
+    const double x = args.GetDouble("--target-distortion", 0.0);
+    if (!(x > 0.0))
+    {
+      throw BadInput("--target-distortion must be positive");
+    }
+    filter->SetTargetAreaDistortion(x);
+  }
+  filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
+  filter->Update();
+  const cm::ConeQuadsResult* result = filter->GetResult();
+  if (!result)
+  {
+    ThrowFilterFailure(args.Positional[0], errors, filter->GetInvalidInput());
+  }
+  vtkPolyData* quads = filter->GetOutput(0);
+  for (const auto& [option, port] : std::map<std::string, int>{ { "-o", 0 }, { "--cones-out", 1 } })
+  {
+    std::string error;
+    if (args.Has(option) && !cm::WriteMeshFile(filter->GetOutput(port), args.Get(option), error))
+    {
+      throw BadInput(error);
+    }
+  }
+  Json histogram, singular;
+  ValenceCensus(quads, histogram, singular);
+  Json cones = Json::array();
+  for (const cm::Cone& cone : result->Cones)
+  {
+    cones.push_back({ { "vertex", cone.Vertex }, { "valence", cone.Valence } });
+  }
+  const double hausdorff = FieldNumber(quads, "HausdorffRelative", -1.0);
+  if (args.Has("--json"))
+  {
+    Json json = input.SummaryJson();
+    json["method"] = "cone_metric";
+    json["singularities"] = "adaptive";
+    json["quads"] = quads->GetNumberOfCells();
+    json["vertices"] = quads->GetNumberOfPoints();
+    json["cones"] = cones;
+    json["cones_placed"] = result->Placed;
+    json["singular_vertices"] = singular;
+    json["valence_histogram"] = histogram;
+    json["irregular_vertices"] = static_cast<int>(FieldNumber(quads, "IrregularVertices"));
+    json["gauss_bonnet_residual"] = result->Check.GaussBonnetResidual;
+    json["closed_manifold"] = result->Check.ClosedManifold;
+    json["folded_quads"] = result->Gate.FoldedQuads;
+    json["min_scaled_jacobian"] = FieldNumber(quads, "MinScaledJacobian");
+    json["mean_scaled_jacobian"] = FieldNumber(quads, "MeanScaledJacobian");
+    json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);
+    if (hausdorff >= 0.0)
+    {
+      json["hausdorff_quad_to_input"] = FieldNumber(quads, "HausdorffQuadToInputRelative");
+      json["hausdorff_input_to_quad"] = FieldNumber(quads, "HausdorffInputToQuadRelative");
+    }
+    if (result->Placed)
+    {
+      json["max_holonomy_deviation"] = result->Placement.Metric.MaxHolonomyDeviation;
+      json["area_spread"] = result->Placement.Spread;
+    }
+    json["fit_residual"] = result->Map.FitResidual;
+    json["rounded_fit_residual"] = result->Map.RoundedFitResidual;
+    json["refined_faces"] = result->RefinedFaces;
+    json["stiffening_iterations"] = result->Map.StiffeningIterations;
+    json["timings_ms"] = { { "read", readMs }, { "placement", result->PlacementMs },
+      { "grid_map", result->GridMapMs }, { "extraction", result->ExtractionMs },
+      { "total", readMs + MillisecondsSince(start) } };
+    PrintJson(json);
+  }
+  else
+  {
+    std::cout << args.Positional[0] << ": " << quads->GetNumberOfCells() << " quads, " << result->Cones.size()
+              << " cones (" << (result->Placed ? "placed" : "given") << "), "
+              << static_cast<int>(FieldNumber(quads, "IrregularVertices")) << " irregular vertices";
+    if (hausdorff >= 0.0)
+    {
+      std::cout << ", Hausdorff " << 100.0 * hausdorff << "% of the diagonal";
+    }
+    std::cout << "\n";
+  }
+  return 0;
+}
+
+} // namespace cmesh
