@@ -296,5 +296,48 @@
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="QuadFromConeMetric" class="vtkQuadFromConeMetric" label="Quad From Cone Metric">
+      <Documentation short_help="Quad mesh whose singular vertices are cones placed where the surface needs its resolution to change (or given)."
+        long_help="Cones placed by the Gauss-Bonnet, area-spread and Abel-Jacobi steps (or the input's ConeValence), the seamless integer grid map of their flat metric, its iso-lines.">
+        Input: a closed triangle surface of any genus, e.g. the output of Cone Metric (its ConeValence cones are
+        then used). Output 0: the quads (point data Valence, Cone, InputFace; cell data ScaledJacobian; field data
+        Method = cone_metric, Cones, IrregularVertices, ClosedManifold, GaussBonnetResidual, FoldedQuads,
+        Min/MeanScaledJacobian, HausdorffRelative, FitResidual). Output 1: the cones with their Valence.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <IntVectorProperty name="TargetQuadCount" command="SetTargetQuadCount" number_of_elements="1"
+        default_values="4000">
+        <IntRangeDomain name="range" min="1"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxSingularities" command="SetMaxSingularities" number_of_elements="1"
+        default_values="-1">
+        <Documentation>Largest number of placed cones; -1: the cones Gauss-Bonnet needs and 12 more.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TargetAreaDistortion" command="SetTargetAreaDistortion" number_of_elements="1"
+        default_values="1.3862943611198906">
+        <Documentation>Stop adding valence-3/5 pairs when the spread of the area factor is at most this (ln 4).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseInputCones" command="SetUseInputCones" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Use the input's ConeValence point array when present.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeHausdorff" command="SetComputeHausdorff" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <OutputPort name="Quads" index="0"/>
+      <OutputPort name="Cones" index="1"/>
+      <Hints>
+        <ShowInMenu category="Conformal Meshing"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

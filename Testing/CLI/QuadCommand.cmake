@@ -187,3 +187,34 @@ cm_add_cli_test(cli.quad.shared.vase_disk EXIT 0 JSON
   JSON_EQUAL domain=disk interior_singular_vertices=0 boundary_formula.holds=true closed_boundary_loops=true
     folded_quads=0 valence_histogram.2=4
   LABELS quad)
+
+# --singularities adaptive: cones placed where the resolution must change (vtkQuadFromConeMetric).
+cm_add_cli_test(cli.quad.adaptive_torus EXIT 0 JSON
+  ARGS quad "${quad_dir}/torus.vtp" --singularities adaptive --target-quads 500 --json
+  JSON_EQUAL method=cone_metric singularities=adaptive cones_placed=true closed_manifold=true
+    gauss_bonnet_residual=0 folded_quads=0
+  LABELS quad)
+set_tests_properties(cli.quad.adaptive_torus PROPERTIES FIXTURES_REQUIRED quad_torus)
+# A sphere: eight valence-3 cones (Gauss–Bonnet), nothing else irregular.
+cm_add_cli_test(cli.quad.adaptive_icosphere EXIT 0 JSON
+  ARGS quad "${local}/icosphere_642.obj" --singularities adaptive --target-quads 600 --json
+  JSON_EQUAL method=cone_metric closed_manifold=true gauss_bonnet_residual=0 folded_quads=0 irregular_vertices=8
+    valence_histogram.3=8
+  LABELS quad)
+cm_add_cli_test(cli.quad.adaptive_needs_closed EXIT 2
+  ARGS quad "${local}/rectangle_3x1.obj" --singularities adaptive
+  STDERR "--singularities adaptive needs a closed surface" STDOUT_NOT "."
+  LABELS quad)
+cm_add_cli_test(cli.quad.singularities_unknown EXIT 2
+  ARGS quad "${local}/icosphere_642.obj" --singularities poles
+  STDERR "--singularities must be zeros or adaptive, not 'poles'" STDOUT_NOT "."
+  LABELS quad)
+cm_add_cli_test(cli.quad.adaptive_option_alone EXIT 2
+  ARGS quad "${local}/icosphere_642.obj" --max-singularities 4
+  STDERR "--max-singularities applies to --singularities adaptive" STDOUT_NOT "."
+  LABELS quad)
+cm_add_cli_test(cli.quad.adaptive_kitten EXIT 0 JSON
+  ARGS quad "${shared}/g1_kitten.obj" --singularities adaptive --json
+  JSON_EQUAL method=cone_metric closed_manifold=true gauss_bonnet_residual=0 folded_quads=0
+  REQUIRES "${shared}/g1_kitten.obj"
+  LABELS quad)

@@ -114,4 +114,11 @@ cfd = cm.GetFieldData()
 assert cfd.GetArray("CurvatureError").GetValue(0) < 1e-9
 assert cfd.GetArray("DivisorIndex").GetValue(0) == -8
 assert cm.GetPointData().GetArray("ConformalFactor") is not None
+# The same surface through Quad From Cone Metric with the cones placed there: irregular exactly at the cones.
+adaptive = QuadFromConeMetric(Input=surface, TargetQuadCount=1500, ComputeHausdorff=0)
+adaptive.UpdatePipeline()
+aq = servermanager.Fetch(adaptive)
+afd = aq.GetFieldData()
+assert afd.GetArray("ClosedManifold").GetValue(0) == 1 and afd.GetArray("FoldedQuads").GetValue(0) == 0
+assert afd.GetArray("IrregularVertices").GetValue(0) == afd.GetArray("Cones").GetValue(0)
 print("ok")

@@ -65,3 +65,10 @@ cm_add_gtest(cmConeGridMapTests
   SOURCES TestConeGridMap.cxx
   LIBRARIES ConformalMeshingMeshingMath cmTestSupport
   LABELS meshing)
+
+# vtkQuadFromConeMetric: placed and given cones, refusals, the shared models at 4000 quads.
+cm_add_gtest(cmQuadFromConeMetricTests
+  SOURCES TestQuadFromConeMetric.cxx
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common ConformalMeshingMeshingMath
+    cmTestSupport VTK::CommonCore VTK::CommonDataModel
+  LABELS meshing)

@@ -1,0 +1,210 @@
+// vtkQuadFromConeMetric: quads whose irregular vertices are exactly the cones (placed, or given as ConeValence),
+// in the input's units at any scale; malformed cone arrays and open surfaces refused; and the shared models the
+// adaptive quads pass on today, held to issue 13's counts (irregular vertices, quad count, scaled Jacobian).
+#include "ConeQuads.h"
+#include "SharedData.h"
+#include "TestSurfaces.h"
+#include "cmMeshConversion.h"
+#include "cmMeshIO.h"
+#include "vtkQuadFromConeMetric.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace
+{
+
+double Field(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return array ? array->GetComponent(0, 0) : std::nan("");
+}
+
+// Every irregular point of output 0 is a cone of output 1 with its valence, and every cone is one.
+void ExpectIrregularExactlyAtTheCones(vtkQuadFromConeMetric* filter)
+{
+  vtkPolyData* quads = filter->GetOutput(0);
+  vtkPolyData* cones = filter->GetOutput(1);
+  vtkDataArray* valence = quads->GetPointData()->GetArray("Valence");
+  vtkDataArray* cone = quads->GetPointData()->GetArray("Cone");
+  vtkDataArray* coneValence = cones->GetPointData()->GetArray("Valence");
+  ASSERT_NE(valence, nullptr);
+  ASSERT_NE(cone, nullptr);
+  ASSERT_NE(coneValence, nullptr);
+  int irregular = 0;
+  for (vtkIdType p = 0; p < quads->GetNumberOfPoints(); ++p)
+  {
+    const int k = static_cast<int>(valence->GetComponent(p, 0)), c = static_cast<int>(cone->GetComponent(p, 0));
+    if (c >= 0)
+    {
+      EXPECT_EQ(k, static_cast<int>(coneValence->GetComponent(c, 0)));
+      double a[3], b[3];
+      quads->GetPoint(p, a);
+      cones->GetPoint(c, b);
+      EXPECT_LT(std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), 1e-9 * (1.0 + std::abs(b[0])));
+    }
+    else
+    {
+      EXPECT_EQ(k, 4) << "irregular point " << p << " is not a cone";
+    }
+    irregular += k != 4;
+  }
+  EXPECT_EQ(irregular, cones->GetNumberOfPoints());
+  EXPECT_EQ(Field(quads, "IrregularVertices"), irregular);
+  EXPECT_EQ(Field(quads, "ClosedManifold"), 1.0);
+  EXPECT_EQ(Field(quads, "GaussBonnetResidual"), 0.0);
+  EXPECT_EQ(Field(quads, "FoldedQuads"), 0.0);
+}
+
+} // namespace
+
+TEST(QuadFromConeMetric, PlacedConesAtAnyScale)
+{
+  for (const double scale : { 1e-3, 1.0, 1e4 })
+  {
+    cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.8, 96, 48, 0.1);
+    for (auto& p : torus.Points)
+    {
+      p *= scale;
+    }
+    vtkNew<vtkQuadFromConeMetric> filter;
+    filter->SetInputData(cm::ToPolyData(torus));
+    filter->SetTargetQuadCount(2000);
+    filter->Update();
+    ASSERT_NE(filter->GetResult(), nullptr) << scale;
+    vtkPolyData* quads = filter->GetOutput(0);
+    EXPECT_NEAR(quads->GetNumberOfCells(), 2000, 200);
+    EXPECT_EQ(Field(quads, "ConesPlaced"), 1.0);
+    EXPECT_GE(Field(quads, "Cones"), 2.0);
+    ExpectIrregularExactlyAtTheCones(filter);
+    // In the input's units: the quads span the torus, whose outer radius is 4.8 × scale.
+    double bounds[6];
+    quads->GetBounds(bounds);
+    EXPECT_NEAR(bounds[1], 4.8 * scale, 0.05 * scale);
+    EXPECT_LE(Field(quads, "HausdorffRelative"), 0.01);
+  }
+}
+
+TEST(QuadFromConeMetric, ConeValenceArrayIsUsed)
+{
+  const int nu = 64, nv = 32;
+  vtkSmartPointer<vtkPolyData> torus = cm::ToPolyData(cmtest::TorusOfRevolution(3.0, 1.0, nu, nv));
+  const auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  vtkNew<vtkIntArray> valence;
+  valence->SetName("ConeValence");
+  valence->SetNumberOfTuples(torus->GetNumberOfPoints());
+  valence->Fill(4);
+  valence->SetValue(id(8, 5), 3);
+  valence->SetValue(id(-8, -5), 3);
+  valence->SetValue(id(24, 12), 5);
+  valence->SetValue(id(-24, -12), 5);
+  torus->GetPointData()->AddArray(valence);
+  vtkNew<vtkQuadFromConeMetric> filter;
+  filter->SetInputData(torus);
+  filter->SetTargetQuadCount(2000);
+  filter->Update();
+  ASSERT_NE(filter->GetResult(), nullptr);
+  EXPECT_EQ(Field(filter->GetOutput(0), "ConesPlaced"), 0.0);
+  EXPECT_EQ(filter->GetOutput(1)->GetNumberOfPoints(), 4);
+  ExpectIrregularExactlyAtTheCones(filter);
+
+  // Off: the cones are placed instead.
+  filter->UseInputConesOff();
+  filter->Update();
+  ASSERT_NE(filter->GetResult(), nullptr);
+  EXPECT_EQ(Field(filter->GetOutput(0), "ConesPlaced"), 1.0);
+}
+
+TEST(QuadFromConeMetric, BadConesAndOpenSurfacesAreRefused)
+{
+  vtkSmartPointer<vtkPolyData> torus = cm::ToPolyData(cmtest::TorusOfRevolution(3.0, 1.0, 32, 16));
+  vtkNew<vtkIntArray> valence;
+  valence->SetName("ConeValence");
+  valence->SetNumberOfTuples(torus->GetNumberOfPoints());
+  valence->Fill(4);
+  valence->SetValue(7, 3); // Σ (4 − k) = 1 ≠ 4χ = 0
+  torus->GetPointData()->AddArray(valence);
+  vtkNew<vtkQuadFromConeMetric> filter;
+  filter->SetInputData(torus);
+  filter->GlobalWarningDisplayOff();
+  filter->Update();
+  EXPECT_EQ(filter->GetResult(), nullptr);
+  EXPECT_TRUE(filter->GetInvalidInput());
+  EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
+
+  vtkNew<vtkIntArray> shortArray; // one value too few
+  shortArray->SetName("ConeValence");
+  shortArray->SetNumberOfTuples(torus->GetNumberOfPoints() - 1);
+  shortArray->Fill(4);
+  torus->GetPointData()->RemoveArray("ConeValence");
+  torus->GetPointData()->AddArray(shortArray);
+  filter->Modified();
+  filter->Update();
+  EXPECT_EQ(filter->GetResult(), nullptr);
+  EXPECT_TRUE(filter->GetInvalidInput());
+
+  // A disk: no closed surface.
+  cm::SurfaceMesh square;
+  square.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
+  square.Faces.Add({ 0, 1, 2 });
+  square.Faces.Add({ 0, 2, 3 });
+  filter->SetInputData(cm::ToPolyData(square));
+  filter->Update();
+  EXPECT_EQ(filter->GetResult(), nullptr);
+  EXPECT_TRUE(filter->GetInvalidInput());
+}
+
+namespace
+{
+
+struct SharedCase
+{
+  const char* File;
+  int Genus;
+};
+
+class SharedAdaptive : public ::testing::TestWithParam<SharedCase>
+{
+};
+
+} // namespace
+
+TEST_P(SharedAdaptive, IssueCountsAtFourThousandQuads)
+{
+  // Issue 13's counts on the shared models the adaptive quads pass on: irregular vertices ≤ 12 + (2g − 2) (all
+  // of them cones), quad count within ±10%, min scaled Jacobian ≥ 0.3, no folds. The Hausdorff distance is
+  // reported (Documentation/ConeMetric.md §6): 0.5–1.7% here, the issue's 1% is not met on all of them yet.
+  CM_REQUIRE_SHARED_FILE(path, GetParam().File);
+  std::string error;
+  vtkSmartPointer<vtkPolyData> surface = cm::ReadSurfaceFile(path, error);
+  ASSERT_NE(surface, nullptr) << error;
+  vtkNew<vtkQuadFromConeMetric> filter;
+  filter->SetInputData(surface);
+  filter->SetTargetQuadCount(4000);
+  filter->Update();
+  ASSERT_NE(filter->GetResult(), nullptr);
+  vtkPolyData* quads = filter->GetOutput(0);
+  ExpectIrregularExactlyAtTheCones(filter);
+  EXPECT_LE(Field(quads, "IrregularVertices"), 12 + std::max(0, 2 * GetParam().Genus - 2));
+  EXPECT_NEAR(quads->GetNumberOfCells(), 4000, 400);
+  EXPECT_GE(Field(quads, "MinScaledJacobian"), 0.3);
+  std::cout << GetParam().File << ": Hausdorff " << 100.0 * Field(quads, "HausdorffRelative") << "% of the diagonal, "
+            << Field(quads, "Cones") << " cones\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, SharedAdaptive,
+  ::testing::Values(SharedCase{ "g1_kitten.obj", 1 }, SharedCase{ "g2_eight_gu.obj", 2 },
+    SharedCase{ "g3_3holes_2k.obj", 3 }, SharedCase{ "g0_spot.obj", 0 }),
+  [](const ::testing::TestParamInfo<SharedCase>& info) {
+    std::string name = info.param.File;
+    return name.substr(0, name.find('.'));
+  });
