@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 
 namespace cm
@@ -245,31 +246,16 @@ bool BuildCharts(const MeshTopology& topology, const std::vector<int>& wedge, co
   return true;
 }
 
-} // namespace
-
-bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<Cone>& cones,
-  const ConeGridMapOptions& options, ConeGridMap& result, std::string& error)
+// The divisor: κ_v = (4 − k_v)π/2 and the cone flags; valence-4 entries are dropped. False on an invalid cone or
+// a divisor that violates Gauss–Bonnet.
+bool ReadDivisor(const MeshTopology& topology, const std::vector<Cone>& cones, Eigen::VectorXd& kappa,
+  std::vector<char>& isCone, ConeGridMap& result, std::string& error)
 {
-  const auto start = std::chrono::steady_clock::now();
-  result = ConeGridMap();
-  error.clear();
-  const int numVertices = topology.NumberOfVertices(), numEdges = topology.NumberOfEdges();
-  const int numFaces = topology.NumberOfFaces();
-  const FaceList& faces = topology.GetFaces();
-  if (numFaces == 0 || topology.NumberOfComponents() != 1 || !topology.BoundaryLoops().empty())
-  {
-    error = "the cone grid map needs a closed, connected surface";
-    return false;
-  }
-  if (!(options.TargetQuadCount >= 1.0))
-  {
-    error = "TargetQuadCount must be at least 1";
-    return false;
-  }
-  Eigen::VectorXd kappa = Eigen::VectorXd::Zero(numVertices);
-  std::vector<char> isCone(numVertices, 0);
+  const int numVertices = topology.NumberOfVertices();
+  kappa = Eigen::VectorXd::Zero(numVertices);
+  isCone.assign(numVertices, 0);
   result.Atlas.SingularIndex.assign(numVertices, -1);
-  int index = 0;
+  int divisor = 0;
   for (const Cone& cone : cones)
   {
     if (cone.Vertex < 0 || cone.Vertex >= numVertices || !topology.IsVertexUsed(cone.Vertex) || cone.Valence < 1)
@@ -289,98 +275,84 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
     }
     isCone[cone.Vertex] = 1;
     kappa[cone.Vertex] = (4 - cone.Valence) * Pi / 2.0;
-    result.Atlas.SingularIndex[cone.Vertex] = index++;
+    result.Atlas.SingularIndex[cone.Vertex] = static_cast<int>(result.Cones.size());
     result.Cones.push_back(cone);
-  }
-  result.Atlas.NumberOfSingular = index;
-  int divisor = 0;
-  for (const Cone& cone : result.Cones)
-  {
     divisor += 4 - cone.Valence;
   }
+  result.Atlas.NumberOfSingular = static_cast<int>(result.Cones.size());
   if (divisor != 4 * topology.EulerCharacteristic())
   {
     error = "the cones violate Gauss-Bonnet: sum of (4 - valence) is " + std::to_string(divisor) + ", 4 chi is " +
       std::to_string(4 * topology.EulerCharacteristic());
     return false;
   }
+  return true;
+}
 
-  // 1. Cross field and conformal factor.
-  const std::vector<FaceFrame> frames = FaceFrames(mesh, topology);
-  CrossField field;
-  if (!ComputeCrossField(mesh, topology, frames, kappa, field, error))
-  {
-    return false;
-  }
-  double area = 0.0, flatArea = 0.0;
-  for (int f = 0; f < numFaces; ++f)
-  {
-    double u = 0.0;
-    for (int c = 0; c < 3; ++c)
-    {
-      u += field.LogScale[faces.Vertex(f, c)] / 3.0;
-    }
-    area += frames[f].Area;
-    flatArea += frames[f].Area * std::exp(2.0 * u);
-  }
-  // Normalize u so that the flat area is the surface's.
-  field.LogScale.array() -= 0.5 * std::log(flatArea / area);
-  result.LogScale = field.LogScale;
-  result.FrameAngle = field.Theta;
-  result.Matching = field.Matching;
-  result.VertexHolonomyError = field.VertexHolonomyError;
-  result.MaxFrameMismatch = field.MaxFrameMismatch;
-  result.Scale = std::sqrt(options.TargetQuadCount / area);
+// The cut, the wedges and the numbering of the unknowns: wedge w has 2w, 2w + 1; cut edge e has the translation
+// 2W + 2 CutIndex[e] (+ 1).
+struct Seams
+{
+  std::vector<char> Cut;
+  std::vector<int> Wedge, CutIndex;
+  int NumCut = 0, NumWedgeVariables = 0;
+};
 
-  // 2. Cut graph, wedges, transitions.
-  const std::vector<char> cut = CutGraph(topology, field, isCone);
+bool BuildSeams(const MeshTopology& topology, const CrossField& field, const std::vector<char>& isCone,
+  ConeGridMap& result, Seams& seams, std::string& error)
+{
+  const int numEdges = topology.NumberOfEdges();
+  seams.Cut = CutGraph(topology, field, isCone);
+  seams.CutIndex.assign(numEdges, -1);
   for (int e = 0; e < numEdges; ++e)
   {
-    if (!cut[e] && (field.Matching[e] & 3) != 0)
+    if (!seams.Cut[e] && (field.Matching[e] & 3) != 0)
     {
       error = "the cross field has a quarter-turn matching off the cut graph at edge (" +
         std::to_string(topology.EdgeVertices(e)[0]) + ", " + std::to_string(topology.EdgeVertices(e)[1]) +
         "): its holonomy does not match the cones";
       return false;
     }
-    result.CutEdges += cut[e];
-  }
-  const std::vector<int> wedge = Wedges(topology, cut, result.Wedges);
-  const int numWedgeVariables = 2 * result.Wedges;
-  std::vector<int> cutIndex(numEdges, -1);
-  int numCut = 0;
-  for (int e = 0; e < numEdges; ++e)
-  {
-    if (cut[e])
+    if (seams.Cut[e])
     {
-      cutIndex[e] = numCut++;
+      seams.CutIndex[e] = seams.NumCut++;
     }
   }
-  // Priorities: wedges of ordinary vertices are eliminated first, then translations, then cone wedges.
-  std::vector<int> priority(numWedgeVariables + 2 * numCut, 1);
-  for (int k = 0; k < 3 * numFaces; ++k)
+  result.CutEdges = seams.NumCut;
+  seams.Wedge = Wedges(topology, seams.Cut, result.Wedges);
+  seams.NumWedgeVariables = 2 * result.Wedges;
+  return true;
+}
+
+// The transitions P_right = R^r P_left + t of every cut edge at both its ends, and the first cone's wedge (or
+// vertex 0's) pinned at the origin. Ordinary wedges are eliminated first, then translations, then cone wedges.
+std::unique_ptr<AffineElimination> TransitionConstraints(const MeshTopology& topology, const CrossField& field,
+  const Seams& seams, const std::vector<char>& isCone, const ConeGridMap& result, std::string& error)
+{
+  const FaceList& faces = topology.GetFaces();
+  std::vector<int> priority(seams.NumWedgeVariables + 2 * seams.NumCut, 1);
+  for (int k = 0; k < 3 * topology.NumberOfFaces(); ++k)
   {
-    const int w = wedge[k];
+    const int w = seams.Wedge[k];
     priority[2 * w] = priority[2 * w + 1] = isCone[faces.Vertex(k / 3, k % 3)] ? 2 : 0;
   }
-  AffineElimination elimination(priority);
-  for (int e = 0; e < numEdges; ++e)
+  auto elimination = std::make_unique<AffineElimination>(priority);
+  for (int e = 0; e < topology.NumberOfEdges(); ++e)
   {
-    if (!cut[e])
+    if (!seams.Cut[e])
     {
       continue;
     }
     const int left = topology.LeftFace(e), right = topology.RightFace(e);
     const Eigen::Matrix2d R = QuarterRotation(field.Matching[e]);
-    const int t = numWedgeVariables + 2 * cutIndex[e];
+    const int t = seams.NumWedgeVariables + 2 * seams.CutIndex[e];
     for (int k = 0; k < 2; ++k)
     {
       const int v = topology.EdgeVertices(e)[k];
-      const int wl = wedge[3 * left + CornerOf(faces, left, v)];
-      const int wr = wedge[3 * right + CornerOf(faces, right, v)];
+      const int wl = seams.Wedge[3 * left + CornerOf(faces, left, v)];
+      const int wr = seams.Wedge[3 * right + CornerOf(faces, right, v)];
       for (int row = 0; row < 2; ++row)
       {
-        // P_right = R P_left + t.
         std::vector<AffineElimination::Term> terms{ { 2 * wr + row, 1.0 }, { t + row, -1.0 } };
         for (int col = 0; col < 2; ++col)
         {
@@ -389,48 +361,94 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
             terms.push_back({ 2 * wl + col, -R(row, col) });
           }
         }
-        if (!elimination.Add(terms, 0.0))
+        if (!elimination->Add(terms, 0.0))
         {
           error = "inconsistent transition constraints";
-          return false;
+          return nullptr;
         }
       }
     }
   }
-  // Pin the first cone's wedge (or vertex 0's) at the origin.
+  const int v = result.Cones.empty() ? faces.Vertex(0, 0) : result.Cones[0].Vertex;
+  int k = 0;
+  while (faces.Vertex(k / 3, k % 3) != v)
   {
-    const int v = result.Cones.empty() ? faces.Vertex(0, 0) : result.Cones[0].Vertex;
-    int k = 0;
-    while (faces.Vertex(k / 3, k % 3) != v)
-    {
-      ++k;
-    }
-    elimination.Add({ { 2 * wedge[k], 1.0 } }, 0.0);
-    elimination.Add({ { 2 * wedge[k] + 1, 1.0 } }, 0.0);
+    ++k;
   }
+  elimination->Add({ { 2 * seams.Wedge[k], 1.0 } }, 0.0);
+  elimination->Add({ { 2 * seams.Wedge[k] + 1, 1.0 } }, 0.0);
+  return elimination;
+}
 
-  // 3. Fit, then round the cones and the translations.
+// Local stiffening (Bommes et al. 2009): with the rounded integers fixed, every face's weight is multiplied by
+// 1 + its distortion (at most 5, the factor of a folded face) and the fit is solved again, while it folds.
+bool Stiffen(const MeshTopology& topology, const std::vector<FaceFrame>& frames, const CrossField& field,
+  const ConeGridMapOptions& options, const Seams& seams,
+  const std::vector<std::pair<AffineElimination::Expression, double>>& rounded, AffineElimination& elimination,
+  std::vector<double>& weight, FitProblem& fit, Eigen::VectorXd& values, ConeGridMap& result, std::string& error)
+{
+  std::vector<double> distortion;
+  result.FoldedBeforeStiffening = FoldsAndDistortion(topology, fit, seams.Wedge, values, distortion);
+  if (result.FoldedBeforeStiffening == 0)
+  {
+    return true;
+  }
+  for (const auto& [x, n] : rounded)
+  {
+    elimination.Add(x.Terms, n - x.Constant);
+  }
+  for (int iteration = 0; iteration < options.StiffeningIterations; ++iteration)
+  {
+    for (size_t f = 0; f < weight.size(); ++f)
+    {
+      weight[f] *= 1.0 + std::min(distortion[f], 4.0);
+    }
+    fit = BuildFit(topology, frames, field, result.Scale, seams.Wedge, result.Wedges, weight);
+    ReducedFit stiff;
+    if (!ReduceFit(fit, elimination, seams.NumWedgeVariables, stiff, error))
+    {
+      return false;
+    }
+    ++result.Solves;
+    ++result.StiffeningIterations;
+    values = VariableValues(stiff, stiff.Y0);
+    if (FoldsAndDistortion(topology, fit, seams.Wedge, values, distortion) == 0)
+    {
+      break;
+    }
+  }
+  return true;
+}
+
+// The fit, the rigid disks, the rounding of the cones and the translations, the stiffening: every variable's
+// value, the translations integers.
+bool SolveSeamless(const MeshTopology& topology, const std::vector<FaceFrame>& frames, const CrossField& field,
+  const ConeGridMapOptions& options, const Seams& seams, const std::vector<char>& isCone,
+  AffineElimination& elimination, Eigen::VectorXd& values, ConeGridMap& result, std::string& error)
+{
+  const int numFaces = topology.NumberOfFaces();
+  const FaceList& faces = topology.GetFaces();
   std::vector<double> weight(numFaces, 1.0);
-  FitProblem fit = BuildFit(topology, frames, field, result.Scale, wedge, result.Wedges, weight);
+  FitProblem fit = BuildFit(topology, frames, field, result.Scale, seams.Wedge, result.Wedges, weight);
   ReducedFit reduced;
-  if (!ReduceFit(fit, elimination, numWedgeVariables, reduced, error))
+  if (!ReduceFit(fit, elimination, seams.NumWedgeVariables, reduced, error))
   {
     return false;
   }
   result.Solves = 1;
-  result.FitResidual = FitResidual(topology, frames, fit, wedge, VariableValues(reduced, reduced.Y0));
+  result.FitResidual = FitResidual(topology, frames, fit, seams.Wedge, VariableValues(reduced, reduced.Y0));
   // Rigid disks: rounding moves a cone by up to half a grid step, and a point constraint in a Dirichlet energy
   // makes a logarithmic dent, steep at the scale of the mesh (it folds the cone's star on a fine mesh). Faces
   // within ConeDiskRadius grid steps of a cone get ConeDiskWeight, so that the disk moves almost rigidly with
   // its cone and the change is spread over the grid's scale around it.
   if (options.ConeDiskWeight > 1.0 && !result.Cones.empty())
   {
-    result.DiskFaces = MarkConeDisks(topology, wedge, VariableValues(reduced, reduced.Y0), result.Cones,
+    result.DiskFaces = MarkConeDisks(topology, seams.Wedge, VariableValues(reduced, reduced.Y0), result.Cones,
       options.ConeDiskRadius, options.ConeDiskWeight, weight);
     if (result.DiskFaces > 0)
     {
-      fit = BuildFit(topology, frames, field, result.Scale, wedge, result.Wedges, weight);
-      if (!ReduceFit(fit, elimination, numWedgeVariables, reduced, error))
+      fit = BuildFit(topology, frames, field, result.Scale, seams.Wedge, result.Wedges, weight);
+      if (!ReduceFit(fit, elimination, seams.NumWedgeVariables, reduced, error))
       {
         return false;
       }
@@ -442,15 +460,15 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
   {
     if (isCone[faces.Vertex(k / 3, k % 3)])
     {
-      coneVariables.push_back(2 * wedge[k]);
-      coneVariables.push_back(2 * wedge[k] + 1);
+      coneVariables.push_back(2 * seams.Wedge[k]);
+      coneVariables.push_back(2 * seams.Wedge[k] + 1);
     }
   }
   std::sort(coneVariables.begin(), coneVariables.end());
   coneVariables.erase(std::unique(coneVariables.begin(), coneVariables.end()), coneVariables.end());
-  for (int i = 0; i < 2 * numCut; ++i)
+  for (int i = 0; i < 2 * seams.NumCut; ++i)
   {
-    translationVariables.push_back(numWedgeVariables + i);
+    translationVariables.push_back(seams.NumWedgeVariables + i);
   }
   Eigen::VectorXd y;
   std::vector<std::pair<AffineElimination::Expression, double>> rounded;
@@ -458,39 +476,11 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
   {
     return false;
   }
-  Eigen::VectorXd values = VariableValues(reduced, y);
-  result.RoundedFitResidual = FitResidual(topology, frames, fit, wedge, values);
-  // Local stiffening (Bommes et al. 2009): with the integers fixed, every face's weight is multiplied by
-  // 1 + its distortion (at most 5, the factor of a folded face) and the fit is solved again, while it folds.
-  std::vector<double> distortion;
-  result.FoldedBeforeStiffening = FoldsAndDistortion(topology, fit, wedge, values, distortion);
-  if (result.FoldedBeforeStiffening > 0)
+  values = VariableValues(reduced, y);
+  result.RoundedFitResidual = FitResidual(topology, frames, fit, seams.Wedge, values);
+  if (!Stiffen(topology, frames, field, options, seams, rounded, elimination, weight, fit, values, result, error))
   {
-    for (const auto& [x, n] : rounded)
-    {
-      std::vector<AffineElimination::Term> terms = x.Terms;
-      elimination.Add(terms, n - x.Constant);
-    }
-    for (int iteration = 0; iteration < options.StiffeningIterations; ++iteration)
-    {
-      for (int f = 0; f < numFaces; ++f)
-      {
-        weight[f] *= 1.0 + std::min(distortion[f], 4.0);
-      }
-      fit = BuildFit(topology, frames, field, result.Scale, wedge, result.Wedges, weight);
-      ReducedFit stiff;
-      if (!ReduceFit(fit, elimination, numWedgeVariables, stiff, error))
-      {
-        return false;
-      }
-      ++result.Solves;
-      ++result.StiffeningIterations;
-      values = VariableValues(stiff, stiff.Y0);
-      if (FoldsAndDistortion(topology, fit, wedge, values, distortion) == 0)
-      {
-        break;
-      }
-    }
+    return false;
   }
   for (int v : translationVariables)
   {
@@ -501,23 +491,28 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
       return false;
     }
   }
+  return true;
+}
 
-  // 4. The atlas: transitions per face side, then the fixed-point charts.
-  result.Atlas.Across.assign(numFaces, {});
-  for (int f = 0; f < numFaces; ++f)
+// Per face side: the identity off the cut, on a cut edge its transition from this face's chart to the other's.
+void BuildTransitions(const MeshTopology& topology, const CrossField& field, const Seams& seams,
+  const Eigen::VectorXd& values, GridAtlas& atlas)
+{
+  atlas.Across.assign(topology.NumberOfFaces(), {});
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
   {
     for (int c = 0; c < 3; ++c)
     {
       const int e = topology.FaceEdge(f, c);
-      if (!cut[e])
+      if (!seams.Cut[e])
       {
         continue;
       }
       const int r = field.Matching[e] & 3;
-      const int tv = numWedgeVariables + 2 * cutIndex[e];
+      const int tv = seams.NumWedgeVariables + 2 * seams.CutIndex[e];
       const Point t{ static_cast<i64>(std::llround(values[tv])) * One,
         static_cast<i64>(std::llround(values[tv + 1])) * One };
-      GridTransition& T = result.Atlas.Across[f][c];
+      GridTransition& T = atlas.Across[f][c];
       if (topology.LeftFace(e) == f)
       {
         T.Rotation = r;
@@ -532,7 +527,73 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
       }
     }
   }
-  if (!BuildCharts(topology, wedge, values, isCone, result, error))
+}
+
+} // namespace
+
+bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<Cone>& cones,
+  const ConeGridMapOptions& options, ConeGridMap& result, std::string& error)
+{
+  const auto start = std::chrono::steady_clock::now();
+  result = ConeGridMap();
+  error.clear();
+  const FaceList& faces = topology.GetFaces();
+  if (topology.NumberOfFaces() == 0 || topology.NumberOfComponents() != 1 || !topology.BoundaryLoops().empty())
+  {
+    error = "the cone grid map needs a closed, connected surface";
+    return false;
+  }
+  if (!(options.TargetQuadCount >= 1.0))
+  {
+    error = "TargetQuadCount must be at least 1";
+    return false;
+  }
+  Eigen::VectorXd kappa;
+  std::vector<char> isCone;
+  if (!ReadDivisor(topology, cones, kappa, isCone, result, error))
+  {
+    return false;
+  }
+
+  // 1. Cross field and conformal factor, u normalized so that the flat area is the surface's.
+  const std::vector<FaceFrame> frames = FaceFrames(mesh, topology);
+  CrossField field;
+  if (!ComputeCrossField(mesh, topology, frames, kappa, field, error))
+  {
+    return false;
+  }
+  double area = 0.0, flatArea = 0.0;
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    const double u = (field.LogScale[faces.Vertex(f, 0)] + field.LogScale[faces.Vertex(f, 1)] +
+                       field.LogScale[faces.Vertex(f, 2)]) / 3.0;
+    area += frames[f].Area;
+    flatArea += frames[f].Area * std::exp(2.0 * u);
+  }
+  field.LogScale.array() -= 0.5 * std::log(flatArea / area);
+  result.LogScale = field.LogScale;
+  result.FrameAngle = field.Theta;
+  result.Matching = field.Matching;
+  result.VertexHolonomyError = field.VertexHolonomyError;
+  result.MaxFrameMismatch = field.MaxFrameMismatch;
+  result.Scale = std::sqrt(options.TargetQuadCount / area);
+
+  // 2. Cut graph, wedges, transitions; the fit and its rounding.
+  Seams seams;
+  if (!BuildSeams(topology, field, isCone, result, seams, error))
+  {
+    return false;
+  }
+  std::unique_ptr<AffineElimination> elimination = TransitionConstraints(topology, field, seams, isCone, result, error);
+  Eigen::VectorXd values;
+  if (!elimination || !SolveSeamless(topology, frames, field, options, seams, isCone, *elimination, values, result, error))
+  {
+    return false;
+  }
+
+  // 3. The atlas: transitions per face side, then the fixed-point charts.
+  BuildTransitions(topology, field, seams, values, result.Atlas);
+  if (!BuildCharts(topology, seams.Wedge, values, isCone, result, error))
   {
     return false;
   }
