@@ -107,6 +107,9 @@ int RunPipeline(const cmesh::Arguments& args)
         options.AreaBalance, options.Progress)
     : cmesh::RunPipelineSteps(input.Surface, prefix, options);
   report["input"] = args.Positional.empty() ? std::string("(generated genus-2 surface)") : args.Positional[0];
+  // The hex mesh is swept along singularity-free meridian quads (or built on the cube map's): the pipeline keeps
+  // the zeros; `cmesh quad --singularities adaptive` gives the adaptive surface quads.
+  report["singularities"] = "zeros";
   report["timings_ms"]["read"] = input.ReadMs;
   report["timings_ms"]["total"] = cmesh::MillisecondsSince(start);
   std::ofstream(prefix + "-report.json") << report.dump(2) << "\n";

@@ -13,7 +13,7 @@ cm_add_cli_test(cli.pipeline_hex.torus EXIT 0 JSON
     --quiet
   JSON_EQUAL steps.oneform.genus=1 steps.strebel.class=meridians steps.strebel.bounds_solid=true
     steps.quad.sweepable=true steps.quad.closed_manifold=true steps.hexcheck.admits_hex_mesh=true
-    steps.hex.made=true steps.hex.boundary_matches_input=true steps.hex.inverted=0
+    steps.hex.made=true steps.hex.boundary_matches_input=true steps.hex.inverted=0 singularities=zeros
   STDOUT "\"hex\": {" "-hex\\.vtu\"" "\"min_scaled_jacobian\": 0\\.[4-9]" "\"sweep_placement\": "
   STDOUT_NOT "\"reason\": \"hex"
   LABELS hex)
