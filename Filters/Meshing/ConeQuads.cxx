@@ -13,21 +13,31 @@ namespace cm
 namespace
 {
 
-// The input refined in the stars of the cones of valence ≥ 5 so that no edge subtends more than
-// angleFactor · 4π/k at a cone of valence k (cones of valence 3 shrink the angles: never refined).
-std::unique_ptr<RefinedMesh> RefineConeStars(
-  const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<Cone>& cones, double angleFactor)
+// The input, subdivided at its edge midpoints `subdivisions` times, then refined in the stars of the cones of
+// valence ≥ 5 so that no edge subtends more than angleFactor · 4π/k at a cone of valence k (0: not refined;
+// cones of valence 3 shrink the angles: never refined). Null when that is the input itself.
+std::unique_ptr<RefinedMesh> RefineConeStars(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const std::vector<Cone>& cones, int subdivisions, double angleFactor)
 {
   const Eigen::VectorXd none = Eigen::VectorXd::Zero(topology.NumberOfEdges());
   std::vector<RefinedFace> faces = InitialFaces(topology, none, none);
   std::vector<Eigen::Vector3d> points = mesh.Points;
   auto refined = std::make_unique<RefinedMesh>();
+  for (int i = 0; i < subdivisions; ++i)
+  {
+    SubdivideAtMidpoints(points, faces);
+    refined->Splits += static_cast<int>(faces.size());
+  }
   for (const Cone& cone : cones)
   {
-    if (cone.Valence > 4)
+    if (cone.Valence > 4 && angleFactor > 0.0)
     {
       refined->Splits += RefineStar(points, faces, cone.Vertex, angleFactor * 4.0 * M_PI / cone.Valence, 64);
     }
+  }
+  if (refined->Splits == 0)
+  {
+    return nullptr;
   }
   AssembleRefinedMesh(points, faces, *refined);
   return refined;
@@ -66,38 +76,36 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
   }
   result.PlacementMs = MillisecondsSince(start);
 
-  // Attempts: the input as it is, then the cones' stars refined ever finer; at the target scale and at a slightly
-  // larger one (the rounding of the cones and translations depends on the scale); without and with rigid disks
-  // around the cones (ConeGridMapOptions::ConeDiskWeight). The first whose quads pass the gate is kept.
+  // Attempts (ConeQuads.h): the input, its cone stars refined ever finer, then subdivided; each at the target
+  // scale and a slightly larger one, without and with rigid disks around the cones. The first to pass is kept.
   struct Attempt
   {
-    double AngleFactor; // 0: no refinement
+    int Subdivisions;
+    double AngleFactor; // 0: no star refinement
     double ScaleFactor;
     bool RigidDisks;
   };
-  const Attempt attempts[] = { { 0.0, 1.0, false }, { 0.0, 1.0, true }, { 0.0, 1.04, false }, { 0.0, 1.04, true },
-    { 0.8, 1.0, false }, { 0.8, 1.0, true }, { 0.8, 1.04, false }, { 0.6, 1.0, false }, { 0.6, 1.0, true },
-    { 0.45, 1.0, false } };
-  double lastFactor = -1.0;
+  const Attempt attempts[] = { { 0, 0.0, 1.0, false }, { 0, 0.0, 1.0, true }, { 0, 0.0, 1.04, false },
+    { 0, 0.0, 1.04, true }, { 0, 0.8, 1.0, false }, { 0, 0.8, 1.0, true }, { 0, 0.8, 1.04, false },
+    { 0, 0.6, 1.0, false }, { 0, 0.6, 1.0, true }, { 0, 0.45, 1.0, false }, { 1, 0.0, 1.0, false },
+    { 1, 0.0, 1.0, true }, { 1, 0.8, 1.0, false }, { 1, 0.8, 1.0, true } };
+  std::pair<int, double> last{ -1, -1.0 };
   int lastSplits = -1;
+  bool sameMesh = false; // this attempt's mesh is the one of an earlier group: skip it
   std::unique_ptr<RefinedMesh> refined;
   for (const Attempt& attempt : attempts)
   {
-    if (attempt.AngleFactor != lastFactor)
+    if (std::make_pair(attempt.Subdivisions, attempt.AngleFactor) != last)
     {
-      refined = attempt.AngleFactor > 0.0 ? RefineConeStars(mesh, topology, result.Cones, attempt.AngleFactor)
-                                          : nullptr;
+      last = { attempt.Subdivisions, attempt.AngleFactor };
+      refined = RefineConeStars(mesh, topology, result.Cones, attempt.Subdivisions, attempt.AngleFactor);
       const int splits = refined ? refined->Splits : 0;
-      lastFactor = attempt.AngleFactor;
-      if (splits == lastSplits)
-      {
-        continue; // the same mesh as before
-      }
+      sameMesh = splits == lastSplits;
       lastSplits = splits;
-      if (refined && splits == 0)
-      {
-        refined.reset();
-      }
+    }
+    if (sameMesh)
+    {
+      continue;
     }
     const SurfaceMesh& current = refined ? refined->Mesh : mesh;
     const MeshTopology& currentTopology = refined ? *refined->Topology : topology;
@@ -146,7 +154,7 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
     }
   }
   error = "no valid quad mesh of these cones after " + std::to_string(result.Attempts) +
-    " grid maps (the input, its cone stars refined, two scales); the last: " + error;
+    " grid maps (the input, its cone stars refined, subdivided, two scales, rigid disks); the last: " + error;
   return false;
 }
 

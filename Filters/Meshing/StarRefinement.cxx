@@ -1,6 +1,8 @@
 #include "StarRefinement.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace cm
 {
@@ -179,6 +181,53 @@ void AssembleRefinedMesh(const std::vector<Eigen::Vector3d>& points, const std::
       refined.DV[e] = d[1];
     }
   }
+}
+
+void SubdivideAtMidpoints(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& faces)
+{
+  std::map<std::pair<int, int>, int> midpoint;
+  std::vector<RefinedFace> children;
+  children.reserve(4 * faces.size());
+  for (const RefinedFace& face : faces)
+  {
+    std::array<int, 3> m;
+    std::array<Eigen::Vector2d, 3> chart;
+    std::array<Eigen::RowVector3d, 3> bary;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = face.V[c], b = face.V[(c + 1) % 3];
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      const auto [it, inserted] = midpoint.emplace(key, static_cast<int>(points.size()));
+      if (inserted)
+      {
+        points.push_back(0.5 * (points[a] + points[b]));
+      }
+      m[c] = it->second;
+      chart[c] = 0.5 * (face.Chart[c] + face.Chart[(c + 1) % 3]);
+      bary[c] = 0.5 * (face.Bary.row(c) + face.Bary.row((c + 1) % 3));
+    }
+    // Corner c keeps (V[c], m[c], m[c − 1]); the middle face is (m0, m1, m2).
+    for (int c = 0; c < 3; ++c)
+    {
+      RefinedFace child = face;
+      const int previous = (c + 2) % 3;
+      child.V = { face.V[c], m[c], m[previous] };
+      child.Chart = { face.Chart[c], chart[c], chart[previous] };
+      child.Bary.row(0) = face.Bary.row(c);
+      child.Bary.row(1) = bary[c];
+      child.Bary.row(2) = bary[previous];
+      children.push_back(child);
+    }
+    RefinedFace middle = face;
+    middle.V = m;
+    middle.Chart = chart;
+    for (int c = 0; c < 3; ++c)
+    {
+      middle.Bary.row(c) = bary[c];
+    }
+    children.push_back(middle);
+  }
+  faces = std::move(children);
 }
 
 int RefineStar(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& faces, int z, double maxAngle,

@@ -64,6 +64,10 @@ bool SplitAtBisector(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFa
 int RefineStar(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& faces, int z, double maxAngle,
   int maxSplits);
 
+// Every face of `faces` split into four at its edge midpoints (one new point per edge, shared by its two faces;
+// the original points keep their ids): the same polyhedral surface, four times the faces.
+void SubdivideAtMidpoints(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& faces);
+
 // The refined mesh, its topology, parents and corner coordinates, and the forms read off the face charts.
 void AssembleRefinedMesh(const std::vector<Eigen::Vector3d>& points, const std::vector<RefinedFace>& faces,
   RefinedMesh& refined);
