@@ -66,6 +66,15 @@ cm_add_gtest(cmConeGridMapTests
   LIBRARIES ConformalMeshingMeshingMath cmTestSupport
   LABELS meshing)
 
+# Benchmark (not a ctest test): cmConeQuadsBenchmark, the cone grid map and the adaptive quads on generated tori.
+if (CM_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if (benchmark_FOUND)
+    add_executable(cmConeQuadsBenchmark BenchmarkConeQuads.cxx)
+    target_link_libraries(cmConeQuadsBenchmark PRIVATE ConformalMeshingMeshingMath cmTestSupport benchmark::benchmark)
+  endif ()
+endif ()
+
 # vtkQuadFromConeMetric: placed and given cones, refusals, the shared models at 4000 quads.
 cm_add_gtest(cmQuadFromConeMetricTests
   SOURCES TestQuadFromConeMetric.cxx
