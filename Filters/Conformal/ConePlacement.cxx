@@ -9,7 +9,9 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <limits>
+#include <map>
 
 namespace cm
 {
@@ -29,6 +31,10 @@ struct Placer
   /// The input's normalised holomorphic forms as one complex edge cochain (genus ≥ 1, for the Abel–Jacobi moves).
   Eigen::MatrixXcd Zeta;
   int Index = 0; // Σ (4 − k) over the cones
+  const MeshTopology* Topology = nullptr;
+  /// Per cone vertex: the flat-metric distance of every vertex from it up to Separation (beyond: infinity), for
+  /// the current u; cleared by every solve.
+  mutable std::map<int, std::vector<double>> Balls;
 
   Placer(const SurfaceMesh& mesh, const ConePlacementOptions& options, ConePlacement& result)
     : Mesh(mesh)
@@ -77,7 +83,57 @@ struct Placer
       theta[cone.Vertex] = 0.5 * M_PI * cone.Valence;
     }
     ++Result.Solves;
+    Balls.clear();
     return SolveConformalFactor(*Result.Metric.Triangulation, theta, Options.Metric, Result.Metric, error);
+  }
+
+  // Whether v is at least `distance` from the cone at vertex `cone`: in the flat metric e^{2u} g (normalised to
+  // the input's area: grid steps are its lengths, and a cone of angle 4π shrinks its surroundings), measured by
+  // Dijkstra along the edges with lengths |x_i − x_j| e^{(u_i + u_j)/2}; or in R³ (SeparationInFlatMetric off).
+  bool Apart(int cone, int v, double distance) const
+  {
+    if (!Options.SeparationInFlatMetric || !Topology || Result.Metric.U.size() != static_cast<Eigen::Index>(Used.size()))
+    {
+      return (Mesh.Points[v] - Mesh.Points[cone]).norm() >= distance;
+    }
+    auto [it, inserted] = Balls.emplace(cone, std::vector<double>());
+    if (inserted)
+    {
+      const Eigen::VectorXd& u = Result.Metric.U;
+      double flatArea = 0.0;
+      for (size_t w = 0; w < Used.size(); ++w)
+      {
+        flatArea += VertexArea[w] * std::exp(2.0 * u[w]);
+      }
+      const double shift = 0.5 * std::log(flatArea / Area);
+      std::vector<double>& d = it->second;
+      d.assign(Used.size(), std::numeric_limits<double>::infinity());
+      d[cone] = 0.0;
+      std::vector<std::pair<double, int>> heap{ { 0.0, cone } };
+      while (!heap.empty())
+      {
+        std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+        const auto [dv, a] = heap.back();
+        heap.pop_back();
+        if (dv > d[a] || dv > Separation)
+        {
+          continue;
+        }
+        for (int i = 0; i < Topology->VertexDegree(a); ++i)
+        {
+          const auto& ends = Topology->EdgeVertices(Topology->VertexEdge(a, i));
+          const int b = ends[0] == a ? ends[1] : ends[0];
+          const double length = (Mesh.Points[a] - Mesh.Points[b]).norm() * std::exp(0.5 * (u[a] + u[b]) - shift);
+          if (dv + length < d[b])
+          {
+            d[b] = dv + length;
+            heap.push_back({ d[b], b });
+            std::push_heap(heap.begin(), heap.end(), std::greater<>());
+          }
+        }
+      }
+    }
+    return it->second[v] >= distance;
   }
 
   // The vertex of smallest (or largest) u that is at least Separation from every cone; -1 when there is none.
@@ -94,7 +150,7 @@ struct Placer
       bool far = true;
       for (const Cone& cone : Result.Cones)
       {
-        far = far && (Mesh.Points[v] - Mesh.Points[cone.Vertex]).norm() >= Separation;
+        far = far && Apart(cone.Vertex, v, Separation);
       }
       best = far ? v : best;
     }
@@ -114,7 +170,7 @@ struct Placer
       bool far = Used[v];
       for (const Cone& cone : Result.Cones)
       {
-        far = far && (Mesh.Points[v] - Mesh.Points[cone.Vertex]).norm() >= 0.5 * Separation;
+        far = far && Apart(cone.Vertex, v, 0.5 * Separation);
       }
       if (far)
       {
@@ -215,8 +271,7 @@ int WalkTowards(const Placer& placer, const MeshTopology& topology, int from, co
   const auto allowed = [&](int w) {
     for (int c = 0; c < static_cast<int>(placer.Result.Cones.size()); ++c)
     {
-      if (c != self && (placer.Mesh.Points[w] - placer.Mesh.Points[placer.Result.Cones[c].Vertex]).norm() <
-          placer.Separation)
+      if (c != self && !placer.Apart(placer.Result.Cones[c].Vertex, w, placer.Separation))
       {
         return false;
       }
@@ -302,8 +357,7 @@ int PolishAbelJacobi(Placer& placer, const MeshTopology& topology, const Holomor
       bool allowed = true;
       for (int other = 0; other < n && allowed; ++other)
       {
-        allowed = other == c ||
-          (placer.Mesh.Points[w] - placer.Mesh.Points[cones[other].Vertex]).norm() >= placer.Separation;
+        allowed = other == c || placer.Apart(cones[other].Vertex, w, placer.Separation);
       }
       if (allowed)
       {
@@ -350,7 +404,8 @@ int PolishAbelJacobi(Placer& placer, const MeshTopology& topology, const Holomor
         {
           for (const Step& second : steps[d])
           {
-            if ((placer.Mesh.Points[first.Vertex] - placer.Mesh.Points[second.Vertex]).norm() >= placer.Separation)
+            // second is next to cone d: its distance from first is about that of cone d.
+            if (placer.Apart(cones[d].Vertex, first.Vertex, placer.Separation))
             {
               consider(r + first.Change + second.Change, { c, d }, { first.Vertex, second.Vertex });
             }
@@ -495,6 +550,7 @@ bool PlaceCones(const SurfaceMesh& mesh, const MeshTopology& topology, const Con
   metric.Triangulation = std::make_shared<IntrinsicTriangulation>(topology, mesh.Points);
   metric.Triangulation->FlipToDelaunay();
   Placer placer(mesh, options, result);
+  placer.Topology = &topology;
   placer.MeasureAreas(*metric.Triangulation);
 
   // 1. The cones Gauss–Bonnet needs: positive ones where u is smallest, negative ones where it is largest.

@@ -14,7 +14,8 @@
 //    each cone then walked along edges to the vertex nearest its target, the metric solved again; kept while the
 //    holonomy (the exact test of the discrete metric) improves. Cones sit at vertices, so an error of the order
 //    of the edge length stays: the result reports it (ConeMetric::MaxHolonomyDeviation).
-// Every cone keeps MinSeparation from the others. Closed surfaces only. Pure C++ (Eigen).
+// Every cone keeps MinSeparation from the others, in the flat metric (SeparationInFlatMetric). Closed surfaces
+// only. Pure C++ (Eigen).
 #pragma once
 
 #include "ConeMetric.h"
@@ -35,6 +36,9 @@ struct ConePlacementOptions
   int NegativeValence = 8;
   /// Smallest distance between two cones, as a fraction of √(surface area).
   double MinSeparation = 0.08;
+  /// Measure that distance in the flat metric of the cones placed so far (normalised to the surface's area: the
+  /// quads' metric, in which a cone of angle 4π shrinks its surroundings) rather than in R³.
+  bool SeparationInFlatMetric = true;
   /// Largest number of Abel–Jacobi moves (genus ≥ 1; 0: none), and the holonomy deviation (radians) at which
   /// they stop.
   int AbelJacobiIterations = 8;
