@@ -538,6 +538,7 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
   result = ConeGridMap();
   error.clear();
   const FaceList& faces = topology.GetFaces();
+  result.InvalidDivisor = true;
   if (topology.NumberOfFaces() == 0 || topology.NumberOfComponents() != 1 || !topology.BoundaryLoops().empty())
   {
     error = "the cone grid map needs a closed, connected surface";
@@ -554,6 +555,7 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
   {
     return false;
   }
+  result.InvalidDivisor = false;
 
   // 1. Cross field and conformal factor, u normalized so that the flat area is the surface's.
   const std::vector<FaceFrame> frames = FaceFrames(mesh, topology);

@@ -48,6 +48,9 @@ struct ConeGridMapOptions
 
 struct ConeGridMap
 {
+  /// Set when ComputeConeGridMap refused the divisor (a cone off the surface, two cones at a vertex, Gauss–Bonnet
+  /// violated) or the surface (not closed and connected) rather than failed.
+  bool InvalidDivisor = false;
   GridAtlas Atlas;
   std::vector<Cone> Cones;
   /// Per vertex the log conformal factor u of the flat metric (mean 0 in the area-weighted sense of e^{2u}).

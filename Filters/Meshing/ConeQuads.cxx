@@ -116,7 +116,11 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
     ++result.Attempts;
     if (!ComputeConeGridMap(current, currentTopology, result.Cones, mapOptions, result.Map, error))
     {
-      return false;
+      if (result.Map.InvalidDivisor)
+      {
+        return false; // the same on every attempt
+      }
+      continue; // a numerical failure of this attempt
     }
     result.RefinedFaces = refined ? static_cast<int>(refined->Parent.size()) - mesh.NumberOfFaces() : 0;
     result.GridMapMs += MillisecondsSince(start);
