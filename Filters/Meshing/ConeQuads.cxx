@@ -103,7 +103,9 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
       sameMesh = splits == lastSplits;
       lastSplits = splits;
     }
-    if (sameMesh)
+    // Subdividing helps a mesh coarse against the grid only (fewer than 4 triangles per quad); on a fine one it
+    // would only cost time and memory.
+    if (sameMesh || (attempt.Subdivisions > 0 && mesh.NumberOfFaces() >= 4.0 * options.TargetQuadCount))
     {
       continue;
     }

@@ -8,8 +8,9 @@
 // of cones and translations depends on it) and with rigid disks around the cones (ConeGridMap.h), then with the
 // stars of the cones of valence ≥ 5 refined
 // (StarRefinement.h: widest edge split at its bisector until every angle subtended at the cone is at most
-// f · 4π/k, f = 0.8, 0.6, 0.45), last on the input subdivided once at its edge midpoints (the same surface, four
-// times the faces: a coarse mesh has too few unknowns near the cones). The first quads that pass are kept; they
+// f · 4π/k, f = 0.8, 0.6, 0.45), last, for a mesh with fewer than 4 triangles per target quad, on the input
+// subdivided once at its edge midpoints (the same surface, four times the faces: a coarse mesh has too few
+// unknowns near the cones). The first quads that pass are kept; they
 // always refer to the input's faces. Closed, connected, oriented triangle meshes that passed ValidateSurface.
 // Pure C++ (Eigen).
 #pragma once
