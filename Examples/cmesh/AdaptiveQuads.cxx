@@ -1,6 +1,7 @@
 #include "AdaptiveQuads.h"
 
 #include "ConeQuads.h"
+#include "QuadMeshing.h"
 #include "vtkQuadFromConeMetric.h"
 
 #include "cmMeshIO.h"
@@ -34,13 +35,7 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
   const ProgressLines progress(filter, "cone quads");
   ErrorCapture errors(filter);
   filter->SetInputData(input.Surface);
-  double area = 0.0;
-  for (int f = 0; f < input.Mesh.NumberOfFaces(); ++f)
-  {
-    const auto t = cm::Triangle(input.Mesh, f);
-    area += 0.5 * (input.Mesh.Points[t[1]] - input.Mesh.Points[t[0]]).cross(input.Mesh.Points[t[2]] - input.Mesh.Points[t[0]]).norm();
-  }
-  filter->SetTargetQuadCount(TargetQuadsArgument(args, area, 4000, 1));
+  filter->SetTargetQuadCount(TargetQuadsArgument(args, cm::SurfaceArea(input.Mesh), 4000, 1));
   if (args.Has("--max-singularities"))
   {
     const int n = args.GetInt("--max-singularities", -1);

@@ -24,7 +24,9 @@ install(TARGETS ConformalMeshingBallMath EXPORT ConformalMeshing ARCHIVE DESTINA
 
 vtk_module_add_module(ConformalMeshing::FiltersMeshing
   CLASSES vtkQuadFromFoliation vtkHexSweep vtkQuadFromCubeMap vtkBallHexMesh vtkQuadFromBoundaryMap
-    vtkQuadFromConeMetric)
+    vtkQuadFromConeMetric
+  SOURCES vtkQuadScaledJacobian.cxx
+  PRIVATE_HEADERS vtkQuadScaledJacobian.h)
 # PUBLIC: GetResult() exposes the core types (QuadMeshing.h) to C++ users such as cmesh.
 vtk_module_link(ConformalMeshing::FiltersMeshing PUBLIC ConformalMeshingMeshingMath ConformalMeshingSweepMath
   ConformalMeshingBallMath)

@@ -50,15 +50,6 @@ Eigen::Matrix2d QuarterRotation(int r)
   return m;
 }
 
-Point RotateFixed(const Point& p, int r)
-{
-  Point q = p;
-  for (int k = 0; k < (r & 3); ++k)
-  {
-    q = { -q[1], q[0] };
-  }
-  return q;
-}
 
 // The cut: the edges not crossed by the dual tree, with every path that ends at a vertex that is not a cone
 // removed (their matching is 0: the holonomy around such a vertex is 0 and every other edge there is uncut).
@@ -215,9 +206,7 @@ bool BuildCharts(const MeshTopology& topology, const std::vector<int>& wedge, co
       // Next face counter-clockwise around v: across the edge of corner c + 2 → c.
       const int e = topology.FaceEdge(f, (c + 2) % 3);
       const int g = topology.LeftFace(e) == f ? topology.RightFace(e) : topology.LeftFace(e);
-      const GridTransition& T = atlas.Across[f][(c + 2) % 3];
-      const Point r = RotateFixed(p, T.Rotation);
-      p = { r[0] + T.Translation[0], r[1] + T.Translation[1] };
+      p = ApplyTransition(atlas.Across[f][(c + 2) % 3], p);
       f = g;
       if (f == f0)
       {
@@ -522,7 +511,7 @@ void BuildTransitions(const MeshTopology& topology, const CrossField& field, con
       {
         // Inverse of p ↦ R^r p + t: p ↦ R^{−r} p − R^{−r} t.
         T.Rotation = (4 - r) & 3;
-        const Point back = RotateFixed(t, T.Rotation);
+        const Point back = ApplyTransition({ T.Rotation, { 0, 0 } }, t);
         T.Translation = { -back[0], -back[1] };
       }
     }

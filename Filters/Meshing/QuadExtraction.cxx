@@ -85,17 +85,6 @@ struct Location
   int Index = 0;
 };
 
-// p ↦ R^r p + t, and a direction d (one of the four iso-line directions) carried along: d + r.
-inline Point Apply(const GridTransition& T, const Point& p)
-{
-  Point q = p;
-  for (int k = 0; k < (T.Rotation & 3); ++k)
-  {
-    q = { -q[1], q[0] };
-  }
-  return { q[0] + T.Translation[0], q[1] + T.Translation[1] };
-}
-
 class Extractor
 {
 public:
@@ -211,7 +200,7 @@ public:
       {
         return false;
       }
-      target = Apply(transition, target);
+      target = ApplyTransition(transition, target);
       d = (d + transition.Rotation) & 3;
       f = g;
     }
@@ -236,7 +225,7 @@ public:
     }
     GridTransition transition;
     face = this->Neighbor(loc.Face, loc.Index, transition);
-    p = Apply(transition, loc.P);
+    p = ApplyTransition(transition, loc.P);
     d = (d + transition.Rotation) & 3;
     return face >= 0;
   }
@@ -257,7 +246,7 @@ public:
       {
         GridTransition transition;
         this->Neighbor(loc.Face, loc.Index, transition);
-        p = Apply(transition, p);
+        p = ApplyTransition(transition, p);
       }
       return { 1, e, FloorDiv(p[0], One), FloorDiv(p[1], One) };
     }
@@ -687,6 +676,16 @@ void WritePointsAndEdges(const Extractor& ex, const GridPoints& points, const Is
 }
 
 } // namespace
+
+std::array<std::int64_t, 2> ApplyTransition(const GridTransition& T, const std::array<std::int64_t, 2>& p)
+{
+  std::array<std::int64_t, 2> q = p;
+  for (int k = 0; k < (T.Rotation & 3); ++k)
+  {
+    q = { -q[1], q[0] };
+  }
+  return { q[0] + T.Translation[0], q[1] + T.Translation[1] };
+}
 
 GridAtlas AtlasOfGridMap(const MeshTopology& topology, const IntegerGridMap& map)
 {

@@ -36,6 +36,9 @@ struct GridTransition
   std::array<std::int64_t, 2> Translation{ 0, 0 };
 };
 
+/// T(p) = R^Rotation p + Translation, exactly.
+std::array<std::int64_t, 2> ApplyTransition(const GridTransition& T, const std::array<std::int64_t, 2>& p);
+
 /// A seamless integer grid map given chart by chart, in the fixed point of IntegerGridMap (× One).
 struct GridAtlas
 {

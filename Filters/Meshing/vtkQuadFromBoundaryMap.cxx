@@ -4,6 +4,7 @@
 #include "CubeMapQuads.h"
 #include "MeshValidation.h"
 #include "cmMeshConversion.h"
+#include "vtkQuadScaledJacobian.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -13,7 +14,6 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
-#include <vtkMeshQuality.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -121,23 +121,8 @@ int vtkQuadFromBoundaryMap::RequestData(
   // Quality and distances in the normalized frame (unit diagonal: relative figures), then back to world units.
   vtkSmartPointer<vtkPolyData> quads = QuadPolyData(*result);
   const int numQuads = static_cast<int>(result->Quads.size());
-  vtkNew<vtkMeshQuality> quality;
-  quality->SetInputData(quads);
-  quality->SetQuadQualityMeasureToScaledJacobian();
-  quality->Update();
-  vtkDataArray* measured = quality->GetOutput()->GetCellData()->GetArray("Quality");
-  vtkNew<vtkDoubleArray> jacobian;
-  jacobian->SetName("ScaledJacobian");
-  jacobian->SetNumberOfTuples(numQuads);
-  double minJacobian = 1.0, sumJacobian = 0.0;
-  for (int q = 0; q < numQuads; ++q)
-  {
-    const double j = measured ? measured->GetComponent(q, 0) : 0.0;
-    jacobian->SetValue(q, j);
-    minJacobian = std::min(minJacobian, j);
-    sumJacobian += j;
-  }
-  quads->GetCellData()->AddArray(jacobian);
+  double minJacobian = 1.0, meanJacobian = 0.0;
+  cm::AddQuadScaledJacobian(quads, minJacobian, meanJacobian);
   double hausdorff = -1.0;
   if (this->ComputeHausdorff)
   {
@@ -175,7 +160,7 @@ int vtkQuadFromBoundaryMap::RequestData(
   cm::SetFieldValue(fd, "EulerCharacteristic", result->EulerCharacteristic);
   cm::SetFieldValue(fd, "BoundaryFormula", result->FormulaHolds ? 1 : 0);
   cm::SetFieldValue(fd, "MinScaledJacobian", minJacobian);
-  cm::SetFieldValue(fd, "MeanScaledJacobian", numQuads > 0 ? sumJacobian / numQuads : 0.0);
+  cm::SetFieldValue(fd, "MeanScaledJacobian", meanJacobian);
   cm::SetFieldValue(fd, "MaxBoundaryDistanceRelative", result->MaxBoundaryDistance);
   cm::SetFieldValue(fd, "HausdorffRelative", hausdorff);
   cm::SetFieldValue(fd, "QuadsMs", result->TotalMs);

@@ -4,6 +4,7 @@
 #include "CubeMapQuads.h"
 #include "MeshValidation.h"
 #include "cmMeshConversion.h"
+#include "vtkQuadScaledJacobian.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -13,7 +14,6 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
-#include <vtkMeshQuality.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -45,7 +45,6 @@ vtkSmartPointer<vtkIntArray> IntArray(const char* name, vtkIdType tuples)
 vtkSmartPointer<vtkPolyData> QuadPolyData(const cm::QuadMesh& quads, double& minJacobian, double& meanJacobian)
 {
   const vtkIdType numPoints = static_cast<vtkIdType>(quads.Points.size());
-  const vtkIdType numQuads = static_cast<vtkIdType>(quads.Quads.size());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(numPoints);
@@ -70,25 +69,7 @@ vtkSmartPointer<vtkPolyData> QuadPolyData(const cm::QuadMesh& quads, double& min
   result->GetPointData()->AddArray(valence);
   result->GetPointData()->AddArray(cone);
   result->GetPointData()->AddArray(inputFace);
-  vtkNew<vtkMeshQuality> quality;
-  quality->SetInputData(result);
-  quality->SetQuadQualityMeasureToScaledJacobian();
-  quality->Update();
-  vtkDataArray* measured = quality->GetOutput()->GetCellData()->GetArray("Quality");
-  vtkNew<vtkDoubleArray> jacobian;
-  jacobian->SetName("ScaledJacobian");
-  jacobian->SetNumberOfTuples(numQuads);
-  minJacobian = 1.0;
-  double sum = 0.0;
-  for (vtkIdType q = 0; q < numQuads; ++q)
-  {
-    const double j = measured ? measured->GetComponent(q, 0) : 0.0;
-    jacobian->SetValue(q, j);
-    minJacobian = std::min(minJacobian, j);
-    sum += j;
-  }
-  meanJacobian = numQuads > 0 ? sum / static_cast<double>(numQuads) : 0.0;
-  result->GetCellData()->AddArray(jacobian);
+  cm::AddQuadScaledJacobian(result, minJacobian, meanJacobian);
   return result;
 }
 

@@ -4,6 +4,7 @@
 #include "MeshValidation.h"
 #include "SphericalConformalMap.h"
 #include "cmMeshConversion.h"
+#include "vtkQuadScaledJacobian.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -13,7 +14,6 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
-#include <vtkMeshQuality.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -156,23 +156,8 @@ int vtkQuadFromCubeMap::RequestData(
   quads->GetCellData()->AddArray(patch);
 
   // Scaled Jacobian as vtkQuadFromFoliation reports it (vtkMeshQuality).
-  vtkNew<vtkMeshQuality> quality;
-  quality->SetInputData(quads);
-  quality->SetQuadQualityMeasureToScaledJacobian();
-  quality->Update();
-  vtkDataArray* measured = quality->GetOutput()->GetCellData()->GetArray("Quality");
-  vtkNew<vtkDoubleArray> jacobian;
-  jacobian->SetName("ScaledJacobian");
-  jacobian->SetNumberOfTuples(numQuads);
-  double minJacobian = 1.0, sumJacobian = 0.0;
-  for (int q = 0; q < numQuads; ++q)
-  {
-    const double j = measured ? measured->GetComponent(q, 0) : result->ScaledJacobian[q];
-    jacobian->SetValue(q, j);
-    minJacobian = std::min(minJacobian, j);
-    sumJacobian += j;
-  }
-  quads->GetCellData()->AddArray(jacobian);
+  double minJacobian = 1.0, meanJacobian = 0.0;
+  cm::AddQuadScaledJacobian(quads, minJacobian, meanJacobian, &result->ScaledJacobian);
 
   double hausdorff = -1.0, forward = -1.0, backward = -1.0;
   if (this->ComputeHausdorff)
@@ -201,7 +186,7 @@ int vtkQuadFromCubeMap::RequestData(
   cm::SetFieldValue(fd, "ClosedManifold", result->ClosedManifold ? 1 : 0);
   cm::SetFieldValue(fd, "FoldedQuads", result->FoldedQuads);
   cm::SetFieldValue(fd, "MinScaledJacobian", minJacobian);
-  cm::SetFieldValue(fd, "MeanScaledJacobian", numQuads > 0 ? sumJacobian / numQuads : 0.0);
+  cm::SetFieldValue(fd, "MeanScaledJacobian", meanJacobian);
   cm::SetFieldValue(fd, "PatchQuadAreaSpread", result->PatchQuadAreaSpread);
   cm::SetFieldValue(fd, "HausdorffRelative", hausdorff);
   cm::SetFieldValue(fd, "HausdorffQuadToInputRelative", forward);
