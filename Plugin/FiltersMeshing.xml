@@ -258,8 +258,8 @@
       </Hints>
     </SourceProxy>
     <SourceProxy name="QuadFromBoundaryMap" class="vtkQuadFromBoundaryMap" label="Quad From Boundary Map">
-      <Documentation short_help="Boundary-aligned quads of an open disk (rectangle grid, 4 corners) or annulus (flat cylinder grid)."
-        long_help="Conformal map onto a rectangle (two mixed Dirichlet/Neumann cotan solves) or a flat cylinder (a harmonic function and its circle-valued conjugate); the lattice read off by point location.">
+      <Documentation short_help="Boundary-aligned quads of an open disk (rectangle grid, 4 corners, or the grid of the rectilinear polygon its right-angle corners make) or annulus (flat cylinder grid)."
+        long_help="Conformal map onto a rectangle (two mixed Dirichlet/Neumann cotan solves), onto the rectilinear polygon of its sharp corners (side lengths from the flat metric with angles pi/2 and 3pi/2 there) or onto a flat cylinder (a harmonic function and its circle-valued conjugate); the lattice read off by point location.">
         Input: an open genus-0 triangle surface with 1 boundary loop (a disk) or 2 (an annulus). Output: the quads
         (point data Valence, Corner, Lattice, InputFace, BoundaryLoop; cell data ScaledJacobian; field data
         Method = boundary_map, Domain, Corners, ConformalModulus, Counts, BoundaryFormula, FoldedQuads,

@@ -35,7 +35,8 @@ const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] 
 
 Builds a quad mesh of an oriented triangle surface. With boundary (a disk or an annulus; other surfaces with
 boundary are not handled yet): boundary-aligned quads of its conformal rectangle (4 corners at the sharpest
-boundary turns) or flat cylinder, 0 interior singular vertices ("method": "boundary_map"; reports corners,
+boundary turns), of the rectilinear polygon its right-angle turns make (an L, a U: convex corners of valence 2,
+reflex ones of valence 4) or of its flat cylinder, 0 interior singular vertices ("method": "boundary_map"; reports corners,
 boundary_formula, conformal_modulus). Closed, genus 0 (a sphere topologically): box-type quads of the
 cube map (vtkSphericalConformalMap, vtkQuadFromCubeMap): 6 patches of n_a x n_b quads, exactly 8 vertices of
 valence 3, counts in proportion to the shape ("method": "cube_map"; --size, --target-quads, --area-balance (default

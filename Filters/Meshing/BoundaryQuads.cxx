@@ -1,4 +1,5 @@
 #include "BoundaryQuads.h"
+#include "BoundaryQuadsSteps.h"
 
 #include "CotanOperators.h"
 #include "SparseCholesky.h"
@@ -14,352 +15,12 @@
 namespace cm
 {
 
+using namespace boundaryquads;
+
 namespace
 {
 
 constexpr double Pi = 3.14159265358979323846;
-
-/// Solves L x = b at the free vertices with x = values at the fixed ones (one factorization). x^T L x is the
-/// Dirichlet energy of the result.
-bool SolveFixed(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed,
-  const Eigen::VectorXd& values, const Eigen::VectorXd* source, Eigen::VectorXd& x, std::string& error)
-{
-  const int n = static_cast<int>(fixed.size());
-  std::vector<int> index(n, -1);
-  int free = 0;
-  for (int v = 0; v < n; ++v)
-  {
-    if (!fixed[v])
-    {
-      index[v] = free++;
-    }
-  }
-  x = values;
-  if (free == 0)
-  {
-    return true;
-  }
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(free);
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(laplacian.nonZeros());
-  for (int c = 0; c < laplacian.outerSize(); ++c)
-  {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian, c); it; ++it)
-    {
-      const int r = static_cast<int>(it.row());
-      if (index[r] < 0)
-      {
-        continue;
-      }
-      if (index[c] >= 0)
-      {
-        triplets.emplace_back(index[r], index[c], it.value());
-      }
-      else
-      {
-        rhs[index[r]] -= it.value() * values[c];
-      }
-    }
-  }
-  if (source)
-  {
-    for (int v = 0; v < n; ++v)
-    {
-      if (index[v] >= 0)
-      {
-        rhs[index[v]] += (*source)[v];
-      }
-    }
-  }
-  Eigen::SparseMatrix<double> a(free, free);
-  a.setFromTriplets(triplets.begin(), triplets.end());
-  SparseCholesky cholesky(a);
-  if (!cholesky.ok())
-  {
-    error = "the cotan Laplacian with the boundary conditions could not be factored (not positive definite)";
-    return false;
-  }
-  const Eigen::VectorXd solution = cholesky.Solve(rhs);
-  for (int v = 0; v < n; ++v)
-  {
-    if (index[v] >= 0)
-    {
-      x[v] = solution[index[v]];
-    }
-  }
-  return true;
-}
-
-double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-  return a.x() * b.y() - a.y() * b.x();
-}
-
-struct ImageTriangle
-{
-  std::array<Eigen::Vector2d, 3> P;
-  int Face;
-};
-
-/// Point location in the image triangles over the unit square: a uniform bucket grid, about one triangle per cell.
-class ImageLocator
-{
-public:
-  explicit ImageLocator(std::vector<ImageTriangle> triangles)
-    : Triangles(std::move(triangles))
-  {
-    this->N = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(this->Triangles.size()))));
-    std::vector<std::vector<int>> cells(this->N * this->N);
-    for (int t = 0; t < static_cast<int>(this->Triangles.size()); ++t)
-    {
-      Eigen::Vector2d lo = this->Triangles[t].P[0], hi = lo;
-      for (const auto& p : this->Triangles[t].P)
-      {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-      }
-      const int x0 = this->Cell(lo.x()), x1 = this->Cell(hi.x()), y0 = this->Cell(lo.y()), y1 = this->Cell(hi.y());
-      for (int y = y0; y <= y1; ++y)
-      {
-        for (int x = x0; x <= x1; ++x)
-        {
-          cells[y * this->N + x].push_back(t);
-        }
-      }
-    }
-    this->Start.assign(1, 0);
-    for (const auto& c : cells)
-    {
-      this->Items.insert(this->Items.end(), c.begin(), c.end());
-      this->Start.push_back(static_cast<int>(this->Items.size()));
-    }
-  }
-
-  /// The triangle whose smallest barycentric coordinate of q is largest (≥ 0 when q is inside), searched in q's
-  /// cell and, when q is in none of its triangles, in the two rings around it.
-  double Locate(const Eigen::Vector2d& q, int& best, Eigen::Vector3d& bary) const
-  {
-    best = -1;
-    double score = -std::numeric_limits<double>::infinity();
-    const int cx = this->Cell(q.x()), cy = this->Cell(q.y());
-    for (int ring = 0; ring <= 2 && score < -1e-9; ++ring)
-    {
-      for (int y = std::max(0, cy - ring); y <= std::min(this->N - 1, cy + ring); ++y)
-      {
-        for (int x = std::max(0, cx - ring); x <= std::min(this->N - 1, cx + ring); ++x)
-        {
-          if (std::max(std::abs(x - cx), std::abs(y - cy)) != ring)
-          {
-            continue;
-          }
-          for (int k = this->Start[y * this->N + x]; k < this->Start[y * this->N + x + 1]; ++k)
-          {
-            Eigen::Vector3d b;
-            const double s = this->Barycentric(this->Items[k], q, b);
-            if (s > score)
-            {
-              score = s;
-              best = this->Items[k];
-              bary = b;
-            }
-          }
-        }
-      }
-    }
-    return score;
-  }
-
-  const ImageTriangle& Triangle(int t) const { return this->Triangles[t]; }
-
-private:
-  int Cell(double s) const { return std::clamp(static_cast<int>(std::floor(s * this->N)), 0, this->N - 1); }
-
-  double Barycentric(int t, const Eigen::Vector2d& q, Eigen::Vector3d& b) const
-  {
-    const auto& p = this->Triangles[t].P;
-    const Eigen::Vector2d d1 = p[1] - p[0], d2 = p[2] - p[0], r = q - p[0];
-    const double det = Cross2(d1, d2);
-    if (!(std::abs(det) > 1e-300))
-    {
-      return -std::numeric_limits<double>::infinity();
-    }
-    b[1] = Cross2(r, d2) / det;
-    b[2] = Cross2(d1, r) / det;
-    b[0] = 1.0 - b[1] - b[2];
-    // A flipped image triangle overlaps the fold around it: used only where no positive triangle holds q.
-    return det > 0.0 ? b.minCoeff() : b.minCoeff() - 10.0;
-  }
-
-  std::vector<ImageTriangle> Triangles;
-  int N = 1;
-  std::vector<int> Start, Items;
-};
-
-/// h along the oriented vertex pair a → b (edges are oriented low → high).
-double Along(const MeshTopology& topology, const Eigen::VectorXd& h, int a, int b)
-{
-  const int e = topology.FindEdge(a, b);
-  return a < b ? h[e] : -h[e];
-}
-
-int BoundaryFace(const MeshTopology& topology, int a, int b)
-{
-  return topology.GetEdgeSide(topology.FindEdge(a, b), 0).Face;
-}
-
-double SegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-  const Eigen::Vector3d d = b - a;
-  const double l2 = d.squaredNorm();
-  const double t = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
-
-/// The lattice builder's state: the points as they are added.
-struct PointAdder
-{
-  const SurfaceMesh& Mesh;
-  BoundaryQuadMesh& Result;
-
-  void Add(const Eigen::Vector3d& p, int i, int j, int face, int loop)
-  {
-    this->Result.Points.push_back(p);
-    this->Result.Lattice.push_back({ i, j });
-    this->Result.PointFace.push_back(face);
-    this->Result.PointLoop.push_back(loop);
-  }
-
-  /// The point where the coordinate t (given per vertex of `path`, a chain of boundary vertices) reaches
-  /// `target` (mod 1 when periodic): the first path edge that brackets it, interpolated linearly along that edge.
-  bool AddOnPath(const MeshTopology& topology, const std::vector<int>& path, const std::vector<double>& t,
-    double target, bool periodic, int i, int j, int loop)
-  {
-    for (size_t k = 0; k + 1 < path.size(); ++k)
-    {
-      const double a = t[k], b = t[k + 1];
-      double lambda = -1.0;
-      if (periodic)
-      {
-        const double forward = target - a - std::floor(target - a), backward = a - target - std::floor(a - target);
-        if (b > a && forward <= b - a)
-        {
-          lambda = forward / (b - a);
-        }
-        else if (b < a && backward <= a - b)
-        {
-          lambda = backward / (a - b);
-        }
-      }
-      else if (a != b && (a - target) * (b - target) <= 0.0)
-      {
-        lambda = (target - a) / (b - a);
-      }
-      if (lambda >= 0.0 && lambda <= 1.0)
-      {
-        const Eigen::Vector3d& pa = this->Mesh.Points[path[k]];
-        const Eigen::Vector3d& pb = this->Mesh.Points[path[k + 1]];
-        const Eigen::Vector3d p = lambda == 1.0 ? pb : (1.0 - lambda) * pa + lambda * pb;
-        this->Result.MaxBoundaryDistance = std::max(this->Result.MaxBoundaryDistance, SegmentDistance(p, pa, pb));
-        this->Add(p, i, j, BoundaryFace(topology, path[k], path[k + 1]), loop);
-        return true;
-      }
-    }
-    return false;
-  }
-
-  void AddInterior(const ImageLocator& locator, const Eigen::Vector2d& q, int i, int j)
-  {
-    int t = -1;
-    Eigen::Vector3d b;
-    if (locator.Locate(q, t, b) < -1e-9)
-    {
-      ++this->Result.LocationFallbacks;
-    }
-    const int f = locator.Triangle(t).Face;
-    const int* v = this->Mesh.Faces.Begin(f);
-    this->Add(b[0] * this->Mesh.Points[v[0]] + b[1] * this->Mesh.Points[v[1]] + b[2] * this->Mesh.Points[v[2]], i,
-      j, f, -1);
-  }
-};
-
-double PathLength(const SurfaceMesh& mesh, const std::vector<int>& path)
-{
-  double length = 0.0;
-  for (size_t k = 0; k + 1 < path.size(); ++k)
-  {
-    length += (mesh.Points[path[k + 1]] - mesh.Points[path[k]]).norm();
-  }
-  return length;
-}
-
-/// Loop vertices from position `from` to position `to` (inclusive), cyclically.
-std::vector<int> LoopPath(const std::vector<int>& loop, int from, int to)
-{
-  const int n = static_cast<int>(loop.size());
-  std::vector<int> path{ loop[from] };
-  for (int k = from; k != to;)
-  {
-    k = (k + 1) % n;
-    path.push_back(loop[k]);
-  }
-  return path;
-}
-
-/// Image triangles (u, v) of the faces, v lifted per face along h when `h` is given (the annulus), with copies
-/// shifted by ±1 in v where they overlap the unit square; counts the flipped ones.
-std::vector<ImageTriangle> ImageTriangles(const MeshTopology& topology, const std::vector<Eigen::Vector2d>& map,
-  const Eigen::VectorXd* h, int& flipped)
-{
-  std::vector<ImageTriangle> triangles;
-  triangles.reserve(topology.NumberOfFaces());
-  flipped = 0;
-  const FaceList& faces = topology.GetFaces();
-  for (int f = 0; f < faces.Size(); ++f)
-  {
-    const int* v = faces.Begin(f);
-    ImageTriangle t{ { map[v[0]], map[v[1]], map[v[2]] }, f };
-    if (h)
-    {
-      t.P[1].y() = t.P[0].y() + topology.FaceEdgeSign(f, 0) * (*h)[topology.FaceEdge(f, 0)];
-      t.P[2].y() = t.P[1].y() + topology.FaceEdgeSign(f, 1) * (*h)[topology.FaceEdge(f, 1)];
-    }
-    if (!(Cross2(t.P[1] - t.P[0], t.P[2] - t.P[0]) > 0.0))
-    {
-      ++flipped;
-    }
-    if (!h)
-    {
-      triangles.push_back(t);
-      continue;
-    }
-    const double lo = std::min({ t.P[0].y(), t.P[1].y(), t.P[2].y() });
-    const double hi = std::max({ t.P[0].y(), t.P[1].y(), t.P[2].y() });
-    for (int shift = -1; shift <= 1; ++shift)
-    {
-      if (hi + shift >= 0.0 && lo + shift <= 1.0)
-      {
-        ImageTriangle s = t;
-        for (auto& p : s.P)
-        {
-          p.y() += shift;
-        }
-        triangles.push_back(s);
-      }
-    }
-  }
-  return triangles;
-}
-
-void MarkUnused(const MeshTopology& topology, std::vector<char>& fixed)
-{
-  for (int v = 0; v < topology.NumberOfVertices(); ++v)
-  {
-    if (!topology.IsVertexUsed(v))
-    {
-      fixed[v] = 1;
-    }
-  }
-}
 
 /// The disk's map onto the unit square (u, v) (the rectangle [0, M] × [0, 1] scaled by 1/M in u) and its lattice.
 bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian,
@@ -393,12 +54,24 @@ bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eige
   }
   else
   {
+    if (!RectilinearCorners(loop, turning, options.SharpTolerance).empty())
+    {
+      BoundaryQuadMesh polygon = result;
+      if (PolygonDiskQuads(mesh, topology, laplacian, options, polygon, error))
+      {
+        result = std::move(polygon);
+        return true;
+      }
+      result.PolygonFallback = error;
+      error.clear();
+    }
     at = ChooseDiskCorners(mesh, loop, turning, options.SharpTolerance, result.SharpCandidates,
       result.ReflexCandidates, result.SharpCorners);
   }
   for (int k = 0; k < 4; ++k)
   {
     result.Corners.push_back(loop[at[k]]);
+    result.CornerQuads.push_back(1);
   }
   std::array<std::vector<int>, 4> sides;
   for (int k = 0; k < 4; ++k)
@@ -706,7 +379,7 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
     result.FormulaSum += boundary ? 3 - k : 4 - k;
     result.InteriorSingular += !boundary && k != 4 ? 1 : 0;
     result.BoundarySingular += boundary && k != 3 ? 1 : 0;
-    result.IsCorner[p] = boundary && k == 2 ? 1 : 0;
+    result.IsCorner[p] = boundary && k != 3 ? 1 : 0; // convex (2) and reflex (4) corners
     if (boundary)
     {
       const auto [it, inserted] = loopOfComponent.emplace(components.Find(p), result.PointLoop[p]);

@@ -23,6 +23,11 @@
 // point where u or v reaches the lattice value, so they lie on the input boundary to rounding; the disk's 4 lattice
 // corners are the corner vertices themselves.
 //
+//  - Disk whose sharp turns make a rectilinear polygon with a reflex corner (BoundaryQuadsPolygon.cxx): the flat
+//    metric with angles π/2, 3π/2 at the corners (ComputeConeMetric) develops it onto that polygon; its side
+//    lengths, scaled and rounded to a closed integer polygon, give one Dirichlet constant per side of the same two
+//    mixed solves; the quads are the unit squares inside the polygon.
+//
 // The formula checked (Gauss–Bonnet of a quad mesh with boundary, each quad a unit square; IMR 2017 / seed 003):
 //     Σ_interior (4 − k) + Σ_boundary (3 − k) = 4χ,
 // k the edge valence (on the boundary 3 − k = 2 − (incident quads): seed 003's boundary term 2 − n_c with n_c the
@@ -56,8 +61,10 @@ struct BoundaryQuadOptions
   /// Disk corners (input vertex ids on the boundary); all four ≥ 0 override the choice below.
   std::array<int, 4> Corners{ -1, -1, -1, -1 };
   /// A boundary vertex is a sharp convex corner when its turning angle π − Σ(incident angles) is within this of
-  /// π/2 (a reflex one: within this of −π/2). With ≥ 4 sharp convex corners the 4 that turn most are the disk's
-  /// corners; otherwise the shape rule (ChooseDiskCorners).
+  /// π/2 (a reflex one: within this of −π/2). When the sharp corners make a rectilinear polygon with a reflex corner
+  /// (#convex − #reflex = 4: an L, a U, a staircase) the disk maps onto that polygon with all of them as corners.
+  /// Otherwise, with ≥ 4 sharp convex corners the 4 that turn most are the rectangle's corners, else the shape
+  /// rule (ChooseDiskCorners).
   double SharpTolerance = 0.7853981633974483; // π/4
 };
 
@@ -66,13 +73,18 @@ struct BoundaryQuadMesh
   BoundaryDomain Domain = BoundaryDomain::Disk;
   int BoundaryLoops = 0;
   int EulerCharacteristic = 0;
-  /// Disk: the rectangle corners (input vertex ids, boundary order, c0 → (0,0), c1 → (M,0), c2 → (M,1), c3 → (0,1)).
+  /// Disk: the rectangle corners (input vertex ids, boundary order, c0 → (0,0), c1 → (M,0), c2 → (M,1), c3 → (0,1));
+  /// a rectilinear polygon's corners, in boundary order with the surface on the left.
   std::vector<int> Corners;
+  /// Per corner the quads that meet there: 1 at a convex corner, 3 at a reflex one.
+  std::vector<int> CornerQuads;
+  /// Why the sharp turns' rectilinear polygon was not used (empty when it was, or when there is none).
+  std::string PolygonFallback;
   bool SharpCorners = false;   // the corners are sharp boundary turns (else the shape rule chose them)
   int SharpCandidates = 0;     // boundary vertices turning by π/2 ± SharpTolerance
   int ReflexCandidates = 0;    // boundary vertices turning by −π/2 ± SharpTolerance (not represented: reported)
   double EnergyU = 0.0, EnergyV = 0.0; // disk: E_u, E_v; annulus: E_u, E_h
-  double Modulus = 0.0;        // disk: M (rectangle width/height); annulus: height/circumference
+  double Modulus = 0.0;        // disk: M (rectangle width/height; a polygon: its bounding box's); annulus: height/circumference
   /// Per input vertex: (u, v) ∈ [0, 1]² (v mod 1 on the annulus).
   std::vector<Eigen::Vector2d> Map;
   int MapFlippedTriangles = 0; // image triangles of signed area ≤ 0 (0: the discrete map is fold-free)
@@ -88,7 +100,7 @@ struct BoundaryQuadMesh
   std::vector<int> PointLoop;              // input boundary loop the point lies on, −1 inside
   std::vector<std::array<int, 4>> Quads;   // oriented like the input
   std::vector<int> Valence;                // edge valence per point
-  std::vector<int> IsCorner;               // 1 on boundary points of valence 2
+  std::vector<int> IsCorner;               // 1 on boundary points of valence ≠ 3 (2 convex, 4 reflex corners)
   int LocationFallbacks = 0;               // interior lattice points in no image triangle (nearest one used)
 
   // Checks of the result.
@@ -96,7 +108,7 @@ struct BoundaryQuadMesh
   bool ClosedBoundaryLoops = false; // each input loop is exactly one closed quad boundary loop
   int FoldedQuads = 0;              // quads with a corner whose normal opposes the input triangle's normal
   int InteriorSingular = 0;         // interior points of valence ≠ 4
-  int BoundarySingular = 0;         // boundary points of valence ≠ 3 (the disk's 4 corners)
+  int BoundarySingular = 0;         // boundary points of valence ≠ 3 (the disk's corners)
   int FormulaSum = 0;               // Σ_int (4 − k) + Σ_bdry (3 − k)
   bool FormulaHolds = false;        // FormulaSum == 4χ
   double MaxBoundaryDistance = 0.0; // boundary quad points to the input boundary edge they were placed on

@@ -143,9 +143,10 @@ int vtkQuadFromBoundaryMap::RequestData(
   cm::SetFieldString(fd, "Domain", disk ? "disk" : "annulus");
   cm::SetFieldValue(fd, "BoundaryLoops", result->BoundaryLoops);
   std::vector<double> corners;
-  for (int c : result->Corners)
+  for (size_t c = 0; c < result->Corners.size(); ++c)
   {
-    corners.insert(corners.end(), { double(c), 2.0 });
+    // Edge valence: one more than the quads at the corner (2 convex, 4 reflex).
+    corners.insert(corners.end(), { double(result->Corners[c]), double(result->CornerQuads[c] + 1) });
   }
   cm::SetFieldArray(fd, "Corners", 2, corners);
   cm::SetFieldValue(fd, "SharpCorners", result->SharpCorners ? 1 : 0);
@@ -170,11 +171,14 @@ int vtkQuadFromBoundaryMap::RequestData(
                     << result->MapFlippedTriangles << " triangles flip in the map"
                     << (result->ClosedBoundaryLoops ? "" : ", and the quad boundary loops do not match the input's"));
   }
-  if (disk && (result->SharpCandidates > 4 || result->ReflexCandidates > 0))
+  if (disk && result->Corners.size() == 4 && (result->SharpCandidates > 4 || result->ReflexCandidates > 0))
   {
     vtkWarningMacro(<< "vtkQuadFromBoundaryMap: the boundary has " << result->SharpCandidates
-                    << " convex and " << result->ReflexCandidates
-                    << " reflex right-angle turns; only 4 convex corners are represented yet");
+                    << " convex and " << result->ReflexCandidates << " reflex right-angle turns, but only 4 corners "
+                    << "are represented: "
+                    << (result->PolygonFallback.empty() ? "they do not make a rectilinear polygon (#convex − #reflex "
+                                                          "= 4)"
+                                                        : result->PolygonFallback));
   }
   this->Result = std::move(result);
   return 1;

@@ -1,7 +1,8 @@
 /**
  * @class   vtkQuadFromBoundaryMap
- * @brief   Boundary-aligned quads of an open disk (a rectangle's grid, 4 corners) or annulus (a flat cylinder's
- *          grid, no singular vertex) from the conformal map onto the rectangle / cylinder (cm::ComputeBoundaryQuads).
+ * @brief   Boundary-aligned quads of an open disk (a rectangle's grid, 4 corners, or the grid of the rectilinear
+ *          polygon its sharp corners make: an L, a U, a staircase) or annulus (a flat cylinder's grid, no singular
+ *          vertex) from the conformal map onto the rectangle / polygon / cylinder (cm::ComputeBoundaryQuads).
  *
  * Input: an open, connected, oriented manifold triangle surface of genus 0 with 1 boundary loop (a disk) or 2 (an
  * annulus). Closed surfaces are refused (vtkQuadFromFoliation meshes genus >= 1, vtkQuadFromCubeMap genus 0); other
@@ -9,10 +10,11 @@
  * normalized frame (cm::NormalizedFrame) and the quads are mapped back to the input's units.
  *
  * Output: vtkPolyData of quads oriented like the input; point data `Valence` (edge valence), `Corner` (1 at the
- * valence-2 boundary corners), `Lattice` (i, j), `InputFace`, `BoundaryLoop` (input loop index, -1 inside); cell
+ * boundary corners: valence 2 convex, 4 reflex), `Lattice` (i, j), `InputFace`, `BoundaryLoop` (input loop index, -1 inside); cell
  * data `ScaledJacobian` (vtkMeshQuality); field data `Method` ("boundary_map"), `Domain` ("disk"/"annulus"),
- * `BoundaryLoops`, `Corners` (tuples (input vertex id, valence 2); none on an annulus), `SharpCorners`,
- * `ConformalModulus` (disk: rectangle width/height; annulus: height/circumference), `QuadCount`, `Counts`
+ * `BoundaryLoops`, `Corners` (tuples (input vertex id, edge valence: 2 convex, 4 reflex); none on an annulus),
+ * `SharpCorners`, `ConformalModulus` (disk: rectangle width/height, a polygon's bounding box's; annulus:
+ * height/circumference), `QuadCount`, `Counts`
  * (n_u, n_v), `ClosedBoundaryLoops`, `FoldedQuads`, `MapFlippedTriangles`, `InteriorSingularVertices`,
  * `BoundaryFormulaSum` (Σ_int (4 − k) + Σ_bdry (3 − k)), `EulerCharacteristic`, `BoundaryFormula` (1 when the sum
  * is 4χ), `MinScaledJacobian`, `MeanScaledJacobian`, `MaxBoundaryDistanceRelative`, `HausdorffRelative` (over the

@@ -51,6 +51,73 @@ cm::SurfaceMesh Rectangle(double w, double h, int nx, int ny)
   return mesh;
 }
 
+/// The rectangle [0, w] × [0, h] (cells of size 1/k) without the cells whose centres satisfy `drop`, the unused
+/// points removed: an L, a U, ... Each cell split along the same diagonal.
+template <typename Drop>
+cm::SurfaceMesh RectilinearDomain(int w, int h, int k, Drop drop)
+{
+  const cm::SurfaceMesh full = Rectangle(w, h, w * k, h * k);
+  std::vector<int> index(full.NumberOfPoints(), -1);
+  cm::SurfaceMesh mesh;
+  for (int f = 0; f < full.NumberOfFaces(); ++f)
+  {
+    const int* v = full.Faces.Begin(f);
+    const Eigen::Vector3d centre = (full.Points[v[0]] + full.Points[v[1]] + full.Points[v[2]]) / 3.0;
+    if (drop(centre.x(), centre.y()))
+    {
+      continue;
+    }
+    std::array<int, 3> t{};
+    for (int c = 0; c < 3; ++c)
+    {
+      if (index[v[c]] < 0)
+      {
+        index[v[c]] = mesh.NumberOfPoints();
+        mesh.Points.push_back(full.Points[v[c]]);
+      }
+      t[c] = index[v[c]];
+    }
+    mesh.Faces.Add({ t[0], t[1], t[2] });
+  }
+  return mesh;
+}
+
+/// Checks of a rectilinear polygon's quads: the corners (convex with 1 quad, reflex with 3), the formula, no
+/// interior singular vertex, and every quad point a point of the lattice of step 1/k in the plane.
+void ExpectPolygonGrid(const cm::BoundaryQuadMesh& r, int convex, int reflex, int lattice, int quads, double k)
+{
+  ASSERT_EQ(r.Corners.size(), static_cast<size_t>(convex + reflex)) << r.PolygonFallback;
+  EXPECT_EQ(std::count(r.CornerQuads.begin(), r.CornerQuads.end(), 1), convex);
+  EXPECT_EQ(std::count(r.CornerQuads.begin(), r.CornerQuads.end(), 3), reflex);
+  EXPECT_TRUE(r.ClosedBoundaryLoops);
+  EXPECT_EQ(r.InteriorSingular, 0);
+  EXPECT_EQ(r.BoundarySingular, convex + reflex);
+  EXPECT_TRUE(r.FormulaHolds);
+  EXPECT_EQ(r.FormulaSum, 4); // convex − reflex
+  EXPECT_EQ(r.FoldedQuads, 0);
+  EXPECT_EQ(r.MapFlippedTriangles, 0);
+  EXPECT_EQ(r.LocationFallbacks, 0);
+  EXPECT_EQ(static_cast<int>(r.Quads.size()), quads);
+  std::set<std::pair<long, long>> seen;
+  double worst = 0.0;
+  for (const auto& p : r.Points)
+  {
+    const double x = p.x() * k, y = p.y() * k;
+    worst = std::max({ worst, std::abs(x - std::round(x)), std::abs(y - std::round(y)), std::abs(p.z()) });
+    seen.insert({ std::lround(x), std::lround(y) });
+  }
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_EQ(static_cast<int>(seen.size()), lattice);
+  EXPECT_EQ(static_cast<int>(r.Points.size()), lattice);
+  std::map<int, int> valences;
+  for (size_t p = 0; p < r.Points.size(); ++p)
+  {
+    valences[r.Valence[p]] += r.IsCorner[p];
+  }
+  EXPECT_EQ(valences[2], convex);
+  EXPECT_EQ(valences[4], reflex);
+}
+
 /// Rings of n points (n a multiple of 4) at radii r_k, joined by quads split along the same diagonal; a centre
 /// fan when `centre`. Rotation by 2π/n maps the mesh onto itself (hence by π/2).
 cm::SurfaceMesh Rings(const std::vector<double>& radii, int n, bool centre)
@@ -212,6 +279,98 @@ TEST(BoundaryQuads, RectangleIsTheGrid)
 // on that side, so the Dirichlet data v = 0 maps it to a segment whatever the weights; before the ears were split
 // this degenerate image triangle was counted as flipped and the quads over it folded. Its interior edge (5, 6) is
 // now split on a refined copy, and the quads refer to the input's faces.
+// An L (the 2 × 2 square without its upper right quarter): the flat metric with 5 convex and 1 reflex corner is the
+// plane's, so the map is a similarity and the quads are exactly the grid of step 1/10 (area 3, 300 quads): side
+// lengths 20, 10, 10, 10, 10, 20, every lattice point of the L once.
+TEST(BoundaryQuads, LShapeIsThePolygonGrid)
+{
+  const cm::SurfaceMesh mesh = RectilinearDomain(2, 2, 20, [](double x, double y) { return x > 1 && y > 1; });
+  const cm::BoundaryQuadMesh r = Quads(mesh, 300);
+  ExpectPolygonGrid(r, 5, 1, 21 * 11 + 11 * 10, 300, 10.0);
+  EXPECT_TRUE(r.SharpCorners);
+  EXPECT_EQ(r.NU * r.NV, 400); // the bounding box: 20 × 20
+  int count = 0;
+  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  std::cout << "L-shape: " << r.Quads.size() << " quads, corners " << r.Corners.size() << ", lattice "
+            << r.NU << " x " << r.NV << "\n";
+}
+
+// A U (the 3 × 2 rectangle without the cell [1, 2] × [1, 2]): 6 convex and 2 reflex corners, 5 × 100 quads.
+TEST(BoundaryQuads, UShapeIsThePolygonGrid)
+{
+  const cm::SurfaceMesh mesh =
+    RectilinearDomain(3, 2, 12, [](double x, double y) { return x > 1 && x < 2 && y > 1; });
+  const cm::BoundaryQuadMesh r = Quads(mesh, 500);
+  ExpectPolygonGrid(r, 6, 2, 31 * 11 + 2 * 11 * 10, 500, 10.0);
+}
+
+// The L bent onto a cylinder of radius 1 (an isometry of the plane, up to the chords): the same polygon, its
+// quads on the cylinder, the boundary points on the input boundary.
+TEST(BoundaryQuads, BentLShapeKeepsItsPolygon)
+{
+  cm::SurfaceMesh mesh = RectilinearDomain(2, 2, 20, [](double x, double y) { return x > 1 && y > 1; });
+  for (auto& p : mesh.Points)
+  {
+    p = Eigen::Vector3d(std::sin(p.x()), p.y(), 1.0 - std::cos(p.x()));
+  }
+  const cm::BoundaryQuadMesh r = Quads(mesh, 300);
+  ASSERT_EQ(r.Corners.size(), 6u) << r.PolygonFallback;
+  EXPECT_EQ(std::count(r.CornerQuads.begin(), r.CornerQuads.end(), 3), 1);
+  EXPECT_EQ(static_cast<int>(r.Quads.size()), 300);
+  EXPECT_EQ(r.InteriorSingular, 0);
+  EXPECT_TRUE(r.FormulaHolds);
+  EXPECT_TRUE(r.ClosedBoundaryLoops);
+  EXPECT_EQ(r.FoldedQuads, 0);
+  EXPECT_EQ(r.MapFlippedTriangles, 0);
+  int count = 0;
+  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  // Lengths along y are unchanged by the bending: every point's y is on the lattice of step 1/10 to the chords'
+  // error.
+  double worst = 0.0;
+  for (const auto& p : r.Points)
+  {
+    worst = std::max(worst, std::abs(p.y() * 10.0 - std::round(p.y() * 10.0)));
+  }
+  EXPECT_LT(worst, 1e-2);
+}
+
+// A bumpy L (z = 0.2 sin 2x sin 2y, not developable): the flat metric is no longer the plane's, the polygon's side
+// lengths come from it; the corners, the formula and a fold-free map remain, and the filter reports the corners
+// with their edge valences.
+TEST(BoundaryQuads, FilterBumpyLShapeCorners)
+{
+  cm::SurfaceMesh mesh = RectilinearDomain(2, 2, 24, [](double x, double y) { return x > 1 && y > 1; });
+  for (auto& p : mesh.Points)
+  {
+    p.z() = 0.2 * std::sin(2.0 * p.x()) * std::sin(2.0 * p.y());
+  }
+  const cm::BoundaryQuadMesh r = Quads(mesh, 600);
+  ASSERT_EQ(r.Corners.size(), 6u) << r.PolygonFallback;
+  EXPECT_EQ(r.InteriorSingular, 0);
+  EXPECT_TRUE(r.FormulaHolds);
+  EXPECT_TRUE(r.ClosedBoundaryLoops);
+  EXPECT_EQ(r.FoldedQuads, 0);
+  EXPECT_EQ(r.MapFlippedTriangles, 0);
+  EXPECT_NEAR(static_cast<double>(r.Quads.size()), 600.0, 60.0);
+
+  vtkNew<vtkQuadFromBoundaryMap> filter;
+  filter->SetInputData(cm::ToPolyData(mesh));
+  filter->SetTargetQuadCount(600);
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  EXPECT_EQ(out->GetNumberOfCells(), static_cast<vtkIdType>(r.Quads.size()));
+  vtkDataArray* corners = out->GetFieldData()->GetArray("Corners");
+  ASSERT_NE(corners, nullptr);
+  ASSERT_EQ(corners->GetNumberOfTuples(), 6);
+  std::multiset<int> valences;
+  for (vtkIdType c = 0; c < 6; ++c)
+  {
+    valences.insert(static_cast<int>(corners->GetComponent(c, 1)));
+  }
+  EXPECT_EQ(valences, (std::multiset<int>{ 2, 2, 2, 2, 2, 4 }));
+  EXPECT_EQ(out->GetFieldData()->GetArray("BoundaryFormula")->GetComponent(0, 0), 1.0);
+}
+
 TEST(BoundaryQuads, BoundaryEarIsSplitNotDegenerate)
 {
   cm::SurfaceMesh mesh = Rectangle(2.0, 1.0, 20, 10);

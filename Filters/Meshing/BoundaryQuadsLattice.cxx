@@ -1,0 +1,182 @@
+// The shared steps of the boundary-aligned quads (BoundaryQuadsSteps.h). Pure C++ (Eigen).
+#include "BoundaryQuadsSteps.h"
+
+#include "SparseCholesky.h"
+
+namespace cm
+{
+namespace boundaryquads
+{
+
+/// Solves L x = b at the free vertices with x = values at the fixed ones (one factorization). x^T L x is the
+/// Dirichlet energy of the result.
+bool SolveFixed(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed,
+  const Eigen::VectorXd& values, const Eigen::VectorXd* source, Eigen::VectorXd& x, std::string& error)
+{
+  const int n = static_cast<int>(fixed.size());
+  std::vector<int> index(n, -1);
+  int free = 0;
+  for (int v = 0; v < n; ++v)
+  {
+    if (!fixed[v])
+    {
+      index[v] = free++;
+    }
+  }
+  x = values;
+  if (free == 0)
+  {
+    return true;
+  }
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(free);
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(laplacian.nonZeros());
+  for (int c = 0; c < laplacian.outerSize(); ++c)
+  {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian, c); it; ++it)
+    {
+      const int r = static_cast<int>(it.row());
+      if (index[r] < 0)
+      {
+        continue;
+      }
+      if (index[c] >= 0)
+      {
+        triplets.emplace_back(index[r], index[c], it.value());
+      }
+      else
+      {
+        rhs[index[r]] -= it.value() * values[c];
+      }
+    }
+  }
+  if (source)
+  {
+    for (int v = 0; v < n; ++v)
+    {
+      if (index[v] >= 0)
+      {
+        rhs[index[v]] += (*source)[v];
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> a(free, free);
+  a.setFromTriplets(triplets.begin(), triplets.end());
+  SparseCholesky cholesky(a);
+  if (!cholesky.ok())
+  {
+    error = "the cotan Laplacian with the boundary conditions could not be factored (not positive definite)";
+    return false;
+  }
+  const Eigen::VectorXd solution = cholesky.Solve(rhs);
+  for (int v = 0; v < n; ++v)
+  {
+    if (index[v] >= 0)
+    {
+      x[v] = solution[index[v]];
+    }
+  }
+  return true;
+}
+
+/// h along the oriented vertex pair a → b (edges are oriented low → high).
+double Along(const MeshTopology& topology, const Eigen::VectorXd& h, int a, int b)
+{
+  const int e = topology.FindEdge(a, b);
+  return a < b ? h[e] : -h[e];
+}
+
+int BoundaryFace(const MeshTopology& topology, int a, int b)
+{
+  return topology.GetEdgeSide(topology.FindEdge(a, b), 0).Face;
+}
+
+double SegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const Eigen::Vector3d d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+double PathLength(const SurfaceMesh& mesh, const std::vector<int>& path)
+{
+  double length = 0.0;
+  for (size_t k = 0; k + 1 < path.size(); ++k)
+  {
+    length += (mesh.Points[path[k + 1]] - mesh.Points[path[k]]).norm();
+  }
+  return length;
+}
+
+/// Loop vertices from position `from` to position `to` (inclusive), cyclically.
+std::vector<int> LoopPath(const std::vector<int>& loop, int from, int to)
+{
+  const int n = static_cast<int>(loop.size());
+  std::vector<int> path{ loop[from] };
+  for (int k = from; k != to;)
+  {
+    k = (k + 1) % n;
+    path.push_back(loop[k]);
+  }
+  return path;
+}
+
+/// Image triangles (u, v) of the faces, v lifted per face along h when `h` is given (the annulus), with copies
+/// shifted by ±1 in v where they overlap the unit square; counts the flipped ones.
+std::vector<ImageTriangle> ImageTriangles(const MeshTopology& topology, const std::vector<Eigen::Vector2d>& map,
+  const Eigen::VectorXd* h, int& flipped)
+{
+  std::vector<ImageTriangle> triangles;
+  triangles.reserve(topology.NumberOfFaces());
+  flipped = 0;
+  const FaceList& faces = topology.GetFaces();
+  for (int f = 0; f < faces.Size(); ++f)
+  {
+    const int* v = faces.Begin(f);
+    ImageTriangle t{ { map[v[0]], map[v[1]], map[v[2]] }, f };
+    if (h)
+    {
+      t.P[1].y() = t.P[0].y() + topology.FaceEdgeSign(f, 0) * (*h)[topology.FaceEdge(f, 0)];
+      t.P[2].y() = t.P[1].y() + topology.FaceEdgeSign(f, 1) * (*h)[topology.FaceEdge(f, 1)];
+    }
+    if (!(Cross2(t.P[1] - t.P[0], t.P[2] - t.P[0]) > 0.0))
+    {
+      ++flipped;
+    }
+    if (!h)
+    {
+      triangles.push_back(t);
+      continue;
+    }
+    const double lo = std::min({ t.P[0].y(), t.P[1].y(), t.P[2].y() });
+    const double hi = std::max({ t.P[0].y(), t.P[1].y(), t.P[2].y() });
+    for (int shift = -1; shift <= 1; ++shift)
+    {
+      if (hi + shift >= 0.0 && lo + shift <= 1.0)
+      {
+        ImageTriangle s = t;
+        for (auto& p : s.P)
+        {
+          p.y() += shift;
+        }
+        triangles.push_back(s);
+      }
+    }
+  }
+  return triangles;
+}
+
+void MarkUnused(const MeshTopology& topology, std::vector<char>& fixed)
+{
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    if (!topology.IsVertexUsed(v))
+    {
+      fixed[v] = 1;
+    }
+  }
+}
+
+} // namespace boundaryquads
+} // namespace cm

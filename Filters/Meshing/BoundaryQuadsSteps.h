@@ -1,0 +1,238 @@
+// Internal steps of the boundary-aligned quads (BoundaryQuads.cxx, BoundaryQuadsPolygon.cxx): mixed boundary-value
+// solves, point location in the image triangles and the lattice builder. Not installed.
+#pragma once
+
+#include "BoundaryQuads.h"
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace cm
+{
+namespace boundaryquads
+{
+
+/// Solves L x = b at the free vertices with x = values at the fixed ones (one factorization). x^T L x is the
+/// Dirichlet energy of the result.
+bool SolveFixed(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed,
+  const Eigen::VectorXd& values, const Eigen::VectorXd* source, Eigen::VectorXd& x, std::string& error);
+
+inline double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+struct ImageTriangle
+{
+  std::array<Eigen::Vector2d, 3> P;
+  int Face;
+};
+
+/// Point location in the image triangles over the unit square: a uniform bucket grid, about one triangle per cell.
+class ImageLocator
+{
+public:
+  explicit ImageLocator(std::vector<ImageTriangle> triangles)
+    : Triangles(std::move(triangles))
+  {
+    this->N = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(this->Triangles.size()))));
+    std::vector<std::vector<int>> cells(this->N * this->N);
+    for (int t = 0; t < static_cast<int>(this->Triangles.size()); ++t)
+    {
+      Eigen::Vector2d lo = this->Triangles[t].P[0], hi = lo;
+      for (const auto& p : this->Triangles[t].P)
+      {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      const int x0 = this->Cell(lo.x()), x1 = this->Cell(hi.x()), y0 = this->Cell(lo.y()), y1 = this->Cell(hi.y());
+      for (int y = y0; y <= y1; ++y)
+      {
+        for (int x = x0; x <= x1; ++x)
+        {
+          cells[y * this->N + x].push_back(t);
+        }
+      }
+    }
+    this->Start.assign(1, 0);
+    for (const auto& c : cells)
+    {
+      this->Items.insert(this->Items.end(), c.begin(), c.end());
+      this->Start.push_back(static_cast<int>(this->Items.size()));
+    }
+  }
+
+  /// The triangle whose smallest barycentric coordinate of q is largest (≥ 0 when q is inside), searched in q's
+  /// cell and, when q is in none of its triangles, in the two rings around it.
+  double Locate(const Eigen::Vector2d& q, int& best, Eigen::Vector3d& bary) const
+  {
+    best = -1;
+    double score = -std::numeric_limits<double>::infinity();
+    const int cx = this->Cell(q.x()), cy = this->Cell(q.y());
+    for (int ring = 0; ring <= 2 && score < -1e-9; ++ring)
+    {
+      for (int y = std::max(0, cy - ring); y <= std::min(this->N - 1, cy + ring); ++y)
+      {
+        for (int x = std::max(0, cx - ring); x <= std::min(this->N - 1, cx + ring); ++x)
+        {
+          if (std::max(std::abs(x - cx), std::abs(y - cy)) != ring)
+          {
+            continue;
+          }
+          for (int k = this->Start[y * this->N + x]; k < this->Start[y * this->N + x + 1]; ++k)
+          {
+            Eigen::Vector3d b;
+            const double s = this->Barycentric(this->Items[k], q, b);
+            if (s > score)
+            {
+              score = s;
+              best = this->Items[k];
+              bary = b;
+            }
+          }
+        }
+      }
+    }
+    return score;
+  }
+
+  const ImageTriangle& Triangle(int t) const { return this->Triangles[t]; }
+
+private:
+  int Cell(double s) const { return std::clamp(static_cast<int>(std::floor(s * this->N)), 0, this->N - 1); }
+
+  double Barycentric(int t, const Eigen::Vector2d& q, Eigen::Vector3d& b) const
+  {
+    const auto& p = this->Triangles[t].P;
+    const Eigen::Vector2d d1 = p[1] - p[0], d2 = p[2] - p[0], r = q - p[0];
+    const double det = Cross2(d1, d2);
+    if (!(std::abs(det) > 1e-300))
+    {
+      return -std::numeric_limits<double>::infinity();
+    }
+    b[1] = Cross2(r, d2) / det;
+    b[2] = Cross2(d1, r) / det;
+    b[0] = 1.0 - b[1] - b[2];
+    // A flipped image triangle overlaps the fold around it: used only where no positive triangle holds q.
+    return det > 0.0 ? b.minCoeff() : b.minCoeff() - 10.0;
+  }
+
+  std::vector<ImageTriangle> Triangles;
+  int N = 1;
+  std::vector<int> Start, Items;
+};
+
+/// h along the oriented vertex pair a → b (edges are oriented low → high).
+double Along(const MeshTopology& topology, const Eigen::VectorXd& h, int a, int b);
+
+int BoundaryFace(const MeshTopology& topology, int a, int b);
+
+double SegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+/// The lattice builder's state: the points as they are added.
+struct PointAdder
+{
+  const SurfaceMesh& Mesh;
+  BoundaryQuadMesh& Result;
+
+  void Add(const Eigen::Vector3d& p, int i, int j, int face, int loop)
+  {
+    this->Result.Points.push_back(p);
+    this->Result.Lattice.push_back({ i, j });
+    this->Result.PointFace.push_back(face);
+    this->Result.PointLoop.push_back(loop);
+  }
+
+  /// The point where the coordinate t (given per vertex of `path`, a chain of boundary vertices) reaches
+  /// `target` (mod 1 when periodic): the first path edge that brackets it, interpolated linearly along that edge.
+  bool AddOnPath(const MeshTopology& topology, const std::vector<int>& path, const std::vector<double>& t,
+    double target, bool periodic, int i, int j, int loop)
+  {
+    for (size_t k = 0; k + 1 < path.size(); ++k)
+    {
+      const double a = t[k], b = t[k + 1];
+      double lambda = -1.0;
+      if (periodic)
+      {
+        const double forward = target - a - std::floor(target - a), backward = a - target - std::floor(a - target);
+        if (b > a && forward <= b - a)
+        {
+          lambda = forward / (b - a);
+        }
+        else if (b < a && backward <= a - b)
+        {
+          lambda = backward / (a - b);
+        }
+      }
+      else if (a != b && (a - target) * (b - target) <= 0.0)
+      {
+        lambda = (target - a) / (b - a);
+      }
+      if (lambda >= 0.0 && lambda <= 1.0)
+      {
+        const Eigen::Vector3d& pa = this->Mesh.Points[path[k]];
+        const Eigen::Vector3d& pb = this->Mesh.Points[path[k + 1]];
+        const Eigen::Vector3d p = lambda == 1.0 ? pb : (1.0 - lambda) * pa + lambda * pb;
+        this->Result.MaxBoundaryDistance = std::max(this->Result.MaxBoundaryDistance, SegmentDistance(p, pa, pb));
+        this->Add(p, i, j, BoundaryFace(topology, path[k], path[k + 1]), loop);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void AddInterior(const ImageLocator& locator, const Eigen::Vector2d& q, int i, int j)
+  {
+    int t = -1;
+    Eigen::Vector3d b;
+    if (locator.Locate(q, t, b) < -1e-9)
+    {
+      ++this->Result.LocationFallbacks;
+    }
+    const int f = locator.Triangle(t).Face;
+    const int* v = this->Mesh.Faces.Begin(f);
+    this->Add(b[0] * this->Mesh.Points[v[0]] + b[1] * this->Mesh.Points[v[1]] + b[2] * this->Mesh.Points[v[2]], i,
+      j, f, -1);
+  }
+};
+
+double PathLength(const SurfaceMesh& mesh, const std::vector<int>& path);
+
+/// Loop vertices from position `from` to position `to` (inclusive), cyclically.
+std::vector<int> LoopPath(const std::vector<int>& loop, int from, int to);
+
+/// Image triangles (u, v) of the faces, v lifted per face along h when `h` is given (the annulus), with copies
+/// shifted by ±1 in v where they overlap the unit square; counts the flipped ones.
+std::vector<ImageTriangle> ImageTriangles(const MeshTopology& topology, const std::vector<Eigen::Vector2d>& map,
+  const Eigen::VectorXd* h, int& flipped);
+
+void MarkUnused(const MeshTopology& topology, std::vector<char>& fixed);
+
+/// A corner of a rectilinear boundary polygon: its position in the boundary loop and the quads that meet there
+/// (1 at a convex right angle, 3 at a reflex one).
+struct PolygonCorner
+{
+  int Position = 0;
+  int Valence = 1;
+};
+
+/// The boundary vertices of `loop` turning by ±π/2 within `tolerance`, when they make a rectilinear polygon with at
+/// least one reflex corner (#convex − #reflex = 4); empty otherwise.
+std::vector<PolygonCorner> RectilinearCorners(const std::vector<int>& loop, const std::vector<double>& turning,
+  double tolerance);
+
+/// The quads of a disk whose sharp turns make a rectilinear polygon (BoundaryQuadsPolygon.cxx). Fills `result`'s
+/// map, lattice, points, quads and corners; false with `error` set when the polygon cannot be built.
+bool PolygonDiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
+  std::string& error);
+
+} // namespace boundaryquads
+} // namespace cm
