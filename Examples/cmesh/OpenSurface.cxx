@@ -84,7 +84,7 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
     if (args.Has(option))
     {
       throw BadInput(std::string(option) + " applies to closed surfaces (the foliation quads); '" + name +
-        "' has boundary and gets boundary-aligned quads of its conformal rectangle or cylinder");
+        "' has boundary and gets boundary-aligned quads of its conformal rectangle, polygon or cylinder");
     }
   }
   vtkNew<vtkQuadFromBoundaryMap> filter;
@@ -134,6 +134,8 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
     Json json = input.SummaryJson();
     json["method"] = "boundary_map";
     json["domain"] = FieldString(quads, "Domain");
+    json["map"] = FieldString(quads, "Map"); // rectangle, polygon or cylinder
+    json["hole_rotation_residual"] = FieldNumber(quads, "HoleRotationResidual");
     json["quads"] = quads->GetNumberOfCells();
     json["vertices"] = quads->GetNumberOfPoints();
     json["counts"] = { static_cast<int>(quads->GetFieldData()->GetArray("Counts")->GetComponent(0, 0)),
@@ -159,7 +161,8 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
   else
   {
     std::cout << name << ": " << quads->GetNumberOfCells() << " boundary-aligned quads ("
-              << FieldString(quads, "Domain") << ", modulus " << FieldNumber(quads, "ConformalModulus") << "), "
+              << FieldString(quads, "Domain") << " onto its " << FieldString(quads, "Map") << ", modulus "
+              << FieldNumber(quads, "ConformalModulus") << "), "
               << corners.size() << " corners, 0 interior singular vertices\n";
     std::cout << "scaled Jacobian min " << FieldNumber(quads, "MinScaledJacobian") << " mean "
               << FieldNumber(quads, "MeanScaledJacobian") << ", folded quads 0, Hausdorff/diagonal " << hausdorff << "\n";

@@ -54,17 +54,6 @@ bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eige
   }
   else
   {
-    if (!RectilinearCorners(loop, turning, options.SharpTolerance).empty())
-    {
-      BoundaryQuadMesh polygon = result;
-      if (PolygonDiskQuads(mesh, topology, laplacian, options, polygon, error))
-      {
-        result = std::move(polygon);
-        return true;
-      }
-      result.PolygonFallback = error;
-      error.clear();
-    }
     at = ChooseDiskCorners(mesh, loop, turning, options.SharpTolerance, result.SharpCandidates,
       result.ReflexCandidates, result.SharpCorners);
   }
@@ -514,11 +503,16 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
       return false;
     }
   }
-  if (topology.NumberOfComponents() != 1 || topology.Genus() != 0 || loops < 1 || loops > 2)
+  const bool givenCorners = options.Corners[0] >= 0;
+  const bool polygon = !givenCorners && topology.NumberOfComponents() == 1 && topology.Genus() == 0 &&
+    HasRectilinearLoops(mesh, topology, options.SharpTolerance);
+  if (topology.NumberOfComponents() != 1 || topology.Genus() != 0 || loops < 1 || (loops > 2 && !polygon))
   {
     error = "the surface has " + std::to_string(topology.NumberOfComponents()) + " component(s), genus " +
       std::to_string(topology.Genus()) + " and " + std::to_string(loops) +
-      " boundary loop(s): only disks (genus 0, 1 loop) and annuli (genus 0, 2 loops) are handled yet";
+      " boundary loop(s): only disks (genus 0, 1 loop), annuli (genus 0, 2 loops) and genus-0 surfaces whose "
+      "right-angle boundary turns make rectilinear polygons (an outer loop with #convex - #reflex = 4, holes with "
+      "-4) are handled yet";
     return false;
   }
   // Ears are split on a refined copy; the quads are reported on the input's faces.
@@ -535,9 +529,27 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
   result.SplitEars = split ? static_cast<int>(refined.NumberOfFaces() - mesh.NumberOfFaces()) / 2 : 0;
   const Eigen::VectorXd weights = CotanWeights(workTopology, work.Points);
   const Eigen::SparseMatrix<double> laplacian = CotanLaplacian(workTopology, weights);
-  result.Domain = loops == 1 ? BoundaryDomain::Disk : BoundaryDomain::Annulus;
-  const bool ok = loops == 1 ? DiskQuads(work, workTopology, laplacian, options, result, error)
-                             : AnnulusQuads(work, workTopology, weights, laplacian, options, result, error);
+  result.Domain = loops == 1 ? BoundaryDomain::Disk : loops == 2 ? BoundaryDomain::Annulus : BoundaryDomain::Planar;
+  bool ok = false;
+  if (polygon)
+  {
+    BoundaryQuadMesh attempt = result;
+    ok = PolygonQuads(work, workTopology, laplacian, options, attempt, error);
+    if (ok)
+    {
+      result = std::move(attempt);
+    }
+    else if (loops <= 2) // the rectangle or the cylinder, with the reason kept
+    {
+      result.PolygonFallback = error;
+      error.clear();
+    }
+  }
+  if (!ok && loops <= 2)
+  {
+    ok = loops == 1 ? DiskQuads(work, workTopology, laplacian, options, result, error)
+                    : AnnulusQuads(work, workTopology, weights, laplacian, options, result, error);
+  }
   if (!ok)
   {
     return false;

@@ -23,10 +23,11 @@
 // point where u or v reaches the lattice value, so they lie on the input boundary to rounding; the disk's 4 lattice
 // corners are the corner vertices themselves.
 //
-//  - Disk whose sharp turns make a rectilinear polygon with a reflex corner (BoundaryQuadsPolygon.cxx): the flat
-//    metric with angles π/2, 3π/2 at the corners (ComputeConeMetric) develops it onto that polygon; its side
-//    lengths, scaled and rounded to a closed integer polygon, give one Dirichlet constant per side of the same two
-//    mixed solves; the quads are the unit squares inside the polygon.
+//  - Genus 0 with loops whose sharp turns make rectilinear polygons (one outer, the others holes; a disk needs a
+//    reflex corner, else it is the rectangle above) (BoundaryQuadsPolygon.cxx): the flat metric with angles π/2,
+//    3π/2 at the corners (ComputeConeMetric) develops each loop onto its polygon; the side lengths, scaled and
+//    rounded to closed integer polygons, give one Dirichlet constant per side of the same two mixed solves, each
+//    hole placed where the Dirichlet energy is least; the quads are the unit squares of the domain.
 //
 // The formula checked (Gauss–Bonnet of a quad mesh with boundary, each quad a unit square; IMR 2017 / seed 003):
 //     Σ_interior (4 − k) + Σ_boundary (3 − k) = 4χ,
@@ -49,7 +50,8 @@ namespace cm
 enum class BoundaryDomain
 {
   Disk,    // genus 0, 1 boundary loop → rectangle
-  Annulus, // genus 0, 2 boundary loops → flat cylinder
+  Annulus, // genus 0, 2 boundary loops → flat cylinder (or a rectilinear frame)
+  Planar,  // genus 0, ≥ 3 boundary loops → a rectilinear polygon with rectilinear holes
 };
 
 struct BoundaryQuadOptions
@@ -78,8 +80,12 @@ struct BoundaryQuadMesh
   std::vector<int> Corners;
   /// Per corner the quads that meet there: 1 at a convex corner, 3 at a reflex one.
   std::vector<int> CornerQuads;
-  /// Why the sharp turns' rectilinear polygon was not used (empty when it was, or when there is none).
+  /// The map is onto the rectilinear polygons of the sharp turns (BoundaryQuadsPolygon.cxx); else why they were
+  /// not used (empty when there are none), and the largest rotation of a hole's sides from a quarter turn in the
+  /// flat metric (radians; 0 for a planar domain with axis-parallel holes).
+  bool PolygonMap = false;
   std::string PolygonFallback;
+  double HoleRotationResidual = 0.0;
   bool SharpCorners = false;   // the corners are sharp boundary turns (else the shape rule chose them)
   int SharpCandidates = 0;     // boundary vertices turning by π/2 ± SharpTolerance
   int ReflexCandidates = 0;    // boundary vertices turning by −π/2 ± SharpTolerance (not represented: reported)
@@ -116,7 +122,8 @@ struct BoundaryQuadMesh
 };
 
 /// Builds the boundary-aligned quads of `mesh` (triangles, a valid oriented manifold with one component, genus 0
-/// and 1 or 2 boundary loops; `topology` its connectivity). False with `error` set otherwise or when a solve fails.
+/// and 1 or 2 boundary loops, or more when every loop's right-angle turns make a rectilinear polygon; `topology`
+/// its connectivity). False with `error` set otherwise or when a solve fails.
 bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
   BoundaryQuadMesh& result, std::string& error);
 

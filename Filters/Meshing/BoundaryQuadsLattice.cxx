@@ -8,27 +8,16 @@ namespace cm
 namespace boundaryquads
 {
 
-/// Solves L x = b at the free vertices with x = values at the fixed ones (one factorization). x^T L x is the
-/// Dirichlet energy of the result.
-bool SolveFixed(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed,
-  const Eigen::VectorXd& values, const Eigen::VectorXd* source, Eigen::VectorXd& x, std::string& error)
+DirichletSolver::DirichletSolver(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed)
+  : Index(fixed.size(), -1)
 {
-  const int n = static_cast<int>(fixed.size());
-  std::vector<int> index(n, -1);
-  int free = 0;
-  for (int v = 0; v < n; ++v)
+  for (size_t v = 0; v < fixed.size(); ++v)
   {
     if (!fixed[v])
     {
-      index[v] = free++;
+      this->Index[v] = this->Free++;
     }
   }
-  x = values;
-  if (free == 0)
-  {
-    return true;
-  }
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(free);
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(laplacian.nonZeros());
   for (int c = 0; c < laplacian.outerSize(); ++c)
@@ -36,46 +25,75 @@ bool SolveFixed(const Eigen::SparseMatrix<double>& laplacian, const std::vector<
     for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian, c); it; ++it)
     {
       const int r = static_cast<int>(it.row());
-      if (index[r] < 0)
+      if (this->Index[r] < 0)
       {
         continue;
       }
-      if (index[c] >= 0)
+      if (this->Index[c] >= 0)
       {
-        triplets.emplace_back(index[r], index[c], it.value());
+        triplets.emplace_back(this->Index[r], this->Index[c], it.value());
       }
       else
       {
-        rhs[index[r]] -= it.value() * values[c];
+        this->Coupling.emplace_back(this->Index[r], c, it.value());
       }
     }
   }
-  if (source)
+  if (this->Free > 0)
   {
-    for (int v = 0; v < n; ++v)
+    Eigen::SparseMatrix<double> a(this->Free, this->Free);
+    a.setFromTriplets(triplets.begin(), triplets.end());
+    this->Cholesky = std::make_unique<SparseCholesky>(a);
+  }
+}
+
+DirichletSolver::~DirichletSolver() = default;
+
+bool DirichletSolver::ok() const
+{
+  return this->Free == 0 || this->Cholesky->ok();
+}
+
+Eigen::VectorXd DirichletSolver::Solve(const Eigen::VectorXd& values, const Eigen::VectorXd* source) const
+{
+  Eigen::VectorXd x = values;
+  if (this->Free == 0)
+  {
+    return x;
+  }
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(this->Free);
+  for (const auto& [row, column, value] : this->Coupling)
+  {
+    rhs[row] -= value * values[column];
+  }
+  for (size_t v = 0; source && v < this->Index.size(); ++v)
+  {
+    if (this->Index[v] >= 0)
     {
-      if (index[v] >= 0)
-      {
-        rhs[index[v]] += (*source)[v];
-      }
+      rhs[this->Index[v]] += (*source)[v];
     }
   }
-  Eigen::SparseMatrix<double> a(free, free);
-  a.setFromTriplets(triplets.begin(), triplets.end());
-  SparseCholesky cholesky(a);
-  if (!cholesky.ok())
+  const Eigen::VectorXd solution = this->Cholesky->Solve(rhs);
+  for (size_t v = 0; v < this->Index.size(); ++v)
+  {
+    if (this->Index[v] >= 0)
+    {
+      x[v] = solution[this->Index[v]];
+    }
+  }
+  return x;
+}
+
+bool SolveFixed(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed,
+  const Eigen::VectorXd& values, const Eigen::VectorXd* source, Eigen::VectorXd& x, std::string& error)
+{
+  const DirichletSolver solver(laplacian, fixed);
+  if (!solver.ok())
   {
     error = "the cotan Laplacian with the boundary conditions could not be factored (not positive definite)";
     return false;
   }
-  const Eigen::VectorXd solution = cholesky.Solve(rhs);
-  for (int v = 0; v < n; ++v)
-  {
-    if (index[v] >= 0)
-    {
-      x[v] = solution[index[v]];
-    }
-  }
+  x = solver.Solve(values, source);
   return true;
 }
 

@@ -1,21 +1,30 @@
-// Boundary-aligned quads of a disk whose sharp boundary turns make a rectilinear polygon (BoundaryQuads.h): an
-// L-shape, a U, a staircase — convex right-angle corners (one quad) and reflex ones (three quads), with
-// #convex − #reflex = 4. Pure C++ (Eigen).
+// Boundary-aligned quads of a genus-0 surface whose sharp boundary turns make rectilinear polygons
+// (BoundaryQuads.h): an L, a U, a staircase, a frame, a plate with rectangular holes. Convex right-angle corners get
+// one quad, reflex ones three; the outer loop has #convex − #reflex = 4, every other loop (a hole) −4, so that
+// Σ (2 − quads) = 4χ with no interior singular vertex. Pure C++ (Eigen).
 //
 // 1. The flat metric with boundary angles π/2 at the convex corners, 3π/2 at the reflex ones and π elsewhere
-//    (ComputeConeMetric: discrete conformal, exact angles). A flat disk develops isometrically into the plane, and
-//    with these angles its boundary is a rectilinear polygon: side k has the flat length ℓ_k = Σ e^{(u_a+u_b)/2}|ab|
-//    over its edges and turns left (convex) or right (reflex) at each corner. This fixes the m − 3 conformal
-//    parameters of the polygon that a rectangle's single modulus cannot.
-// 2. The side lengths scaled to the target area and rounded to positive integers that still close the polygon
+//    (ComputeConeMetric: discrete conformal, exact angles). With these angles every loop develops to a rectilinear
+//    polygon: side k has the flat length ℓ_k = Σ e^{(u_a+u_b)/2}|ab| over its edges and turns left (convex) or
+//    right (reflex) at each corner. This fixes the shape parameters of the polygon that a rectangle's single
+//    modulus cannot. A hole's sides are turned by the quarter turns nearest to the parallel transport of the flat
+//    metric (Levi-Civita plus ★du) from the outer loop; what is left over is reported (HoleRotationResidual).
+// 2. The side lengths scaled to the target area and rounded to positive integers that still close each polygon
 //    (Σ of the signed horizontal and of the vertical lengths 0): corners at integer points.
 // 3. The map: u harmonic with u = the side's x on every vertical side, Neumann on the horizontal ones; v likewise
-//    (the rectangle's two mixed solves, now with one constant per side). Corners are fixed in both.
-// 4. The quads are the unit squares inside the integer polygon: interior lattice points located in the image
-//    triangles, side points interpolated along the input boundary, corners the corner vertices themselves.
+//    (the rectangle's two mixed solves, now with one constant per side). A hole's position is the translation
+//    of least Dirichlet energy (zero flux of ∇u through the hole: the conjugate is single valued), rounded.
+// 4. The quads are the unit squares inside the outer polygon and outside the holes: interior lattice points
+//    located in the image triangles, side points interpolated along the input boundary, corners the corner
+//    vertices themselves.
 #include "BoundaryQuadsSteps.h"
 
+#include "ConeGridMapSteps.h"
 #include "ConeMetric.h"
+#include "CotanOperators.h"
+
+#include <Eigen/Dense>
+#include <deque>
 
 #include <map>
 
@@ -86,25 +95,271 @@ bool RoundClosed(const std::vector<double>& x, const std::vector<int>& sign, std
   return true;
 }
 
-/// Whether the closed axis-parallel polygon Q_0 … Q_{m−1} is simple: non-adjacent sides share no point.
-bool SimplePolygon(const std::vector<Eigen::Vector2i>& q)
+/// One boundary loop as a rectilinear polygon.
+struct LoopPolygon
 {
-  const int m = static_cast<int>(q.size());
-  auto box = [&](int k, int axis, bool high) {
-    const int a = q[k][axis], b = q[(k + 1) % m][axis];
-    return high ? std::max(a, b) : std::min(a, b);
-  };
-  for (int i = 0; i < m; ++i)
+  int Loop = 0;                         // index in topology.BoundaryLoops()
+  std::vector<int> Vertices;            // the loop, surface on the left
+  std::vector<PolygonCorner> Corners;   // positions in Vertices
+  int Index = 0;                        // #convex − #reflex: 4 for the outer loop, −4 for a hole
+  int Start = 0;                        // direction of side 0 (0 +x, 1 +y, 2 −x, 3 −y)
+  std::vector<int> Direction;           // per side
+  std::vector<double> Length;           // flat length per side
+  std::vector<Eigen::Vector2i> Q;       // integer corner positions
+  std::vector<std::vector<int>> Sides;  // the vertex path of each side, corner to corner
+
+  int Size() const { return static_cast<int>(this->Corners.size()); }
+  Eigen::Vector2i End(int k) const { return this->Q[(k + 1) % this->Size()]; }
+  bool Vertical(int k) const { return this->Direction[k] % 2 == 1; }
+};
+
+/// Every vertex of every loop's right-angle turns; the outer loop first. Empty when the turns do not make an outer
+/// polygon (index 4) and holes (index −4), or make a disk with no reflex corner (the rectangle's case).
+std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance)
+{
+  const std::vector<double> turning = BoundaryTurningAngles(mesh, topology);
+  std::vector<LoopPolygon> loops;
+  int outer = -1, reflex = 0;
+  for (int l = 0; l < static_cast<int>(topology.BoundaryLoops().size()); ++l)
   {
-    for (int j = i + 1; j < m; ++j)
+    LoopPolygon polygon;
+    polygon.Loop = l;
+    polygon.Vertices = CounterClockwiseLoop(topology, topology.BoundaryLoops()[l]);
+    for (int k = 0; k < static_cast<int>(polygon.Vertices.size()); ++k)
     {
-      if (j == i + 1 || (i == 0 && j == m - 1))
+      const double kappa = turning[polygon.Vertices[k]];
+      if (std::abs(kappa - Pi / 2) < tolerance || std::abs(kappa + Pi / 2) < tolerance)
+      {
+        polygon.Corners.push_back({ k, kappa > 0.0 ? 1 : 3 });
+        polygon.Index += kappa > 0.0 ? 1 : -1;
+        reflex += kappa > 0.0 ? 0 : 1;
+      }
+    }
+    if (polygon.Index == 4 && outer < 0)
+    {
+      outer = l;
+    }
+    else if (polygon.Index != -4)
+    {
+      return {};
+    }
+    loops.push_back(std::move(polygon));
+  }
+  if (outer < 0 || (loops.size() == 1 && reflex == 0))
+  {
+    return {};
+  }
+  std::swap(loops[0], loops[outer]);
+  return loops;
+}
+
+/// The direction of each hole's first side, from the parallel transport of the flat metric along a dual spanning
+/// tree from the outer loop's first side (its direction +x); the largest deviation from a quarter turn.
+double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& u,
+  std::vector<LoopPolygon>& loops)
+{
+  const std::vector<conegrid::FaceFrame> frames = conegrid::FaceFrames(mesh, topology);
+  const Eigen::VectorXd weights = CotanWeights(topology, mesh.Points);
+  auto firstEdge = [&](const LoopPolygon& loop) {
+    const int a = loop.Vertices[loop.Corners[0].Position];
+    const int b = loop.Vertices[(loop.Corners[0].Position + 1) % loop.Vertices.size()];
+    return std::make_pair(BoundaryFace(topology, a, b), Eigen::Vector3d(mesh.Points[b] - mesh.Points[a]));
+  };
+  std::vector<double> theta(topology.NumberOfFaces(), 0.0);
+  std::vector<char> reached(topology.NumberOfFaces(), 0);
+  const auto [start, startEdge] = firstEdge(loops[0]);
+  theta[start] = conegrid::AngleInFrame(frames[start], startEdge);
+  reached[start] = 1;
+  std::deque<int> queue{ start };
+  while (!queue.empty())
+  {
+    const int f = queue.front();
+    queue.pop_front();
+    for (int c = 0; c < 3; ++c)
+    {
+      const int e = topology.FaceEdge(f, c);
+      const int left = topology.LeftFace(e), right = topology.RightFace(e);
+      const int g = left == f ? right : left;
+      if (g < 0 || reached[g])
       {
         continue;
       }
-      const bool overlap = box(i, 0, false) <= box(j, 0, true) && box(j, 0, false) <= box(i, 0, true) &&
-        box(i, 1, false) <= box(j, 1, true) && box(j, 1, false) <= box(i, 1, true);
-      if (overlap)
+      // Left → right: Levi-Civita (the angle to the shared edge kept) plus ★du.
+      const int lo = topology.EdgeVertices(e)[0], hi = topology.EdgeVertices(e)[1];
+      const Eigen::Vector3d edge = mesh.Points[hi] - mesh.Points[lo];
+      const double transport = conegrid::AngleInFrame(frames[right], edge) -
+        conegrid::AngleInFrame(frames[left], edge) + weights[e] * (u[hi] - u[lo]);
+      theta[g] = theta[f] + (left == f ? transport : -transport);
+      reached[g] = 1;
+      queue.push_back(g);
+    }
+  }
+  double residual = 0.0;
+  for (size_t j = 1; j < loops.size(); ++j)
+  {
+    const auto [face, edge] = firstEdge(loops[j]);
+    const double turns = (conegrid::AngleInFrame(frames[face], edge) - theta[face]) / (Pi / 2);
+    const double nearest = std::round(turns);
+    loops[j].Start = ((static_cast<int>(nearest) % 4) + 4) % 4;
+    residual = std::max(residual, std::abs(turns - nearest) * Pi / 2);
+  }
+  return residual;
+}
+
+/// Steps 1–2: each loop's flat side lengths, scaled to the target area and rounded to a closed integer polygon
+/// from the origin.
+bool IntegerPolygons(const SurfaceMesh& mesh, const Eigen::VectorXd& u, int target, std::vector<LoopPolygon>& loops,
+  std::string& error)
+{
+  double area = 0.0;
+  for (LoopPolygon& loop : loops)
+  {
+    const int m = loop.Size(), n = static_cast<int>(loop.Vertices.size());
+    loop.Length.assign(m, 0.0);
+    loop.Direction.assign(m, 0);
+    Eigen::Vector2d corner(0.0, 0.0);
+    for (int k = 0, d = loop.Start; k < m; ++k)
+    {
+      loop.Direction[k] = d;
+      loop.Sides.push_back(LoopPath(loop.Vertices, loop.Corners[k].Position, loop.Corners[(k + 1) % m].Position));
+      for (size_t p = 1; p < loop.Sides[k].size(); ++p)
+      {
+        const int a = loop.Sides[k][p - 1], b = loop.Sides[k][p];
+        loop.Length[k] += (mesh.Points[a] - mesh.Points[b]).norm() * std::exp(0.5 * (u[a] + u[b]));
+      }
+      const Eigen::Vector2d next = corner + loop.Length[k] * Step[d].cast<double>();
+      area += 0.5 * (corner.x() * next.y() - next.x() * corner.y()); // holes run clockwise: negative
+      corner = next;
+      d = (d + (loop.Corners[(k + 1) % m].Valence == 1 ? 1 : 3)) % 4;
+    }
+  }
+  if (!(area > 0.0))
+  {
+    error = "the developed polygons enclose no positive area";
+    return false;
+  }
+  const double scale = std::sqrt(target / area);
+  for (LoopPolygon& loop : loops)
+  {
+    std::array<std::vector<double>, 2> x;
+    std::array<std::vector<int>, 2> sign, rounded;
+    for (int k = 0; k < loop.Size(); ++k)
+    {
+      x[loop.Direction[k] % 2].push_back(scale * loop.Length[k]);
+      sign[loop.Direction[k] % 2].push_back(loop.Direction[k] < 2 ? 1 : -1);
+    }
+    if (!RoundClosed(x[0], sign[0], rounded[0]) || !RoundClosed(x[1], sign[1], rounded[1]))
+    {
+      error = "the side lengths of loop " + std::to_string(loop.Loop) + " cannot be rounded to a closed polygon";
+      return false;
+    }
+    loop.Q.assign(loop.Size(), Eigen::Vector2i(0, 0));
+    std::array<int, 2> used{ 0, 0 };
+    for (int k = 0; k + 1 < loop.Size(); ++k)
+    {
+      const int axis = loop.Direction[k] % 2;
+      loop.Q[k + 1] = loop.Q[k] + rounded[axis][used[axis]++] * Step[loop.Direction[k]];
+    }
+  }
+  return true;
+}
+
+/// Step 3 for one coordinate (axis 0: u, fixed on the vertical sides; 1: v, on the horizontal ones): the holes'
+/// translations of least Dirichlet energy, rounded, applied to their corners; the coordinate per vertex.
+bool SolveCoordinate(const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian, int axis,
+  std::vector<LoopPolygon>& loops, Eigen::VectorXd& coordinate, std::string& error)
+{
+  const int nv = topology.NumberOfVertices(), holes = static_cast<int>(loops.size()) - 1;
+  std::vector<char> fixed(nv, 0);
+  MarkUnused(topology, fixed);
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(nv);
+  std::vector<Eigen::VectorXd> indicator(holes, Eigen::VectorXd::Zero(nv));
+  for (size_t j = 0; j < loops.size(); ++j)
+  {
+    for (int k = 0; k < loops[j].Size(); ++k)
+    {
+      if (loops[j].Vertical(k) != (axis == 0))
+      {
+        continue;
+      }
+      for (int w : loops[j].Sides[k])
+      {
+        fixed[w] = 1;
+        values[w] = loops[j].Q[k][axis];
+        if (j > 0)
+        {
+          indicator[j - 1][w] = 1.0;
+        }
+      }
+    }
+  }
+  const DirichletSolver solver(laplacian, fixed);
+  if (!solver.ok())
+  {
+    error = "the cotan Laplacian with the boundary conditions could not be factored (not positive definite)";
+    return false;
+  }
+  coordinate = solver.Solve(values);
+  if (holes == 0)
+  {
+    return true;
+  }
+  std::vector<Eigen::VectorXd> phi;
+  for (const Eigen::VectorXd& one : indicator)
+  {
+    phi.push_back(solver.Solve(one));
+  }
+  Eigen::MatrixXd gram(holes, holes);
+  Eigen::VectorXd load(holes);
+  for (int i = 0; i < holes; ++i)
+  {
+    const Eigen::VectorXd lphi = laplacian * phi[i];
+    load[i] = -lphi.dot(coordinate);
+    for (int j = 0; j < holes; ++j)
+    {
+      gram(i, j) = lphi.dot(phi[j]);
+    }
+  }
+  const Eigen::VectorXd shift = gram.ldlt().solve(load);
+  for (int j = 0; j < holes; ++j)
+  {
+    const int t = static_cast<int>(std::lround(shift[j]));
+    coordinate += t * phi[j];
+    for (Eigen::Vector2i& corner : loops[j + 1].Q)
+    {
+      corner[axis] += t;
+    }
+  }
+  return true;
+}
+
+/// Whether the closed axis-parallel polygons are simple and apart: no two sides that are not consecutive in one
+/// polygon share a point.
+bool DisjointPolygons(const std::vector<LoopPolygon>& loops)
+{
+  struct Segment
+  {
+    Eigen::Vector2i Lo, Hi;
+    int Loop, Side;
+  };
+  std::vector<Segment> segments;
+  for (size_t j = 0; j < loops.size(); ++j)
+  {
+    for (int k = 0; k < loops[j].Size(); ++k)
+    {
+      segments.push_back(
+        { loops[j].Q[k].cwiseMin(loops[j].End(k)), loops[j].Q[k].cwiseMax(loops[j].End(k)), int(j), k });
+    }
+  }
+  for (size_t a = 0; a < segments.size(); ++a)
+  {
+    for (size_t b = a + 1; b < segments.size(); ++b)
+    {
+      const Segment &s = segments[a], &t = segments[b];
+      const int m = loops[s.Loop].Size();
+      const bool consecutive =
+        s.Loop == t.Loop && ((s.Side + 1) % m == t.Side || (t.Side + 1) % m == s.Side);
+      if (!consecutive && (s.Lo.array() <= t.Hi.array()).all() && (t.Lo.array() <= s.Hi.array()).all())
       {
         return false;
       }
@@ -113,214 +368,75 @@ bool SimplePolygon(const std::vector<Eigen::Vector2i>& q)
   return true;
 }
 
-/// Crossings of the ray from (x, y) towards +x with the vertical sides, half-open in y: odd inside. (x, y) must not
-/// lie on the polygon.
-bool Inside(const std::vector<Eigen::Vector2i>& q, double x, double y)
+/// Crossings of the ray from (x, y) towards +x with the vertical sides of `loops` (all, or only loop `only`),
+/// half-open in y: odd inside. (x, y) must not lie on a side.
+bool Inside(const std::vector<LoopPolygon>& loops, double x, double y, int only = -1)
 {
-  const int m = static_cast<int>(q.size());
   bool inside = false;
-  for (int k = 0; k < m; ++k)
+  for (int j = 0; j < static_cast<int>(loops.size()); ++j)
   {
-    const Eigen::Vector2i& a = q[k];
-    const Eigen::Vector2i& b = q[(k + 1) % m];
-    if (a.x() == b.x() && a.x() > x && std::min(a.y(), b.y()) <= y && y < std::max(a.y(), b.y()))
+    for (int k = 0; k < loops[j].Size() && (only < 0 || only == j); ++k)
     {
-      inside = !inside;
+      const Eigen::Vector2i &a = loops[j].Q[k], b = loops[j].End(k);
+      if (a.x() == b.x() && a.x() > x && std::min(a.y(), b.y()) <= y && y < std::max(a.y(), b.y()))
+      {
+        inside = !inside;
+      }
     }
   }
   return inside;
 }
 
-/// The side k holding lattice point p in its interior, or −1.
-int SideOf(const std::vector<Eigen::Vector2i>& q, const Eigen::Vector2i& p)
+/// Where lattice point p lies on the polygons: (loop, corner index) or (loop, side index) or (−1, −1).
+std::pair<int, int> CornerAt(const std::vector<LoopPolygon>& loops, const Eigen::Vector2i& p)
 {
-  const int m = static_cast<int>(q.size());
-  for (int k = 0; k < m; ++k)
+  for (int j = 0; j < static_cast<int>(loops.size()); ++j)
   {
-    const Eigen::Vector2i& a = q[k];
-    const Eigen::Vector2i& b = q[(k + 1) % m];
-    const bool onX = a.x() == b.x() && p.x() == a.x() && std::min(a.y(), b.y()) < p.y() && p.y() < std::max(a.y(), b.y());
-    const bool onY = a.y() == b.y() && p.y() == a.y() && std::min(a.x(), b.x()) < p.x() && p.x() < std::max(a.x(), b.x());
-    if (onX || onY)
+    const auto it = std::find(loops[j].Q.begin(), loops[j].Q.end(), p);
+    if (it != loops[j].Q.end())
     {
-      return k;
+      return { j, static_cast<int>(it - loops[j].Q.begin()) };
     }
   }
-  return -1;
+  return { -1, -1 };
 }
 
-/// Steps 1–2: the integer polygon of the corners (positions in `loop`) and its directions.
-bool IntegerPolygon(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<int>& loop,
-  const std::vector<PolygonCorner>& corners, int target, std::vector<Eigen::Vector2i>& polygon,
-  std::vector<int>& direction, std::string& error)
+std::pair<int, int> SideAt(const std::vector<LoopPolygon>& loops, const Eigen::Vector2i& p)
 {
-  std::vector<Cone> cones;
-  for (const PolygonCorner& corner : corners)
+  for (int j = 0; j < static_cast<int>(loops.size()); ++j)
   {
-    cones.push_back({ loop[corner.Position], corner.Valence });
-  }
-  ConeMetricOptions metricOptions;
-  metricOptions.ComputeHolonomy = metricOptions.ComputeAbelJacobi = false;
-  ConeMetric metric;
-  if (!ComputeConeMetric(mesh, topology, cones, metricOptions, metric, error))
-  {
-    error = "the flat metric of the polygon's corners failed: " + error;
-    return false;
-  }
-  const int m = static_cast<int>(corners.size()), n = static_cast<int>(loop.size());
-  std::vector<double> length(m, 0.0);
-  direction.assign(m, 0);
-  Eigen::Vector2d corner(0.0, 0.0);
-  double area = 0.0;
-  for (int k = 0, d = 0; k < m; ++k)
-  {
-    direction[k] = d;
-    for (int p = corners[k].Position; p != corners[(k + 1) % m].Position; p = (p + 1) % n)
+    for (int k = 0; k < loops[j].Size(); ++k)
     {
-      const int a = loop[p], b = loop[(p + 1) % n];
-      length[k] += (mesh.Points[a] - mesh.Points[b]).norm() * std::exp(0.5 * (metric.U[a] + metric.U[b]));
+      const Eigen::Vector2i lo = loops[j].Q[k].cwiseMin(loops[j].End(k)), hi = loops[j].Q[k].cwiseMax(loops[j].End(k));
+      if ((lo.array() <= p.array()).all() && (p.array() <= hi.array()).all())
+      {
+        return { j, k };
+      }
     }
-    const Eigen::Vector2d next = corner + length[k] * Step[d].cast<double>();
-    area += 0.5 * (corner.x() * next.y() - next.x() * corner.y());
-    corner = next;
-    d = (d + (corners[(k + 1) % m].Valence == 1 ? 1 : 3)) % 4;
   }
-  if (!(area > 0.0))
-  {
-    error = "the developed polygon has no positive area";
-    return false;
-  }
-  const double scale = std::sqrt(target / area);
-  std::array<std::vector<double>, 2> x;
-  std::array<std::vector<int>, 2> sign, rounded;
-  for (int k = 0; k < m; ++k)
-  {
-    x[direction[k] % 2].push_back(scale * length[k]);
-    sign[direction[k] % 2].push_back(direction[k] < 2 ? 1 : -1);
-  }
-  if (!RoundClosed(x[0], sign[0], rounded[0]) || !RoundClosed(x[1], sign[1], rounded[1]))
-  {
-    error = "the polygon's side lengths cannot be rounded to a closed integer polygon";
-    return false;
-  }
-  polygon.assign(m, Eigen::Vector2i(0, 0));
-  std::array<int, 2> used{ 0, 0 };
-  for (int k = 0; k + 1 < m; ++k)
-  {
-    const int axis = direction[k] % 2;
-    polygon[k + 1] = polygon[k] + rounded[axis][used[axis]++] * Step[direction[k]];
-  }
-  if (!SimplePolygon(polygon))
-  {
-    error = "the rounded polygon of the corners overlaps itself (the developed disk is not embedded at this "
-            "resolution)";
-    return false;
-  }
-  return true;
+  return { -1, -1 };
 }
 
-} // namespace
-
-std::vector<PolygonCorner> RectilinearCorners(const std::vector<int>& loop, const std::vector<double>& turning,
-  double tolerance)
+/// Step 4: the lattice points of the domain and the unit squares inside it.
+bool PolygonLattice(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<LoopPolygon>& loops,
+  const Eigen::VectorXd& u, const Eigen::VectorXd& v, BoundaryQuadMesh& result, std::string& error)
 {
-  std::vector<PolygonCorner> corners;
-  int convex = 0, reflex = 0;
-  for (int k = 0; k < static_cast<int>(loop.size()); ++k)
-  {
-    const double kappa = turning[loop[k]];
-    if (std::abs(kappa - Pi / 2) < tolerance || std::abs(kappa + Pi / 2) < tolerance)
-    {
-      const bool isConvex = kappa > 0.0;
-      corners.push_back({ k, isConvex ? 1 : 3 });
-      (isConvex ? convex : reflex) += 1;
-    }
-  }
-  return reflex >= 1 && convex - reflex == 4 ? corners : std::vector<PolygonCorner>{};
-}
-
-bool PolygonDiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
-  const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
-  std::string& error)
-{
-  const std::vector<int> loop = CounterClockwiseLoop(topology, topology.BoundaryLoops()[0]);
-  const std::vector<PolygonCorner> corners =
-    RectilinearCorners(loop, BoundaryTurningAngles(mesh, topology), options.SharpTolerance);
-  if (corners.empty())
-  {
-    error = "the sharp boundary turns do not make a rectilinear polygon with a reflex corner";
-    return false;
-  }
-  std::vector<Eigen::Vector2i> q;
-  std::vector<int> direction;
-  if (!IntegerPolygon(mesh, topology, loop, corners, options.TargetQuadCount, q, direction, error))
-  {
-    return false;
-  }
-  const int m = static_cast<int>(corners.size()), n = static_cast<int>(loop.size());
-  std::vector<std::vector<int>> sides(m);
-  for (int k = 0; k < m; ++k)
-  {
-    sides[k] = LoopPath(loop, corners[k].Position, corners[(k + 1) % m].Position);
-  }
-  // Step 3: u fixed on the vertical sides, v on the horizontal ones.
-  const int nv = mesh.NumberOfPoints();
-  std::vector<char> fixedU(nv, 0), fixedV(nv, 0);
-  MarkUnused(topology, fixedU);
-  MarkUnused(topology, fixedV);
-  Eigen::VectorXd valuesU = Eigen::VectorXd::Zero(nv), valuesV = Eigen::VectorXd::Zero(nv);
-  for (int k = 0; k < m; ++k)
-  {
-    const bool vertical = direction[k] % 2 == 1;
-    for (int v : sides[k])
-    {
-      (vertical ? fixedU : fixedV)[v] = 1;
-      (vertical ? valuesU : valuesV)[v] = vertical ? q[k].x() : q[k].y();
-    }
-  }
-  Eigen::VectorXd u, v;
-  if (!SolveFixed(laplacian, fixedU, valuesU, nullptr, u, error) ||
-    !SolveFixed(laplacian, fixedV, valuesV, nullptr, v, error))
-  {
-    return false;
-  }
-  Eigen::Vector2i lo = q[0], hi = q[0];
-  for (const auto& p : q)
+  Eigen::Vector2i lo = loops[0].Q[0], hi = lo;
+  for (const Eigen::Vector2i& p : loops[0].Q)
   {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
   const Eigen::Vector2d extent = (hi - lo).cast<double>();
-  result.EnergyU = u.dot(laplacian * u);
-  result.EnergyV = v.dot(laplacian * v);
-  result.Modulus = extent.x() / extent.y(); // the bounding box's aspect: a polygon has m − 3 moduli
-  result.Map.resize(nv);
-  std::vector<Eigen::Vector2d> unit(nv);
-  for (int i = 0; i < nv; ++i)
+  std::vector<Eigen::Vector2d> unit(topology.NumberOfVertices());
+  for (int i = 0; i < topology.NumberOfVertices(); ++i)
   {
-    result.Map[i] = Eigen::Vector2d(u[i], v[i]);
-    unit[i] = (result.Map[i] - lo.cast<double>()).cwiseQuotient(extent);
+    unit[i] = (Eigen::Vector2d(u[i], v[i]) - lo.cast<double>()).cwiseQuotient(extent);
   }
   const ImageLocator locator(ImageTriangles(topology, unit, nullptr, result.MapFlippedTriangles));
   result.NU = hi.x() - lo.x();
   result.NV = hi.y() - lo.y();
-  result.SharpCorners = true;
-  for (const PolygonCorner& corner : corners)
-  {
-    (corner.Valence == 1 ? result.SharpCandidates : result.ReflexCandidates) += 1;
-  }
-  for (int k = 0; k < m; ++k)
-  {
-    result.Corners.push_back(loop[corners[k].Position]);
-    result.CornerQuads.push_back(corners[k].Valence);
-    for (size_t p = 1; p < sides[k].size(); ++p)
-    {
-      const int axis = direction[k] % 2;
-      const double step = (axis == 0 ? u : v)[sides[k][p]] - (axis == 0 ? u : v)[sides[k][p - 1]];
-      result.NonMonotoneBoundary += step * (direction[k] < 2 ? 1.0 : -1.0) < 0.0 ? 1 : 0;
-    }
-  }
-  // Step 4: the lattice points of the closed polygon, then the unit squares inside it.
+  result.Modulus = extent.x() / extent.y(); // the bounding box's aspect: a polygon has more moduli
   const int width = result.NU + 1;
   std::vector<int> id(static_cast<size_t>(width) * (result.NV + 1), -1);
   PointAdder adder{ mesh, result };
@@ -330,31 +446,34 @@ bool PolygonDiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
     {
       const Eigen::Vector2i p(i, j);
       const int before = static_cast<int>(result.Points.size());
-      const auto corner = std::find(q.begin(), q.end(), p);
-      const int side = corner == q.end() ? SideOf(q, p) : -1;
-      if (corner != q.end())
+      const auto [cornerLoop, corner] = CornerAt(loops, p);
+      const auto [sideLoop, side] = cornerLoop < 0 ? SideAt(loops, p) : std::make_pair(-1, -1);
+      if (cornerLoop >= 0)
       {
-        const int k = static_cast<int>(corner - q.begin());
-        const int c = loop[corners[k].Position];
-        adder.Add(mesh.Points[c], i, j, BoundaryFace(topology, c, loop[(corners[k].Position + 1) % n]), 0);
+        const LoopPolygon& loop = loops[cornerLoop];
+        const int position = loop.Corners[corner].Position;
+        const int c = loop.Vertices[position];
+        adder.Add(mesh.Points[c], i, j,
+          BoundaryFace(topology, c, loop.Vertices[(position + 1) % loop.Vertices.size()]), loop.Loop);
       }
-      else if (side >= 0)
+      else if (sideLoop >= 0)
       {
-        const bool vertical = direction[side] % 2 == 1;
+        const LoopPolygon& loop = loops[sideLoop];
+        const bool vertical = loop.Vertical(side);
         std::vector<double> t;
-        for (int w : sides[side])
+        for (int w : loop.Sides[side])
         {
           t.push_back(vertical ? v[w] : u[w]);
         }
-        if (!adder.AddOnPath(topology, sides[side], t, vertical ? j : i, false, i, j, 0))
+        if (!adder.AddOnPath(topology, loop.Sides[side], t, vertical ? j : i, false, i, j, loop.Loop))
         {
           error = "the map does not reach a boundary lattice value (degenerate map)";
           return false;
         }
       }
-      else if (Inside(q, i, j))
+      else if (Inside(loops, i, j))
       {
-        adder.AddInterior(locator, (Eigen::Vector2d(i, j) - lo.cast<double>()).cwiseQuotient(extent), i, j);
+        adder.AddInterior(locator, (p - lo).cast<double>().cwiseQuotient(extent), i, j);
       }
       if (static_cast<int>(result.Points.size()) > before)
       {
@@ -366,7 +485,7 @@ bool PolygonDiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
   {
     for (int i = lo.x(); i < hi.x(); ++i)
     {
-      if (!Inside(q, i + 0.5, j + 0.5))
+      if (!Inside(loops, i + 0.5, j + 0.5))
       {
         continue;
       }
@@ -381,6 +500,94 @@ bool PolygonDiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
     }
   }
   return true;
+}
+
+} // namespace
+
+bool HasRectilinearLoops(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance)
+{
+  return !LoopPolygons(mesh, topology, tolerance).empty();
+}
+
+bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
+  std::string& error)
+{
+  std::vector<LoopPolygon> loops = LoopPolygons(mesh, topology, options.SharpTolerance);
+  if (loops.empty())
+  {
+    error = "the right-angle boundary turns do not make rectilinear polygons (an outer loop with #convex − "
+            "#reflex = 4, holes with −4)";
+    return false;
+  }
+  std::vector<Cone> cones;
+  for (const LoopPolygon& loop : loops)
+  {
+    for (const PolygonCorner& corner : loop.Corners)
+    {
+      cones.push_back({ loop.Vertices[corner.Position], corner.Valence });
+    }
+  }
+  ConeMetricOptions metricOptions;
+  metricOptions.ComputeHolonomy = metricOptions.ComputeAbelJacobi = false;
+  ConeMetric metric;
+  if (!ComputeConeMetric(mesh, topology, cones, metricOptions, metric, error))
+  {
+    error = "the flat metric of the polygon's corners failed: " + error;
+    return false;
+  }
+  result.HoleRotationResidual = OrientHoles(mesh, topology, metric.U, loops);
+  Eigen::VectorXd u, v;
+  if (!IntegerPolygons(mesh, metric.U, options.TargetQuadCount, loops, error) ||
+    !SolveCoordinate(topology, laplacian, 0, loops, u, error) ||
+    !SolveCoordinate(topology, laplacian, 1, loops, v, error))
+  {
+    return false;
+  }
+  if (!DisjointPolygons(loops))
+  {
+    error = "the rounded polygons of the corners overlap (the developed surface is not embedded at this "
+            "resolution)";
+    return false;
+  }
+  for (size_t j = 1; j < loops.size(); ++j)
+  {
+    bool nested = false;
+    for (size_t i = 1; i < loops.size(); ++i)
+    {
+      nested = nested || (i != j && Inside(loops, loops[j].Q[0].x(), loops[j].Q[0].y(), int(i)));
+    }
+    if (!Inside(loops, loops[j].Q[0].x(), loops[j].Q[0].y(), 0) || nested)
+    {
+      error = "the rounded hole of loop " + std::to_string(loops[j].Loop) + " is not inside the outer polygon";
+      return false;
+    }
+  }
+  result.EnergyU = u.dot(laplacian * u);
+  result.EnergyV = v.dot(laplacian * v);
+  result.Map.resize(mesh.NumberOfPoints());
+  for (int i = 0; i < mesh.NumberOfPoints(); ++i)
+  {
+    result.Map[i] = Eigen::Vector2d(u[i], v[i]);
+  }
+  result.SharpCorners = true;
+  result.PolygonMap = true;
+  for (const LoopPolygon& loop : loops)
+  {
+    for (int k = 0; k < loop.Size(); ++k)
+    {
+      result.Corners.push_back(loop.Vertices[loop.Corners[k].Position]);
+      result.CornerQuads.push_back(loop.Corners[k].Valence);
+      (loop.Corners[k].Valence == 1 ? result.SharpCandidates : result.ReflexCandidates) += 1;
+      for (size_t p = 1; p < loop.Sides[k].size(); ++p)
+      {
+        const Eigen::VectorXd& along = loop.Vertical(k) ? v : u;
+        const double step = along[loop.Sides[k][p]] - along[loop.Sides[k][p - 1]];
+        result.NonMonotoneBoundary += step * (loop.Direction[k] < 2 ? 1.0 : -1.0) < 0.0 ? 1 : 0;
+      }
+    }
+  }
+  return PolygonLattice(mesh, topology, loops, u, v, result, error);
 }
 
 } // namespace boundaryquads

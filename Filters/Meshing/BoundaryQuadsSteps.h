@@ -3,6 +3,7 @@
 #pragma once
 
 #include "BoundaryQuads.h"
+#include "SparseCholesky.h"
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -11,6 +12,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -18,6 +21,24 @@ namespace cm
 {
 namespace boundaryquads
 {
+
+/// L x = b at the free vertices with x = values at the fixed ones, L restricted to the free vertices factored once
+/// for any number of (values, b).
+class DirichletSolver
+{
+public:
+  DirichletSolver(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed);
+  ~DirichletSolver();
+  bool ok() const;
+  /// x with x = values at the fixed vertices; `source` (per vertex, optional) is b.
+  Eigen::VectorXd Solve(const Eigen::VectorXd& values, const Eigen::VectorXd* source = nullptr) const;
+
+private:
+  std::vector<int> Index; // per vertex: its free index or −1
+  int Free = 0;
+  std::vector<std::tuple<int, int, double>> Coupling; // (free row, fixed vertex, L entry)
+  std::unique_ptr<SparseCholesky> Cholesky;
+};
 
 /// Solves L x = b at the free vertices with x = values at the fixed ones (one factorization). x^T L x is the
 /// Dirichlet energy of the result.
@@ -223,14 +244,13 @@ struct PolygonCorner
   int Valence = 1;
 };
 
-/// The boundary vertices of `loop` turning by ±π/2 within `tolerance`, when they make a rectilinear polygon with at
-/// least one reflex corner (#convex − #reflex = 4); empty otherwise.
-std::vector<PolygonCorner> RectilinearCorners(const std::vector<int>& loop, const std::vector<double>& turning,
-  double tolerance);
+/// Whether the right-angle turns (±π/2 within `tolerance`) of every boundary loop make rectilinear polygons: one
+/// outer loop with #convex − #reflex = 4, the others (holes) −4, and a reflex corner when there is one loop.
+bool HasRectilinearLoops(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance);
 
-/// The quads of a disk whose sharp turns make a rectilinear polygon (BoundaryQuadsPolygon.cxx). Fills `result`'s
-/// map, lattice, points, quads and corners; false with `error` set when the polygon cannot be built.
-bool PolygonDiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
+/// The quads of such a surface (BoundaryQuadsPolygon.cxx): fills `result`'s map, lattice, points, quads and
+/// corners; false with `error` set when the polygons cannot be built.
+bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
   const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
   std::string& error);
 

@@ -99,10 +99,11 @@ int vtkQuadFromBoundaryMap::RequestData(
                      "meshed by vtkQuadFromFoliation (genus >= 1) or vtkQuadFromCubeMap (genus 0)");
     return 0;
   }
-  if (genus != 0 || loops > 2)
+  if (genus != 0)
   {
     vtkErrorMacro(<< "vtkQuadFromBoundaryMap: the surface has genus " << genus << " and " << loops
-                  << " boundary loops; only disks (genus 0, 1 loop) and annuli (genus 0, 2 loops) are handled yet");
+                  << " boundary loops; only genus-0 surfaces with boundary are handled yet: disks (1 loop), annuli "
+                     "(2 loops) and planar domains whose right-angle boundary turns make rectilinear polygons");
     return 0;
   }
   this->InvalidInput = false;
@@ -140,7 +141,13 @@ int vtkQuadFromBoundaryMap::RequestData(
   vtkFieldData* fd = output->GetFieldData();
   const bool disk = result->Domain == cm::BoundaryDomain::Disk;
   cm::SetFieldString(fd, "Method", "boundary_map");
-  cm::SetFieldString(fd, "Domain", disk ? "disk" : "annulus");
+  cm::SetFieldString(fd, "Domain",
+    disk                                              ? "disk"
+      : result->Domain == cm::BoundaryDomain::Annulus ? "annulus"
+                                                      : "planar");
+  cm::SetFieldString(fd, "Map",
+    result->PolygonMap ? "polygon" : disk ? "rectangle" : "cylinder");
+  cm::SetFieldValue(fd, "HoleRotationResidual", result->HoleRotationResidual);
   cm::SetFieldValue(fd, "BoundaryLoops", result->BoundaryLoops);
   std::vector<double> corners;
   for (size_t c = 0; c < result->Corners.size(); ++c)

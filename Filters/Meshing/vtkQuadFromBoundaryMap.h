@@ -5,13 +5,15 @@
  *          vertex) from the conformal map onto the rectangle / polygon / cylinder (cm::ComputeBoundaryQuads).
  *
  * Input: an open, connected, oriented manifold triangle surface of genus 0 with 1 boundary loop (a disk) or 2 (an
- * annulus). Closed surfaces are refused (vtkQuadFromFoliation meshes genus >= 1, vtkQuadFromCubeMap genus 0); other
- * surfaces with boundary are refused too (only disks and annuli are handled yet). The map is computed in the
+ * annulus), or more when the right-angle turns of every loop make rectilinear polygons (a plate with rectangular
+ * holes). Closed surfaces are refused (vtkQuadFromFoliation meshes genus >= 1, vtkQuadFromCubeMap genus 0); other
+ * surfaces with boundary are refused too (not handled yet). The map is computed in the
  * normalized frame (cm::NormalizedFrame) and the quads are mapped back to the input's units.
  *
  * Output: vtkPolyData of quads oriented like the input; point data `Valence` (edge valence), `Corner` (1 at the
  * boundary corners: valence 2 convex, 4 reflex), `Lattice` (i, j), `InputFace`, `BoundaryLoop` (input loop index, -1 inside); cell
- * data `ScaledJacobian` (vtkMeshQuality); field data `Method` ("boundary_map"), `Domain` ("disk"/"annulus"),
+ * data `ScaledJacobian` (vtkMeshQuality); field data `Method` ("boundary_map"), `Domain` ("disk", "annulus",
+ * "planar"), `Map` ("rectangle", "polygon", "cylinder"), `HoleRotationResidual` (radians),
  * `BoundaryLoops`, `Corners` (tuples (input vertex id, edge valence: 2 convex, 4 reflex); none on an annulus),
  * `SharpCorners`, `ConformalModulus` (disk: rectangle width/height, a polygon's bounding box's; annulus:
  * height/circumference), `QuadCount`, `Counts`

@@ -168,18 +168,33 @@ cm_add_cli_test(cli.quad.boundary_annulus EXIT 0 JSON
     boundary_formula.holds=true boundary_formula.sum=0 closed_boundary_loops=true folded_quads=0
   STDOUT "\"conformal_modulus\": 0\\.110[0-9]*"
   LABELS quad)
+# Right-angle boundary turns that make rectilinear polygons: the L (area 3, 300 quads: the grid of step 1/10,
+# 5 corners of valence 2 and a reflex one of valence 4) and a plate with two square holes (genus 0, 3 loops,
+# 4 + 8 corners, Σ = −4 = 4χ; 1300 quads).
+cm_add_cli_test(cli.quad.boundary_l_shape EXIT 0 JSON
+  ARGS quad "${local}/l_shape_tri.obj" --target-quads 300 --json
+  JSON_EQUAL method=boundary_map domain=disk map=polygon quads=300 valence_histogram.2=5 valence_histogram.3=74 valence_histogram.4=262
+    interior_singular_vertices=0 boundary_formula.holds=true boundary_formula.sum=4 closed_boundary_loops=true
+    folded_quads=0
+  LABELS quad)
+cm_add_cli_test(cli.quad.boundary_plate_two_holes EXIT 0 JSON
+  ARGS quad "${local}/plate_two_holes.obj" --target-quads 1300 --json
+  JSON_EQUAL method=boundary_map domain=planar map=polygon boundary_loops=3 quads=1300 valence_histogram.2=4
+    interior_singular_vertices=0 boundary_formula.holds=true boundary_formula.sum=-4
+    boundary_formula.euler_characteristic=-1 closed_boundary_loops=true folded_quads=0
+  LABELS quad)
 cm_add_cli_test(cli.quad.boundary_foliation_option EXIT 2
   ARGS quad "${local}/annulus_1_2.obj" --class meridians
   STDERR "--class applies to closed surfaces"
   LABELS quad)
 cm_add_cli_test(cli.quad.boundary_open_square_text EXIT 0
   ARGS quad "${local}/open_square.obj" --target-quads 100 --no-hausdorff
-  STDOUT "open_square\\.obj: [0-9]+ boundary-aligned quads \\(disk, modulus 1"
+  STDOUT "open_square\\.obj: [0-9]+ boundary-aligned quads \\(disk onto its rectangle, modulus 1"
   LABELS quad)
 cm_add_cli_test(cli.quad.shared.chipped_torus_not_yet EXIT 2
   REQUIRES "${shared}/b_chipped_torus.obj"
   ARGS quad "${shared}/b_chipped_torus.obj"
-  STDERR "only disks \\(genus 0, 1 loop\\) and annuli \\(genus 0, 2 loops\\) are handled yet"
+  STDERR "only genus-0 surfaces with boundary are handled yet"
   LABELS quad)
 cm_add_cli_test(cli.quad.shared.vase_disk EXIT 0 JSON
   REQUIRES "${shared}/b_vase.off"

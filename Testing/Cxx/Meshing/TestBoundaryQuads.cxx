@@ -82,6 +82,12 @@ cm::SurfaceMesh RectilinearDomain(int w, int h, int k, Drop drop)
   return mesh;
 }
 
+/// The plate [0, 5] × [0, 3] with the square holes [1, 2] × [1, 2] and [3, 4] × [1, 2] (cells of size 1/k).
+cm::SurfaceMesh PlateWithTwoHoles(int k)
+{
+  return RectilinearDomain(5, 3, k, [](double x, double y) { return y > 1 && y < 2 && ((x > 1 && x < 2) || (x > 3 && x < 4)); });
+}
+
 /// Checks of a rectilinear polygon's quads: the corners (convex with 1 quad, reflex with 3), the formula, no
 /// interior singular vertex, and every quad point a point of the lattice of step 1/k in the plane.
 void ExpectPolygonGrid(const cm::BoundaryQuadMesh& r, int convex, int reflex, int lattice, int quads, double k)
@@ -93,7 +99,9 @@ void ExpectPolygonGrid(const cm::BoundaryQuadMesh& r, int convex, int reflex, in
   EXPECT_EQ(r.InteriorSingular, 0);
   EXPECT_EQ(r.BoundarySingular, convex + reflex);
   EXPECT_TRUE(r.FormulaHolds);
-  EXPECT_EQ(r.FormulaSum, 4); // convex − reflex
+  EXPECT_EQ(r.FormulaSum, convex - reflex); // 4χ
+  EXPECT_TRUE(r.PolygonMap);
+  EXPECT_LT(r.HoleRotationResidual, 1e-9);
   EXPECT_EQ(r.FoldedQuads, 0);
   EXPECT_EQ(r.MapFlippedTriangles, 0);
   EXPECT_EQ(r.LocationFallbacks, 0);
@@ -371,6 +379,54 @@ TEST(BoundaryQuads, FilterBumpyLShapeCorners)
   EXPECT_EQ(out->GetFieldData()->GetArray("BoundaryFormula")->GetComponent(0, 0), 1.0);
 }
 
+// A plate with two square holes (genus 0, 3 loops; 4 convex and 8 reflex corners, Σ = −4 = 4χ), meshed at 1/8 and
+// quadded at 1/10: the holes are placed where the Dirichlet energy is least, which for a planar domain is where
+// they are, so the quads are exactly the grid.
+TEST(BoundaryQuads, PlateWithTwoHolesIsThePolygonGrid)
+{
+  const cm::BoundaryQuadMesh r = Quads(PlateWithTwoHoles(8), 1300);
+  EXPECT_EQ(r.Domain, cm::BoundaryDomain::Planar);
+  EXPECT_EQ(r.QuadBoundaryLoops, 3);
+  ExpectPolygonGrid(r, 4, 8, 51 * 31 - 2 * 9 * 9, 1300, 10.0);
+}
+
+// A square frame (an annulus with 4 convex and 4 reflex corners): the polygon, not the flat cylinder.
+TEST(BoundaryQuads, SquareFrameIsThePolygonGrid)
+{
+  const cm::BoundaryQuadMesh r =
+    Quads(RectilinearDomain(3, 3, 8, [](double x, double y) { return x > 1 && x < 2 && y > 1 && y < 2; }), 800);
+  EXPECT_EQ(r.Domain, cm::BoundaryDomain::Annulus);
+  ExpectPolygonGrid(r, 4, 4, 31 * 31 - 9 * 9, 800, 10.0);
+}
+
+// The plate bent onto a cylinder of radius 2 and then made bumpy (not developable): the holes' sides stay parallel
+// to the outer ones in the flat metric up to a small rotation, the formula holds and the map is fold-free.
+TEST(BoundaryQuads, BumpyPlateWithTwoHoles)
+{
+  cm::SurfaceMesh mesh = PlateWithTwoHoles(12);
+  for (auto& p : mesh.Points)
+  {
+    p = Eigen::Vector3d(2.0 * std::sin(p.x() / 2.0), p.y(), 2.0 * (1.0 - std::cos(p.x() / 2.0)) +
+      0.1 * std::sin(3.0 * p.x()) * std::sin(3.0 * p.y()));
+  }
+  const cm::BoundaryQuadMesh r = Quads(mesh, 2000);
+  ASSERT_TRUE(r.PolygonMap) << r.PolygonFallback;
+  EXPECT_EQ(r.Corners.size(), 12u);
+  EXPECT_EQ(r.InteriorSingular, 0);
+  EXPECT_TRUE(r.FormulaHolds);
+  EXPECT_EQ(r.FormulaSum, -4);
+  EXPECT_TRUE(r.ClosedBoundaryLoops);
+  EXPECT_EQ(r.QuadBoundaryLoops, 3);
+  EXPECT_EQ(r.FoldedQuads, 0);
+  EXPECT_EQ(r.MapFlippedTriangles, 0);
+  EXPECT_LT(r.HoleRotationResidual, 0.1);
+  EXPECT_NEAR(static_cast<double>(r.Quads.size()), 2000.0, 200.0);
+  int count = 0;
+  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  std::cout << "bumpy plate with two holes: " << r.Quads.size() << " quads, hole rotation residual "
+            << r.HoleRotationResidual << " rad\n";
+}
+
 TEST(BoundaryQuads, BoundaryEarIsSplitNotDegenerate)
 {
   cm::SurfaceMesh mesh = Rectangle(2.0, 1.0, 20, 10);
@@ -438,22 +494,20 @@ TEST(BoundaryQuads, FilterRefusesClosedAndOtherTopologies)
   filter->Update();
   EXPECT_TRUE(filter->GetInvalidInput());
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  // A rectangle with two square holes: genus 0, 3 loops.
-  cm::SurfaceMesh holes = Rectangle(3.0, 1.0, 30, 10);
-  cm::FaceList kept;
-  for (int f = 0; f < holes.NumberOfFaces(); ++f)
+  // A plate with two holes, one of them with its corners cut (no right-angle turns within 10°): genus 0, 3 loops
+  // that are not all rectilinear polygons.
+  cm::SurfaceMesh holes = PlateWithTwoHoles(8);
+  for (auto& p : holes.Points)
   {
-    const int cell = f / 2, i = cell % 30, j = cell / 30;
-    if (j >= 4 && j < 6 && ((i >= 5 && i < 8) || (i >= 20 && i < 23)))
+    const double dx = p.x() - 1.5, dy = p.y() - 1.5;
+    if (std::abs(std::abs(dx) - 0.5) < 1e-9 && std::abs(std::abs(dy) - 0.5) < 1e-9)
     {
-      continue;
+      p -= Eigen::Vector3d(0.05 * dx, 0.05 * dy, 0.0); // towards the hole's centre, inside the hole
     }
-    kept.Add(holes.Faces.Begin(f), holes.Faces.Begin(f) + 3);
   }
-  holes.Faces = kept;
   filter->SetInputData(cm::ToPolyData(holes));
+  filter->SetSharpToleranceDegrees(10.0);
   filter->Update();
-  EXPECT_TRUE(filter->GetInvalidInput());
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
 }
 
