@@ -2,6 +2,7 @@
 // output's h and *h) -> hex-existence verdict of the quad mesh, with every figure in one report and pictures.
 #include "CommandLine.h"
 #include "GenusZero.h"
+#include "OpenSurface.h"
 #include "PipelineSteps.h"
 #include "SurfaceInput.h"
 
@@ -26,7 +27,9 @@ namespace
 const char* const Usage = R"(usage: cmesh pipeline [IN] [--size H | --target-quads N] [--area-balance B] [-o OUTDIR] [--quiet]
                      [--no-pictures] [--png-size WxH]
 
-Runs the whole chain on a closed surface of genus >= 1: holomorphic 1-forms and the Riemann matrix, the Strebel
+Runs the whole chain on a closed surface of genus >= 1 (genus 0: the cube-map quads and the ball's hex mesh; with
+boundary: the boundary-aligned quads of cmesh quad, and steps oneform, strebel, hexcheck and hex say why they are not
+made): holomorphic 1-forms and the Riemann matrix, the Strebel
 differential and its foliation (meridian leaves; on a surface that does not bound a solid, 0 on a_i and 1 on b_i
 of the tree-cotree basis, with a warning in the report), the quad mesh read off that foliation (from the Strebel
 step's h and *h: the forms are not computed again), whether a hex mesh with that quad boundary exists, and, when
@@ -95,21 +98,33 @@ int RunPipeline(const cmesh::Arguments& args)
   }
   const std::string prefix = (outdir / name).string();
 
-  // Genus 0 (checked on a valid surface; anything else goes to the steps below, which report what is wrong).
-  bool genusZero = false;
+  // Surfaces with boundary and genus 0 (checked on a surface that is valid apart from being open; anything else
+  // goes to the steps below, which report what is wrong).
+  bool genusZero = false, open = false;
   if (!args.Positional.empty())
   {
-    const cm::ValidationReport validation = cm::ValidateSurface(input.Mesh);
-    genusZero = !validation.HasErrors() && validation.Topology && validation.Topology->Genus() == 0;
+    cm::ValidationOptions openAllowed;
+    openAllowed.RequireClosed = false;
+    const cm::ValidationReport validation = cm::ValidateSurface(input.Mesh, openAllowed);
+    const bool valid = !validation.HasErrors() && validation.Topology;
+    open = valid && !validation.Topology->BoundaryLoops().empty();
+    genusZero = valid && !open && validation.Topology->Genus() == 0;
   }
-  cmesh::Json report = genusZero
-    ? cmesh::RunGenusZeroPipelineSteps(input.Surface, prefix, options.TargetQuadCount, options.TargetGiven,
-        options.AreaBalance, options.Progress)
-    : cmesh::RunPipelineSteps(input.Surface, prefix, options);
+  if (open && args.Has("--area-balance"))
+  {
+    throw cmesh::BadInput("--area-balance applies to closed surfaces; '" + args.Positional[0] +
+      "' has boundary and gets boundary-aligned quads");
+  }
+  cmesh::Json report = open
+    ? cmesh::RunOpenSurfacePipelineSteps(input.Surface, prefix, options.TargetQuadCount, options.Pictures,
+        options.PictureWidth, options.PictureHeight, options.Progress)
+    : genusZero ? cmesh::RunGenusZeroPipelineSteps(input.Surface, prefix, options.TargetQuadCount,
+                    options.TargetGiven, options.AreaBalance, options.Progress)
+                : cmesh::RunPipelineSteps(input.Surface, prefix, options);
   report["input"] = args.Positional.empty() ? std::string("(generated genus-2 surface)") : args.Positional[0];
   // The hex mesh is swept along singularity-free meridian quads (or built on the cube map's): the pipeline keeps
   // the zeros; `cmesh quad --singularities adaptive` gives the adaptive surface quads.
-  report["singularities"] = "zeros";
+  report["singularities"] = open ? "none" : "zeros"; // boundary quads: no interior singular vertex
   report["timings_ms"]["read"] = input.ReadMs;
   report["timings_ms"]["total"] = cmesh::MillisecondsSince(start);
   std::ofstream(prefix + "-report.json") << report.dump(2) << "\n";

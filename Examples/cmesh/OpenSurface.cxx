@@ -5,6 +5,9 @@
 #include "vtkQuadFromBoundaryMap.h"
 
 #include "cmMeshIO.h"
+#ifdef CM_HAVE_RENDERING
+#include "Pictures.h"
+#endif
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -74,6 +77,47 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
   return {};
 }
 
+Json BoundaryQuadsJson(vtkPolyData* quads)
+{
+  Json valences, singular;
+  ValenceCensus(quads, valences, singular);
+  Json corners = Json::array();
+  if (vtkDataArray* array = quads->GetFieldData()->GetArray("Corners"))
+  {
+    for (vtkIdType c = 0; c < array->GetNumberOfTuples(); ++c)
+    {
+      corners.push_back({ { "vertex", static_cast<long long>(array->GetComponent(c, 0)) },
+        { "valence", static_cast<int>(array->GetComponent(c, 1)) } });
+    }
+  }
+  const double hausdorff = FieldNumber(quads, "HausdorffRelative", -1.0);
+  Json json;
+  json["method"] = "boundary_map";
+  json["domain"] = FieldString(quads, "Domain");
+  json["map"] = FieldString(quads, "Map"); // rectangle, polygon or cylinder
+  json["hole_rotation_residual"] = FieldNumber(quads, "HoleRotationResidual");
+  json["boundary_loops"] = static_cast<int>(FieldNumber(quads, "BoundaryLoops"));
+  json["quads"] = quads->GetNumberOfCells();
+  json["vertices"] = quads->GetNumberOfPoints();
+  json["counts"] = { static_cast<int>(quads->GetFieldData()->GetArray("Counts")->GetComponent(0, 0)),
+    static_cast<int>(quads->GetFieldData()->GetArray("Counts")->GetComponent(0, 1)) };
+  json["conformal_modulus"] = FieldNumber(quads, "ConformalModulus");
+  json["corners"] = corners;
+  json["sharp_corners"] = FieldNumber(quads, "SharpCorners") == 1.0;
+  json["valence_histogram"] = valences;
+  json["interior_singular_vertices"] = static_cast<int>(FieldNumber(quads, "InteriorSingularVertices"));
+  json["boundary_formula"] = { { "sum", static_cast<long long>(FieldNumber(quads, "BoundaryFormulaSum")) },
+    { "euler_characteristic", static_cast<long long>(FieldNumber(quads, "EulerCharacteristic")) },
+    { "holds", FieldNumber(quads, "BoundaryFormula") == 1.0 } };
+  json["closed_boundary_loops"] = FieldNumber(quads, "ClosedBoundaryLoops") == 1.0;
+  json["max_boundary_distance_relative"] = FieldNumber(quads, "MaxBoundaryDistanceRelative");
+  json["folded_quads"] = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
+  json["min_scaled_jacobian"] = FieldNumber(quads, "MinScaledJacobian");
+  json["mean_scaled_jacobian"] = FieldNumber(quads, "MeanScaledJacobian");
+  json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);
+  return json;
+}
+
 int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double readMs)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -116,44 +160,16 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
       throw BadInput(error);
     }
   }
-  Json valences, singular;
-  ValenceCensus(quads, valences, singular);
-  Json corners = Json::array();
-  if (vtkDataArray* array = quads->GetFieldData()->GetArray("Corners"))
-  {
-    for (vtkIdType c = 0; c < array->GetNumberOfTuples(); ++c)
-    {
-      corners.push_back({ { "vertex", static_cast<long long>(array->GetComponent(c, 0)) },
-        { "valence", static_cast<int>(array->GetComponent(c, 1)) } });
-    }
-  }
   const double totalMs = readMs + MillisecondsSince(start);
   const double hausdorff = FieldNumber(quads, "HausdorffRelative", -1.0);
+  const Json figures = BoundaryQuadsJson(quads);
   if (args.Has("--json"))
   {
     Json json = input.SummaryJson();
-    json["method"] = "boundary_map";
-    json["domain"] = FieldString(quads, "Domain");
-    json["map"] = FieldString(quads, "Map"); // rectangle, polygon or cylinder
-    json["hole_rotation_residual"] = FieldNumber(quads, "HoleRotationResidual");
-    json["quads"] = quads->GetNumberOfCells();
-    json["vertices"] = quads->GetNumberOfPoints();
-    json["counts"] = { static_cast<int>(quads->GetFieldData()->GetArray("Counts")->GetComponent(0, 0)),
-      static_cast<int>(quads->GetFieldData()->GetArray("Counts")->GetComponent(0, 1)) };
-    json["conformal_modulus"] = FieldNumber(quads, "ConformalModulus");
-    json["corners"] = corners;
-    json["sharp_corners"] = FieldNumber(quads, "SharpCorners") == 1.0;
-    json["valence_histogram"] = valences;
-    json["interior_singular_vertices"] = static_cast<int>(FieldNumber(quads, "InteriorSingularVertices"));
-    json["boundary_formula"] = { { "sum", static_cast<long long>(FieldNumber(quads, "BoundaryFormulaSum")) },
-      { "euler_characteristic", static_cast<long long>(FieldNumber(quads, "EulerCharacteristic")) },
-      { "holds", FieldNumber(quads, "BoundaryFormula") == 1.0 } };
-    json["closed_boundary_loops"] = FieldNumber(quads, "ClosedBoundaryLoops") == 1.0;
-    json["max_boundary_distance_relative"] = FieldNumber(quads, "MaxBoundaryDistanceRelative");
-    json["folded_quads"] = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
-    json["min_scaled_jacobian"] = FieldNumber(quads, "MinScaledJacobian");
-    json["mean_scaled_jacobian"] = FieldNumber(quads, "MeanScaledJacobian");
-    json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);
+    for (const auto& [key, value] : figures.items())
+    {
+      json[key] = value;
+    }
     json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
       { "quads", FieldNumber(quads, "QuadsMs") }, { "total", totalMs } };
     PrintJson(json);
@@ -163,12 +179,91 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
     std::cout << name << ": " << quads->GetNumberOfCells() << " boundary-aligned quads ("
               << FieldString(quads, "Domain") << " onto its " << FieldString(quads, "Map") << ", modulus "
               << FieldNumber(quads, "ConformalModulus") << "), "
-              << corners.size() << " corners, 0 interior singular vertices\n";
+              << figures["corners"].size() << " corners, 0 interior singular vertices\n";
     std::cout << "scaled Jacobian min " << FieldNumber(quads, "MinScaledJacobian") << " mean "
               << FieldNumber(quads, "MeanScaledJacobian") << ", folded quads 0, Hausdorff/diagonal " << hausdorff << "\n";
     std::cout << "time " << totalMs << " ms\n";
   }
   return ExitOk;
+}
+
+Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool pictures,
+  int pictureWidth, int pictureHeight, bool progress)
+{
+  if (progress)
+  {
+    std::cerr << "cmesh pipeline: boundary-aligned quads\n";
+  }
+  const auto clock = std::chrono::steady_clock::now();
+  vtkNew<vtkQuadFromBoundaryMap> filter;
+  ErrorCapture errors(filter);
+  filter->SetInputData(surface);
+  filter->SetTargetQuadCount(targetQuads);
+  filter->Update();
+  vtkPolyData* quads = filter->GetOutput();
+  if (!filter->GetResult() || quads->GetNumberOfCells() == 0)
+  {
+    const std::string reason = errors.Text().empty() ? std::string("the boundary quads failed") : errors.Text();
+    if (filter->GetInvalidInput())
+    {
+      throw BadInput(reason);
+    }
+    throw Failure("quad mesh: " + reason);
+  }
+  const std::string failure = BoundaryQuadsGateFailure(quads);
+  if (!failure.empty())
+  {
+    throw Failure("quad mesh: the boundary quads did not pass the validation gate: " + failure);
+  }
+  Json report;
+  const char* formsReason = "the surface has boundary: its holomorphic forms (on the double cover) are not built "
+                            "yet; the quads are the boundary-aligned ones of its conformal rectangle, polygon or "
+                            "cylinder";
+  report["steps"]["oneform"] = { { "made", false }, { "reason", formsReason } };
+  report["steps"]["strebel"] = { { "made", false }, { "reason", formsReason } };
+  report["steps"]["quad"] = BoundaryQuadsJson(quads);
+  report["steps"]["quad"]["target_quads"] = targetQuads;
+  report["steps"]["hexcheck"] = { { "admits_hex_mesh", nullptr },
+    { "reason", "the surface has boundary: it bounds no solid" } };
+  report["steps"]["hex"] = { { "made", false }, { "reason", "the surface is not closed: it bounds no solid" } };
+  report["timings_ms"]["quad"] = MillisecondsSince(clock);
+  Json files = Json::array();
+  for (const char* suffix : { "-quads.vtu", "-quads.vtp" })
+  {
+    std::string error;
+    if (!cm::WriteMeshFile(quads, prefix + suffix, error))
+    {
+      throw std::runtime_error(error);
+    }
+    files.push_back(prefix + suffix);
+  }
+  report["files"] = files;
+  report["pictures"] = Json::array();
+  if (pictures)
+  {
+#ifdef CM_HAVE_RENDERING
+    if (!HaveDisplay())
+    {
+      report["pictures_skipped"] = "no X display (run under xvfb-run -a, or pass --no-pictures)";
+    }
+    else
+    {
+      std::vector<PictureLayer> layers(1);
+      layers[0].Data = quads;
+      layers[0].Color = { 0.92, 0.9, 0.8 };
+      layers[0].ShowEdges = true;
+      PictureView view;
+      view.Zoom = 1.0; // flat domains fill the oblique view's width: the default zoom would crop them
+      RenderPicture(layers, prefix + "-quads.png", pictureWidth, pictureHeight, view);
+      report["pictures"].push_back(prefix + "-quads.png");
+    }
+#else
+    (void)pictureWidth;
+    (void)pictureHeight;
+    report["pictures_skipped"] = "cmesh was built without VTK rendering";
+#endif
+  }
+  return report;
 }
 
 } // namespace cmesh

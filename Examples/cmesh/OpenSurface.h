@@ -1,5 +1,6 @@
-// cmesh quad on surfaces with boundary: boundary-aligned quads of disks and annuli (vtkQuadFromBoundaryMap),
-// held to a validation gate, and their JSON report ("method": "boundary_map").
+// cmesh quad and cmesh pipeline on surfaces with boundary: boundary-aligned quads of disks, annuli and rectilinear
+// planar domains (vtkQuadFromBoundaryMap), held to a validation gate, and their JSON report ("method":
+// "boundary_map").
 #pragma once
 
 #include "CommandLine.h"
@@ -17,7 +18,19 @@ namespace cmesh
 /// no corner folded against the surface), empty when they pass.
 std::string BoundaryQuadsGateFailure(vtkPolyData* quads);
 
+/// The figures of the boundary quads for the JSON reports ("method": "boundary_map", domain, map, corners,
+/// boundary_formula, ...).
+Json BoundaryQuadsJson(vtkPolyData* quads);
+
 /// `cmesh quad` on a validated surface with boundary (a disk or an annulus).
 int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double readMs);
+
+/// `cmesh pipeline` on a surface with boundary: the gated boundary quads (steps.quad, BoundaryQuadsJson, written
+/// to `prefix`-quads.vtu/.vtp and drawn to `prefix`-quads.png when `pictures`); steps.oneform, steps.strebel,
+/// steps.hexcheck and steps.hex are {made: false, reason}: the holomorphic forms of a surface with boundary (its
+/// double cover) are not built yet, and a surface with boundary bounds no solid. Throws BadInput when the filter
+/// refuses the surface, Failure when the quads fail the gate.
+Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool pictures,
+  int pictureWidth, int pictureHeight, bool progress);
 
 } // namespace cmesh

@@ -314,6 +314,15 @@ cm_add_cli_test(cli.pipeline.genus_zero EXIT 0 JSON
   JSON_EQUAL steps.quad.method=cube_map steps.quad.valence_histogram.3=8 steps.quad.folded_quads=0
     steps.hexcheck.admits_hex_mesh=true steps.hex.made=true steps.hex.inverted=0 steps.hex.boundary_matches_input=true
     steps.hex.method=cube_map)
+# With boundary: the boundary-aligned quads (here the plate with two square holes onto its polygon), and the steps
+# that need a closed surface say why they are not made.
+cm_add_cli_test(cli.pipeline.open_plate EXIT 0 JSON
+  ARGS pipeline "${local}/plate_two_holes.obj" --target-quads 1300 -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline-open"
+    --no-pictures --quiet
+  JSON_EQUAL steps.quad.method=boundary_map steps.quad.map=polygon steps.quad.domain=planar steps.quad.quads=1300
+    steps.quad.boundary_formula.holds=true steps.quad.boundary_formula.sum=-4 steps.quad.closed_boundary_loops=true
+    steps.quad.folded_quads=0 steps.oneform.made=false steps.strebel.made=false steps.hexcheck.admits_hex_mesh=null
+    steps.hex.made=false "steps.hex.reason=the surface is not closed: it bounds no solid" singularities=none)
 cm_add_cli_test(cli.oneform.truncated_m EXIT 2
   ARGS oneform "${local}/truncated.m"
   STDERR "truncated\\.m line 7" STDOUT_NOT ".")
