@@ -66,12 +66,15 @@ cm_add_gtest(cmConeGridMapTests
   LIBRARIES ConformalMeshingMeshingMath cmTestSupport
   LABELS meshing)
 
-# Benchmark (not a ctest test): cmConeQuadsBenchmark, the cone grid map and the adaptive quads on generated tori.
+# Benchmarks (not ctest tests): cmConeQuadsBenchmark, the cone grid map and the adaptive quads on generated tori;
+# cmBoundaryQuadsBenchmark, the boundary quads of an 80k-vertex disk and L.
 if (CM_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   if (benchmark_FOUND)
     add_executable(cmConeQuadsBenchmark BenchmarkConeQuads.cxx)
     target_link_libraries(cmConeQuadsBenchmark PRIVATE ConformalMeshingMeshingMath cmTestSupport benchmark::benchmark)
+    add_executable(cmBoundaryQuadsBenchmark BenchmarkBoundaryQuads.cxx)
+    target_link_libraries(cmBoundaryQuadsBenchmark PRIVATE ConformalMeshingMeshingMath benchmark::benchmark)
   endif ()
 endif ()
 

@@ -1,0 +1,92 @@
+// The boundary-aligned quads of two 80k-vertex surfaces with boundary (issue 15's speed target: an 80k-vertex face
+// within 1 s): a bumpy disk with a smooth boundary (the rectangle map, corners by the shape rule) and a bumpy L
+// (the polygon map through the flat metric of its 6 corners), both at 4000 quads.
+#include "BoundaryQuads.h"
+#include "MeshTopology.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace
+{
+
+/// The n × n grid of [−1, 1]² without the cells `drop` says, each split along one diagonal, mapped by `place`.
+template <typename Drop, typename Place>
+cm::SurfaceMesh Grid(int n, Drop drop, Place place)
+{
+  cm::SurfaceMesh mesh;
+  std::vector<int> id((n + 1) * (n + 1), -1);
+  auto point = [&](int i, int j) {
+    int& p = id[j * (n + 1) + i];
+    if (p < 0)
+    {
+      p = mesh.NumberOfPoints();
+      mesh.Points.push_back(place(-1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n));
+    }
+    return p;
+  };
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      if (drop(-1.0 + (2.0 * i + 1.0) / n, -1.0 + (2.0 * j + 1.0) / n))
+      {
+        continue;
+      }
+      const int a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
+      mesh.Faces.Add({ a, b, c });
+      mesh.Faces.Add({ a, c, d });
+    }
+  }
+  return mesh;
+}
+
+void Run(benchmark::State& state, const cm::SurfaceMesh& mesh)
+{
+  const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  cm::BoundaryQuadOptions options;
+  options.TargetQuadCount = 4000;
+  for (auto _ : state)
+  {
+    cm::BoundaryQuadMesh result;
+    std::string error;
+    if (!cm::ComputeBoundaryQuads(mesh, topology, options, result, error))
+    {
+      state.SkipWithError(error.c_str());
+      break;
+    }
+    state.counters["quads"] = static_cast<double>(result.Quads.size());
+    state.counters["corners"] = static_cast<double>(result.Corners.size());
+    state.counters["polygon"] = result.PolygonMap ? 1.0 : 0.0;
+    state.counters["folded"] = result.FoldedQuads;
+  }
+  state.counters["vertices"] = mesh.NumberOfPoints();
+}
+
+// The square mapped onto the unit disk by (x √(1 − y²/2), y √(1 − x²/2)) (smooth boundary), with bumps.
+void BumpyDisk(benchmark::State& state)
+{
+  static const cm::SurfaceMesh disk = Grid(
+    282, [](double, double) { return false; },
+    [](double x, double y) {
+      const double u = x * std::sqrt(1.0 - 0.5 * y * y), v = y * std::sqrt(1.0 - 0.5 * x * x);
+      return Eigen::Vector3d(u, v, 0.2 * std::sin(3.0 * u) * std::sin(3.0 * v));
+    });
+  Run(state, disk);
+}
+
+// The L = [−1, 1]² without its upper right quarter, with bumps.
+void BumpyLShape(benchmark::State& state)
+{
+  static const cm::SurfaceMesh shape = Grid(
+    326, [](double x, double y) { return x > 0.0 && y > 0.0; },
+    [](double x, double y) { return Eigen::Vector3d(x, y, 0.2 * std::sin(2.0 * x) * std::sin(2.0 * y)); });
+  Run(state, shape);
+}
+
+} // namespace
+
+BENCHMARK(BumpyDisk)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BumpyLShape)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_MAIN();
