@@ -23,11 +23,12 @@
 // point where u or v reaches the lattice value, so they lie on the input boundary to rounding; the disk's 4 lattice
 // corners are the corner vertices themselves.
 //
-//  - Genus 0 with loops whose sharp turns make rectilinear polygons (one outer, the others holes; a disk needs a
-//    reflex corner, else it is the rectangle above) (BoundaryQuadsPolygon.cxx): the flat metric with angles π/2,
-//    3π/2 at the corners (ComputeConeMetric) develops each loop onto its polygon; the side lengths, scaled and
-//    rounded to closed integer polygons, give one Dirichlet constant per side of the same two mixed solves, each
-//    hole placed where the Dirichlet energy is least; the quads are the unit squares of the domain.
+//  - Genus 0 with loops whose sharp turns make rectilinear polygons (one outer, the others holes, a smooth hole
+//    getting 4 chosen reflex corners; a disk needs a reflex corner, else it is the rectangle above)
+//    (BoundaryQuadsPolygon.cxx): the flat metric with angles π/2, 3π/2 at the corners (to first order) develops
+//    each loop onto its polygon; the side lengths, scaled and rounded to closed integer polygons, give one
+//    constant per side of a least-squares fit to the developing map's gradient, each hole placed where the fit
+//    energy is least; the quads are the unit squares of the domain.
 //
 // The formula checked (Gauss–Bonnet of a quad mesh with boundary, each quad a unit square; IMR 2017 / seed 003):
 //     Σ_interior (4 − k) + Σ_boundary (3 − k) = 4χ,
@@ -86,6 +87,8 @@ struct BoundaryQuadMesh
   bool PolygonMap = false;
   std::string PolygonFallback;
   double HoleRotationResidual = 0.0;
+  /// Reflex corners chosen on smooth holes (4 per hole with no right-angle turn), not at sharp turns.
+  int ChosenCorners = 0;
   bool SharpCorners = false;   // the corners are sharp boundary turns (else the shape rule chose them)
   int SharpCandidates = 0;     // boundary vertices turning by π/2 ± SharpTolerance
   int ReflexCandidates = 0;    // boundary vertices turning by −π/2 ± SharpTolerance (not represented: reported)

@@ -1,26 +1,29 @@
 // Boundary-aligned quads of a genus-0 surface whose sharp boundary turns make rectilinear polygons
-// (BoundaryQuads.h): an L, a U, a staircase, a frame, a plate with rectangular holes. Convex right-angle corners get
-// one quad, reflex ones three; the outer loop has #convex − #reflex = 4, every other loop (a hole) −4, so that
-// Σ (2 − quads) = 4χ with no interior singular vertex. Pure C++ (Eigen).
+// (BoundaryQuads.h): an L, a U, a staircase, a frame, a plate with rectangular or round holes. Convex right-angle
+// corners get one quad, reflex ones three; the outer loop has #convex − #reflex = 4, every other loop (a hole) −4,
+// so that Σ (2 − quads) = 4χ with no interior singular vertex. A hole with no right-angle turn gets 4 reflex
+// corners, turned along it until its sides are parallel to the outer loop's. Pure C++ (Eigen).
 //
-// 1. The flat metric with boundary angles π/2 at the convex corners, 3π/2 at the reflex ones and π elsewhere
-//    (ComputeConeMetric: discrete conformal, exact angles). With these angles every loop develops to a rectilinear
-//    polygon: side k has the flat length ℓ_k = Σ e^{(u_a+u_b)/2}|ab| over its edges and turns left (convex) or
-//    right (reflex) at each corner. This fixes the shape parameters of the polygon that a rectangle's single
-//    modulus cannot. A hole's sides are turned by the quarter turns nearest to the parallel transport of the flat
-//    metric (Levi-Civita plus ★du) from the outer loop; what is left over is reported (HoleRotationResidual).
+// 1. The flat metric with boundary angles π/2 at the convex corners, 3π/2 at the reflex ones and π elsewhere, to
+//    first order (LinearFlatMetric: L u = κ − K). With these angles every loop develops to a rectilinear polygon:
+//    side k has the flat length ℓ_k = Σ e^{(u_a+u_b)/2}|ab| over its edges and turns left (convex) or right
+//    (reflex) at each corner. This fixes the shape parameters of the polygon that a rectangle's single modulus
+//    cannot. The parallel field of the metric (Levi-Civita plus ★du, exact for the linear metric: no holonomy
+//    around inner vertices) gives each hole's orientation: its sides are turned by the nearest quarter turns,
+//    and what is left (HoleRotationResidual) is spread over the domain by a harmonic twist of the field.
 // 2. The side lengths scaled to the target area and rounded to positive integers that still close each polygon
 //    (Σ of the signed horizontal and of the vertical lengths 0): corners at integer points.
-// 3. The map: u harmonic with u = the side's x on every vertical side, Neumann on the horizontal ones; v likewise
-//    (the rectangle's two mixed solves, now with one constant per side). A hole's position is the translation
-//    of least Dirichlet energy (zero flux of ∇u through the hole: the conjugate is single valued), rounded.
+// 3. The map: U, V fitted in least squares to the gradient of the flat metric's developing map (s e^u times the
+//    field and its quarter turn), U fixed to the side's x on every vertical side, V to its y on every horizontal
+//    one (on a planar domain the field is constant and this is the rectangle's two mixed harmonic solves). A
+//    hole's position is the translation of least fit energy (on a planar domain: zero flux of ∇U through the
+//    hole), rounded.
 // 4. The quads are the unit squares inside the outer polygon and outside the holes: interior lattice points
-//    located in the image triangles, side points interpolated along the input boundary, corners the corner
-//    vertices themselves.
+//    located in the image triangles, side points interpolated along the input boundary (the side coordinate made
+//    monotone), corners the corner vertices themselves.
 #include "BoundaryQuadsSteps.h"
 
 #include "ConeGridMapSteps.h"
-#include "ConeMetric.h"
 #include "CotanOperators.h"
 
 #include <Eigen/Dense>
@@ -107,14 +110,48 @@ struct LoopPolygon
   std::vector<double> Length;           // flat length per side
   std::vector<Eigen::Vector2i> Q;       // integer corner positions
   std::vector<std::vector<int>> Sides;  // the vertex path of each side, corner to corner
+  /// A smooth hole (no right-angle turn): 4 reflex corners chosen at quarters of its length from arc length
+  /// Offset, turned until its sides are parallel to the outer loop's in the flat metric.
+  bool Chosen = false;
+  double Offset = 0.0;
+  double Rotation = 0.0; // signed deviation of the hole's sides from a quarter turn (OrientHoles)
 
   int Size() const { return static_cast<int>(this->Corners.size()); }
   Eigen::Vector2i End(int k) const { return this->Q[(k + 1) % this->Size()]; }
   bool Vertical(int k) const { return this->Direction[k] % 2 == 1; }
 };
 
-/// Every vertex of every loop's right-angle turns; the outer loop first. Empty when the turns do not make an outer
-/// polygon (index 4) and holes (index −4), or make a disk with no reflex corner (the rectangle's case).
+/// The 4 reflex corners of a smooth hole: the loop vertices nearest to arc lengths Offset + kP/4 (P its length).
+void ChooseHoleCorners(const SurfaceMesh& mesh, LoopPolygon& loop)
+{
+  const int n = static_cast<int>(loop.Vertices.size());
+  std::vector<double> arc(n + 1, 0.0);
+  for (int k = 0; k < n; ++k)
+  {
+    arc[k + 1] = arc[k] + (mesh.Points[loop.Vertices[(k + 1) % n]] - mesh.Points[loop.Vertices[k]]).norm();
+  }
+  const double length = arc[n];
+  std::vector<int> positions;
+  for (int k = 0; k < 4; ++k)
+  {
+    const double t = std::fmod(std::fmod(loop.Offset + k * length / 4.0, length) + length, length);
+    const int next = static_cast<int>(std::lower_bound(arc.begin(), arc.end(), t) - arc.begin());
+    const int nearest = next > 0 && t - arc[next - 1] < arc[next] - t ? next - 1 : next;
+    positions.push_back(nearest % n);
+  }
+  std::sort(positions.begin(), positions.end());
+  positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+  loop.Corners.clear();
+  for (int position : positions)
+  {
+    loop.Corners.push_back({ position, 3 });
+  }
+}
+
+/// Every vertex of every loop's right-angle turns; the outer loop first; a hole with no right-angle turn gets 4
+/// chosen reflex corners (a reflex corner on a smooth stretch makes three quads of about 60°, not a flat one as a
+/// convex corner would). Empty when the turns do not make an outer polygon (index 4) and holes (index −4), or make a
+/// disk with no reflex corner (the rectangle's case).
 std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance)
 {
   const std::vector<double> turning = BoundaryTurningAngles(mesh, topology);
@@ -139,6 +176,17 @@ std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopolog
     {
       outer = l;
     }
+    else if (polygon.Corners.empty() && topology.BoundaryLoops().size() > 1)
+    {
+      polygon.Chosen = true;
+      ChooseHoleCorners(mesh, polygon);
+      polygon.Index = -static_cast<int>(polygon.Corners.size());
+      reflex += 4;
+      if (polygon.Index != -4)
+      {
+        return {}; // fewer than 4 loop vertices
+      }
+    }
     else if (polygon.Index != -4)
     {
       return {};
@@ -154,9 +202,10 @@ std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopolog
 }
 
 /// The direction of each hole's first side, from the parallel transport of the flat metric along a dual spanning
-/// tree from the outer loop's first side (its direction +x); the largest deviation from a quarter turn.
+/// tree from the outer loop's first side (its direction +x); the largest deviation from a quarter turn. `theta`:
+/// per face the angle of that parallel field (the developing map's +x) in the face's frame.
 double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& u,
-  std::vector<LoopPolygon>& loops)
+  std::vector<LoopPolygon>& loops, std::vector<double>& theta)
 {
   const std::vector<conegrid::FaceFrame> frames = conegrid::FaceFrames(mesh, topology);
   const Eigen::VectorXd weights = CotanWeights(topology, mesh.Points);
@@ -165,7 +214,7 @@ double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const 
     const int b = loop.Vertices[(loop.Corners[0].Position + 1) % loop.Vertices.size()];
     return std::make_pair(BoundaryFace(topology, a, b), Eigen::Vector3d(mesh.Points[b] - mesh.Points[a]));
   };
-  std::vector<double> theta(topology.NumberOfFaces(), 0.0);
+  theta.assign(topology.NumberOfFaces(), 0.0);
   std::vector<char> reached(topology.NumberOfFaces(), 0);
   const auto [start, startEdge] = firstEdge(loops[0]);
   theta[start] = conegrid::AngleInFrame(frames[start], startEdge);
@@ -201,7 +250,8 @@ double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const 
     const double turns = (conegrid::AngleInFrame(frames[face], edge) - theta[face]) / (Pi / 2);
     const double nearest = std::round(turns);
     loops[j].Start = ((static_cast<int>(nearest) % 4) + 4) % 4;
-    residual = std::max(residual, std::abs(turns - nearest) * Pi / 2);
+    loops[j].Rotation = (turns - nearest) * Pi / 2;
+    residual = std::max(residual, std::abs(loops[j].Rotation));
   }
   return residual;
 }
@@ -209,7 +259,7 @@ double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const 
 /// Steps 1–2: each loop's flat side lengths, scaled to the target area and rounded to a closed integer polygon
 /// from the origin.
 bool IntegerPolygons(const SurfaceMesh& mesh, const Eigen::VectorXd& u, int target, std::vector<LoopPolygon>& loops,
-  std::string& error)
+  double& scale, std::string& error)
 {
   double area = 0.0;
   for (LoopPolygon& loop : loops)
@@ -238,7 +288,7 @@ bool IntegerPolygons(const SurfaceMesh& mesh, const Eigen::VectorXd& u, int targ
     error = "the developed polygons enclose no positive area";
     return false;
   }
-  const double scale = std::sqrt(target / area);
+  scale = std::sqrt(target / area);
   for (LoopPolygon& loop : loops)
   {
     std::array<std::vector<double>, 2> x;
@@ -264,10 +314,94 @@ bool IntegerPolygons(const SurfaceMesh& mesh, const Eigen::VectorXd& u, int targ
   return true;
 }
 
-/// Step 3 for one coordinate (axis 0: u, fixed on the vertical sides; 1: v, on the horizontal ones): the holes'
-/// translations of least Dirichlet energy, rounded, applied to their corners; the coordinate per vertex.
-bool SolveCoordinate(const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian, int axis,
-  std::vector<LoopPolygon>& loops, Eigen::VectorXd& coordinate, std::string& error)
+/// Turns the parallel field by a harmonic angle that is each hole's Rotation on that hole and 0 on the outer loop,
+/// so that the fit's target is parallel to every side it is held to: the twist between the loops is spread over the
+/// domain instead of sheared into the faces along the holes.
+bool UntwistField(const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian,
+  const std::vector<LoopPolygon>& loops, std::vector<double>& theta, std::string& error)
+{
+  bool twisted = false;
+  for (size_t j = 1; j < loops.size(); ++j)
+  {
+    twisted = twisted || loops[j].Rotation != 0.0;
+  }
+  if (!twisted)
+  {
+    return true;
+  }
+  const int nv = topology.NumberOfVertices();
+  std::vector<char> fixed(nv, 0);
+  MarkUnused(topology, fixed);
+  for (const LoopPolygon& loop : loops)
+  {
+    for (int w : loop.Vertices)
+    {
+      fixed[w] = 1;
+    }
+  }
+  const DirichletSolver solver(laplacian, fixed);
+  if (!solver.ok())
+  {
+    error = "the cotan Laplacian with the boundary fixed could not be factored (not positive definite)";
+    return false;
+  }
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(nv);
+  for (size_t j = 1; j < loops.size(); ++j)
+  {
+    for (int w : loops[j].Vertices)
+    {
+      values[w] = -loops[j].Rotation;
+    }
+  }
+  const Eigen::VectorXd twist = solver.Solve(values);
+  const FaceList& faces = topology.GetFaces();
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    theta[f] += (twist[faces.Vertex(f, 0)] + twist[faces.Vertex(f, 1)] + twist[faces.Vertex(f, 2)]) / 3.0;
+  }
+  return true;
+}
+
+/// The right-hand sides of the fit min Σ_f A_f |∇U − a_f|² (and of V, b_f): per vertex i, Σ_f A_f ∇φ_i · a_f with
+/// a_f = s e^{u_f} X_f, b_f = s e^{u_f} X_f^⊥, X_f the parallel field of OrientHoles (the developing map's +x):
+/// the gradient of the flat metric's developing map scaled to the integer polygons. Near a corner whose angle the
+/// map changes (a reflex corner on a smooth stretch: the map ~ z^{3/2}) this follows the flat metric where a harmonic
+/// map with rounded side constants would take the generic z^{1/2} and fold.
+std::array<Eigen::VectorXd, 2> FitLoad(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const Eigen::VectorXd& u, const std::vector<double>& theta, double scale)
+{
+  const std::vector<conegrid::FaceFrame> frames = conegrid::FaceFrames(mesh, topology);
+  std::array<Eigen::VectorXd, 2> load{ Eigen::VectorXd::Zero(mesh.NumberOfPoints()),
+    Eigen::VectorXd::Zero(mesh.NumberOfPoints()) };
+  const FaceList& faces = topology.GetFaces();
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    const conegrid::FaceFrame& frame = frames[f];
+    double mean = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      mean += u[faces.Vertex(f, c)] / 3.0;
+    }
+    const double size = scale * std::exp(mean);
+    const Eigen::Vector2d a = size * Eigen::Vector2d(std::cos(theta[f]), std::sin(theta[f]));
+    const Eigen::Vector2d b(-a.y(), a.x());
+    for (int c = 0; c < 3; ++c)
+    {
+      const Eigen::Vector2d d = frame.Q[(c + 2) % 3] - frame.Q[(c + 1) % 3];
+      const Eigen::Vector2d gradient = Eigen::Vector2d(-d.y(), d.x()) / (2.0 * frame.Area);
+      load[0][faces.Vertex(f, c)] += frame.Area * gradient.dot(a);
+      load[1][faces.Vertex(f, c)] += frame.Area * gradient.dot(b);
+    }
+  }
+  return load;
+}
+
+/// Step 3 for one coordinate (axis 0: u, fixed on the vertical sides; 1: v, on the horizontal ones): the
+/// least-squares fit to the developing map's gradient (`load`, FitLoad) with the sides fixed, the holes'
+/// translations of least energy, rounded, applied to their corners; the coordinate per vertex.
+bool SolveCoordinate(const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian,
+  const Eigen::VectorXd& load, int axis, std::vector<LoopPolygon>& loops, Eigen::VectorXd& coordinate,
+  std::string& error)
 {
   const int nv = topology.NumberOfVertices(), holes = static_cast<int>(loops.size()) - 1;
   std::vector<char> fixed(nv, 0);
@@ -299,7 +433,7 @@ bool SolveCoordinate(const MeshTopology& topology, const Eigen::SparseMatrix<dou
     error = "the cotan Laplacian with the boundary conditions could not be factored (not positive definite)";
     return false;
   }
-  coordinate = solver.Solve(values);
+  coordinate = solver.Solve(values, &load);
   if (holes == 0)
   {
     return true;
@@ -309,18 +443,20 @@ bool SolveCoordinate(const MeshTopology& topology, const Eigen::SparseMatrix<dou
   {
     phi.push_back(solver.Solve(one));
   }
+  // E(X) = ½ zᵀ L z − loadᵀ z with z = coordinate + Σ X_j φ_j: G X = Φᵀ (load − L coordinate).
   Eigen::MatrixXd gram(holes, holes);
-  Eigen::VectorXd load(holes);
+  Eigen::VectorXd force(holes);
+  const Eigen::VectorXd residual = load - laplacian * coordinate;
   for (int i = 0; i < holes; ++i)
   {
     const Eigen::VectorXd lphi = laplacian * phi[i];
-    load[i] = -lphi.dot(coordinate);
+    force[i] = phi[i].dot(residual);
     for (int j = 0; j < holes; ++j)
     {
       gram(i, j) = lphi.dot(phi[j]);
     }
   }
-  const Eigen::VectorXd shift = gram.ldlt().solve(load);
+  const Eigen::VectorXd shift = gram.ldlt().solve(force);
   for (int j = 0; j < holes; ++j)
   {
     const int t = static_cast<int>(std::lround(shift[j]));
@@ -417,6 +553,19 @@ std::pair<int, int> SideAt(const std::vector<LoopPolygon>& loops, const Eigen::V
   return { -1, -1 };
 }
 
+/// The side coordinate made monotone between its corners' values (running maximum, or minimum on a side that runs
+/// towards −x or −y): near a corner whose angle the map changes much (a reflex corner on a smooth stretch, the map
+/// ~ z^{3/2}) the discrete solution can step back along the side, and the side's lattice points must stay in order.
+void MonotoneAlongSide(std::vector<double>& t, bool increasing)
+{
+  const double first = t.front(), last = t.back();
+  for (size_t k = 1; k + 1 < t.size(); ++k)
+  {
+    t[k] = increasing ? std::clamp(std::max(t[k], t[k - 1]), first, last)
+                      : std::clamp(std::min(t[k], t[k - 1]), last, first);
+  }
+}
+
 /// Step 4: the lattice points of the domain and the unit squares inside it.
 bool PolygonLattice(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<LoopPolygon>& loops,
   const Eigen::VectorXd& u, const Eigen::VectorXd& v, BoundaryQuadMesh& result, std::string& error)
@@ -465,6 +614,7 @@ bool PolygonLattice(const SurfaceMesh& mesh, const MeshTopology& topology, const
         {
           t.push_back(vertical ? v[w] : u[w]);
         }
+        MonotoneAlongSide(t, loop.Direction[side] < 2);
         if (!adder.AddOnPath(topology, loop.Sides[side], t, vertical ? j : i, false, i, j, loop.Loop))
         {
           error = "the map does not reach a boundary lattice value (degenerate map)";
@@ -502,6 +652,103 @@ bool PolygonLattice(const SurfaceMesh& mesh, const MeshTopology& topology, const
   return true;
 }
 
+/// The log conformal factor u of the flat metric with the corners' angles, to first order: L u = κ − K (L the
+/// cotan Laplacian, K the angle defects 2π − Σθ inside and the turning π − Σθ on the boundary, κ = ±π/2 at the
+/// convex and reflex corners; Σ (κ − K) = 0 by Gauss–Bonnet), one vertex pinned. This is the metric whose connection
+/// the transport of OrientHoles (Levi-Civita plus ★du) is: its holonomy around every inner vertex is exactly 0, so
+/// the field is the same along any path and the fit's target integrates to the polygons.
+bool LinearFlatMetric(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const Eigen::SparseMatrix<double>& laplacian, const std::vector<LoopPolygon>& loops, Eigen::VectorXd& u,
+  std::string& error)
+{
+  const int nv = topology.NumberOfVertices();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Constant(nv, -2.0 * Pi);
+  const FaceList& faces = topology.GetFaces();
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const Eigen::Vector3d& p = mesh.Points[faces.Vertex(f, c)];
+      const Eigen::Vector3d a = mesh.Points[faces.Vertex(f, (c + 1) % 3)] - p;
+      const Eigen::Vector3d b = mesh.Points[faces.Vertex(f, (c + 2) % 3)] - p;
+      rhs[faces.Vertex(f, c)] += std::atan2(a.cross(b).norm(), a.dot(b)); // −K = Σθ − 2π
+    }
+  }
+  for (const LoopPolygon& loop : loops)
+  {
+    for (int w : loop.Vertices)
+    {
+      rhs[w] += Pi; // −K = Σθ − π on the boundary
+    }
+    for (const PolygonCorner& corner : loop.Corners)
+    {
+      rhs[loop.Vertices[corner.Position]] += corner.Valence == 1 ? Pi / 2 : -Pi / 2;
+    }
+  }
+  std::vector<char> fixed(nv, 0);
+  MarkUnused(topology, fixed);
+  fixed[loops[0].Vertices[0]] = 1;
+  for (int v = 0; v < nv; ++v)
+  {
+    rhs[v] = fixed[v] ? 0.0 : rhs[v];
+  }
+  const DirichletSolver solver(laplacian, fixed);
+  if (!solver.ok())
+  {
+    error = "the cotan Laplacian could not be factored (not positive definite)";
+    return false;
+  }
+  u = solver.Solve(Eigen::VectorXd::Zero(nv), &rhs);
+  return true;
+}
+
+/// The flat metric of the corners (LinearFlatMetric) and the holes' orientation (OrientHoles). The chosen corners of a smooth hole
+/// are then moved along it until its sides are parallel to the outer loop's: moving them by Δs turns the hole's
+/// sides by about −2πΔs / P (a circle's inscribed square), so Offset += Rotation · P / 2π, the direction reversed if
+/// the rotation grows; at most 6 metrics.
+bool TurnChosenHoles(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const Eigen::SparseMatrix<double>& laplacian, std::vector<LoopPolygon>& loops, Eigen::VectorXd& u,
+  std::vector<double>& theta, std::string& error)
+{
+  std::vector<double> direction(loops.size(), 1.0), before(loops.size(), Pi);
+  for (int iteration = 0;; ++iteration)
+  {
+    if (!LinearFlatMetric(mesh, topology, laplacian, loops, u, error))
+    {
+      return false;
+    }
+    OrientHoles(mesh, topology, u, loops, theta);
+    bool turned = false;
+    for (size_t j = 1; j < loops.size() && iteration < 5; ++j)
+    {
+      LoopPolygon& hole = loops[j];
+      if (!hole.Chosen || std::abs(hole.Rotation) < 0.01)
+      {
+        continue;
+      }
+      direction[j] *= std::abs(hole.Rotation) > before[j] ? -1.0 : 1.0;
+      before[j] = std::abs(hole.Rotation);
+      double length = 0.0;
+      for (size_t k = 0; k < hole.Vertices.size(); ++k)
+      {
+        length += (mesh.Points[hole.Vertices[(k + 1) % hole.Vertices.size()]] - mesh.Points[hole.Vertices[k]]).norm();
+      }
+      hole.Offset += direction[j] * hole.Rotation * length / (2.0 * Pi);
+      ChooseHoleCorners(mesh, hole);
+      if (hole.Size() != 4)
+      {
+        error = "loop " + std::to_string(hole.Loop) + " is too short for 4 corners";
+        return false;
+      }
+      turned = true;
+    }
+    if (!turned)
+    {
+      return true;
+    }
+  }
+}
+
 } // namespace
 
 bool HasRectilinearLoops(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance)
@@ -520,27 +767,31 @@ bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
             "#reflex = 4, holes with −4)";
     return false;
   }
-  std::vector<Cone> cones;
-  for (const LoopPolygon& loop : loops)
+  Eigen::VectorXd flat;
+  std::vector<double> theta;
+  if (!TurnChosenHoles(mesh, topology, laplacian, loops, flat, theta, error))
   {
-    for (const PolygonCorner& corner : loop.Corners)
-    {
-      cones.push_back({ loop.Vertices[corner.Position], corner.Valence });
-    }
-  }
-  ConeMetricOptions metricOptions;
-  metricOptions.ComputeHolonomy = metricOptions.ComputeAbelJacobi = false;
-  ConeMetric metric;
-  if (!ComputeConeMetric(mesh, topology, cones, metricOptions, metric, error))
-  {
-    error = "the flat metric of the polygon's corners failed: " + error;
     return false;
   }
-  result.HoleRotationResidual = OrientHoles(mesh, topology, metric.U, loops);
+  result.HoleRotationResidual = 0.0;
+  for (size_t j = 1; j < loops.size(); ++j)
+  {
+    result.HoleRotationResidual = std::max(result.HoleRotationResidual, std::abs(loops[j].Rotation));
+    result.ChosenCorners += loops[j].Chosen ? loops[j].Size() : 0;
+  }
   Eigen::VectorXd u, v;
-  if (!IntegerPolygons(mesh, metric.U, options.TargetQuadCount, loops, error) ||
-    !SolveCoordinate(topology, laplacian, 0, loops, u, error) ||
-    !SolveCoordinate(topology, laplacian, 1, loops, v, error))
+  double scale = 1.0;
+  if (!IntegerPolygons(mesh, flat, options.TargetQuadCount, loops, scale, error))
+  {
+    return false;
+  }
+  if (!UntwistField(topology, laplacian, loops, theta, error))
+  {
+    return false;
+  }
+  const std::array<Eigen::VectorXd, 2> load = FitLoad(mesh, topology, flat, theta, scale);
+  if (!SolveCoordinate(topology, laplacian, load[0], 0, loops, u, error) ||
+    !SolveCoordinate(topology, laplacian, load[1], 1, loops, v, error))
   {
     return false;
   }
@@ -570,7 +821,7 @@ bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
   {
     result.Map[i] = Eigen::Vector2d(u[i], v[i]);
   }
-  result.SharpCorners = true;
+  result.SharpCorners = result.ChosenCorners == 0;
   result.PolygonMap = true;
   for (const LoopPolygon& loop : loops)
   {

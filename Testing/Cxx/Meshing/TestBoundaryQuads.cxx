@@ -88,6 +88,43 @@ cm::SurfaceMesh PlateWithTwoHoles(int k)
   return RectilinearDomain(5, 3, k, [](double x, double y) { return y > 1 && y < 2 && ((x > 1 && x < 2) || (x > 3 && x < 4)); });
 }
 
+/// Squares of half-size 1 centred at (2i + 1, 1), i < blocks, each with a round hole of radius a at its centre:
+/// rings from the circle to the square (n points, a multiple of 8, so that the square's corners are points), m
+/// rings; the blocks share their sides. Genus 0, 1 + blocks loops; the holes have no sharp turn.
+cm::SurfaceMesh PlateWithRoundHoles(int blocks, double a, int n, int m)
+{
+  cm::SurfaceMesh mesh;
+  std::map<std::pair<long, long>, int> index;
+  auto point = [&](const Eigen::Vector3d& p) {
+    const std::pair<long, long> key{ std::lround(p.x() * 1e9), std::lround(p.y() * 1e9) };
+    const auto [it, inserted] = index.emplace(key, mesh.NumberOfPoints());
+    if (inserted)
+    {
+      mesh.Points.push_back(p);
+    }
+    return it->second;
+  };
+  for (int b = 0; b < blocks; ++b)
+  {
+    const Eigen::Vector3d centre(2.0 * b + 1.0, 1.0, 0.0);
+    auto at = [&](int i, int k) {
+      const double t = 2.0 * Pi * k / n, s = double(i) / m;
+      const Eigen::Vector3d ray(std::cos(t), std::sin(t), 0.0);
+      return point(centre + ((1.0 - s) * a + s / std::max(std::abs(ray.x()), std::abs(ray.y()))) * ray);
+    };
+    for (int i = 0; i < m; ++i)
+    {
+      for (int k = 0; k < n; ++k)
+      {
+        const int p = at(i, k), q = at(i + 1, k), r = at(i + 1, k + 1), t = at(i, k + 1);
+        mesh.Faces.Add({ p, q, r });
+        mesh.Faces.Add({ p, r, t });
+      }
+    }
+  }
+  return mesh;
+}
+
 /// Checks of a rectilinear polygon's quads: the corners (convex with 1 quad, reflex with 3), the formula, no
 /// interior singular vertex, and every quad point a point of the lattice of step 1/k in the plane.
 void ExpectPolygonGrid(const cm::BoundaryQuadMesh& r, int convex, int reflex, int lattice, int quads, double k)
@@ -427,6 +464,43 @@ TEST(BoundaryQuads, BumpyPlateWithTwoHoles)
             << r.HoleRotationResidual << " rad\n";
 }
 
+// A plate with two round holes (genus 0, 3 loops): the outer rectangle's 4 sharp corners and 4 reflex corners
+// chosen on each hole, turned until the holes' sides are parallel to the outer ones in the flat metric (by symmetry
+// at the holes' diagonals); the formula, no interior singular vertex, no fold.
+TEST(BoundaryQuads, PlateWithTwoRoundHoles)
+{
+  const cm::SurfaceMesh mesh = PlateWithRoundHoles(2, 0.45, 96, 16);
+  cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  ASSERT_EQ(topology.BoundaryLoops().size(), 3u);
+  const cm::BoundaryQuadMesh r = Quads(mesh, 2000);
+  ASSERT_TRUE(r.PolygonMap) << r.PolygonFallback;
+  EXPECT_EQ(r.Domain, cm::BoundaryDomain::Planar);
+  EXPECT_EQ(r.Corners.size(), 12u);
+  EXPECT_EQ(r.ChosenCorners, 8);
+  EXPECT_FALSE(r.SharpCorners);
+  EXPECT_LT(r.HoleRotationResidual, 0.01);
+  EXPECT_EQ(r.InteriorSingular, 0);
+  EXPECT_TRUE(r.FormulaHolds);
+  EXPECT_EQ(r.FormulaSum, -4);
+  EXPECT_TRUE(r.ClosedBoundaryLoops);
+  EXPECT_EQ(r.QuadBoundaryLoops, 3);
+  EXPECT_EQ(r.FoldedQuads, 0);
+  EXPECT_NEAR(static_cast<double>(r.Quads.size()), 2000.0, 200.0);
+  int count = 0;
+  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  double minJ = 1.0;
+  for (const auto& q : r.Quads)
+  {
+    minJ = std::min(minJ, cm::QuadScaledJacobian(r.Points[q[0]], r.Points[q[1]], r.Points[q[2]], r.Points[q[3]]));
+  }
+  // The three quads at a chosen reflex corner share the 180° of a smooth stretch; the rounded corner positions
+  // leave the worst of them at about 0.17 (the map itself flips a few triangles at the corners: MapFlippedTriangles).
+  EXPECT_GT(minJ, 0.1);
+  std::cout << "plate with two round holes: " << r.Quads.size() << " quads, hole rotation residual "
+            << r.HoleRotationResidual << " rad, min scaled Jacobian " << minJ << ", map flips "
+            << r.MapFlippedTriangles << "\n";
+}
+
 TEST(BoundaryQuads, BoundaryEarIsSplitNotDegenerate)
 {
   cm::SurfaceMesh mesh = Rectangle(2.0, 1.0, 20, 10);
@@ -494,15 +568,15 @@ TEST(BoundaryQuads, FilterRefusesClosedAndOtherTopologies)
   filter->Update();
   EXPECT_TRUE(filter->GetInvalidInput());
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  // A plate with two holes, one of them with its corners cut (no right-angle turns within 10°): genus 0, 3 loops
-  // that are not all rectilinear polygons.
+  // A plate with two holes whose outer corners are cut (no right-angle turn within 10°): genus 0, 3 loops, and no
+  // outer rectilinear polygon (a smooth outer loop with holes needs interior singular vertices: not handled).
   cm::SurfaceMesh holes = PlateWithTwoHoles(8);
   for (auto& p : holes.Points)
   {
-    const double dx = p.x() - 1.5, dy = p.y() - 1.5;
-    if (std::abs(std::abs(dx) - 0.5) < 1e-9 && std::abs(std::abs(dy) - 0.5) < 1e-9)
+    const double dx = p.x() - 2.5, dy = p.y() - 1.5;
+    if (std::abs(std::abs(dx) - 2.5) < 1e-9 && std::abs(std::abs(dy) - 1.5) < 1e-9)
     {
-      p -= Eigen::Vector3d(0.05 * dx, 0.05 * dy, 0.0); // towards the hole's centre, inside the hole
+      p -= Eigen::Vector3d(0.024 * dx, 0.04 * dy, 0.0); // 0.06 towards the plate's centre in x and y
     }
   }
   filter->SetInputData(cm::ToPolyData(holes));
