@@ -31,7 +31,11 @@ const char* const Usage = R"(usage: cmesh oneform IN [--json] [-o OUT.vtp] [--cy
                     [--form K] [--hodge-star symmetrized|galerkin]
 
 Computes the canonical homology basis, the holomorphic 1-form basis normalised so that A = I, the Riemann
-matrix Omega = B and the zeros of each form, for a closed oriented triangle surface of genus >= 1.
+matrix Omega = B and the zeros of each form, for a closed oriented triangle surface of genus >= 1. A surface with
+boundary (genus g, b loops) gets those of its Schottky double, the surface glued to its mirror image along the
+boundary (genus 2g + b - 1; "forms_on": "double_cover", "forms_genus"): an annulus r1 < |z| < r2 gives the torus
+tau = i pi / log(r2 / r1); -o writes the forms on the surface, the cycles and zeros are folded onto it. A disk
+(its double is a sphere) has none.
 
   IN                  surface (.vtp .vtu .vtk .stl .obj .ply .off .m)
   --json              print one JSON object with every figure on stdout
@@ -224,6 +228,10 @@ int RunOneForm(const cmesh::Arguments& args)
   if (args.Has("--json"))
   {
     cmesh::Json json = input.SummaryJson();
+    // With boundary the forms are those of the Schottky double (genus 2g + b − 1); "genus" stays the surface's.
+    const bool doubled = input.Report.Summary.BoundaryLoops > 0;
+    json["forms_on"] = doubled ? "double_cover" : "surface";
+    json["forms_genus"] = g;
     json["riemann_matrix"] = cmesh::ComplexMatrixJson(forms->PeriodsB);
     json["period_matrix_a"] = cmesh::ComplexMatrixJson(forms->PeriodsA);
     json["period_matrix_b"] = cmesh::ComplexMatrixJson(forms->PeriodsB);
@@ -242,7 +250,16 @@ int RunOneForm(const cmesh::Arguments& args)
   else
   {
     std::cout << args.Positional[0] << ": " << input.Report.Summary.Vertices << " vertices, "
-              << input.Report.Summary.Faces << " faces, genus " << g << "\n";
+              << input.Report.Summary.Faces << " faces, genus ";
+    if (input.Report.Summary.BoundaryLoops > 0)
+    {
+      std::cout << input.Report.Summary.Genus() << " with " << input.Report.Summary.BoundaryLoops
+                << " boundary loops: the forms of its double, genus " << g << "\n";
+    }
+    else
+    {
+      std::cout << g << "\n";
+    }
     std::cout << "Riemann matrix Omega (A = I):\n";
     for (int r = 0; r < g; ++r)
     {

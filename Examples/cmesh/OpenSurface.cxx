@@ -216,9 +216,9 @@ Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix
     throw Failure("quad mesh: the boundary quads did not pass the validation gate: " + failure);
   }
   Json report;
-  const char* formsReason = "the surface has boundary: its holomorphic forms (on the double cover) are not built "
-                            "yet; the quads are the boundary-aligned ones of its conformal rectangle, polygon or "
-                            "cylinder";
+  const char* formsReason = "the surface has boundary: its quads are the boundary-aligned ones of its conformal "
+                            "rectangle, polygon or cylinder, which do not use holomorphic forms (cmesh oneform gives "
+                            "those of its Schottky double)";
   report["steps"]["oneform"] = { { "made", false }, { "reason", formsReason } };
   report["steps"]["strebel"] = { { "made", false }, { "reason", formsReason } };
   report["steps"]["quad"] = BoundaryQuadsJson(quads);

@@ -27,8 +27,8 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
 
 /// `cmesh pipeline` on a surface with boundary: the gated boundary quads (steps.quad, BoundaryQuadsJson, written
 /// to `prefix`-quads.vtu/.vtp and drawn to `prefix`-quads.png when `pictures`); steps.oneform, steps.strebel,
-/// steps.hexcheck and steps.hex are {made: false, reason}: the holomorphic forms of a surface with boundary (its
-/// double cover) are not built yet, and a surface with boundary bounds no solid. Throws BadInput when the filter
+/// steps.hexcheck and steps.hex are {made: false, reason}: these quads do not use holomorphic forms, and a surface
+/// with boundary bounds no solid. Throws BadInput when the filter
 /// refuses the surface, Failure when the quads fail the gate.
 Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool pictures,
   int pictureWidth, int pictureHeight, bool progress);

@@ -1,7 +1,7 @@
 # Pure math of this module (no VTK types), usable and testable without a pipeline.
 add_library(ConformalMeshingConformalMath STATIC HolomorphicForms.cxx SphericalConformalMap.cxx
   DensityEqualizingMap.cxx ConeMetric.cxx ConeMetricHolonomy.cxx
-  ConePlacement.cxx)
+  ConePlacement.cxx DoubleCover.cxx)
 target_include_directories(ConformalMeshingConformalMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ConformalMeshingConformalMath PUBLIC ConformalMeshing::Core)
 install(TARGETS ConformalMeshingConformalMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")

@@ -1,5 +1,7 @@
 #include "vtkHolomorphicOneForm.h"
 
+#include "DoubleCover.h"
+
 #include "CotanOperators.h"
 #include "HolomorphicForms.h"
 #include "MeshValidation.h"
@@ -20,7 +22,9 @@
 #include <vtkPolyData.h>
 #include <vtkTrivialProducer.h>
 
+#include <algorithm>
 #include <map>
+#include <memory>
 
 vtkStandardNewMacro(vtkHolomorphicOneForm);
 
@@ -144,19 +148,39 @@ int vtkHolomorphicOneForm::RequestData(
   cm::NormalizedFrame frame;
   cm::ValidationReport report;
   std::string error;
-  if (!cm::ToValidSurface(input, cm::ValidationOptions(), mesh, report, error, &frame))
+  cm::ValidationOptions validation;
+  validation.RequireClosed = false; // a surface with boundary gets the forms of its double
+  if (!cm::ToValidSurface(input, validation, mesh, report, error, &frame))
   {
     vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
     return 0;
   }
   for (const cm::MeshProblem& warning : report.Problems)
   {
-    vtkWarningMacro(<< warning.Message);
+    if (warning.Kind != cm::ProblemKind::OpenSurface)
+    {
+      vtkWarningMacro(<< warning.Message);
+    }
   }
   this->Summary = std::make_unique<cm::SurfaceSummary>(report.Summary);
-  if (report.Summary.Genus() < 1)
+  // With boundary: the Schottky double (genus 2g + b − 1), on which the forms are computed; the surface is its
+  // first sheet.
+  const int loops = report.Summary.BoundaryLoops;
+  std::unique_ptr<cm::DoubleCover> doubled;
+  std::unique_ptr<cm::MeshTopology> doubledTopology;
+  if (loops > 0)
   {
-    vtkErrorMacro(<< "vtkHolomorphicOneForm: surface has genus 0: a sphere carries no holomorphic 1-forms");
+    doubled = std::make_unique<cm::DoubleCover>(cm::BuildDoubleCover(mesh, *report.Topology));
+    doubledTopology = std::make_unique<cm::MeshTopology>(doubled->Mesh.NumberOfPoints(), doubled->Mesh.Faces);
+  }
+  const cm::SurfaceMesh& work = doubled ? doubled->Mesh : mesh;
+  const cm::MeshTopology& workTopology = doubled ? *doubledTopology : *report.Topology;
+  const int genus = workTopology.Genus();
+  if (genus < 1)
+  {
+    vtkErrorMacro(<< (loops == 0 ? "vtkHolomorphicOneForm: surface has genus 0: a sphere carries no holomorphic 1-forms"
+                                 : "vtkHolomorphicOneForm: the surface is a disk (genus 0, 1 boundary loop): its double "
+                                   "is a sphere, which carries no holomorphic 1-forms"));
     return 0;
   }
   this->UpdateProgress(0.1);
@@ -165,32 +189,70 @@ int vtkHolomorphicOneForm::RequestData(
   options.HodgeStar = static_cast<cm::HodgeStarEstimate>(this->HodgeStar);
   if (cyclesInput && cyclesInput->GetNumberOfCells() > 0)
   {
+    if (doubled)
+    {
+      vtkErrorMacro(<< "vtkHolomorphicOneForm: given cycles are not supported on a surface with boundary (the "
+                       "forms live on its double)");
+      return 0;
+    }
     if (!ReadCycles(cyclesInput, mesh.NumberOfPoints(), options.CanonicalCycles, error))
     {
       vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
       return 0;
     }
   }
-  if (this->SelectedForm >= report.Summary.Genus())
+  if (this->SelectedForm >= genus)
   {
     vtkErrorMacro(<< "vtkHolomorphicOneForm: SelectedForm " << this->SelectedForm << " is out of range: genus "
-                  << report.Summary.Genus() << " has forms 0.." << report.Summary.Genus() - 1);
+                  << genus << (doubled ? " (of the double)" : "") << " has forms 0.." << genus - 1);
     return 0;
   }
   // Failures from here on are bad given cycles or numerical trouble.
   this->InvalidInput = !options.CanonicalCycles.empty();
   auto result = std::make_unique<cm::HolomorphicForms>();
-  if (!cm::ComputeHolomorphicForms(mesh, *report.Topology, options, *result, error))
+  if (!cm::ComputeHolomorphicForms(work, workTopology, options, *result, error))
   {
     vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
     return 0;
+  }
+  if (doubled)
+  {
+    // Cycles as walks on the input's vertices (the mirror sheet folded onto the first); the zeros on the surface.
+    // Chord midpoints (InputVertex −1) are left out of the walks: their neighbours on the walk are the chord's ends.
+    for (auto* cycles : { &result->ACycles, &result->BCycles })
+    {
+      for (std::vector<int>& walk : *cycles)
+      {
+        std::vector<int> folded;
+        for (int v : walk)
+        {
+          if (doubled->InputVertex[v] >= 0)
+          {
+            folded.push_back(doubled->InputVertex[v]);
+          }
+        }
+        walk = std::move(folded);
+      }
+    }
+    for (std::vector<cm::Zero>& zeros : result->Zeros)
+    {
+      std::vector<cm::Zero> onSurface;
+      for (cm::Zero z : zeros)
+      {
+        if (z.Vertex < doubled->FirstSheetVertices && doubled->InputVertex[z.Vertex] >= 0)
+        {
+          z.Vertex = doubled->InputVertex[z.Vertex];
+          onSurface.push_back(z);
+        }
+      }
+      zeros = std::move(onSurface);
+    }
   }
   this->InvalidInput = false;
   const int g = result->Genus;
   this->UpdateProgress(0.9);
 
   output->ShallowCopy(input);
-  const cm::MeshTopology& topology = *report.Topology;
   const int numFaces = mesh.NumberOfFaces();
   vtkNew<vtkDoubleArray> real, imag;
   real->SetName("HolomorphicFormReal");
@@ -201,11 +263,25 @@ int vtkHolomorphicOneForm::RequestData(
   imag->SetNumberOfTuples(numFaces);
   const Eigen::VectorXd re = result->HolomorphicReal.col(this->SelectedForm);
   const Eigen::VectorXd im = result->HolomorphicImag.col(this->SelectedForm);
+  // Per input face: the form's vector there (with boundary: the area-weighted mean over the first sheet's faces in
+  // it, which differ from the input's only where a chord was split). A form's vector is a gradient: 1 / length,
+  // so 1 / Scale of the normalized one in the input's units.
+  const int sheetFaces = doubled ? doubled->FirstSheetFaces : numFaces;
+  std::vector<Eigen::Vector3d> sumReal(numFaces, Eigen::Vector3d::Zero()), sumImag(numFaces, Eigen::Vector3d::Zero());
+  std::vector<double> area(numFaces, 0.0);
+  for (int f = 0; f < sheetFaces; ++f)
+  {
+    const int* t = work.Faces.Begin(f);
+    const double a = 0.5 * (work.Points[t[1]] - work.Points[t[0]]).cross(work.Points[t[2]] - work.Points[t[0]]).norm();
+    const int parent = doubled ? doubled->InputFace[f] : f;
+    sumReal[parent] += a * cm::FaceVector(workTopology, work.Points, f, re);
+    sumImag[parent] += a * cm::FaceVector(workTopology, work.Points, f, im);
+    area[parent] += a;
+  }
   for (int f = 0; f < numFaces; ++f)
   {
-    // A form's vector is a gradient: 1 / length, so 1 / Scale of the normalized one in the input's units.
-    const Eigen::Vector3d vr = cm::FaceVector(topology, mesh.Points, f, re) / frame.Scale;
-    const Eigen::Vector3d vi = cm::FaceVector(topology, mesh.Points, f, im) / frame.Scale;
+    const double scale = area[f] > 0.0 ? 1.0 / (area[f] * frame.Scale) : 0.0;
+    const Eigen::Vector3d vr = scale * sumReal[f], vi = scale * sumImag[f];
     real->SetTuple(f, vr.data());
     imag->SetTuple(f, vi.data());
   }
@@ -223,6 +299,8 @@ int vtkHolomorphicOneForm::RequestData(
 
   vtkFieldData* fd = output->GetFieldData();
   cm::SetFieldValue(fd, "Genus", g);
+  cm::SetFieldValue(fd, "DoubleCover", doubled ? 1 : 0);
+  cm::SetFieldValue(fd, "BoundaryLoops", loops);
   cm::SetFieldArray(fd, "PeriodMatrixA", 2, ComplexRowMajor(result->PeriodsA));
   cm::SetFieldArray(fd, "PeriodMatrixB", 2, ComplexRowMajor(result->PeriodsB));
   cm::SetFieldArray(fd, "RiemannMatrix", 2, ComplexRowMajor(result->PeriodsB));

@@ -323,6 +323,15 @@ cm_add_cli_test(cli.pipeline.open_plate EXIT 0 JSON
     steps.quad.boundary_formula.holds=true steps.quad.boundary_formula.sum=-4 steps.quad.closed_boundary_loops=true
     steps.quad.folded_quads=0 steps.oneform.made=false steps.strebel.made=false steps.hexcheck.admits_hex_mesh=null
     steps.hex.made=false "steps.hex.reason=the surface is not closed: it bounds no solid" singularities=none)
+# With boundary: the forms of the Schottky double. The annulus 1 < r < 2 doubles to the torus tau = i pi / log 2
+# = 4.532i; a disk doubles to a sphere and has none.
+cm_add_cli_test(cli.oneform.annulus_double EXIT 0 JSON
+  ARGS oneform "${local}/annulus_1_2.obj" --json
+  JSON_EQUAL genus=0 boundary_loops=2 forms_on=double_cover forms_genus=1
+  STDOUT "\"imag_min_eigenvalue\": 4\\.5[23][0-9]*")
+cm_add_cli_test(cli.oneform.disk_double_is_sphere EXIT 2
+  ARGS oneform "${local}/l_shape_tri.obj"
+  STDERR "its double is a sphere")
 cm_add_cli_test(cli.oneform.truncated_m EXIT 2
   ARGS oneform "${local}/truncated.m"
   STDERR "truncated\\.m line 7" STDOUT_NOT ".")

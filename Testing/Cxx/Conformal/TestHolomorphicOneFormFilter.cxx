@@ -7,6 +7,7 @@
 #include "vtkHolomorphicOneForm.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -23,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 
 namespace
 {
@@ -184,4 +186,120 @@ TEST(HolomorphicOneForm, BadSharedInputsGiveTheirErrors)
   {
     GTEST_SKIP() << "../shared/data is absent";
   }
+}
+
+namespace
+{
+
+/// The plane region between circles of radius 1 and 2 (n points per ring, rings at radii 2^{i/k}, i = 0..k), or
+/// with `hole` = false the disk of radius 2 around a fan (centre point, then rings from 2^{−...}).
+vtkSmartPointer<vtkPolyData> PlanarRings(int n, int k, bool hole)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> triangles;
+  auto id = [n](int i, int j) { return static_cast<vtkIdType>(i * n + ((j % n) + n) % n); };
+  for (int i = 0; i <= k; ++i)
+  {
+    const double r = hole ? std::pow(2.0, double(i) / k) : 2.0 * (i + 1) / (k + 1);
+    for (int j = 0; j < n; ++j)
+    {
+      const double t = 2.0 * M_PI * (j + 0.5 * i) / n;
+      points->InsertNextPoint(r * std::cos(t), r * std::sin(t), 0.0);
+    }
+  }
+  for (int i = 0; i < k; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const vtkIdType a = id(i, j), b = id(i, j + 1), c = id(i + 1, j), d = id(i + 1, j + 1);
+      const vtkIdType t1[3] = { a, b, c }, t2[3] = { b, d, c };
+      triangles->InsertNextCell(3, t1);
+      triangles->InsertNextCell(3, t2);
+    }
+  }
+  if (!hole)
+  {
+    const vtkIdType centre = points->InsertNextPoint(0.0, 0.0, 0.0);
+    for (int j = 0; j < n; ++j)
+    {
+      const vtkIdType t[3] = { centre, id(0, j + 1), id(0, j) }; // oriented like the rings (normal −z)
+      triangles->InsertNextCell(3, t);
+    }
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(triangles);
+  return mesh;
+}
+
+/// τ moved into the fundamental domain of SL(2, Z) (|Re τ| ≤ ½, |τ| ≥ 1).
+std::complex<double> Reduced(std::complex<double> tau)
+{
+  for (int step = 0; step < 100; ++step)
+  {
+    tau -= std::round(tau.real());
+    if (std::abs(tau) >= 1.0 - 1e-12)
+    {
+      break;
+    }
+    tau = -1.0 / tau;
+  }
+  return tau;
+}
+
+} // namespace
+
+// Surfaces with boundary get the forms of their Schottky double (DoubleCover.h). The annulus 1 < |z| < 2 doubles
+// to a torus: two cylinders of circumference 2π and height log 2 glued along both circles, τ = i π / log 2 = 4.532 i
+// in the fundamental domain.
+TEST(HolomorphicOneForm, AnnulusDoublesToTheTorusOfItsModulus)
+{
+  vtkNew<vtkHolomorphicOneForm> filter;
+  filter->SetInputData(PlanarRings(256, 24, true));
+  filter->Update();
+  const cm::HolomorphicForms* forms = filter->GetResult();
+  ASSERT_NE(forms, nullptr);
+  EXPECT_EQ(forms->Genus, 1);
+  vtkFieldData* fd = filter->GetOutput()->GetFieldData();
+  EXPECT_EQ(fd->GetArray("DoubleCover")->GetComponent(0, 0), 1.0);
+  EXPECT_EQ(fd->GetArray("BoundaryLoops")->GetComponent(0, 0), 2.0);
+  const std::complex<double> tau = Reduced(forms->Tau);
+  const double exact = M_PI / std::log(2.0);
+  EXPECT_NEAR(tau.real(), 0.0, 1e-6);
+  EXPECT_NEAR(tau.imag(), exact, 1e-4 * exact) << "tau " << forms->Tau; // measured: 2e-5
+  // The form lives on the surface: one vector per input face.
+  EXPECT_EQ(filter->GetOutput()->GetCellData()->GetArray("HolomorphicFormReal")->GetNumberOfTuples(),
+    filter->GetOutput()->GetNumberOfCells());
+  std::cout << "annulus [1, 2]: double's tau " << tau << " (exact " << exact << "i)\n";
+}
+
+TEST(HolomorphicOneForm, DiskDoublesToASphere)
+{
+  vtkNew<vtkHolomorphicOneForm> filter;
+  ErrorCatcher errors(filter);
+  filter->SetInputData(PlanarRings(64, 8, false));
+  filter->Update();
+  EXPECT_NE(errors.Messages.find("its double is a sphere"), std::string::npos) << errors.Messages;
+  EXPECT_FALSE(filter->GetResult());
+}
+
+// A genus-1 surface with one boundary loop doubles to genus 2 · 1 + 1 − 1 = 2; its Riemann matrix satisfies
+// Riemann's bilinear relations (symmetric, positive definite imaginary part) like any closed surface's.
+TEST(HolomorphicOneForm, ChippedTorusDoublesToGenusTwo)
+{
+  const std::string path = cmtest::SharedDataFile("b_chipped_torus.obj");
+  if (path.empty())
+  {
+    GTEST_SKIP() << "../shared/data is absent";
+  }
+  vtkNew<vtkHolomorphicOneForm> filter;
+  filter->SetInputData(ReadObj(path));
+  filter->Update();
+  const cm::HolomorphicForms* forms = filter->GetResult();
+  ASSERT_NE(forms, nullptr);
+  EXPECT_EQ(forms->Genus, 2);
+  EXPECT_LT(forms->SymmetryError, 1e-8);
+  EXPECT_GT(forms->ImagMinEigenvalue, 0.0);
+  EXPECT_EQ(filter->GetOutput()->GetFieldData()->GetArray("DoubleCover")->GetComponent(0, 0), 1.0);
+  std::cout << "b_chipped_torus: double's Riemann matrix\n" << forms->PeriodsB << "\n";
 }
