@@ -70,8 +70,9 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
     const long long flipped = static_cast<long long>(FieldNumber(quads, "MapFlippedTriangles"));
     return std::to_string(folded) + " quads have a corner folded against the surface (" +
       (flipped > 0 ? std::to_string(flipped) + " triangles flip in the conformal map"
-                   : std::string("the conformal map is fold-free; a corner of the rectangle on a smooth stretch of boundary gives "
-                               "its quad an angle near 180 degrees")) +
+                   : std::string("the conformal map is fold-free: such a quad spans a part of the surface that bends by "
+                               "more than 90 degrees, a protrusion the conformal map shrinks (coarse quads there) or a "
+                               "corner of the rectangle on a straight stretch of boundary")) +
       "; Documentation/BoundaryQuads.md)";
   }
   return {};

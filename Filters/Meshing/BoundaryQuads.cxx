@@ -54,8 +54,18 @@ bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eige
   }
   else
   {
+    // One grid step: the quads' edge length for the target count over the surface's area.
+    double area = 0.0;
+    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+    {
+      const int* t = mesh.Faces.Begin(f);
+      area += 0.5 * (mesh.Points[t[1]] - mesh.Points[t[0]]).cross(mesh.Points[t[2]] - mesh.Points[t[0]]).norm();
+    }
+    const double quads = options.Counts[0] > 0 && options.Counts[1] > 0
+      ? double(options.Counts[0]) * options.Counts[1]
+      : double(std::max(1, options.TargetQuadCount));
     at = ChooseDiskCorners(mesh, loop, turning, options.SharpTolerance, result.SharpCandidates,
-      result.ReflexCandidates, result.SharpCorners);
+      result.ReflexCandidates, result.SharpCorners, std::sqrt(area / quads), &result.BendCorners);
   }
   for (int k = 0; k < 4; ++k)
   {

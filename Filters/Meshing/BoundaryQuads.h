@@ -89,7 +89,8 @@ struct BoundaryQuadMesh
   double HoleRotationResidual = 0.0;
   /// Reflex corners chosen on smooth holes (4 per hole with no right-angle turn), not at sharp turns.
   int ChosenCorners = 0;
-  bool SharpCorners = false;   // the corners are sharp boundary turns (else the shape rule chose them)
+  bool SharpCorners = false;   // the corners are sharp boundary turns (else the shape or bend rule chose them)
+  bool BendCorners = false;    // the bend rule chose them
   int SharpCandidates = 0;     // boundary vertices turning by π/2 ± SharpTolerance
   int ReflexCandidates = 0;    // boundary vertices turning by −π/2 ± SharpTolerance (not represented: reported)
   double EnergyU = 0.0, EnergyV = 0.0; // disk: E_u, E_v; annulus: E_u, E_h
@@ -140,9 +141,15 @@ std::vector<double> BoundaryTurningAngles(const SurfaceMesh& mesh, const MeshTop
 ///    loop is split by arc length into arcs of fractions α, β, α, β (α + β = ½) starting at the loop vertex
 ///    nearest the bounding-box corner (+a, +b), with α = a / 2(a + b) or b / 2(a + b), whichever puts the other
 ///    three corners nearer the box corners: the rectangle's aspect then follows the domain's (a disk: quarters).
+///  - bend rule (with `gridStep` > 0, instead of the shape rule when it is clearly better): the 4 positions, an
+///    eighth of the loop apart, where the boundary turns most across one grid step (the turning of the loop
+///    vertices within ±gridStep/2 of arc length). A rectangle's corner quad has an angle of about π minus that
+///    turning, so a corner on a straight stretch flattens its quad; used when its flattest corner turns at least
+///    0.05 rad more than the shape rule's (`*bend` set).
 /// Then rotated so that sides 0 and 2 are the longer pair (the rectangle's width M ≥ 1 on elongated domains).
 std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<int>& loop,
-  const std::vector<double>& turning, double tolerance, int& sharpCandidates, int& reflexCandidates, bool& sharp);
+  const std::vector<double>& turning, double tolerance, int& sharpCandidates, int& reflexCandidates, bool& sharp,
+  double gridStep = 0.0, bool* bend = nullptr);
 
 /// (n_u, n_v) with n_u / n_v ≈ aspect and n_u n_v ≈ target, n_u ≥ 1, n_v ≥ minV.
 std::array<int, 2> BoundaryQuadCounts(double aspect, int target, int minV);

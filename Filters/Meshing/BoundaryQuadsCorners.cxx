@@ -13,6 +13,9 @@ namespace cm
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
+/// How much more (radians) the bend rule's flattest corner must turn than the shape rule's to be preferred: a
+/// round disk turns the same everywhere and keeps the shape rule's quarters.
+constexpr double BendMargin = 0.05;
 }
 
 std::vector<double> BoundaryTurningAngles(const SurfaceMesh& mesh, const MeshTopology& topology)
@@ -38,9 +41,82 @@ std::vector<double> BoundaryTurningAngles(const SurfaceMesh& mesh, const MeshTop
   return turning;
 }
 
-std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<int>& loop,
-  const std::vector<double>& turning, double tolerance, int& sharpCandidates, int& reflexCandidates, bool& sharp)
+namespace
 {
+
+/// Per loop position: the turning of the loop vertices within ±window/2 of it along the loop (arc length): how far
+/// the boundary turns across one quad edge there, so that a rectangle corner there gets a quad angle of about
+/// π minus it.
+std::vector<double> WindowedTurning(const std::vector<int>& loop, const std::vector<double>& arc,
+  const std::vector<double>& turning, double window)
+{
+  const int n = static_cast<int>(loop.size());
+  const double length = arc[n];
+  std::vector<double> sum(n, 0.0);
+  for (int k = 0; k < n; ++k)
+  {
+    sum[k] = turning[loop[k]];
+    for (int step = -1; step <= 1; step += 2)
+    {
+      for (int d = 1; d < n; ++d)
+      {
+        const int j = ((k + step * d) % n + n) % n;
+        double along = step > 0 ? arc[j] - arc[k] : arc[k] - arc[j];
+        along += along < 0.0 ? length : 0.0;
+        if (along > 0.5 * window || 2 * d >= n)
+        {
+          break;
+        }
+        sum[k] += turning[loop[j]];
+      }
+    }
+  }
+  return sum;
+}
+
+/// The 4 loop positions that turn most across a window (WindowedTurning), each at least an eighth of the loop's
+/// length from the others, sorted; empty when there are not 4 such positions.
+std::vector<int> BendCorners(const std::vector<double>& arc, const std::vector<double>& windowed)
+{
+  const int n = static_cast<int>(windowed.size());
+  std::vector<int> order(n);
+  for (int k = 0; k < n; ++k)
+  {
+    order[k] = k;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return windowed[a] > windowed[b]; });
+  std::vector<int> picked;
+  for (int k : order)
+  {
+    bool apart = true;
+    for (int p : picked)
+    {
+      const double d = std::abs(arc[p] - arc[k]);
+      apart = apart && std::min(d, arc[n] - d) >= arc[n] / 8.0;
+    }
+    if (apart)
+    {
+      picked.push_back(k);
+    }
+    if (picked.size() == 4)
+    {
+      break;
+    }
+  }
+  std::sort(picked.begin(), picked.end());
+  return picked.size() == 4 ? picked : std::vector<int>{};
+}
+
+} // namespace
+
+std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<int>& loop,
+  const std::vector<double>& turning, double tolerance, int& sharpCandidates, int& reflexCandidates, bool& sharp,
+  double gridStep, bool* bend)
+{
+  if (bend)
+  {
+    *bend = false;
+  }
   const int n = static_cast<int>(loop.size());
   std::vector<int> candidates;
   sharpCandidates = reflexCandidates = 0;
@@ -144,6 +220,49 @@ std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<
     if (!(bestCost < std::numeric_limits<double>::infinity()))
     {
       at = { 0, n / 4, n / 2, 3 * n / 4 };
+    }
+    // The bend rule: corners where the boundary turns most across one grid step, when that leaves the worst corner
+    // quad clearly less flat (its angle is about π minus the turning there) than the shape rule's.
+    if (gridStep > 0.0)
+    {
+      const std::vector<double> windowed = WindowedTurning(loop, arc, turning, gridStep);
+      std::vector<int> bends = BendCorners(arc, windowed);
+      auto flattest = [&](const auto& corners) {
+        double least = std::numeric_limits<double>::infinity();
+        for (int k : corners)
+        {
+          least = std::min(least, windowed[k]);
+        }
+        return least;
+      };
+      if (!bends.empty() && flattest(bends) > flattest(at) + BendMargin)
+      {
+        // Each at the vertex of its window that turns most itself (a sharp turn, not its neighbour).
+        std::vector<int> sharpest = bends;
+        for (int& k : sharpest)
+        {
+          const int centre = k;
+          for (int d = -n / 2; d <= n / 2; ++d)
+          {
+            const int j = ((centre + d) % n + n) % n;
+            const double along = std::abs(arc[j] - arc[centre]);
+            if (std::min(along, arc[n] - along) <= 0.5 * gridStep && turning[loop[j]] > turning[loop[k]])
+            {
+              k = j;
+            }
+          }
+        }
+        std::sort(sharpest.begin(), sharpest.end());
+        if (std::adjacent_find(sharpest.begin(), sharpest.end()) == sharpest.end())
+        {
+          std::copy(sharpest.begin(), sharpest.end(), bends.begin());
+        }
+        std::copy(bends.begin(), bends.end(), at.begin());
+        if (bend)
+        {
+          *bend = true;
+        }
+      }
     }
   }
   // Rotate so that sides 0 and 2 are the longer pair.

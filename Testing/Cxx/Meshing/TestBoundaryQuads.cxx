@@ -125,6 +125,36 @@ cm::SurfaceMesh PlateWithRoundHoles(int blocks, double a, int n, int m)
   return mesh;
 }
 
+/// The half disk r ≤ 1, 0 ≤ θ ≤ π: rings of n + 1 points at radii i/m around a centre fan. Its boundary turns by
+/// π/2 at (±1, 0) and is otherwise the straight diameter and the smooth arc.
+cm::SurfaceMesh HalfDisk(int m, int n)
+{
+  cm::SurfaceMesh mesh;
+  mesh.Points.emplace_back(0.0, 0.0, 0.0);
+  auto id = [n](int i, int j) { return 1 + (i - 1) * (n + 1) + j; };
+  for (int i = 1; i <= m; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      const double r = double(i) / m, t = Pi * j / n;
+      mesh.Points.emplace_back(r * std::cos(t), r * std::sin(t), 0.0);
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    mesh.Faces.Add({ 0, id(1, j), id(1, j + 1) });
+  }
+  for (int i = 1; i < m; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      mesh.Faces.Add({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      mesh.Faces.Add({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  return mesh;
+}
+
 /// Checks of a rectilinear polygon's quads: the corners (convex with 1 quad, reflex with 3), the formula, no
 /// interior singular vertex, and every quad point a point of the lattice of step 1/k in the plane.
 void ExpectPolygonGrid(const cm::BoundaryQuadMesh& r, int convex, int reflex, int lattice, int quads, double k)
@@ -501,6 +531,35 @@ TEST(BoundaryQuads, PlateWithTwoRoundHoles)
             << r.MapFlippedTriangles << "\n";
 }
 
+// A half disk has two right-angle corners, too few for the sharp rule. The shape rule would put rectangle corners
+// on the straight diameter, where a corner quad is flat (180°); the bend rule puts them where the boundary turns most
+// across a grid step: the two right angles and two points of the arc.
+TEST(BoundaryQuads, HalfDiskCornersWhereTheBoundaryBends)
+{
+  const cm::SurfaceMesh mesh = HalfDisk(24, 96);
+  const cm::BoundaryQuadMesh r = Quads(mesh, 300);
+  ExpectStructure(r, 1);
+  EXPECT_TRUE(r.BendCorners);
+  EXPECT_FALSE(r.SharpCorners);
+  const int right = 1 + 23 * 97, left = 1 + 23 * 97 + 96; // (1, 0) and (−1, 0)
+  EXPECT_NE(std::find(r.Corners.begin(), r.Corners.end(), right), r.Corners.end());
+  EXPECT_NE(std::find(r.Corners.begin(), r.Corners.end(), left), r.Corners.end());
+  double minJ = 1.0;
+  for (const auto& q : r.Quads)
+  {
+    minJ = std::min(minJ, cm::QuadScaledJacobian(r.Points[q[0]], r.Points[q[1]], r.Points[q[2]], r.Points[q[3]]));
+  }
+  // The corners on the arc leave their quads an angle of π minus the arc's turning there (π/96 per vertex):
+  // sin(π/96) = 0.033, not flat.
+  EXPECT_GT(minJ, 0.03);
+  std::cout << "half disk: " << r.Quads.size() << " quads, min scaled Jacobian " << minJ << ", corners";
+  for (int c : r.Corners)
+  {
+    std::cout << " " << c << " (" << mesh.Points[c].x() << ", " << mesh.Points[c].y() << ")";
+  }
+  std::cout << "\n";
+}
+
 TEST(BoundaryQuads, BoundaryEarIsSplitNotDegenerate)
 {
   cm::SurfaceMesh mesh = Rectangle(2.0, 1.0, 20, 10);
@@ -683,7 +742,7 @@ TEST(BoundaryQuads, DISABLED_FaceFoldFreeAtOnePercent)
 }
 
 INSTANTIATE_TEST_SUITE_P(Shared, SharedBoundaryQuads,
-  ::testing::Values("b_face1.obj", "b_half_torus_annulus.obj", "b_loop_annulus.obj"),
+  ::testing::Values("b_face1.obj", "b_half_torus_annulus.obj", "b_loop_annulus.obj", "b_vase.off", "b_snail.obj"),
   [](const ::testing::TestParamInfo<const char*>& info) {
     std::string name = info.param;
     for (char& c : name)
