@@ -107,6 +107,50 @@ std::vector<int> BendCorners(const std::vector<double>& arc, const std::vector<d
   return picked.size() == 4 ? picked : std::vector<int>{};
 }
 
+/// The bend rule of ChooseDiskCorners: replaces `at` (the shape rule's corners) and returns true when the bend
+/// corners' flattest corner turns at least BendMargin more across a grid step.
+bool BendRule(const std::vector<int>& loop, const std::vector<double>& arc, const std::vector<double>& turning,
+  double gridStep, std::array<int, 4>& at)
+{
+  const int n = static_cast<int>(loop.size());
+  const std::vector<double> windowed = WindowedTurning(loop, arc, turning, gridStep);
+  std::vector<int> bends = BendCorners(arc, windowed);
+  auto flattest = [&](const auto& corners) {
+    double least = std::numeric_limits<double>::infinity();
+    for (int k : corners)
+    {
+      least = std::min(least, windowed[k]);
+    }
+    return least;
+  };
+  if (bends.empty() || !(flattest(bends) > flattest(at) + BendMargin))
+  {
+    return false;
+  }
+  // Each at the vertex of its window that turns most itself (a sharp turn, not its neighbour).
+  std::vector<int> sharpest = bends;
+  for (int& k : sharpest)
+  {
+    const int centre = k;
+    for (int d = -n / 2; d <= n / 2; ++d)
+    {
+      const int j = ((centre + d) % n + n) % n;
+      const double along = std::abs(arc[j] - arc[centre]);
+      if (std::min(along, arc[n] - along) <= 0.5 * gridStep && turning[loop[j]] > turning[loop[k]])
+      {
+        k = j;
+      }
+    }
+  }
+  std::sort(sharpest.begin(), sharpest.end());
+  if (std::adjacent_find(sharpest.begin(), sharpest.end()) == sharpest.end())
+  {
+    bends = sharpest;
+  }
+  std::copy(bends.begin(), bends.end(), at.begin());
+  return true;
+}
+
 } // namespace
 
 std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<int>& loop,
@@ -221,48 +265,10 @@ std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<
     {
       at = { 0, n / 4, n / 2, 3 * n / 4 };
     }
-    // The bend rule: corners where the boundary turns most across one grid step, when that leaves the worst corner
-    // quad clearly less flat (its angle is about π minus the turning there) than the shape rule's.
-    if (gridStep > 0.0)
+    // The bend rule when it leaves the worst corner quad clearly less flat than the shape rule's.
+    if (gridStep > 0.0 && BendRule(loop, arc, turning, gridStep, at) && bend)
     {
-      const std::vector<double> windowed = WindowedTurning(loop, arc, turning, gridStep);
-      std::vector<int> bends = BendCorners(arc, windowed);
-      auto flattest = [&](const auto& corners) {
-        double least = std::numeric_limits<double>::infinity();
-        for (int k : corners)
-        {
-          least = std::min(least, windowed[k]);
-        }
-        return least;
-      };
-      if (!bends.empty() && flattest(bends) > flattest(at) + BendMargin)
-      {
-        // Each at the vertex of its window that turns most itself (a sharp turn, not its neighbour).
-        std::vector<int> sharpest = bends;
-        for (int& k : sharpest)
-        {
-          const int centre = k;
-          for (int d = -n / 2; d <= n / 2; ++d)
-          {
-            const int j = ((centre + d) % n + n) % n;
-            const double along = std::abs(arc[j] - arc[centre]);
-            if (std::min(along, arc[n] - along) <= 0.5 * gridStep && turning[loop[j]] > turning[loop[k]])
-            {
-              k = j;
-            }
-          }
-        }
-        std::sort(sharpest.begin(), sharpest.end());
-        if (std::adjacent_find(sharpest.begin(), sharpest.end()) == sharpest.end())
-        {
-          std::copy(sharpest.begin(), sharpest.end(), bends.begin());
-        }
-        std::copy(bends.begin(), bends.end(), at.begin());
-        if (bend)
-        {
-          *bend = true;
-        }
-      }
+      *bend = true;
     }
   }
   // Rotate so that sides 0 and 2 are the longer pair.
