@@ -1,8 +1,13 @@
 /**
  * @class   vtkHolomorphicOneForm
- * @brief   Holomorphic 1-form basis, Riemann (period) matrix and zeros of a closed surface of genus g ≥ 1.
+ * @brief   Holomorphic 1-form basis, Riemann (period) matrix and zeros of a closed surface of genus g ≥ 1, or of
+ *          the Schottky double of a surface with boundary.
  *
- * Input 0: a closed, connected, consistently oriented manifold triangle surface (either orientation).
+ * Input 0: a connected, consistently oriented manifold triangle surface (either orientation). A surface with
+ * boundary (genus g, b loops) gets the forms of its Schottky double (cm::BuildDoubleCover, genus 2g + b − 1): the
+ * outputs are on the surface (the double's first sheet), `Genus` and the matrices are the double's, field data
+ * `DoubleCover` = 1 and `BoundaryLoops`; the cycles are folded onto the surface and the zeros are those of the first
+ * sheet. A disk doubles to a sphere and is refused.
  * Optional input 1: canonical cycles to use instead of computing them, as closed polylines whose points carry a
  * `VertexId` point array (input 0's point ids) and whose cells carry `CycleKind` (0 = a, 1 = b) and
  * `CycleIndex` (0..g-1) — exactly what output 1 of this filter produces, so two meshes with the same
@@ -17,8 +22,9 @@
  * Output 1: the canonical cycles a_1..a_g, b_1..b_g as closed polylines (cell data `CycleKind`, `CycleIndex`;
  * point data `VertexId`).
  *
- * Errors (empty outputs, RequestData returns 0): open, non-manifold, non-orientable, degenerate or non-triangle
- * input; more than one component; genus 0; given cycles that are not a canonical basis.
+ * Errors (empty outputs, RequestData returns 0): non-manifold, non-orientable, degenerate or non-triangle input;
+ * more than one component; genus 0 (closed) or a disk; given cycles that are not a canonical basis, or given cycles
+ * on a surface with boundary.
  */
 #ifndef vtkHolomorphicOneForm_h
 #define vtkHolomorphicOneForm_h
