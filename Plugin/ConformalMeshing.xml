@@ -2,7 +2,7 @@
   <ProxyGroup name="filters">
     <SourceProxy name="HolomorphicOneForm" class="vtkHolomorphicOneForm" label="Holomorphic One-Form">
       <Documentation short_help="Holomorphic 1-form basis, Riemann matrix and zeros of a closed surface."
-        long_help="Canonical homology basis, holomorphic 1-forms normalised on the a-cycles, the Riemann (period) matrix and the zeros of a closed oriented triangle surface of genus g &gt;= 1.">
+        long_help="Canonical homology basis, holomorphic 1-forms normalised on the a-cycles, the Riemann (period) matrix and the zeros of a closed oriented triangle surface of genus g &gt;= 1; a surface with boundary gets those of its Schottky double (the surface glued to its mirror image, genus 2g + b - 1).">
         Computes a canonical homology basis a1..ag, b1..bg (tree-cotree generators reduced to a symplectic basis),
         the harmonic 1-forms and their conjugates, the holomorphic basis normalised so that its a-periods are the
         identity, the Riemann matrix Omega = B (field data RiemannMatrix, PeriodMatrixA, PeriodMatrixB, Tau for
