@@ -70,9 +70,9 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
     const long long flipped = static_cast<long long>(FieldNumber(quads, "MapFlippedTriangles"));
     return std::to_string(folded) + " quads have a corner folded against the surface (" +
       (flipped > 0 ? std::to_string(flipped) + " triangles flip in the conformal map"
-                   : std::string("the conformal map is fold-free: such a quad spans a part of the surface that bends by "
-                               "more than 90 degrees, a protrusion the conformal map shrinks (coarse quads there) or a "
-                               "corner of the rectangle on a straight stretch of boundary")) +
+                   : std::string("the conformal map is fold-free: such a quad spans a part of the surface that "
+                               "bends by more than 90 degrees, a protrusion the conformal map shrinks (coarse quads "
+                               "there) or a corner of the rectangle on a straight stretch of boundary")) +
       "; Documentation/BoundaryQuads.md)";
   }
   return {};
@@ -182,7 +182,8 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
               << FieldNumber(quads, "ConformalModulus") << "), "
               << figures["corners"].size() << " corners, 0 interior singular vertices\n";
     std::cout << "scaled Jacobian min " << FieldNumber(quads, "MinScaledJacobian") << " mean "
-              << FieldNumber(quads, "MeanScaledJacobian") << ", folded quads 0, Hausdorff/diagonal " << hausdorff << "\n";
+              << FieldNumber(quads, "MeanScaledJacobian") << ", folded quads 0, Hausdorff/diagonal " << hausdorff
+              << "\n";
     std::cout << "time " << totalMs << " ms\n";
   }
   return ExitOk;

@@ -178,9 +178,10 @@ int vtkHolomorphicOneForm::RequestData(
   const int genus = workTopology.Genus();
   if (genus < 1)
   {
-    vtkErrorMacro(<< (loops == 0 ? "vtkHolomorphicOneForm: surface has genus 0: a sphere carries no holomorphic 1-forms"
-                                 : "vtkHolomorphicOneForm: the surface is a disk (genus 0, 1 boundary loop): its double "
-                                   "is a sphere, which carries no holomorphic 1-forms"));
+    vtkErrorMacro(<< (loops == 0
+                         ? "vtkHolomorphicOneForm: surface has genus 0: a sphere carries no holomorphic 1-forms"
+                         : "vtkHolomorphicOneForm: the surface is a disk (genus 0, 1 boundary loop): its double is a "
+                           "sphere, which carries no holomorphic 1-forms"));
     return 0;
   }
   this->UpdateProgress(0.1);

@@ -94,7 +94,8 @@ struct BoundaryQuadMesh
   int SharpCandidates = 0;     // boundary vertices turning by π/2 ± SharpTolerance
   int ReflexCandidates = 0;    // boundary vertices turning by −π/2 ± SharpTolerance (not represented: reported)
   double EnergyU = 0.0, EnergyV = 0.0; // disk: E_u, E_v; annulus: E_u, E_h
-  double Modulus = 0.0;        // disk: M (rectangle width/height; a polygon: its bounding box's); annulus: height/circumference
+  /// Disk: M (rectangle width/height; a polygon: its bounding box's); annulus: height/circumference.
+  double Modulus = 0.0;
   /// Per input vertex: (u, v) ∈ [0, 1]² (v mod 1 on the annulus).
   std::vector<Eigen::Vector2d> Map;
   int MapFlippedTriangles = 0; // image triangles of signed area ≤ 0 (0: the discrete map is fold-free)

@@ -702,10 +702,10 @@ bool LinearFlatMetric(const SurfaceMesh& mesh, const MeshTopology& topology,
   return true;
 }
 
-/// The flat metric of the corners (LinearFlatMetric) and the holes' orientation (OrientHoles). The chosen corners of a smooth hole
-/// are then moved along it until its sides are parallel to the outer loop's: moving them by Δs turns the hole's
-/// sides by about −2πΔs / P (a circle's inscribed square), so Offset += Rotation · P / 2π, the direction reversed if
-/// the rotation grows; at most 6 metrics.
+/// The flat metric of the corners (LinearFlatMetric) and the holes' orientation (OrientHoles). The chosen corners
+/// of a smooth hole are then moved along it until its sides are parallel to the outer loop's: moving them by Δs
+/// turns the hole's sides by about −2πΔs / P (a circle's inscribed square), so Offset += Rotation · P / 2π, the
+/// direction reversed if the rotation grows; at most 6 metrics.
 bool TurnChosenHoles(const SurfaceMesh& mesh, const MeshTopology& topology,
   const Eigen::SparseMatrix<double>& laplacian, std::vector<LoopPolygon>& loops, Eigen::VectorXd& u,
   std::vector<double>& theta, std::string& error)

@@ -85,7 +85,8 @@ cm::SurfaceMesh RectilinearDomain(int w, int h, int k, Drop drop)
 /// The plate [0, 5] × [0, 3] with the square holes [1, 2] × [1, 2] and [3, 4] × [1, 2] (cells of size 1/k).
 cm::SurfaceMesh PlateWithTwoHoles(int k)
 {
-  return RectilinearDomain(5, 3, k, [](double x, double y) { return y > 1 && y < 2 && ((x > 1 && x < 2) || (x > 3 && x < 4)); });
+  return RectilinearDomain(
+    5, 3, k, [](double x, double y) { return y > 1 && y < 2 && ((x > 1 && x < 2) || (x > 3 && x < 4)); });
 }
 
 /// Squares of half-size 1 centred at (2i + 1, 1), i < blocks, each with a round hole of radius a at its centre:
