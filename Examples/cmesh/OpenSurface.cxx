@@ -78,6 +78,35 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
   return {};
 }
 
+vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(
+  vtkPolyData* surface, int targetQuads, bool hausdorff, std::string& failure, bool& invalidInput)
+{
+  auto filter = vtkSmartPointer<vtkQuadFromBoundaryMap>::New();
+  const ProgressLines progress(filter, "boundary quads");
+  ErrorCapture errors(filter);
+  filter->SetInputData(surface);
+  filter->SetTargetQuadCount(targetQuads);
+  filter->SetComputeHausdorff(hausdorff);
+  filter->Update();
+  invalidInput = filter->GetInvalidInput();
+  if (!filter->GetResult() || filter->GetOutput()->GetNumberOfCells() == 0)
+  {
+    failure = errors.Text().empty() ? std::string("the boundary quads failed") : errors.Text();
+    return nullptr;
+  }
+  failure = BoundaryQuadsGateFailure(filter->GetOutput());
+  if (!failure.empty())
+  {
+    failure = "the boundary quads did not pass the validation gate: " + failure;
+    return nullptr;
+  }
+  if (!errors.Text().empty())
+  {
+    std::cerr << "cmesh: warning: " << errors.Text() << "\n";
+  }
+  return filter;
+}
+
 Json BoundaryQuadsJson(vtkPolyData* quads)
 {
   Json valences, singular;
@@ -132,27 +161,20 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
         "' has boundary and gets boundary-aligned quads of its conformal rectangle, polygon or cylinder");
     }
   }
-  vtkNew<vtkQuadFromBoundaryMap> filter;
-  const ProgressLines progress(filter, "boundary quads");
-  ErrorCapture errors(filter);
-  filter->SetInputData(input.Surface);
-  filter->SetTargetQuadCount(TargetQuadsArgument(args, cm::SurfaceArea(input.Mesh), 1000, 1));
-  filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
-  filter->Update();
+  std::string failure;
+  bool invalidInput = false;
+  const auto filter = GatedBoundaryQuads(input.Surface,
+    TargetQuadsArgument(args, cm::SurfaceArea(input.Mesh), 1000, 1), !args.Has("--no-hausdorff"), failure,
+    invalidInput);
+  if (!filter)
+  {
+    if (invalidInput)
+    {
+      throw BadInput("'" + name + "': " + failure);
+    }
+    throw Failure("'" + name + "': " + failure);
+  }
   vtkPolyData* quads = filter->GetOutput();
-  if (!filter->GetResult() || quads->GetNumberOfCells() == 0)
-  {
-    ThrowFilterFailure(name, errors, filter->GetInvalidInput());
-  }
-  const std::string failure = BoundaryQuadsGateFailure(quads);
-  if (!failure.empty())
-  {
-    throw Failure("'" + name + "': the boundary quads did not pass the validation gate: " + failure);
-  }
-  if (!errors.Text().empty())
-  {
-    std::cerr << "cmesh quad: warning: " << errors.Text() << "\n";
-  }
   if (args.Has("-o"))
   {
     std::string error;
@@ -197,26 +219,18 @@ Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix
     std::cerr << "cmesh pipeline: boundary-aligned quads\n";
   }
   const auto clock = std::chrono::steady_clock::now();
-  vtkNew<vtkQuadFromBoundaryMap> filter;
-  ErrorCapture errors(filter);
-  filter->SetInputData(surface);
-  filter->SetTargetQuadCount(targetQuads);
-  filter->Update();
-  vtkPolyData* quads = filter->GetOutput();
-  if (!filter->GetResult() || quads->GetNumberOfCells() == 0)
+  std::string failure;
+  bool invalidInput = false;
+  const auto filter = GatedBoundaryQuads(surface, targetQuads, true, failure, invalidInput);
+  if (!filter)
   {
-    const std::string reason = errors.Text().empty() ? std::string("the boundary quads failed") : errors.Text();
-    if (filter->GetInvalidInput())
+    if (invalidInput)
     {
-      throw BadInput(reason);
+      throw BadInput(failure);
     }
-    throw Failure("quad mesh: " + reason);
+    throw Failure("quad mesh: " + failure);
   }
-  const std::string failure = BoundaryQuadsGateFailure(quads);
-  if (!failure.empty())
-  {
-    throw Failure("quad mesh: the boundary quads did not pass the validation gate: " + failure);
-  }
+  vtkPolyData* quads = filter->GetOutput();
   Json report;
   const char* formsReason = "the surface has boundary: its quads are the boundary-aligned ones of its conformal "
                             "rectangle, polygon or cylinder, which do not use holomorphic forms (cmesh oneform gives "

@@ -6,9 +6,12 @@
 #include "CommandLine.h"
 #include "SurfaceInput.h"
 
+#include <vtkSmartPointer.h>
+
 #include <string>
 
 class vtkPolyData;
+class vtkQuadFromBoundaryMap;
 
 namespace cmesh
 {
@@ -17,6 +20,11 @@ namespace cmesh
 /// Σ_int (4 − k) + Σ_bdry (3 − k) = 4χ, no interior singular vertex, every boundary point on the input boundary,
 /// no corner folded against the surface), empty when they pass.
 std::string BoundaryQuadsGateFailure(vtkPolyData* quads);
+
+/// vtkQuadFromBoundaryMap on `surface` held to the gate (BoundaryQuadsGateFailure); null with `failure` set when the
+/// filter fails (`invalidInput` then says whether it blamed its input) or the quads fail the gate.
+vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(
+  vtkPolyData* surface, int targetQuads, bool hausdorff, std::string& failure, bool& invalidInput);
 
 /// The figures of the boundary quads for the JSON reports ("method": "boundary_map", domain, map, corners,
 /// boundary_formula, ...).

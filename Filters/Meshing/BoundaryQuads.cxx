@@ -2,6 +2,7 @@
 #include "BoundaryQuadsSteps.h"
 
 #include "CotanOperators.h"
+#include "QuadMeshing.h"
 #include "SparseCholesky.h"
 #include "Timing.h"
 
@@ -55,17 +56,11 @@ bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eige
   else
   {
     // One grid step: the quads' edge length for the target count over the surface's area.
-    double area = 0.0;
-    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-    {
-      const int* t = mesh.Faces.Begin(f);
-      area += 0.5 * (mesh.Points[t[1]] - mesh.Points[t[0]]).cross(mesh.Points[t[2]] - mesh.Points[t[0]]).norm();
-    }
     const double quads = options.Counts[0] > 0 && options.Counts[1] > 0
       ? double(options.Counts[0]) * options.Counts[1]
       : double(std::max(1, options.TargetQuadCount));
     at = ChooseDiskCorners(mesh, loop, turning, options.SharpTolerance, result.SharpCandidates,
-      result.ReflexCandidates, result.SharpCorners, std::sqrt(area / quads), &result.BendCorners);
+      result.ReflexCandidates, result.SharpCorners, std::sqrt(SurfaceArea(mesh) / quads), &result.BendCorners);
   }
   for (int k = 0; k < 4; ++k)
   {
@@ -544,7 +539,7 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
   if (polygon)
   {
     BoundaryQuadMesh attempt = result;
-    ok = PolygonQuads(work, workTopology, laplacian, options, attempt, error);
+    ok = PolygonQuads(work, workTopology, weights, laplacian, options, attempt, error);
     if (ok)
     {
       result = std::move(attempt);

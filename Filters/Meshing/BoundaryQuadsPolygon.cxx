@@ -24,12 +24,9 @@
 #include "BoundaryQuadsSteps.h"
 
 #include "ConeGridMapSteps.h"
-#include "CotanOperators.h"
 
 #include <Eigen/Dense>
 #include <deque>
-
-#include <map>
 
 namespace cm
 {
@@ -43,19 +40,6 @@ constexpr double Pi = 3.14159265358979323846;
 
 const std::array<Eigen::Vector2i, 4> Step{ Eigen::Vector2i(1, 0), Eigen::Vector2i(0, 1), Eigen::Vector2i(-1, 0),
   Eigen::Vector2i(0, -1) };
-
-/// The boundary loop ordered with the surface on its left (counter-clockwise seen from the normal side).
-std::vector<int> CounterClockwiseLoop(const MeshTopology& topology, std::vector<int> loop)
-{
-  const int a = loop[0], b = loop[1];
-  const int* v = topology.GetFaces().Begin(BoundaryFace(topology, a, b));
-  const int c = v[0] == a ? 0 : v[1] == a ? 1 : 2;
-  if (v[(c + 1) % 3] != b)
-  {
-    std::reverse(loop.begin() + 1, loop.end());
-  }
-  return loop;
-}
 
 /// Rounds x_k (> 0) to integers n_k ≥ 1 with Σ_k sign_k n_k = 0 over the sides of one axis, changing the roundings
 /// that cost least.
@@ -121,6 +105,37 @@ struct LoopPolygon
   bool Vertical(int k) const { return this->Direction[k] % 2 == 1; }
 };
 
+/// What the flat metric, the transport and the fit share, computed once: the face frames, the cotan weights, −K
+/// (Σθ − 2π inside, Σθ − π on the boundary) and the Laplacian with one vertex pinned, factored once for every
+/// choice of corners.
+struct MetricContext
+{
+  MetricContext(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& weights,
+    const Eigen::SparseMatrix<double>& laplacian, int pinned)
+    : Frames(conegrid::FaceFrames(mesh, topology))
+    , Weights(weights)
+    , MinusK(-conegrid::AngleDefects(mesh, topology))
+    , Fixed(topology.NumberOfVertices(), 0)
+  {
+    for (const auto& loop : topology.BoundaryLoops())
+    {
+      for (int w : loop)
+      {
+        this->MinusK[w] += Pi;
+      }
+    }
+    MarkUnused(topology, this->Fixed);
+    this->Fixed[pinned] = 1;
+    this->Solver = std::make_unique<DirichletSolver>(laplacian, this->Fixed);
+  }
+
+  std::vector<conegrid::FaceFrame> Frames;
+  const Eigen::VectorXd& Weights;
+  Eigen::VectorXd MinusK;
+  std::vector<char> Fixed;
+  std::unique_ptr<DirichletSolver> Solver;
+};
+
 /// The 4 reflex corners of a smooth hole: the loop vertices nearest to arc lengths Offset + kP/4 (P its length).
 void ChooseHoleCorners(const SurfaceMesh& mesh, LoopPolygon& loop)
 {
@@ -161,7 +176,7 @@ std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopolog
   {
     LoopPolygon polygon;
     polygon.Loop = l;
-    polygon.Vertices = CounterClockwiseLoop(topology, topology.BoundaryLoops()[l]);
+    polygon.Vertices = topology.BoundaryLoops()[l]; // follows the faces' orientation: the surface on its left
     for (int k = 0; k < static_cast<int>(polygon.Vertices.size()); ++k)
     {
       const double kappa = turning[polygon.Vertices[k]];
@@ -204,11 +219,11 @@ std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopolog
 /// The direction of each hole's first side, from the parallel transport of the flat metric along a dual spanning
 /// tree from the outer loop's first side (its direction +x); the largest deviation from a quarter turn. `theta`:
 /// per face the angle of that parallel field (the developing map's +x) in the face's frame.
-double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& u,
-  std::vector<LoopPolygon>& loops, std::vector<double>& theta)
+double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const MetricContext& context,
+  const Eigen::VectorXd& u, std::vector<LoopPolygon>& loops, std::vector<double>& theta)
 {
-  const std::vector<conegrid::FaceFrame> frames = conegrid::FaceFrames(mesh, topology);
-  const Eigen::VectorXd weights = CotanWeights(topology, mesh.Points);
+  const std::vector<conegrid::FaceFrame>& frames = context.Frames;
+  const Eigen::VectorXd& weights = context.Weights;
   auto firstEdge = [&](const LoopPolygon& loop) {
     const int a = loop.Vertices[loop.Corners[0].Position];
     const int b = loop.Vertices[(loop.Corners[0].Position + 1) % loop.Vertices.size()];
@@ -368,9 +383,9 @@ bool UntwistField(const MeshTopology& topology, const Eigen::SparseMatrix<double
 /// map changes (a reflex corner on a smooth stretch: the map ~ z^{3/2}) this follows the flat metric where a harmonic
 /// map with rounded side constants would take the generic z^{1/2} and fold.
 std::array<Eigen::VectorXd, 2> FitLoad(const SurfaceMesh& mesh, const MeshTopology& topology,
-  const Eigen::VectorXd& u, const std::vector<double>& theta, double scale)
+  const std::vector<conegrid::FaceFrame>& frames, const Eigen::VectorXd& u, const std::vector<double>& theta,
+  double scale)
 {
-  const std::vector<conegrid::FaceFrame> frames = conegrid::FaceFrames(mesh, topology);
   std::array<Eigen::VectorXd, 2> load{ Eigen::VectorXd::Zero(mesh.NumberOfPoints()),
     Eigen::VectorXd::Zero(mesh.NumberOfPoints()) };
   const FaceList& faces = topology.GetFaces();
@@ -657,48 +672,23 @@ bool PolygonLattice(const SurfaceMesh& mesh, const MeshTopology& topology, const
 /// convex and reflex corners; Σ (κ − K) = 0 by Gauss–Bonnet), one vertex pinned. This is the metric whose connection
 /// the transport of OrientHoles (Levi-Civita plus ★du) is: its holonomy around every inner vertex is exactly 0, so
 /// the field is the same along any path and the fit's target integrates to the polygons.
-bool LinearFlatMetric(const SurfaceMesh& mesh, const MeshTopology& topology,
-  const Eigen::SparseMatrix<double>& laplacian, const std::vector<LoopPolygon>& loops, Eigen::VectorXd& u,
+bool LinearFlatMetric(const MetricContext& context, const std::vector<LoopPolygon>& loops, Eigen::VectorXd& u,
   std::string& error)
 {
-  const int nv = topology.NumberOfVertices();
-  Eigen::VectorXd rhs = Eigen::VectorXd::Constant(nv, -2.0 * Pi);
-  const FaceList& faces = topology.GetFaces();
-  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  if (!context.Solver->ok())
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      const Eigen::Vector3d& p = mesh.Points[faces.Vertex(f, c)];
-      const Eigen::Vector3d a = mesh.Points[faces.Vertex(f, (c + 1) % 3)] - p;
-      const Eigen::Vector3d b = mesh.Points[faces.Vertex(f, (c + 2) % 3)] - p;
-      rhs[faces.Vertex(f, c)] += std::atan2(a.cross(b).norm(), a.dot(b)); // −K = Σθ − 2π
-    }
+    error = "the cotan Laplacian could not be factored (not positive definite)";
+    return false;
   }
+  Eigen::VectorXd rhs = context.MinusK;
   for (const LoopPolygon& loop : loops)
   {
-    for (int w : loop.Vertices)
-    {
-      rhs[w] += Pi; // −K = Σθ − π on the boundary
-    }
     for (const PolygonCorner& corner : loop.Corners)
     {
       rhs[loop.Vertices[corner.Position]] += corner.Valence == 1 ? Pi / 2 : -Pi / 2;
     }
   }
-  std::vector<char> fixed(nv, 0);
-  MarkUnused(topology, fixed);
-  fixed[loops[0].Vertices[0]] = 1;
-  for (int v = 0; v < nv; ++v)
-  {
-    rhs[v] = fixed[v] ? 0.0 : rhs[v];
-  }
-  const DirichletSolver solver(laplacian, fixed);
-  if (!solver.ok())
-  {
-    error = "the cotan Laplacian could not be factored (not positive definite)";
-    return false;
-  }
-  u = solver.Solve(Eigen::VectorXd::Zero(nv), &rhs);
+  u = context.Solver->Solve(Eigen::VectorXd::Zero(rhs.size()), &rhs); // the fixed vertices' rhs is not read
   return true;
 }
 
@@ -706,18 +696,17 @@ bool LinearFlatMetric(const SurfaceMesh& mesh, const MeshTopology& topology,
 /// of a smooth hole are then moved along it until its sides are parallel to the outer loop's: moving them by Δs
 /// turns the hole's sides by about −2πΔs / P (a circle's inscribed square), so Offset += Rotation · P / 2π, the
 /// direction reversed if the rotation grows; at most 6 metrics.
-bool TurnChosenHoles(const SurfaceMesh& mesh, const MeshTopology& topology,
-  const Eigen::SparseMatrix<double>& laplacian, std::vector<LoopPolygon>& loops, Eigen::VectorXd& u,
-  std::vector<double>& theta, std::string& error)
+bool TurnChosenHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const MetricContext& context,
+  std::vector<LoopPolygon>& loops, Eigen::VectorXd& u, std::vector<double>& theta, std::string& error)
 {
   std::vector<double> direction(loops.size(), 1.0), before(loops.size(), Pi);
   for (int iteration = 0;; ++iteration)
   {
-    if (!LinearFlatMetric(mesh, topology, laplacian, loops, u, error))
+    if (!LinearFlatMetric(context, loops, u, error))
     {
       return false;
     }
-    OrientHoles(mesh, topology, u, loops, theta);
+    OrientHoles(mesh, topology, context, u, loops, theta);
     bool turned = false;
     for (size_t j = 1; j < loops.size() && iteration < 5; ++j)
     {
@@ -756,7 +745,7 @@ bool HasRectilinearLoops(const SurfaceMesh& mesh, const MeshTopology& topology, 
   return !LoopPolygons(mesh, topology, tolerance).empty();
 }
 
-bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
+bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& weights,
   const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
   std::string& error)
 {
@@ -767,9 +756,10 @@ bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
             "#reflex = 4, holes with −4)";
     return false;
   }
+  const MetricContext context(mesh, topology, weights, laplacian, loops[0].Vertices[0]);
   Eigen::VectorXd flat;
   std::vector<double> theta;
-  if (!TurnChosenHoles(mesh, topology, laplacian, loops, flat, theta, error))
+  if (!TurnChosenHoles(mesh, topology, context, loops, flat, theta, error))
   {
     return false;
   }
@@ -789,7 +779,7 @@ bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
   {
     return false;
   }
-  const std::array<Eigen::VectorXd, 2> load = FitLoad(mesh, topology, flat, theta, scale);
+  const std::array<Eigen::VectorXd, 2> load = FitLoad(mesh, topology, context.Frames, flat, theta, scale);
   if (!SolveCoordinate(topology, laplacian, load[0], 0, loops, u, error) ||
     !SolveCoordinate(topology, laplacian, load[1], 1, loops, v, error))
   {

@@ -250,7 +250,7 @@ bool HasRectilinearLoops(const SurfaceMesh& mesh, const MeshTopology& topology, 
 
 /// The quads of such a surface (BoundaryQuadsPolygon.cxx): fills `result`'s map, lattice, points, quads and
 /// corners; false with `error` set when the polygons cannot be built.
-bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
+bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& weights,
   const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
   std::string& error);
 

@@ -61,23 +61,6 @@ double Wrap(double a)
   return a - Pi;
 }
 
-// 2π − the angle sum at every vertex.
-Eigen::VectorXd AngleDefects(const SurfaceMesh& mesh, const MeshTopology& topology)
-{
-  const FaceList& faces = topology.GetFaces();
-  Eigen::VectorXd defect = Eigen::VectorXd::Constant(topology.NumberOfVertices(), 2.0 * Pi);
-  for (int f = 0; f < topology.NumberOfFaces(); ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const Eigen::Vector3d& p = mesh.Points[faces.Vertex(f, c)];
-      const Eigen::Vector3d a = mesh.Points[faces.Vertex(f, (c + 1) % 3)] - p;
-      const Eigen::Vector3d b = mesh.Points[faces.Vertex(f, (c + 2) % 3)] - p;
-      defect[faces.Vertex(f, c)] -= std::atan2(a.cross(b).norm(), a.dot(b));
-    }
-  }
-  return defect;
-}
 
 // The matchings r_e of the edges off the dual tree, so that around every vertex they add up to the holonomy H_v
 // of the transport in quarter turns (≡ 4 − k_v: the vertex is a cone exactly when it has a cone). The mismatch
@@ -166,6 +149,23 @@ bool RoundMatchings(const MeshTopology& topology, const std::vector<double>& tra
 }
 
 } // namespace
+
+Eigen::VectorXd AngleDefects(const SurfaceMesh& mesh, const MeshTopology& topology)
+{
+  const FaceList& faces = topology.GetFaces();
+  Eigen::VectorXd defect = Eigen::VectorXd::Constant(topology.NumberOfVertices(), 2.0 * Pi);
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const Eigen::Vector3d& p = mesh.Points[faces.Vertex(f, c)];
+      const Eigen::Vector3d a = mesh.Points[faces.Vertex(f, (c + 1) % 3)] - p;
+      const Eigen::Vector3d b = mesh.Points[faces.Vertex(f, (c + 2) % 3)] - p;
+      defect[faces.Vertex(f, c)] -= std::atan2(a.cross(b).norm(), a.dot(b));
+    }
+  }
+  return defect;
+}
 
 bool ComputeCrossField(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<FaceFrame>& frames,
   const Eigen::VectorXd& kappa, CrossField& field, std::string& error)

@@ -29,6 +29,9 @@ struct FaceFrame
 
 std::vector<FaceFrame> FaceFrames(const SurfaceMesh& mesh, const MeshTopology& topology);
 
+/// 2π − the angle sum at every vertex (on the boundary this is π more than the geodesic turning π − Σθ).
+Eigen::VectorXd AngleDefects(const SurfaceMesh& mesh, const MeshTopology& topology);
+
 /// Angle of the 3D vector `v` in the frame of a face.
 double AngleInFrame(const FaceFrame& frame, const Eigen::Vector3d& v);
 

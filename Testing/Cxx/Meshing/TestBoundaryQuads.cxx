@@ -156,6 +156,17 @@ cm::SurfaceMesh HalfDisk(int m, int n)
   return mesh;
 }
 
+/// The smallest scaled Jacobian over the quads.
+double MinScaledJacobian(const cm::BoundaryQuadMesh& r)
+{
+  double least = 1.0;
+  for (const auto& q : r.Quads)
+  {
+    least = std::min(least, cm::QuadScaledJacobian(r.Points[q[0]], r.Points[q[1]], r.Points[q[2]], r.Points[q[3]]));
+  }
+  return least;
+}
+
 /// Checks of a rectilinear polygon's quads: the corners (convex with 1 quad, reflex with 3), the formula, no
 /// interior singular vertex, and every quad point a point of the lattice of step 1/k in the plane.
 void ExpectPolygonGrid(const cm::BoundaryQuadMesh& r, int convex, int reflex, int lattice, int quads, double k)
@@ -519,11 +530,7 @@ TEST(BoundaryQuads, PlateWithTwoRoundHoles)
   EXPECT_NEAR(static_cast<double>(r.Quads.size()), 2000.0, 200.0);
   int count = 0;
   EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
-  double minJ = 1.0;
-  for (const auto& q : r.Quads)
-  {
-    minJ = std::min(minJ, cm::QuadScaledJacobian(r.Points[q[0]], r.Points[q[1]], r.Points[q[2]], r.Points[q[3]]));
-  }
+  const double minJ = MinScaledJacobian(r);
   // The three quads at a chosen reflex corner share the 180° of a smooth stretch; the rounded corner positions
   // leave the worst of them at about 0.17 (the map itself flips a few triangles at the corners: MapFlippedTriangles).
   EXPECT_GT(minJ, 0.1);
@@ -545,11 +552,7 @@ TEST(BoundaryQuads, HalfDiskCornersWhereTheBoundaryBends)
   const int right = 1 + 23 * 97, left = 1 + 23 * 97 + 96; // (1, 0) and (−1, 0)
   EXPECT_NE(std::find(r.Corners.begin(), r.Corners.end(), right), r.Corners.end());
   EXPECT_NE(std::find(r.Corners.begin(), r.Corners.end(), left), r.Corners.end());
-  double minJ = 1.0;
-  for (const auto& q : r.Quads)
-  {
-    minJ = std::min(minJ, cm::QuadScaledJacobian(r.Points[q[0]], r.Points[q[1]], r.Points[q[2]], r.Points[q[3]]));
-  }
+  const double minJ = MinScaledJacobian(r);
   // The corners on the arc leave their quads an angle of π minus the arc's turning there (π/96 per vertex):
   // sin(π/96) = 0.033, not flat.
   EXPECT_GT(minJ, 0.03);
