@@ -516,8 +516,8 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
     error = "the surface has " + std::to_string(topology.NumberOfComponents()) + " component(s), genus " +
       std::to_string(topology.Genus()) + " and " + std::to_string(loops) +
       " boundary loop(s): only disks (genus 0, 1 loop), annuli (genus 0, 2 loops) and genus-0 surfaces whose "
-      "right-angle boundary turns make rectilinear polygons (an outer loop with #convex - #reflex = 4, holes with "
-      "-4) are handled yet";
+      "loops make rectilinear polygons are handled yet (an outer loop whose right-angle turns have #convex - "
+      "#reflex = 4, or with 3 or more loops a smooth one that turns convexly; holes with -4 or smooth)";
     return false;
   }
   // Ears are split on a refined copy; the quads are reported on the input's faces.

@@ -237,11 +237,14 @@ std::vector<ImageTriangle> ImageTriangles(const MeshTopology& topology, const st
 void MarkUnused(const MeshTopology& topology, std::vector<char>& fixed);
 
 /// A corner of a rectilinear boundary polygon: its position in the boundary loop and the quads that meet there
-/// (1 at a convex right angle, 3 at a reflex one).
+/// (1 at a convex right angle, 3 at a reflex one). A chosen corner on a smooth stretch lies between loop vertices:
+/// Spread ∈ (−½, ½] is its signed distance (in edges) from Position towards the next (> 0) or the previous vertex,
+/// over which the flat metric spreads its turn, so that moving it turns the hole continuously.
 struct PolygonCorner
 {
   int Position = 0;
   int Valence = 1;
+  double Spread = 0.0;
 };
 
 /// Whether the right-angle turns (±π/2 within `tolerance`) of every boundary loop make rectilinear polygons: one
