@@ -57,7 +57,7 @@ cm_add_gtest(cmBallHexMeshTests
 cm_add_gtest(cmBoundaryQuadsTests
   SOURCES TestBoundaryQuads.cxx
   LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources
-    ConformalMeshingMeshingMath VTK::CommonCore VTK::CommonDataModel
+    ConformalMeshingMeshingMath VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore
   LABELS meshing)
 
 # Quads from a cone divisor: the seamless grid map with quarter-turn transitions and its extraction.

@@ -11,9 +11,12 @@
 #include "cmMeshIO.h"
 #include "vtkQuadFromBoundaryMap.h"
 
+#include <vtkCellArray.h>
 #include <vtkDataArray.h>
+#include <vtkDelaunay2D.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -157,6 +160,67 @@ cm::SurfaceMesh HalfDisk(int m, int n)
 }
 
 /// The smallest scaled Jacobian over the quads.
+/// The disk |z| < R without the disks of `holes` (centre x, centre y, radius): boundary circles of spacing h and
+/// a triangular lattice of spacing h inside, triangulated by vtkDelaunay2D with the circles as constraints (the
+/// holes clockwise, so that their insides are left out). With `sphere` > 0 it is carried to the unit sphere by the
+/// inverse stereographic projection of z / sphere: circles go to circles, so every loop stays smooth.
+cm::SurfaceMesh DiskWithRoundHoles(double R, const std::vector<Eigen::Vector3d>& holes, double h, double sphere)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> loops;
+  auto circle = [&](double cx, double cy, double r, double sense) {
+    const int n = std::max(12, static_cast<int>(std::lround(2 * Pi * r / h)));
+    std::vector<vtkIdType> ids;
+    for (int k = 0; k < n; ++k)
+    {
+      const double t = sense * 2 * Pi * k / n;
+      ids.push_back(points->InsertNextPoint(cx + r * std::cos(t), cy + r * std::sin(t), 0.0));
+    }
+    loops->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  };
+  circle(0.0, 0.0, R, 1.0);
+  for (const Eigen::Vector3d& hole : holes)
+  {
+    circle(hole.x(), hole.y(), hole.z(), -1.0);
+  }
+  for (int j = 0; j * h * std::sqrt(0.75) < 2 * R; ++j)
+  {
+    for (double x = -R + (j % 2 ? 0.5 * h : 0.0); x < R; x += h)
+    {
+      const double y = -R + j * h * std::sqrt(0.75);
+      bool inside = std::hypot(x, y) < R - 0.6 * h;
+      for (const Eigen::Vector3d& hole : holes)
+      {
+        inside = inside && std::hypot(x - hole.x(), y - hole.y()) > hole.z() + 0.6 * h;
+      }
+      if (inside)
+      {
+        points->InsertNextPoint(x, y, 0.0);
+      }
+    }
+  }
+  vtkNew<vtkPolyData> cloud, constraints;
+  cloud->SetPoints(points);
+  constraints->SetPoints(points);
+  constraints->SetPolys(loops);
+  vtkNew<vtkDelaunay2D> delaunay;
+  delaunay->SetInputData(cloud);
+  delaunay->SetSourceData(constraints);
+  delaunay->Update();
+  cm::SurfaceMesh mesh;
+  std::string error;
+  EXPECT_TRUE(cm::FromPolyData(delaunay->GetOutput(), mesh, error)) << error;
+  for (Eigen::Vector3d& p : mesh.Points)
+  {
+    if (sphere > 0.0)
+    {
+      const double x = p.x() / sphere, y = p.y() / sphere, s = 1.0 + x * x + y * y;
+      p = Eigen::Vector3d(2 * x / s, 2 * y / s, (x * x + y * y - 1.0) / s);
+    }
+  }
+  return mesh;
+}
+
 double MinScaledJacobian(const cm::BoundaryQuadMesh& r)
 {
   double least = 1.0;
@@ -624,15 +688,71 @@ TEST(BoundaryQuads, AnnulusFlatCylinder)
             << "\n";
 }
 
-TEST(BoundaryQuads, FilterRefusesClosedAndOtherTopologies)
+/// The gate's facts for a planar domain of 3 loops mapped onto a rectangle with two rectangular holes, all 12
+/// corners chosen or sharp: the formula (4 − 4 − 4 = 4χ), no interior singular vertex, each loop one quad loop on
+/// the input boundary, no fold, the target count, and the Hausdorff distance.
+void ExpectThreeLoopPolygon(
+  const cm::SurfaceMesh& mesh, const cm::BoundaryQuadMesh& r, int chosen, double hausdorff)
 {
-  vtkNew<vtkQuadFromBoundaryMap> filter;
-  filter->SetInputData(cm::ToPolyData(cmtest::Icosphere(2)));
-  filter->Update();
-  EXPECT_TRUE(filter->GetInvalidInput());
-  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  // A plate with two holes whose outer corners are cut (no right-angle turn within 10°): genus 0, 3 loops, and no
-  // outer rectilinear polygon (a smooth outer loop with holes needs interior singular vertices: not handled).
+  ASSERT_TRUE(r.PolygonMap) << r.PolygonFallback;
+  EXPECT_EQ(r.Domain, cm::BoundaryDomain::Planar);
+  EXPECT_EQ(r.Corners.size(), 12u);
+  EXPECT_EQ(r.ChosenCorners, chosen);
+  EXPECT_LT(r.HoleRotationResidual, 0.01);
+  EXPECT_EQ(r.InteriorSingular, 0);
+  EXPECT_TRUE(r.FormulaHolds);
+  EXPECT_EQ(r.FormulaSum, -4);
+  EXPECT_TRUE(r.ClosedBoundaryLoops);
+  EXPECT_EQ(r.QuadBoundaryLoops, 3);
+  EXPECT_EQ(r.FoldedQuads, 0);
+  EXPECT_NEAR(static_cast<double>(r.Quads.size()), 4000.0, 400.0);
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : mesh.Points)
+  {
+    box.extend(p);
+  }
+  double forward = 0.0, backward = 0.0;
+  cm::QuadSurfaceHausdorff(mesh, r.Points, r.Quads, forward, backward);
+  const double relative = std::max(forward, backward) / box.diagonal().norm();
+  EXPECT_LT(relative, hausdorff);
+  std::cout << "Hausdorff " << relative << " of the diagonal; ";
+  int count = 0;
+  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+}
+
+// The flat disk |z| < 2 with two round holes (no sharp turn anywhere): the outer circle, the loop that turns most
+// (2π; the holes −2π), gets the 4 convex corners of a smooth disk, each hole 4 reflex corners turned until its sides
+// are parallel to the outer ones.
+TEST(BoundaryQuads, DiskWithTwoRoundHoles)
+{
+  const cm::SurfaceMesh mesh =
+    DiskWithRoundHoles(2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) }, 0.06, 0.0);
+  cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  ASSERT_EQ(topology.BoundaryLoops().size(), 3u);
+  const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
+  ExpectThreeLoopPolygon(mesh, r, 12, 0.002);
+  std::cout << "disk with two round holes: " << r.Quads.size() << " quads, hole rotation residual " << r.HoleRotationResidual << " rad, min scaled Jacobian "
+            << MinScaledJacobian(r) << "\n";
+}
+
+// A pair of pants on the unit sphere: the disk with two holes carried by the inverse stereographic projection of
+// z / 3 (circles to circles, the outer one below the equator, so it still turns convexly). The flat metric now
+// cancels the sphere's curvature as well; the same structure, within 1% of the diagonal (the bound).
+TEST(BoundaryQuads, PairOfPantsOnTheSphere)
+{
+  const cm::SurfaceMesh mesh =
+    DiskWithRoundHoles(2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) }, 0.06, 3.0);
+  const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
+  ExpectThreeLoopPolygon(mesh, r, 12, 0.01);
+  std::cout << "pair of pants on the sphere: " << r.Quads.size() << " quads, hole rotation residual " << r.HoleRotationResidual << " rad, min scaled Jacobian "
+            << MinScaledJacobian(r) << "\n";
+}
+
+// A plate with two square holes whose outer corners are cut at 45° (no right-angle turn within 10°): the outer loop
+// is smooth for the sharp rule, so it gets 4 chosen convex corners (the bend rule puts them on the cuts), and the
+// holes keep their 8 sharp reflex corners.
+TEST(BoundaryQuads, PlateWithCutCornersChoosesItsOuterCorners)
+{
   cm::SurfaceMesh holes = PlateWithTwoHoles(8);
   for (auto& p : holes.Points)
   {
@@ -642,8 +762,29 @@ TEST(BoundaryQuads, FilterRefusesClosedAndOtherTopologies)
       p -= Eigen::Vector3d(0.024 * dx, 0.04 * dy, 0.0); // 0.06 towards the plate's centre in x and y
     }
   }
-  filter->SetInputData(cm::ToPolyData(holes));
-  filter->SetSharpToleranceDegrees(10.0);
+  cm::MeshTopology topology(holes.NumberOfPoints(), holes.Faces);
+  cm::BoundaryQuadOptions options;
+  options.TargetQuadCount = 4000;
+  options.SharpTolerance = 10.0 * Pi / 180.0;
+  cm::BoundaryQuadMesh r;
+  std::string error;
+  ASSERT_TRUE(cm::ComputeBoundaryQuads(holes, topology, options, r, error)) << error;
+  ExpectThreeLoopPolygon(holes, r, 4, 0.005);
+  EXPECT_GT(MinScaledJacobian(r), 0.3);
+  std::cout << "plate with cut corners: " << r.Quads.size() << " quads, min scaled Jacobian " << MinScaledJacobian(r) << "\n";
+}
+
+TEST(BoundaryQuads, FilterRefusesClosedAndOtherTopologies)
+{
+  vtkNew<vtkQuadFromBoundaryMap> filter;
+  filter->SetInputData(cm::ToPolyData(cmtest::Icosphere(2)));
+  filter->Update();
+  EXPECT_TRUE(filter->GetInvalidInput());
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  // A sphere with three small round holes: every loop turns concavely (Σ turning = −2π − area), so 4 convex
+  // corners on any of them would fold their quads; it needs interior singular vertices: refused.
+  filter->SetInputData(cm::ToPolyData(DiskWithRoundHoles(
+    2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) }, 0.08, 1.0)));
   filter->Update();
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
 }
