@@ -2,6 +2,7 @@
 #include "CommandLine.h"
 #include "SurfaceInput.h"
 
+#include "DoubleCover.h"
 #include "HolomorphicForms.h"
 #include "vtkHolomorphicOneForm.h"
 
@@ -28,14 +29,17 @@ namespace
 {
 
 const char* const Usage = R"(usage: cmesh oneform IN [--json] [-o OUT.vtp] [--cycles-out F.json] [--cycles-in F.json]
-                    [--form K] [--hodge-star symmetrized|galerkin]
+                    [--form K] [--hodge-star symmetrized|galerkin] [--boundary-alignment A]
 
 Computes the canonical homology basis, the holomorphic 1-form basis normalised so that A = I, the Riemann
 matrix Omega = B and the zeros of each form, for a closed oriented triangle surface of genus >= 1. A surface with
 boundary (genus g, b loops) gets those of its Schottky double, the surface glued to its mirror image along the
 boundary (genus 2g + b - 1; "forms_on": "double_cover", "forms_genus"): an annulus r1 < |z| < r2 gives the torus
 tau = i pi / log(r2 / r1); -o writes the forms on the surface, the cycles and zeros are folded onto it. A disk
-(its double is a sphere) has none.
+(its double is a sphere) has none. The forms written and their zeros are then the double's forms symmetric under
+its mirror involution (--boundary-alignment leaf, the default: Im of the form is 0 along the boundary, which is a
+leaf; "boundary_leaf_residual"), their multiples by i (orthogonal: the leaves meet the boundary at right angles),
+or the normalised basis (canonical). The period matrices are always the canonical basis's.
 
   IN                  surface (.vtp .vtu .vtk .stl .obj .ply .off .m)
   --json              print one JSON object with every figure on stdout
@@ -44,6 +48,8 @@ tau = i pi / log(r2 / r1); -o writes the forms on the surface, the cycles and ze
   --cycles-in F.json  use these canonical cycles (closed vertex loops) instead of computing them
   --form K            which normalised form (0..g-1) to write with -o (default 0)
   --hodge-star S      symmetrized (default) or galerkin (plain cotan) estimate of the conjugate forms
+  --boundary-alignment A
+                      with boundary: leaf (default), orthogonal or canonical (see above)
   --png F.png         picture: the surface, the canonical cycles (a red, b blue) and the selected form's zeros
                       (black); needs an X display (xvfb-run -a on headless machines)
 
@@ -131,8 +137,17 @@ int RunOneForm(const cmesh::Arguments& args)
     throw cmesh::BadInput("--hodge-star must be symmetrized or galerkin, got '" + star + "'");
   }
 
+  const std::string alignment = args.Get("--boundary-alignment", "leaf");
+  if (alignment != "leaf" && alignment != "orthogonal" && alignment != "canonical")
+  {
+    throw cmesh::BadInput("--boundary-alignment must be leaf, orthogonal or canonical, got '" + alignment + "'");
+  }
+
   vtkNew<vtkHolomorphicOneForm> filter;
   const cmesh::ProgressLines progress(filter, "holomorphic forms");
+  filter->SetBoundaryAlignment(alignment == "leaf" ? vtkHolomorphicOneForm::LEAF
+      : alignment == "orthogonal"                  ? vtkHolomorphicOneForm::ORTHOGONAL
+                                                   : vtkHolomorphicOneForm::CANONICAL);
   cmesh::ErrorCapture errors(filter);
   filter->SetInputData(input.Surface);
   filter->SetSelectedForm(args.GetInt("--form", 0));
@@ -152,6 +167,9 @@ int RunOneForm(const cmesh::Arguments& args)
     cmesh::ThrowFilterFailure(args.Positional[0], errors, filter->GetInvalidInput());
   }
   input.Report.Summary = *filter->GetInputSummary();
+  // The forms written and their zeros: with boundary, the symmetric ones unless canonical was asked for.
+  const cm::SymmetricForms* symmetric = filter->GetSymmetricForms();
+  const std::vector<std::vector<cm::Zero>>& formZeros = symmetric ? symmetric->Zeros : forms->Zeros;
 
   if (args.Has("-o"))
   {
@@ -201,7 +219,7 @@ int RunOneForm(const cmesh::Arguments& args)
     }
     auto zeroPoints = vtkSmartPointer<vtkPolyData>::New();
     vtkNew<vtkPoints> points;
-    for (const cm::Zero& z : forms->Zeros[filter->GetSelectedForm()])
+    for (const cm::Zero& z : formZeros[filter->GetSelectedForm()])
     {
       points->InsertNextPoint(input.Surface->GetPoint(z.Vertex));
     }
@@ -219,7 +237,7 @@ int RunOneForm(const cmesh::Arguments& args)
   cmesh::Json zeros = cmesh::Json::array();
   for (int k = 0; k < g; ++k)
   {
-    for (const cm::Zero& z : forms->Zeros[k])
+    for (const cm::Zero& z : formZeros[k])
     {
       zeros.push_back({ { "form", k }, { "vertex", z.Vertex }, { "order", z.Order } });
     }
@@ -242,6 +260,22 @@ int RunOneForm(const cmesh::Arguments& args)
     json["coclosedness_error"] = forms->CoclosednessError;
     json["hodge_star"] = star;
     json["zeros"] = zeros;
+    if (doubled)
+    {
+      json["boundary_alignment"] = symmetric ? alignment : "canonical";
+    }
+    if (symmetric)
+    {
+      json["boundary_leaf_residual"] = symmetric->BoundaryLeafResidual;
+      json["form_symmetry_residual"] = symmetric->SymmetryResidual;
+      cmesh::Json counts = cmesh::Json::array();
+      for (int k = 0; k < g; ++k)
+      {
+        counts.push_back({ { "form", k }, { "interior_order", symmetric->InteriorZeroOrder[k] },
+          { "boundary_order", symmetric->BoundaryZeroOrder[k] } });
+      }
+      json["symmetric_zero_orders"] = counts;
+    }
     json["timings_ms"] = { { "read", input.ReadMs },
       { "topology", forms->TopologyMs }, { "factorization", forms->FactorizationMs }, { "solve", forms->SolveMs },
       { "total", totalMs } };
@@ -283,6 +317,7 @@ int RunOneForm(const cmesh::Arguments& args)
 }
 
 const cmesh::CommandRegistrar registrar({ "oneform", "holomorphic 1-forms, period matrices and zeros", Usage,
-  { "-o", "--cycles-out", "--cycles-in", "--form", "--hodge-star", "--png" }, { "--json" }, RunOneForm });
+  { "-o", "--cycles-out", "--cycles-in", "--form", "--hodge-star", "--boundary-alignment", "--png" }, { "--json" },
+  RunOneForm });
 
 } // namespace

@@ -1,5 +1,12 @@
 #include "DoubleCover.h"
 
+#include "CotanOperators.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
 #include <map>
 
 namespace cm
@@ -116,7 +123,93 @@ DoubleCover BuildDoubleCover(const SurfaceMesh& mesh, const MeshTopology& topolo
   }
   result.FirstSheetVertices = nv;
   result.FirstSheetFaces = nf;
+  result.Involution.resize(result.Mesh.NumberOfPoints());
+  for (int v = 0; v < nv; ++v)
+  {
+    result.Involution[v] = mirror[v];
+    result.Involution[mirror[v]] = v;
+  }
   return result;
+}
+
+bool ComputeSymmetricForms(const DoubleCover& cover, const MeshTopology& topology, const HolomorphicForms& forms,
+  SymmetricForms& result, std::string& error)
+{
+  result = SymmetricForms();
+  const Eigen::MatrixXd& harmonic = forms.Harmonic;
+  const int edges = topology.NumberOfEdges(), dimension = static_cast<int>(harmonic.cols()), g = dimension / 2;
+  // σ on the edges: e = (lo, hi) to the edge (σ lo, σ hi), with the sign of its orientation.
+  std::vector<int> image(edges, -1), sign(edges, 1);
+  std::vector<char> fixed(edges, 0);
+  for (int e = 0; e < edges; ++e)
+  {
+    const int lo = topology.EdgeVertices(e)[0], hi = topology.EdgeVertices(e)[1];
+    const int a = cover.Involution[lo], b = cover.Involution[hi];
+    image[e] = topology.FindEdge(a, b);
+    if (image[e] < 0)
+    {
+      error = "the involution does not map edge " + std::to_string(lo) + "-" + std::to_string(hi) + " to an edge";
+      return false;
+    }
+    sign[e] = topology.EdgeVertices(image[e])[0] == a ? 1 : -1;
+    fixed[e] = a == lo && b == hi; // a boundary edge
+  }
+  auto pullback = [&](const Eigen::MatrixXd& h) {
+    Eigen::MatrixXd pulled(h.rows(), h.cols());
+    for (int e = 0; e < edges; ++e)
+    {
+      pulled.row(e) = sign[e] * h.row(image[e]);
+    }
+    return pulled;
+  };
+  const Eigen::MatrixXd pulled = pullback(harmonic);
+  const Eigen::MatrixXd S = (harmonic.transpose() * harmonic).ldlt().solve(harmonic.transpose() * pulled);
+  result.InvarianceResidual = (harmonic * S - pulled).norm() / std::max(pulled.norm(), 1e-300);
+  // The symmetric part P = (I + S) / 2 and an orthonormal basis of its range in the cotan inner product.
+  const Eigen::VectorXd weights = CotanWeights(topology, cover.Mesh.Points);
+  const Eigen::MatrixXd P = 0.5 * (Eigen::MatrixXd::Identity(dimension, dimension) + S);
+  const Eigen::MatrixXd HP = harmonic * P;
+  const Eigen::MatrixXd K = HP.transpose() * weights.asDiagonal() * HP;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (K + K.transpose()));
+  const Eigen::VectorXd lambda = eigen.eigenvalues(); // ascending
+  result.DroppedEigenvalue = g > 0 ? lambda[g - 1] / std::max(lambda[dimension - 1], 1e-300) : 0.0;
+  if (g < 1 || !(lambda[g] > 1e-6 * lambda[dimension - 1]) || result.DroppedEigenvalue > 1e-6)
+  {
+    error = "the symmetric forms of the double do not span its genus (" + std::to_string(g) + ")";
+    return false;
+  }
+  result.Coefficients.resize(dimension, g);
+  for (int k = 0; k < g; ++k)
+  {
+    const int column = dimension - 1 - k; // the largest first
+    result.Coefficients.col(k) = P * eigen.eigenvectors().col(column) / std::sqrt(lambda[column]);
+  }
+  result.Real = harmonic * result.Coefficients;
+  result.Imag = harmonic * (forms.LambdaT * result.Coefficients);
+  const Eigen::MatrixXd realPulled = pullback(result.Real), imagPulled = pullback(result.Imag);
+  for (int k = 0; k < g; ++k)
+  {
+    const double re = std::max(result.Real.col(k).cwiseAbs().maxCoeff(), 1e-300);
+    const double im = std::max(result.Imag.col(k).cwiseAbs().maxCoeff(), 1e-300);
+    result.SymmetryResidual = std::max({ result.SymmetryResidual,
+      (realPulled.col(k) - result.Real.col(k)).cwiseAbs().maxCoeff() / re,
+      (imagPulled.col(k) + result.Imag.col(k)).cwiseAbs().maxCoeff() / im });
+    for (int e = 0; e < edges; ++e)
+    {
+      result.BoundaryLeafResidual =
+        std::max(result.BoundaryLeafResidual, fixed[e] ? std::abs(result.Imag(e, k)) / im : 0.0);
+    }
+    result.Zeros.push_back(ZerosOfForm(topology, result.Real.col(k)));
+    result.InteriorZeroOrder.push_back(0);
+    result.BoundaryZeroOrder.push_back(0);
+    for (const Zero& z : result.Zeros.back())
+    {
+      const bool fixedPoint = cover.Involution[z.Vertex] == z.Vertex;
+      result.InteriorZeroOrder.back() += !fixedPoint && z.Vertex < cover.FirstSheetVertices ? z.Order : 0;
+      result.BoundaryZeroOrder.back() += fixedPoint ? z.Order : 0;
+    }
+  }
+  return true;
 }
 
 } // namespace cm

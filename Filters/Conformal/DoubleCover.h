@@ -8,9 +8,13 @@
 // τ = i π / log(r₂ / r₁) in the fundamental domain. Pure C++.
 #pragma once
 
+#include "HolomorphicForms.h"
 #include "MeshTopology.h"
 #include "SurfaceMesh.h"
 
+#include <Eigen/Core>
+
+#include <string>
 #include <vector>
 
 namespace cm
@@ -28,9 +32,45 @@ struct DoubleCover
   std::vector<int> InputVertex, InputFace;
   /// Vertices and faces of the first sheet: ids below these.
   int FirstSheetVertices = 0, FirstSheetFaces = 0;
+  /// The anti-holomorphic involution σ on the vertices of the double: each vertex to its mirror image (boundary
+  /// vertices, and unused ones, to themselves). It maps faces to faces with the orientation reversed.
+  std::vector<int> Involution;
 };
 
 /// The double of `mesh` (its topology `topology`, with at least one boundary loop).
 DoubleCover BuildDoubleCover(const SurfaceMesh& mesh, const MeshTopology& topology);
+
+/// The holomorphic forms of the double that its involution σ makes symmetric, σ*ζ = conj(ζ) (seed 000's boundary
+/// alignment): ζ = α + i *α with α a harmonic form that σ keeps, σ*α = α. Then σ* *α = −*α (σ reverses the
+/// orientation, so it anticommutes with the Hodge star), and *α is 0 on every boundary edge, which σ fixes with its
+/// orientation: Im ∫ζ is constant on each boundary loop, which is a leaf of the horizontal foliation (i ζ has the
+/// boundary orthogonal to its leaves instead). They form a real space of dimension g, the double's genus; the zeros
+/// of each lie on the boundary or in mirror pairs, with total order 2g − 2.
+struct SymmetricForms
+{
+  /// 2g × g coefficients of the α_k in HolomorphicForms::Harmonic, orthonormal in the cotan inner product.
+  Eigen::MatrixXd Coefficients;
+  /// E × g edge cochains of the double (oriented low → high): α_k and *α_k.
+  Eigen::MatrixXd Real, Imag;
+  /// Zeros of each ζ_k on the double.
+  std::vector<std::vector<Zero>> Zeros;
+  /// Per form: the total order of its zeros on the surface's interior (each has a mirror image on the double) and
+  /// on its boundary (fixed by σ): 2 × interior + boundary = 2g − 2.
+  std::vector<int> InteriorZeroOrder, BoundaryZeroOrder;
+  /// ‖H S − σ*H‖ / ‖σ*H‖ with S the least-squares matrix of σ* on the harmonic basis H: how closely σ* keeps the
+  /// computed harmonic space (exactly in exact arithmetic: σ is a combinatorial isometry of the double).
+  double InvarianceResidual = 0.0;
+  /// max over k of |σ*α_k − α_k| and |σ* *α_k + *α_k| over the edges, relative to max |α_k| and max |*α_k|.
+  double SymmetryResidual = 0.0;
+  /// max |*α_k| over the boundary edges relative to max |*α_k|: 0 when the boundary is a leaf.
+  double BoundaryLeafResidual = 0.0;
+  /// Eigenvalues of the symmetric part's Gram matrix: g of size ~1 kept, g of size ~0 dropped; the largest dropped.
+  double DroppedEigenvalue = 0.0;
+};
+
+/// The symmetric forms of `forms`, computed on the double `cover` (its topology `topology`). False with `error` when
+/// the symmetric part does not have the double's genus as its dimension (numerical failure).
+bool ComputeSymmetricForms(const DoubleCover& cover, const MeshTopology& topology, const HolomorphicForms& forms,
+  SymmetricForms& result, std::string& error);
 
 } // namespace cm

@@ -142,6 +142,7 @@ int vtkHolomorphicOneForm::RequestData(
   this->Genus = -1;
   this->InvalidInput = true; // until the input has passed every check
   this->Result.reset();
+  this->Symmetric.reset();
   this->Summary.reset();
 
   cm::SurfaceMesh mesh; // in its normalized frame
@@ -216,6 +217,22 @@ int vtkHolomorphicOneForm::RequestData(
     vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
     return 0;
   }
+  std::unique_ptr<cm::SymmetricForms> symmetric;
+  if (doubled && this->BoundaryAlignment != CANONICAL)
+  {
+    symmetric = std::make_unique<cm::SymmetricForms>();
+    if (!cm::ComputeSymmetricForms(*doubled, workTopology, *result, *symmetric, error))
+    {
+      vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
+      return 0;
+    }
+    if (this->BoundaryAlignment == ORTHOGONAL)
+    {
+      const Eigen::MatrixXd re = symmetric->Real;
+      symmetric->Real = -symmetric->Imag; // i (α + i *α) = −*α + i α
+      symmetric->Imag = re;
+    }
+  }
   if (doubled)
   {
     // Cycles as walks on the input's vertices (the mirror sheet folded onto the first); the zeros on the surface.
@@ -235,18 +252,26 @@ int vtkHolomorphicOneForm::RequestData(
         walk = std::move(folded);
       }
     }
-    for (std::vector<cm::Zero>& zeros : result->Zeros)
+    std::vector<std::vector<std::vector<cm::Zero>>*> lists{ &result->Zeros };
+    if (symmetric)
     {
-      std::vector<cm::Zero> onSurface;
-      for (cm::Zero z : zeros)
+      lists.push_back(&symmetric->Zeros);
+    }
+    for (std::vector<std::vector<cm::Zero>>* list : lists)
+    {
+      for (std::vector<cm::Zero>& zeros : *list)
       {
-        if (z.Vertex < doubled->FirstSheetVertices && doubled->InputVertex[z.Vertex] >= 0)
+        std::vector<cm::Zero> onSurface;
+        for (cm::Zero z : zeros)
         {
-          z.Vertex = doubled->InputVertex[z.Vertex];
-          onSurface.push_back(z);
+          if (z.Vertex < doubled->FirstSheetVertices && doubled->InputVertex[z.Vertex] >= 0)
+          {
+            z.Vertex = doubled->InputVertex[z.Vertex];
+            onSurface.push_back(z);
+          }
         }
+        zeros = std::move(onSurface);
       }
-      zeros = std::move(onSurface);
     }
   }
   this->InvalidInput = false;
@@ -262,8 +287,9 @@ int vtkHolomorphicOneForm::RequestData(
   imag->SetNumberOfComponents(3);
   real->SetNumberOfTuples(numFaces);
   imag->SetNumberOfTuples(numFaces);
-  const Eigen::VectorXd re = result->HolomorphicReal.col(this->SelectedForm);
-  const Eigen::VectorXd im = result->HolomorphicImag.col(this->SelectedForm);
+  const Eigen::VectorXd re = (symmetric ? symmetric->Real : result->HolomorphicReal).col(this->SelectedForm);
+  const Eigen::VectorXd im = (symmetric ? symmetric->Imag : result->HolomorphicImag).col(this->SelectedForm);
+  const std::vector<std::vector<cm::Zero>>& formZeros = symmetric ? symmetric->Zeros : result->Zeros;
   // Per input face: the form's vector there (with boundary: the area-weighted mean over the first sheet's faces in
   // it, which differ from the input's only where a chord was split). A form's vector is a gradient: 1 / length,
   // so 1 / Scale of the normalized one in the input's units.
@@ -292,7 +318,7 @@ int vtkHolomorphicOneForm::RequestData(
   zeroOrder->SetName("ZeroOrder");
   zeroOrder->SetNumberOfTuples(mesh.NumberOfPoints());
   zeroOrder->FillValue(0);
-  for (const cm::Zero& z : result->Zeros[this->SelectedForm])
+  for (const cm::Zero& z : formZeros[this->SelectedForm])
   {
     zeroOrder->SetValue(z.Vertex, z.Order);
   }
@@ -313,12 +339,22 @@ int vtkHolomorphicOneForm::RequestData(
   cm::SetFieldValue(fd, "ImagMinEigenvalue", result->ImagMinEigenvalue);
   cm::SetFieldValue(fd, "ClosednessError", result->ClosednessError);
   cm::SetFieldValue(fd, "CoclosednessError", result->CoclosednessError);
+  if (doubled)
+  {
+    static const char* const names[] = { "canonical", "leaf", "orthogonal" };
+    cm::SetFieldString(fd, "BoundaryAlignment", names[symmetric ? this->BoundaryAlignment : CANONICAL]);
+  }
+  if (symmetric)
+  {
+    cm::SetFieldValue(fd, "FormSymmetryResidual", symmetric->SymmetryResidual);
+    cm::SetFieldValue(fd, "BoundaryLeafResidual", symmetric->BoundaryLeafResidual);
+  }
   vtkNew<vtkIntArray> zeros;
   zeros->SetName("Zeros");
   zeros->SetNumberOfComponents(3);
   for (int k = 0; k < g; ++k)
   {
-    for (const cm::Zero& z : result->Zeros[k])
+    for (const cm::Zero& z : formZeros[k])
     {
       const int tuple[3] = { k, z.Vertex, z.Order };
       zeros->InsertNextTypedTuple(tuple);
@@ -360,6 +396,7 @@ int vtkHolomorphicOneForm::RequestData(
 
   this->Genus = g;
   this->Result = std::move(result);
+  this->Symmetric = std::move(symmetric);
   return 1;
 }
 
@@ -368,5 +405,6 @@ void vtkHolomorphicOneForm::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SelectedForm: " << this->SelectedForm << "\n";
   os << indent << "HodgeStar: " << (this->HodgeStar == GALERKIN ? "Galerkin" : "Symmetrized") << "\n";
+  os << indent << "BoundaryAlignment: " << this->BoundaryAlignment << "\n";
   os << indent << "Genus: " << this->Genus << "\n";
 }

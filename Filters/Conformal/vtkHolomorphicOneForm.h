@@ -15,7 +15,8 @@
  *
  * Output 0: the input surface with cell arrays `HolomorphicFormReal` / `HolomorphicFormImag` (the selected form
  * ζ's constant vectors per triangle: ζ = Re + i Im, Im ≈ n × Re), point array `ZeroOrder` (order of the selected
- * form's zero at each vertex, 0 almost everywhere), and field data `Genus`, `PeriodMatrixA`, `PeriodMatrixB`,
+ * form's zero at each vertex, 0 almost everywhere; with boundary the forms are chosen by BoundaryAlignment), and
+ * field data `Genus`, `PeriodMatrixA`, `PeriodMatrixB`,
  * `RiemannMatrix` (complex g×g, row-major tuples of (re, im)), `Tau` (genus 1, reduced to the fundamental
  * domain), `SymmetryError`, `ImagMinEigenvalue`, `ClosednessError`, `CoclosednessError`, and `Zeros`
  * (tuples form, vertex, order for every form).
@@ -39,6 +40,7 @@ namespace cm
 {
 struct HolomorphicForms;
 struct SurfaceSummary;
+struct SymmetricForms;
 }
 
 class CMFILTERSCONFORMAL_EXPORT vtkHolomorphicOneForm : public vtkPolyDataAlgorithm
@@ -66,6 +68,21 @@ public:
   vtkGetMacro(HodgeStar, int);
   ///@}
 
+  ///@{
+  /// Which forms a surface with boundary gets (ignored on closed surfaces): LEAF (default) the forms of the double
+  /// symmetric under its involution, σ*ζ = conj ζ (cm::ComputeSymmetricForms): Im ∫ζ is constant on every boundary
+  /// loop, which is a leaf of the horizontal foliation; ORTHOGONAL their multiples i ζ (the boundary orthogonal to
+  /// the leaves); CANONICAL the normalised basis of the double (∮_{a_j} ζ_i = δ_ij), which has neither property.
+  /// SelectedForm picks among them; the period matrices are always the canonical basis's.
+  enum BoundaryAlignments
+  {
+    CANONICAL = 0,
+    LEAF = 1,
+    ORTHOGONAL = 2
+  };
+  vtkSetClampMacro(BoundaryAlignment, int, CANONICAL, ORTHOGONAL);
+  vtkGetMacro(BoundaryAlignment, int);
+  ///@}
   /// Canonical cycles to use (the optional input 1), e.g. output 1 of another vtkHolomorphicOneForm.
   void SetCyclesConnection(vtkAlgorithmOutput* cycles) { this->SetInputConnection(1, cycles); }
   void SetCyclesData(vtkPolyData* cycles);
@@ -80,6 +97,8 @@ public:
 #if !defined(__VTK_WRAP__)
   /// Everything the last successful update computed (C++ only).
   const cm::HolomorphicForms* GetResult() const { return this->Result.get(); }
+  /// The symmetric forms of the last update on a surface with boundary (null otherwise; zeros on the surface).
+  const cm::SymmetricForms* GetSymmetricForms() const { return this->Symmetric.get(); }
   /// Counts of the last input that passed validation (null before).
   const cm::SurfaceSummary* GetInputSummary() const { return this->Summary.get(); }
 #endif
@@ -93,9 +112,11 @@ protected:
 
   int SelectedForm = 0;
   int HodgeStar = SYMMETRIZED;
+  int BoundaryAlignment = LEAF;
   int Genus = -1;
   bool InvalidInput = false;
   std::unique_ptr<cm::HolomorphicForms> Result;
+  std::unique_ptr<cm::SymmetricForms> Symmetric;
   std::unique_ptr<cm::SurfaceSummary> Summary;
 
 private:

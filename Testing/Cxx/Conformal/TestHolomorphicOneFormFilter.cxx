@@ -1,5 +1,6 @@
 // vtkHolomorphicOneForm in a pipeline: period matrices of genus 2 and 3 surfaces (generated and real), Riemann's
 // bilinear relations, conformal invariance under a sphere inversion, and its errors.
+#include "DoubleCover.h"
 #include "HolomorphicForms.h"
 #include "SharedData.h"
 #include "VTKTestUtilities.h"
@@ -11,6 +12,7 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
@@ -23,7 +25,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <complex>
 
 namespace
@@ -271,6 +275,139 @@ TEST(HolomorphicOneForm, AnnulusDoublesToTheTorusOfItsModulus)
   EXPECT_EQ(filter->GetOutput()->GetCellData()->GetArray("HolomorphicFormReal")->GetNumberOfTuples(),
     filter->GetOutput()->GetNumberOfCells());
   std::cout << "annulus [1, 2]: double's tau " << tau << " (exact " << exact << "i)\n";
+}
+
+/// Per symmetric form: 2 × (orders of its interior zeros) + (orders of its boundary zeros), the total order on the
+/// double (each interior zero has a mirror image there), and the numbers of interior and boundary zeros.
+struct ZeroCount
+{
+  int Total = 0, Interior = 0, Boundary = 0;
+};
+
+std::vector<ZeroCount> SymmetricZeroCounts(vtkHolomorphicOneForm* filter, vtkPolyData* surface)
+{
+  std::vector<char> boundary(surface->GetNumberOfPoints(), 0);
+  const cm::SymmetricForms* symmetric = filter->GetSymmetricForms();
+  vtkNew<vtkIdList> ids;
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % 3);
+      ++edges[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  for (const auto& [edge, count] : edges)
+  {
+    if (count == 1)
+    {
+      boundary[edge.first] = boundary[edge.second] = 1;
+    }
+  }
+  std::vector<ZeroCount> counts;
+  for (const std::vector<cm::Zero>& zeros : symmetric->Zeros)
+  {
+    ZeroCount count;
+    for (const cm::Zero& z : zeros)
+    {
+      (boundary[z.Vertex] ? count.Boundary : count.Interior) += 1;
+      count.Total += boundary[z.Vertex] ? z.Order : 2 * z.Order;
+    }
+    counts.push_back(count);
+  }
+  return counts;
+}
+
+// The forms of the double that its involution makes symmetric (σ*ζ = conj ζ) have Im ζ = 0 on every boundary edge:
+// the boundary is a leaf. On the annulus 1 < |z| < 2 the one symmetric form is dθ + i *dθ, *dθ = −d log r (the
+// circles are the leaves); with ORTHOGONAL, i ζ, the real part vanishes on the boundary instead. σ reverses the
+// orientation, so it anticommutes with the Hodge star: the conjugate of a symmetric form is antisymmetric.
+TEST(HolomorphicOneForm, AnnulusSymmetricFormHasTheBoundaryAsALeaf)
+{
+  vtkNew<vtkHolomorphicOneForm> filter;
+  filter->SetInputData(PlanarRings(128, 12, true));
+  filter->Update();
+  const cm::SymmetricForms* symmetric = filter->GetSymmetricForms();
+  ASSERT_NE(symmetric, nullptr);
+  ASSERT_EQ(symmetric->Real.cols(), 1);
+  EXPECT_LT(symmetric->InvarianceResidual, 1e-8);
+  EXPECT_LT(symmetric->SymmetryResidual, 1e-8);
+  EXPECT_LT(symmetric->BoundaryLeafResidual, 1e-8);
+  EXPECT_TRUE(symmetric->Zeros[0].empty()); // a torus's form has no zeros
+  vtkFieldData* fd = filter->GetOutput()->GetFieldData();
+  EXPECT_STREQ(fd->GetAbstractArray("BoundaryAlignment")->GetVariantValue(0).ToString().c_str(), "leaf");
+  // Per face the real part is tangent to the circles (dθ), and with ORTHOGONAL radial (−*dθ = d log r).
+  auto worstComponent = [&](bool radial) {
+    vtkPolyData* out = filter->GetOutput();
+    vtkDataArray* real = out->GetCellData()->GetArray("HolomorphicFormReal");
+    vtkNew<vtkIdList> ids;
+    double worst = 0.0;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      out->GetCellPoints(c, ids);
+      double x = 0.0, y = 0.0, p[3];
+      for (vtkIdType k = 0; k < 3; ++k)
+      {
+        out->GetPoint(ids->GetId(k), p);
+        x += p[0] / 3.0;
+        y += p[1] / 3.0;
+      }
+      const double* v = real->GetTuple3(c);
+      const double along = radial ? v[0] * x + v[1] * y : v[1] * x - v[0] * y;
+      worst = std::max(worst, std::abs(along) / (std::hypot(x, y) * std::hypot(v[0], v[1])));
+    }
+    return worst;
+  };
+  const double radial = worstComponent(true);
+  EXPECT_LT(radial, 1e-4);
+  const double invariance = symmetric->InvarianceResidual, symmetry = symmetric->SymmetryResidual,
+               leaf = symmetric->BoundaryLeafResidual; // the next update replaces them
+  filter->SetBoundaryAlignment(vtkHolomorphicOneForm::ORTHOGONAL);
+  filter->Update();
+  ASSERT_NE(filter->GetSymmetricForms(), nullptr);
+  const double tangential = worstComponent(false);
+  EXPECT_LT(tangential, 1e-4);
+  std::cout << "annulus symmetric form: invariance " << invariance << ", symmetry " << symmetry
+            << ", boundary leaf " << leaf << "; worst radial part of Re (leaf) " << radial << ", tangential part (orthogonal) " << tangential
+            << "\n";
+}
+
+// A disk with k round holes (genus 0, k + 1 loops) doubles to genus k. Each symmetric form has total order 2k − 2
+// on the double: its zeros lie on the boundary or in mirror pairs (one on the surface, counted twice). The Riemann
+// matrix of a planar domain's double is purely imaginary in a symmetric basis (Schiffer–Spencer); in the computed
+// canonical basis only its symmetry and positive imaginary part are asserted.
+TEST(HolomorphicOneForm, PlanarDomainsSymmetricFormsAndTheirZeros)
+{
+  const std::vector<std::vector<Eigen::Vector3d>> domains = {
+    { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) },
+    { Eigen::Vector3d(-1.0, -0.5, 0.35), Eigen::Vector3d(1.0, -0.5, 0.35), Eigen::Vector3d(0.0, 0.9, 0.35) },
+  };
+  for (const auto& holes : domains)
+  {
+    const int k = static_cast<int>(holes.size());
+    vtkSmartPointer<vtkPolyData> surface = cmtest::DiskWithRoundHoles(2.0, holes, 0.08);
+    vtkNew<vtkHolomorphicOneForm> filter;
+    filter->SetInputData(surface);
+    filter->Update();
+    const cm::SymmetricForms* symmetric = filter->GetSymmetricForms();
+    ASSERT_NE(symmetric, nullptr) << k << " holes";
+    EXPECT_EQ(filter->GetGenus(), k);
+    ASSERT_EQ(symmetric->Real.cols(), k);
+    EXPECT_LT(symmetric->InvarianceResidual, 1e-8);
+    EXPECT_LT(symmetric->SymmetryResidual, 1e-8);
+    EXPECT_LT(symmetric->BoundaryLeafResidual, 1e-8);
+    std::cout << k << " holes:";
+    const std::vector<ZeroCount> counts = SymmetricZeroCounts(filter, surface);
+    for (int f = 0; f < k; ++f)
+    {
+      EXPECT_EQ(counts[f].Total, 2 * k - 2);
+      EXPECT_EQ(2 * symmetric->InteriorZeroOrder[f] + symmetric->BoundaryZeroOrder[f], 2 * k - 2);
+      std::cout << " [" << counts[f].Interior << " interior, " << counts[f].Boundary << " boundary zeros]";
+    }
+    std::cout << ", boundary leaf residual " << symmetric->BoundaryLeafResidual << "\n";
+  }
 }
 
 TEST(HolomorphicOneForm, DiskDoublesToASphere)

@@ -7,16 +7,14 @@
 #include "MeshValidation.h"
 #include "SharedData.h"
 #include "TestSurfaces.h"
+#include "VTKTestUtilities.h"
 #include "cmMeshConversion.h"
 #include "cmMeshIO.h"
 #include "vtkQuadFromBoundaryMap.h"
 
-#include <vtkCellArray.h>
 #include <vtkDataArray.h>
-#include <vtkDelaunay2D.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -160,64 +158,12 @@ cm::SurfaceMesh HalfDisk(int m, int n)
 }
 
 /// The smallest scaled Jacobian over the quads.
-/// The disk |z| < R without the disks of `holes` (centre x, centre y, radius): boundary circles of spacing h and
-/// a triangular lattice of spacing h inside, triangulated by vtkDelaunay2D with the circles as constraints (the
-/// holes clockwise, so that their insides are left out). With `sphere` > 0 it is carried to the unit sphere by the
-/// inverse stereographic projection of z / sphere: circles go to circles, so every loop stays smooth.
+/// cmtest::DiskWithRoundHoles as a surface mesh.
 cm::SurfaceMesh DiskWithRoundHoles(double R, const std::vector<Eigen::Vector3d>& holes, double h, double sphere)
 {
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> loops;
-  auto circle = [&](double cx, double cy, double r, double sense) {
-    const int n = std::max(12, static_cast<int>(std::lround(2 * Pi * r / h)));
-    std::vector<vtkIdType> ids;
-    for (int k = 0; k < n; ++k)
-    {
-      const double t = sense * 2 * Pi * k / n;
-      ids.push_back(points->InsertNextPoint(cx + r * std::cos(t), cy + r * std::sin(t), 0.0));
-    }
-    loops->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  };
-  circle(0.0, 0.0, R, 1.0);
-  for (const Eigen::Vector3d& hole : holes)
-  {
-    circle(hole.x(), hole.y(), hole.z(), -1.0);
-  }
-  for (int j = 0; j * h * std::sqrt(0.75) < 2 * R; ++j)
-  {
-    for (double x = -R + (j % 2 ? 0.5 * h : 0.0); x < R; x += h)
-    {
-      const double y = -R + j * h * std::sqrt(0.75);
-      bool inside = std::hypot(x, y) < R - 0.6 * h;
-      for (const Eigen::Vector3d& hole : holes)
-      {
-        inside = inside && std::hypot(x - hole.x(), y - hole.y()) > hole.z() + 0.6 * h;
-      }
-      if (inside)
-      {
-        points->InsertNextPoint(x, y, 0.0);
-      }
-    }
-  }
-  vtkNew<vtkPolyData> cloud, constraints;
-  cloud->SetPoints(points);
-  constraints->SetPoints(points);
-  constraints->SetPolys(loops);
-  vtkNew<vtkDelaunay2D> delaunay;
-  delaunay->SetInputData(cloud);
-  delaunay->SetSourceData(constraints);
-  delaunay->Update();
   cm::SurfaceMesh mesh;
   std::string error;
-  EXPECT_TRUE(cm::FromPolyData(delaunay->GetOutput(), mesh, error)) << error;
-  for (Eigen::Vector3d& p : mesh.Points)
-  {
-    if (sphere > 0.0)
-    {
-      const double x = p.x() / sphere, y = p.y() / sphere, s = 1.0 + x * x + y * y;
-      p = Eigen::Vector3d(2 * x / s, 2 * y / s, (x * x + y * y - 1.0) / s);
-    }
-  }
+  EXPECT_TRUE(cm::FromPolyData(cmtest::DiskWithRoundHoles(R, holes, h, sphere), mesh, error)) << error;
   return mesh;
 }
 
