@@ -132,8 +132,53 @@ DoubleCover BuildDoubleCover(const SurfaceMesh& mesh, const MeshTopology& topolo
   return result;
 }
 
+namespace
+{
+
+/// On a planar domain: the basis change that makes V_k = Im ∫ζ_k equal 1 on loop k + 1 and 0 on every other loop
+/// (the harmonic measures). V is integrated along a breadth-first tree of the first sheet from loop 0; false when
+/// the loop values are singular (not a planar domain's forms).
+bool HarmonicMeasureChange(const DoubleCover& cover, const MeshTopology& topology, const Eigen::MatrixXd& imag,
+  const std::vector<std::vector<int>>& loops, Eigen::MatrixXd& change)
+{
+  const int g = static_cast<int>(imag.cols()), first = cover.FirstSheetVertices;
+  Eigen::MatrixXd V = Eigen::MatrixXd::Zero(first, g);
+  std::vector<char> reached(first, 0);
+  std::vector<int> queue{ loops[0][0] };
+  reached[loops[0][0]] = 1;
+  for (size_t next = 0; next < queue.size(); ++next)
+  {
+    const int v = queue[next];
+    for (int i = 0; i < topology.VertexDegree(v); ++i)
+    {
+      const int e = topology.VertexEdge(v, i);
+      const int lo = topology.EdgeVertices(e)[0], hi = topology.EdgeVertices(e)[1], w = lo == v ? hi : lo;
+      if (w < first && !reached[w])
+      {
+        V.row(w) = V.row(v) + (lo == v ? 1.0 : -1.0) * imag.row(e);
+        reached[w] = 1;
+        queue.push_back(w);
+      }
+    }
+  }
+  Eigen::MatrixXd M(g, g); // M(j, k) = V_k on loop j + 1
+  for (int j = 0; j < g; ++j)
+  {
+    M.row(j) = V.row(loops[j + 1][0]) - V.row(loops[0][0]);
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  if (lu.rank() < g)
+  {
+    return false;
+  }
+  change = lu.inverse(); // V·change has the loop values M·change = I
+  return true;
+}
+
+} // namespace
+
 bool ComputeSymmetricForms(const DoubleCover& cover, const MeshTopology& topology, const HolomorphicForms& forms,
-  SymmetricForms& result, std::string& error)
+  const std::vector<std::vector<int>>& boundaryLoops, SymmetricForms& result, std::string& error)
 {
   result = SymmetricForms();
   const Eigen::MatrixXd& harmonic = forms.Harmonic;
@@ -186,6 +231,15 @@ bool ComputeSymmetricForms(const DoubleCover& cover, const MeshTopology& topolog
   }
   result.Real = harmonic * result.Coefficients;
   result.Imag = harmonic * (forms.LambdaT * result.Coefficients);
+  Eigen::MatrixXd change;
+  if (static_cast<int>(boundaryLoops.size()) == g + 1 &&
+    HarmonicMeasureChange(cover, topology, result.Imag, boundaryLoops, change))
+  {
+    result.HarmonicMeasureBasis = true;
+    result.Coefficients = result.Coefficients * change;
+    result.Real = harmonic * result.Coefficients;
+    result.Imag = harmonic * (forms.LambdaT * result.Coefficients);
+  }
   const Eigen::MatrixXd realPulled = pullback(result.Real), imagPulled = pullback(result.Imag);
   for (int k = 0; k < g; ++k)
   {

@@ -48,8 +48,12 @@ DoubleCover BuildDoubleCover(const SurfaceMesh& mesh, const MeshTopology& topolo
 /// of each lie on the boundary or in mirror pairs, with total order 2g − 2.
 struct SymmetricForms
 {
-  /// 2g × g coefficients of the α_k in HolomorphicForms::Harmonic, orthonormal in the cotan inner product.
+  /// 2g × g coefficients of the α_k in HolomorphicForms::Harmonic. On a planar domain (genus 0, g + 1 loops)
+  /// V_k = Im ∫ζ_k is single-valued and constant on each loop, and the basis is the one of the harmonic measures:
+  /// V_k = 1 on loop k + 1 and 0 on the others (HarmonicMeasureBasis); otherwise orthonormal in the cotan
+  /// inner product.
   Eigen::MatrixXd Coefficients;
+  bool HarmonicMeasureBasis = false;
   /// E × g edge cochains of the double (oriented low → high): α_k and *α_k.
   Eigen::MatrixXd Real, Imag;
   /// Zeros of each ζ_k on the double.
@@ -68,9 +72,10 @@ struct SymmetricForms
   double DroppedEigenvalue = 0.0;
 };
 
-/// The symmetric forms of `forms`, computed on the double `cover` (its topology `topology`). False with `error` when
-/// the symmetric part does not have the double's genus as its dimension (numerical failure).
+/// The symmetric forms of `forms`, computed on the double `cover` (its topology `topology`); `boundaryLoops` are the
+/// surface's (its vertex ids are the first sheet's). False with `error` when the symmetric part does not have the
+/// double's genus as its dimension (numerical failure).
 bool ComputeSymmetricForms(const DoubleCover& cover, const MeshTopology& topology, const HolomorphicForms& forms,
-  SymmetricForms& result, std::string& error);
+  const std::vector<std::vector<int>>& boundaryLoops, SymmetricForms& result, std::string& error);
 
 } // namespace cm

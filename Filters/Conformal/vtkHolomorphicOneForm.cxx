@@ -221,7 +221,8 @@ int vtkHolomorphicOneForm::RequestData(
   if (doubled && this->BoundaryAlignment != CANONICAL)
   {
     symmetric = std::make_unique<cm::SymmetricForms>();
-    if (!cm::ComputeSymmetricForms(*doubled, workTopology, *result, *symmetric, error))
+    if (!cm::ComputeSymmetricForms(
+          *doubled, workTopology, *result, report.Topology->BoundaryLoops(), *symmetric, error))
     {
       vtkErrorMacro(<< "vtkHolomorphicOneForm: " << error);
       return 0;

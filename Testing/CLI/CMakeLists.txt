@@ -329,6 +329,14 @@ cm_add_cli_test(cli.oneform.annulus_double EXIT 0 JSON
   ARGS oneform "${local}/annulus_1_2.obj" --json
   JSON_EQUAL genus=0 boundary_loops=2 forms_on=double_cover forms_genus=1
   STDOUT "\"imag_min_eigenvalue\": 4\\.5[23][0-9]*")
+# The forms written are the double's symmetric ones: Im of each vanishes on the boundary (a leaf, to rounding).
+cm_add_cli_test(cli.oneform.plate_symmetric_forms EXIT 0 JSON
+  ARGS oneform "${local}/plate_two_holes.obj" --json
+  JSON_EQUAL forms_genus=2 boundary_alignment=leaf symmetric_zero_orders.1.form=1
+  STDOUT "\"boundary_leaf_residual\": [0-9.]+e-1[0-9]")
+cm_add_cli_test(cli.oneform.boundary_alignment_unknown EXIT 2
+  ARGS oneform "${local}/plate_two_holes.obj" --boundary-alignment tangent
+  STDERR "must be leaf, orthogonal or canonical")
 cm_add_cli_test(cli.oneform.disk_double_is_sphere EXIT 2
   ARGS oneform "${local}/l_shape_tri.obj"
   STDERR "its double is a sphere")

@@ -375,9 +375,9 @@ TEST(HolomorphicOneForm, AnnulusSymmetricFormHasTheBoundaryAsALeaf)
 }
 
 // A disk with k round holes (genus 0, k + 1 loops) doubles to genus k. Each symmetric form has total order 2k − 2
-// on the double: its zeros lie on the boundary or in mirror pairs (one on the surface, counted twice). The Riemann
-// matrix of a planar domain's double is purely imaginary in a symmetric basis (Schiffer–Spencer); in the computed
-// canonical basis only its symmetry and positive imaginary part are asserted.
+// on the double: its zeros lie on the boundary or in mirror pairs (one on the surface, counted twice). In the basis
+// of the harmonic measures (V_j = Im ∫ζ_j is 1 on hole j and 0 on the other loops) every boundary point is an
+// extremum of V_j, so ∇V_j ≠ 0 there (Hopf's lemma): all k − 1 zeros are interior saddles of V_j.
 TEST(HolomorphicOneForm, PlanarDomainsSymmetricFormsAndTheirZeros)
 {
   const std::vector<std::vector<Eigen::Vector3d>> domains = {
@@ -395,6 +395,7 @@ TEST(HolomorphicOneForm, PlanarDomainsSymmetricFormsAndTheirZeros)
     ASSERT_NE(symmetric, nullptr) << k << " holes";
     EXPECT_EQ(filter->GetGenus(), k);
     ASSERT_EQ(symmetric->Real.cols(), k);
+    EXPECT_TRUE(symmetric->HarmonicMeasureBasis);
     EXPECT_LT(symmetric->InvarianceResidual, 1e-8);
     EXPECT_LT(symmetric->SymmetryResidual, 1e-8);
     EXPECT_LT(symmetric->BoundaryLeafResidual, 1e-8);
@@ -404,6 +405,7 @@ TEST(HolomorphicOneForm, PlanarDomainsSymmetricFormsAndTheirZeros)
     {
       EXPECT_EQ(counts[f].Total, 2 * k - 2);
       EXPECT_EQ(2 * symmetric->InteriorZeroOrder[f] + symmetric->BoundaryZeroOrder[f], 2 * k - 2);
+      EXPECT_EQ(symmetric->BoundaryZeroOrder[f], 0);
       std::cout << " [" << counts[f].Interior << " interior, " << counts[f].Boundary << " boundary zeros]";
     }
     std::cout << ", boundary leaf residual " << symmetric->BoundaryLeafResidual << "\n";
