@@ -44,6 +44,18 @@
         </EnumerationDomain>
         <Documentation>Estimate of the Hodge star on harmonic forms; Symmetrized is more accurate.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BoundaryAlignment" command="SetBoundaryAlignment" number_of_elements="1"
+        default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Canonical"/>
+          <Entry value="1" text="Leaf"/>
+          <Entry value="2" text="Orthogonal"/>
+        </EnumerationDomain>
+        <Documentation>With boundary, which forms of the Schottky double are written: Leaf (the forms symmetric
+          under its mirror involution; the imaginary part vanishes along the boundary, which is a leaf; on a planar
+          domain the basis of the harmonic measures of its holes), Orthogonal (those times i: leaves meet the
+          boundary at right angles) or Canonical (the normalised basis). Ignored on closed surfaces.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Surface" index="0"/>
       <OutputPort name="Canonical Cycles" index="1"/>
       <Hints>
