@@ -84,3 +84,9 @@ cm_add_gtest(cmQuadFromConeMetricTests
   LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common ConformalMeshingMeshingMath
     cmTestSupport VTK::CommonCore VTK::CommonDataModel
   LABELS meshing)
+
+# The motorcycle graph and patch layout of quad meshes (the T-mesh of issue 13) on exact generated quad surfaces.
+cm_add_gtest(cmQuadLayoutTests
+  SOURCES TestQuadLayout.cxx
+  LIBRARIES ConformalMeshingMeshingMath cmTopologyTestSurfaces
+  LABELS meshing)
