@@ -62,7 +62,7 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     ThrowFilterFailure(args.Positional[0], errors, filter->GetInvalidInput());
   }
   vtkPolyData* quads = filter->GetOutput(0);
-  for (const auto& [option, port] : std::map<std::string, int>{ { "-o", 0 }, { "--cones-out", 1 } })
+  for (const auto& [option, port] : std::map<std::string, int>{ { "-o", 0 }, { "--cones-out", 1 }, { "--layout-out", 2 } })
   {
     std::string error;
     if (args.Has(option) && !cm::WriteMeshFile(filter->GetOutput(port), args.Get(option), error))
@@ -110,6 +110,9 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     json["rounded_fit_residual"] = result->Map.RoundedFitResidual;
     json["refined_faces"] = result->RefinedFaces;
     json["stiffening_iterations"] = result->Map.StiffeningIterations;
+    json["layout"] = { { "patches", result->Layout.Patches },
+      { "rectangular_patches", result->Layout.RectangularPatches }, { "t_junctions", result->Layout.Junctions },
+      { "traces", static_cast<int>(result->Layout.Traces.size()) } };
     json["timings_ms"] = { { "read", readMs }, { "placement", result->PlacementMs },
       { "grid_map", result->GridMapMs }, { "extraction", result->ExtractionMs },
       { "total", readMs + MillisecondsSince(start) } };

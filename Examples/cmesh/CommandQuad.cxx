@@ -31,13 +31,15 @@ const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] 
                  [--edges-out EDGES.vtp]
                  [--no-hausdorff] [--json]
        cmesh quad IN --singularities adaptive [--size H | --target-quads N] [--max-singularities N]
-                 [--target-distortion X] [-o OUT] [--cones-out CONES.vtp] [--no-hausdorff] [--json]
+                 [--target-distortion X] [-o OUT] [--cones-out CONES.vtp] [--layout-out LAYOUT.vtp]
+                 [--no-hausdorff] [--json]
 
-Builds a quad mesh of an oriented triangle surface. With boundary (a disk or an annulus; other surfaces with
-boundary are not handled yet): boundary-aligned quads of its conformal rectangle (4 corners at the sharpest
-boundary turns), of the rectilinear polygon its right-angle turns make (an L, a U: convex corners of valence 2,
-reflex ones of valence 4) or of its flat cylinder, 0 interior singular vertices ("method": "boundary_map"; reports corners,
-boundary_formula, conformal_modulus). Closed, genus 0 (a sphere topologically): box-type quads of the
+Builds a quad mesh of an oriented triangle surface. With boundary (genus 0; genus >= 1 with boundary is not
+handled yet): boundary-aligned quads of its conformal rectangle (a disk: 4 corners at the sharpest boundary
+turns), of the rectilinear polygons its right-angle turns make (an L, a U, plates with holes: convex corners of
+valence 2, reflex ones of valence 4; a smooth hole gets 4 chosen reflex corners, and with 3 or more loops a smooth
+outer loop 4 chosen convex ones) or of its flat cylinder (an annulus), 0 interior singular vertices ("method":
+"boundary_map"; reports corners, boundary_formula, conformal_modulus). Closed, genus 0 (a sphere topologically): box-type quads of the
 cube map (vtkSphericalConformalMap, vtkQuadFromCubeMap): 6 patches of n_a x n_b quads, exactly 8 vertices of
 valence 3, counts in proportion to the shape ("method": "cube_map"; --size, --target-quads, --area-balance (default
 1 there), -o, --no-hausdorff and --json apply). Genus >= 1: from the foliation of the Strebel
@@ -58,6 +60,8 @@ metric and its iso-lines (vtkQuadFromConeMetric). Default target 4000 quads. The
   --target-distortion X  adaptive: stop adding cone pairs when the area factor's spread (ln of the 95th over the
                      5th percentile) is at most X (default ln 4)
   --cones-out F      adaptive: write the cones (vertices with their Valence)
+  --layout-out F     adaptive: write the T-mesh patch layout, the motorcycle graph traced from the cones
+                     (polylines with Trace, TraceEnd; JSON "layout"; the quads get cell data PatchId)
   --size H           target quad edge length (input units)
   --target-quads N   target number of quads (default 1000; ignored with --size)
   --class C          the class c of h, as in cmesh strebel: meridians (default: c = 0 on the loops that bound
@@ -121,7 +125,7 @@ int RunQuad(const cmesh::Arguments& args)
   {
     throw cmesh::BadInput("--singularities must be zeros or adaptive, not '" + singularities + "'");
   }
-  for (const char* option : { "--max-singularities", "--target-distortion", "--cones-out" })
+  for (const char* option : { "--max-singularities", "--target-distortion", "--cones-out", "--layout-out" })
   {
     if (args.Has(option))
     {
@@ -393,7 +397,7 @@ int RunQuad(const cmesh::Arguments& args)
 
 const cmesh::CommandRegistrar registrar({ "quad", "quad mesh from the Strebel foliation", Usage,
   { "-o", "--size", "--target-quads", "--class", "--edges-out", "--area-balance", "--singularities",
-    "--max-singularities", "--target-distortion", "--cones-out" },
+    "--max-singularities", "--target-distortion", "--cones-out", "--layout-out" },
   { "--json", "--even-leaves", "--sweepable", "--tree-cotree", "--no-hausdorff" },
   RunQuad });
 

@@ -156,6 +156,7 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
     result.ExtractionMs += MillisecondsSince(start);
     if (extracted && result.Gate.Passed)
     {
+      result.Layout = ComputeQuadLayout(static_cast<int>(result.Quads.Points.size()), result.Quads.Quads);
       return true;
     }
   }

@@ -18,6 +18,7 @@
 #include "ConeGridMap.h"
 #include "ConePlacement.h"
 #include "QuadExtraction.h"
+#include "QuadLayout.h"
 #include "QuadMeshGate.h"
 
 #include <string>
@@ -50,6 +51,8 @@ struct ConeQuadsResult
   QuadMesh Quads;
   QuadMeshCheck Check;
   QuadMeshGate Gate;
+  /// The T-mesh patch layout of the quads that passed: the motorcycle graph traced from the cones (QuadLayout.h).
+  QuadLayout Layout;
   double PlacementMs = 0.0, GridMapMs = 0.0, ExtractionMs = 0.0;
 };
 

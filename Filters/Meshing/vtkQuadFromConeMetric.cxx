@@ -25,7 +25,7 @@ vtkStandardNewMacro(vtkQuadFromConeMetric);
 
 vtkQuadFromConeMetric::vtkQuadFromConeMetric()
 {
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
 }
 
 vtkQuadFromConeMetric::~vtkQuadFromConeMetric() = default;
@@ -71,6 +71,39 @@ vtkSmartPointer<vtkPolyData> QuadPolyData(const cm::QuadMesh& quads, double& min
   result->GetPointData()->AddArray(inputFace);
   cm::AddQuadScaledJacobian(result, minJacobian, meanJacobian);
   return result;
+}
+
+// The motorcycle graph as polylines through the quad points (cell data Trace, TraceEnd) and the quads' PatchId.
+void WriteLayout(const cm::QuadLayout& layout, vtkPolyData* quads, vtkPolyData* traces)
+{
+  auto patch = IntArray("PatchId", static_cast<vtkIdType>(layout.QuadPatch.size()));
+  for (size_t q = 0; q < layout.QuadPatch.size(); ++q)
+  {
+    patch->SetValue(static_cast<vtkIdType>(q), layout.QuadPatch[q]);
+  }
+  quads->GetCellData()->AddArray(patch);
+  vtkNew<vtkCellArray> lines;
+  auto id = IntArray("Trace", 0), end = IntArray("TraceEnd", 0);
+  for (size_t t = 0; t < layout.Traces.size(); ++t)
+  {
+    const std::vector<int>& points = layout.Traces[t].Points;
+    lines->InsertNextCell(static_cast<vtkIdType>(points.size()));
+    for (int p : points)
+    {
+      lines->InsertCellPoint(p);
+    }
+    id->InsertNextValue(static_cast<int>(t));
+    end->InsertNextValue(static_cast<int>(layout.Traces[t].End));
+  }
+  traces->SetPoints(quads->GetPoints());
+  traces->SetLines(lines);
+  traces->GetCellData()->AddArray(id);
+  traces->GetCellData()->AddArray(end);
+  vtkFieldData* fd = quads->GetFieldData();
+  cm::SetFieldValue(fd, "Patches", layout.Patches);
+  cm::SetFieldValue(fd, "RectangularPatches", layout.RectangularPatches);
+  cm::SetFieldValue(fd, "TJunctions", layout.Junctions);
+  cm::SetFieldValue(fd, "LayoutTraces", static_cast<int>(layout.Traces.size()));
 }
 
 } // namespace
@@ -174,6 +207,7 @@ int vtkQuadFromConeMetric::RequestData(
   cm::SetFieldValue(fd, "PlacementMs", result->PlacementMs);
   cm::SetFieldValue(fd, "GridMapMs", result->GridMapMs);
   cm::SetFieldValue(fd, "ExtractionMs", result->ExtractionMs);
+  WriteLayout(result->Layout, output, vtkPolyData::GetData(outputVector, 2));
 
   // Output 1: the cones.
   vtkNew<vtkPoints> conePoints;

@@ -20,8 +20,10 @@
  * `ConesPlaced`, `MaxHolonomyDeviation` and `AreaSpread` (placed cones), `FitResidual`, `RoundedFitResidual`,
  * `RefinedFaces`, `StiffeningIterations`, `PlacementMs`, `GridMapMs`, `ExtractionMs`.
  * Output 1: the cones as vertices (point data `Valence`, `InputPoint`).
- *
- * Not yet: the T-mesh patch layout (motorcycle graph) of issue 13's output 2.
+ * Output 2: the T-mesh patch layout: the motorcycle graph traced from the irregular vertices (cm::QuadLayout) as
+ * polylines through the quad points (cell data `Trace`, `TraceEnd`: 0 at a cone, 1 on the boundary, 2 at a
+ * T-junction, 3 head-on with another trace); output 0 gets cell data `PatchId` and field data `Patches`,
+ * `RectangularPatches` (disks with 4 corners, none concave), `TJunctions`, `LayoutTraces`.
  *
  * Errors (empty output, RequestData returns 0): invalid or open surfaces, a malformed `ConeValence` array, a
  * divisor that violates Gauss–Bonnet (InvalidInput); a grid map that folds after refinement and stiffening, or

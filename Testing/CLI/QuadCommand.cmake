@@ -216,6 +216,13 @@ cm_add_cli_test(cli.quad.adaptive_icosphere EXIT 0 JSON
   JSON_EQUAL method=cone_metric closed_manifold=true gauss_bonnet_residual=0 folded_quads=0 irregular_vertices=8
     valence_histogram.3=8
   LABELS quad)
+# The T-mesh patch layout (--layout-out, JSON "layout"): the motorcycle graph from the 8 cones.
+cm_add_cli_test(cli.quad.adaptive_layout EXIT 0 JSON
+  ARGS quad "${local}/icosphere_642.obj" --singularities adaptive --target-quads 600 --json
+    --layout-out "${CMAKE_CURRENT_BINARY_DIR}/icosphere-layout.vtp"
+  JSON_EQUAL layout.traces=24
+  STDOUT "\"rectangular_patches\": [0-9]+"
+  LABELS quad)
 cm_add_cli_test(cli.quad.adaptive_needs_closed EXIT 2
   ARGS quad "${local}/rectangle_3x1.obj" --singularities adaptive
   STDERR "--singularities adaptive needs a closed surface" STDOUT_NOT "."

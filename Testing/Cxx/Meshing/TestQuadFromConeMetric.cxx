@@ -8,6 +8,7 @@
 #include "cmMeshIO.h"
 #include "vtkQuadFromConeMetric.h"
 
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -124,6 +125,48 @@ TEST(QuadFromConeMetric, ConeValenceArrayIsUsed)
   EXPECT_EQ(Field(filter->GetOutput(0), "ConesPlaced"), 1.0);
 }
 
+// Output 2, the T-mesh patch layout, on the cubed sphere with its 8 corners as valence-3 cones: 3 traces per cone,
+// every patch a rectangle, every quad in one. The layout shows what the quad counts alone do not: the grid map of
+// the cube divisor is a twisted cube (the "volleyball": each corner's traces pass one quad beside the next corner),
+// 18 patches and 24 T-junctions at every count tried (384–1536 quads), not the 6 faces; its rounding does not align
+// the cones (ConeMetric.md §7). The box-type quads of a sphere are vtkQuadFromCubeMap's.
+TEST(QuadFromConeMetric, CubeDivisorLayoutIsRectangles)
+{
+  std::vector<int> corners;
+  vtkSmartPointer<vtkPolyData> sphere = cm::ToPolyData(cmtest::CubedSphere(16, corners));
+  vtkNew<vtkIntArray> valence;
+  valence->SetName("ConeValence");
+  valence->SetNumberOfTuples(sphere->GetNumberOfPoints());
+  valence->Fill(4);
+  for (int c : corners)
+  {
+    valence->SetValue(c, 3);
+  }
+  sphere->GetPointData()->AddArray(valence);
+  vtkNew<vtkQuadFromConeMetric> filter;
+  filter->SetInputData(sphere);
+  filter->SetTargetQuadCount(600);
+  filter->Update();
+  ASSERT_NE(filter->GetResult(), nullptr);
+  vtkPolyData* quads = filter->GetOutput(0);
+  EXPECT_EQ(Field(quads, "RectangularPatches"), Field(quads, "Patches"));
+  EXPECT_GE(Field(quads, "Patches"), 6.0);
+  vtkPolyData* layout = filter->GetOutput(2);
+  EXPECT_EQ(layout->GetNumberOfCells(), 24);
+  EXPECT_EQ(Field(quads, "LayoutTraces"), 24.0);
+  EXPECT_EQ(layout->GetNumberOfPoints(), quads->GetNumberOfPoints());
+  vtkDataArray* patch = quads->GetCellData()->GetArray("PatchId");
+  ASSERT_NE(patch, nullptr);
+  std::map<int, int> sizes;
+  for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
+  {
+    ++sizes[static_cast<int>(patch->GetComponent(c, 0))];
+  }
+  EXPECT_EQ(static_cast<double>(sizes.size()), Field(quads, "Patches"));
+  std::cout << "cube divisor: " << quads->GetNumberOfCells() << " quads, " << Field(quads, "Patches")
+            << " patches, " << Field(quads, "TJunctions") << " T-junctions\n";
+}
+
 TEST(QuadFromConeMetric, BadConesAndOpenSurfacesAreRefused)
 {
   vtkSmartPointer<vtkPolyData> torus = cm::ToPolyData(cmtest::TorusOfRevolution(3.0, 1.0, 32, 16));
@@ -198,6 +241,7 @@ TEST_P(SharedAdaptive, IssueCountsAtFourThousandQuads)
   EXPECT_LE(Field(quads, "IrregularVertices"), 12 + std::max(0, 2 * GetParam().Genus - 2));
   EXPECT_NEAR(quads->GetNumberOfCells(), 4000, 400);
   EXPECT_GE(Field(quads, "MinScaledJacobian"), 0.3);
+  EXPECT_EQ(Field(quads, "RectangularPatches"), Field(quads, "Patches")); // the T-mesh layout
   std::cout << GetParam().File << ": Hausdorff " << 100.0 * Field(quads, "HausdorffRelative") << "% of the diagonal, "
             << Field(quads, "Cones") << " cones\n";
 }
