@@ -303,6 +303,8 @@
         then used). Output 0: the quads (point data Valence, Cone, InputFace; cell data ScaledJacobian; field data
         Method = cone_metric, Cones, IrregularVertices, ClosedManifold, GaussBonnetResidual, FoldedQuads,
         Min/MeanScaledJacobian, HausdorffRelative, FitResidual). Output 1: the cones with their Valence.
+        Output 2: the T-mesh patch layout, the motorcycle graph traced from the cones (polylines with Trace and
+        TraceEnd: 0 cone, 1 boundary, 2 T-junction, 3 head-on); the quads get cell data PatchId.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -335,6 +337,7 @@
       </IntVectorProperty>
       <OutputPort name="Quads" index="0"/>
       <OutputPort name="Cones" index="1"/>
+      <OutputPort name="Layout" index="2"/>
       <Hints>
         <ShowInMenu category="Conformal Meshing"/>
       </Hints>
