@@ -9,7 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <deque>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <map>
 #include <numeric>
 
@@ -167,6 +171,152 @@ Eigen::VectorXd AngleDefects(const SurfaceMesh& mesh, const MeshTopology& topolo
   return defect;
 }
 
+namespace
+{
+
+/// The developed offset from cone `from` to the nearest other cone (in the field's charts, as a complex number in
+/// the chart of a face at `from`): a shortest dual path by face centroids in the metric e^{2u} (Dijkstra), developed
+/// face by face with the matchings' quarter turns. 0 when no other cone is reached.
+std::complex<double> NearestConeOffset(const SurfaceMesh& mesh, const MeshTopology& topology,
+  const std::vector<FaceFrame>& frames, const CrossField& field, const std::vector<char>& cone, int from)
+{
+  const FaceList& faces = topology.GetFaces();
+  const int nf = topology.NumberOfFaces();
+  auto centroid = [&](int f) {
+    return (mesh.Points[faces.Vertex(f, 0)] + mesh.Points[faces.Vertex(f, 1)] + mesh.Points[faces.Vertex(f, 2)]) /
+      3.0;
+  };
+  auto scale = [&](int f) {
+    return std::exp((field.LogScale[faces.Vertex(f, 0)] + field.LogScale[faces.Vertex(f, 1)] +
+                      field.LogScale[faces.Vertex(f, 2)]) / 3.0);
+  };
+  auto chart = [&](int f, const Eigen::Vector3d& w) { // w in face f's plane, in f's chart
+    return std::polar(w.norm() * scale(f), AngleInFrame(frames[f], w) - field.Theta[f]);
+  };
+  auto coneOf = [&](int f) {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = faces.Vertex(f, c);
+      if (cone[v] && v != from)
+      {
+        return v;
+      }
+    }
+    return -1;
+  };
+  std::vector<double> distance(nf, std::numeric_limits<double>::infinity());
+  std::vector<int> previous(nf, -1), via(nf, -1);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (int f = 0; f < nf; ++f)
+  {
+    if (faces.Vertex(f, 0) == from || faces.Vertex(f, 1) == from || faces.Vertex(f, 2) == from)
+    {
+      distance[f] = 0.0;
+      queue.push({ 0.0, f });
+    }
+  }
+  int last = -1;
+  while (!queue.empty() && last < 0)
+  {
+    const auto [d, f] = queue.top();
+    queue.pop();
+    if (d > distance[f])
+    {
+      continue;
+    }
+    if (coneOf(f) >= 0)
+    {
+      last = f;
+      break;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      const int e = topology.FaceEdge(f, c);
+      const int g = topology.LeftFace(e) == f ? topology.RightFace(e) : topology.LeftFace(e);
+      const double step = 0.5 * (scale(f) + scale(g)) * (centroid(g) - centroid(f)).norm();
+      if (g >= 0 && d + step < distance[g])
+      {
+        distance[g] = d + step;
+        previous[g] = f;
+        via[g] = e;
+        queue.push({ distance[g], g });
+      }
+    }
+  }
+  if (last < 0)
+  {
+    return 0.0;
+  }
+  std::vector<int> path{ last };
+  while (previous[path.back()] >= 0)
+  {
+    path.push_back(previous[path.back()]);
+  }
+  std::reverse(path.begin(), path.end());
+  // z_start = i^turns z_current: crossing e from its left face multiplies by i^{-r}, from its right face by i^{r}.
+  static const std::complex<double> I(0.0, 1.0);
+  int turns = 0;
+  std::complex<double> offset = chart(path[0], centroid(path[0]) - mesh.Points[from]);
+  for (size_t k = 1; k < path.size(); ++k)
+  {
+    const int f = path[k - 1], g = path[k], e = via[g];
+    const Eigen::Vector3d mid =
+      0.5 * (mesh.Points[topology.EdgeVertices(e)[0]] + mesh.Points[topology.EdgeVertices(e)[1]]);
+    offset += std::pow(I, turns) * chart(f, mid - centroid(f));
+    turns += topology.LeftFace(e) == f ? -field.Matching[e] : field.Matching[e];
+    offset += std::pow(I, turns) * chart(g, centroid(g) - mid);
+  }
+  offset += std::pow(I, turns) * chart(last, mesh.Points[coneOf(last)] - centroid(last));
+  return offset;
+}
+
+/// Turns the whole field (every Theta by one angle φ: the matchings and the holonomies do not change) so that the
+/// offsets from each cone to its nearest cone lie along the grid's axes on average (the 4-fold mean of their
+/// directions, weighted by length), when there are at least 3 cones and those offsets do share two perpendicular
+/// directions (concentration ≥ 0.9: a symmetric divisor such as the cube's). The field's rotation is free; the
+/// integer grid map is not: with a generic rotation the cube divisor's offsets round to a twisted layout (the
+/// "volleyball", each corner one quad beside the next corner's grid line) instead of the cube.
+void AlignFieldWithCones(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<FaceFrame>& frames,
+  const Eigen::VectorXd& kappa, CrossField& field)
+{
+  std::vector<char> cone(topology.NumberOfVertices(), 0);
+  int cones = 0;
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    cone[v] = std::abs(kappa[v]) > 1e-9 ? 1 : 0;
+    cones += cone[v];
+  }
+  if (cones < 2)
+  {
+    return;
+  }
+  std::complex<double> sum(0.0, 0.0);
+  double total = 0.0;
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    if (cone[v])
+    {
+      const std::complex<double> offset = NearestConeOffset(mesh, topology, frames, field, cone, v);
+      sum += std::abs(offset) * std::polar(1.0, 4.0 * std::arg(offset));
+      total += std::abs(offset);
+    }
+  }
+  field.AlignmentConcentration = total > 0.0 ? std::abs(sum) / total : 0.0;
+  if (cones < 3 || field.AlignmentConcentration < 0.9)
+  {
+    return; // two cones, or offsets in no common pair of directions: any rotation is as arbitrary as the start's
+  }
+  const double phi = std::arg(sum) / 4.0;
+  for (double& theta : field.Theta)
+  {
+    theta += phi;
+  }
+  field.AlignmentAngle = phi;
+}
+
+} // namespace
+
 bool ComputeCrossField(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<FaceFrame>& frames,
   const Eigen::VectorXd& kappa, CrossField& field, std::string& error)
 {
@@ -310,6 +460,7 @@ bool ComputeCrossField(const SurfaceMesh& mesh, const MeshTopology& topology, co
     }
   }
   (void)faces;
+  AlignFieldWithCones(mesh, topology, frames, kappa, field);
   return true;
 }
 

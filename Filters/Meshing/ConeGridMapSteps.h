@@ -44,6 +44,11 @@ struct CrossField
   Eigen::VectorXd LogScale;      // u per vertex
   double VertexHolonomyError = 0.0;
   double MaxFrameMismatch = 0.0;
+  /// The rotation given to the whole field so that the cones' offsets lie along the grid's axes (radians).
+  double AlignmentAngle = 0.0;
+  /// |Σ ℓ e^{4iψ}| / Σ ℓ over the cones' nearest-cone offsets (length ℓ, direction ψ): 1 when they all lie along
+  /// two perpendicular directions.
+  double AlignmentConcentration = 0.0;
 };
 
 /// `kappa` per vertex: (4 − k)π/2 at a cone of valence k, 0 elsewhere (Σ κ = 2πχ).

@@ -125,12 +125,12 @@ TEST(QuadFromConeMetric, ConeValenceArrayIsUsed)
   EXPECT_EQ(Field(filter->GetOutput(0), "ConesPlaced"), 1.0);
 }
 
-// Output 2, the T-mesh patch layout, on the cubed sphere with its 8 corners as valence-3 cones: 3 traces per cone,
-// every patch a rectangle, every quad in one. The layout shows what the quad counts alone do not: the grid map of
-// the cube divisor is a twisted cube (the "volleyball": each corner's traces pass one quad beside the next corner),
-// 18 patches and 24 T-junctions at every count tried (384–1536 quads), not the 6 faces; its rounding does not align
-// the cones (ConeMetric.md §7). The box-type quads of a sphere are vtkQuadFromCubeMap's.
-TEST(QuadFromConeMetric, CubeDivisorLayoutIsRectangles)
+// Output 2, the T-mesh patch layout, on the cubed sphere with its 8 corners as valence-3 cones: 3 traces per cone
+// meeting head-on along the cube's edges, no T-junction, and the 6 faces as equal rectangular patches: the box, with
+// 6n² quads. It is the box only because the field is turned onto the cones' offsets (ConeGridMapSteps.h,
+// AlignmentAngle): with the field's arbitrary start direction the grid map was a twisted cube (the "volleyball":
+// 18 patches, 24 T-junctions, 616 quads at 600, at every count from 384 to 1536).
+TEST(QuadFromConeMetric, CubeDivisorLayoutIsTheBox)
 {
   std::vector<int> corners;
   vtkSmartPointer<vtkPolyData> sphere = cm::ToPolyData(cmtest::CubedSphere(16, corners));
@@ -145,26 +145,31 @@ TEST(QuadFromConeMetric, CubeDivisorLayoutIsRectangles)
   sphere->GetPointData()->AddArray(valence);
   vtkNew<vtkQuadFromConeMetric> filter;
   filter->SetInputData(sphere);
-  filter->SetTargetQuadCount(600);
-  filter->Update();
-  ASSERT_NE(filter->GetResult(), nullptr);
-  vtkPolyData* quads = filter->GetOutput(0);
-  EXPECT_EQ(Field(quads, "RectangularPatches"), Field(quads, "Patches"));
-  EXPECT_GE(Field(quads, "Patches"), 6.0);
-  vtkPolyData* layout = filter->GetOutput(2);
-  EXPECT_EQ(layout->GetNumberOfCells(), 24);
-  EXPECT_EQ(Field(quads, "LayoutTraces"), 24.0);
-  EXPECT_EQ(layout->GetNumberOfPoints(), quads->GetNumberOfPoints());
-  vtkDataArray* patch = quads->GetCellData()->GetArray("PatchId");
-  ASSERT_NE(patch, nullptr);
-  std::map<int, int> sizes;
-  for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
+  for (const int n : { 8, 10, 16 })
   {
-    ++sizes[static_cast<int>(patch->GetComponent(c, 0))];
+    filter->SetTargetQuadCount(6 * n * n);
+    filter->Update();
+    ASSERT_NE(filter->GetResult(), nullptr);
+    vtkPolyData* quads = filter->GetOutput(0);
+    EXPECT_EQ(quads->GetNumberOfCells(), 6 * n * n);
+    EXPECT_EQ(Field(quads, "Patches"), 6.0);
+    EXPECT_EQ(Field(quads, "RectangularPatches"), 6.0);
+    EXPECT_EQ(Field(quads, "TJunctions"), 0.0);
+    vtkPolyData* layout = filter->GetOutput(2);
+    EXPECT_EQ(layout->GetNumberOfCells(), 24);
+    EXPECT_EQ(layout->GetNumberOfPoints(), quads->GetNumberOfPoints());
+    vtkDataArray* patch = quads->GetCellData()->GetArray("PatchId");
+    ASSERT_NE(patch, nullptr);
+    std::map<int, int> sizes;
+    for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
+    {
+      ++sizes[static_cast<int>(patch->GetComponent(c, 0))];
+    }
+    for (const auto& [p, count] : sizes)
+    {
+      EXPECT_EQ(count, n * n) << "patch " << p;
+    }
   }
-  EXPECT_EQ(static_cast<double>(sizes.size()), Field(quads, "Patches"));
-  std::cout << "cube divisor: " << quads->GetNumberOfCells() << " quads, " << Field(quads, "Patches")
-            << " patches, " << Field(quads, "TJunctions") << " T-junctions\n";
 }
 
 TEST(QuadFromConeMetric, BadConesAndOpenSurfacesAreRefused)
