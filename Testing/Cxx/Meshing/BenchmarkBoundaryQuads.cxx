@@ -1,8 +1,10 @@
-// The boundary-aligned quads of two 80k-vertex surfaces with boundary (issue 15's speed target: an 80k-vertex face
-// within 1 s): a bumpy disk with a smooth boundary (the rectangle map, corners by the shape rule) and a bumpy L
-// (the polygon map through the flat metric of its 6 corners), both at 4000 quads.
+// The boundary-aligned quads of 80k-vertex surfaces with boundary (issue 15's speed target: an 80k-vertex face
+// within 1 s): a bumpy disk with a smooth boundary (the rectangle map, corners by the shape rule), a bumpy L (the
+// polygon map through the flat metric of its 6 corners) and a bumpy elliptic plate with two round holes (no sharp
+// turn at all: 4 chosen convex corners on the outer loop, 4 chosen reflex ones on each hole, turned), at 4000 quads.
 #include "BoundaryQuads.h"
 #include "MeshTopology.h"
+#include "RoundHolePlate.h"
 
 #include <benchmark/benchmark.h>
 
@@ -85,8 +87,30 @@ void BumpyLShape(benchmark::State& state)
   Run(state, shape);
 }
 
+// The plate [0, 4] × [0, 2] with two round holes (cmtest::PlateWithRoundHoles: 384 points per hole, 100 rings),
+// stretched along each ray from its centre so that its rectangle becomes the ellipse through the rectangle's
+// side midpoints (a smooth outer loop; the holes stay smooth), with bumps: 77k vertices.
+void BumpyEllipticPlateWithRoundHoles(benchmark::State& state)
+{
+  static const cm::SurfaceMesh plate = [] {
+    cm::SurfaceMesh mesh = cmtest::PlateWithRoundHoles(2, 0.45, 384, 100);
+    for (Eigen::Vector3d& p : mesh.Points)
+    {
+      const double x = p.x() - 2.0, y = p.y() - 1.0, t = std::atan2(y, x);
+      const double rectangle = 1.0 / std::max(std::abs(std::cos(t)) / 2.0, std::abs(std::sin(t)));
+      const double ellipse = 1.0 / std::hypot(std::cos(t) / 2.0, std::sin(t));
+      const double s = ellipse / rectangle;
+      p = Eigen::Vector3d(2.0 + s * x, 1.0 + s * y, 0.0);
+      p.z() = 0.1 * std::sin(3.0 * p.x()) * std::sin(3.0 * p.y());
+    }
+    return mesh;
+  }();
+  Run(state, plate);
+}
+
 } // namespace
 
+BENCHMARK(BumpyEllipticPlateWithRoundHoles)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BumpyDisk)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BumpyLShape)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_MAIN();

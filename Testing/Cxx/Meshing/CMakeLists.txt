@@ -74,6 +74,8 @@ if (CM_BUILD_BENCHMARKS)
     add_executable(cmConeQuadsBenchmark BenchmarkConeQuads.cxx)
     target_link_libraries(cmConeQuadsBenchmark PRIVATE ConformalMeshingMeshingMath cmTestSupport benchmark::benchmark)
     add_executable(cmBoundaryQuadsBenchmark BenchmarkBoundaryQuads.cxx)
+    # The round-hole plate is header-only (Support/RoundHolePlate.h): the benchmark needs no test library.
+    target_include_directories(cmBoundaryQuadsBenchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
     target_link_libraries(cmBoundaryQuadsBenchmark PRIVATE ConformalMeshingMeshingMath benchmark::benchmark)
   endif ()
 endif ()
