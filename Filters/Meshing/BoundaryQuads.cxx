@@ -509,15 +509,17 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
     }
   }
   const bool givenCorners = options.Corners[0] >= 0;
+  std::string notPolygon;
   const bool polygon = !givenCorners && topology.NumberOfComponents() == 1 && topology.Genus() == 0 &&
-    HasRectilinearLoops(mesh, topology, options.SharpTolerance);
+    HasRectilinearLoops(mesh, topology, options.SharpTolerance, &notPolygon);
   if (topology.NumberOfComponents() != 1 || topology.Genus() != 0 || loops < 1 || (loops > 2 && !polygon))
   {
     error = "the surface has " + std::to_string(topology.NumberOfComponents()) + " component(s), genus " +
       std::to_string(topology.Genus()) + " and " + std::to_string(loops) +
       " boundary loop(s): only disks (genus 0, 1 loop), annuli (genus 0, 2 loops) and genus-0 surfaces whose "
       "loops make rectilinear polygons are handled yet (an outer loop whose right-angle turns have #convex - "
-      "#reflex = 4, or with 3 or more loops a smooth one that turns convexly; holes with -4 or smooth)";
+      "#reflex = 4, or with 3 or more loops a smooth one that turns convexly; holes with -4 or smooth)" +
+      (notPolygon.empty() || loops < 3 ? std::string() : ": " + notPolygon);
     return false;
   }
   // Ears are split on a refined copy; the quads are reported on the input's faces.

@@ -480,9 +480,9 @@ bool PolygonLattice(const SurfaceMesh& mesh, const MeshTopology& topology, const
 
 } // namespace
 
-bool HasRectilinearLoops(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance)
+bool HasRectilinearLoops(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance, std::string* reason)
 {
-  return !LoopPolygons(mesh, topology, tolerance, 0.0).empty();
+  return !LoopPolygons(mesh, topology, tolerance, 0.0, reason).empty();
 }
 
 bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& weights,

@@ -73,10 +73,10 @@ struct MetricContext
 };
 
 /// Every loop as a rectilinear polygon with its corners (sharp right-angle turns, chosen reflex corners on smooth
-/// holes, chosen convex ones on a smooth outer loop); the outer loop first. Empty when the loops do not make
-/// rectilinear polygons (see the definition).
-std::vector<LoopPolygon> LoopPolygons(
-  const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance, double gridStep);
+/// holes, chosen convex ones on a smooth outer loop); the outer loop first. Empty, with `reason`, when the loops do
+/// not make rectilinear polygons (see the definition).
+std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance,
+  double gridStep, std::string* reason = nullptr);
 
 /// The flat metric of the corners and the holes' orientation, the chosen corners of smooth holes turned until the
 /// holes' sides are parallel to the outer loop's: `u` the log conformal factor, `theta` per face the angle of the

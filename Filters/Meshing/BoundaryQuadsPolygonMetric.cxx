@@ -169,9 +169,16 @@ bool LinearFlatMetric(const MetricContext& context, const std::vector<LoopPolygo
 /// (ChooseDiskCorners; `gridStep` > 0 for its bend rule). Empty when the turns do not make an outer polygon (index
 /// 4) and holes (index −4), or make a disk with no reflex corner (the rectangle's case) or a smooth annulus (the
 /// cylinder's).
-std::vector<LoopPolygon> LoopPolygons(
-  const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance, double gridStep)
+std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance,
+  double gridStep, std::string* reason)
 {
+  auto refuse = [&](const std::string& why) {
+    if (reason)
+    {
+      *reason = why;
+    }
+    return std::vector<LoopPolygon>();
+  };
   const std::vector<double> turning = BoundaryTurningAngles(mesh, topology);
   const int count = static_cast<int>(topology.BoundaryLoops().size());
   std::vector<LoopPolygon> loops(count);
@@ -219,17 +226,26 @@ std::vector<LoopPolygon> LoopPolygons(
       }
       std::sort(loops[outer].Corners.begin(), loops[outer].Corners.end(),
         [](const PolygonCorner& a, const PolygonCorner& b) { return a.Position < b.Position; });
+      for (size_t k = 1; k < loops[outer].Corners.size(); ++k)
+      {
+        if (loops[outer].Corners[k].Position == loops[outer].Corners[k - 1].Position)
+        {
+          return refuse("loop " + std::to_string(outer) + " is too short for 4 corners");
+        }
+      }
       loops[outer].Index = 4;
       loops[outer].Chosen = true;
     }
     else
     {
-      outer = -1;
+      return refuse(outer < 0 ? "no loop is a sharp outer polygon or smooth"
+                              : "no loop turns convexly (the one that turns most, loop " + std::to_string(outer) +
+            ", turns by " + std::to_string(total[outer]) + " rad): convex corners would fold their quads");
     }
   }
   if (outer < 0)
   {
-    return {};
+    return refuse("no loop is an outer polygon (right-angle turns with #convex - #reflex = 4)");
   }
   for (int l = 0; l < count; ++l)
   {
@@ -243,12 +259,14 @@ std::vector<LoopPolygon> LoopPolygons(
     }
     if (l != outer && polygon.Index != -4)
     {
-      return {}; // a hole whose turns do not close a rectilinear polygon, or fewer than 4 loop vertices
+      return refuse(polygon.Chosen ? "loop " + std::to_string(l) + " is too short for 4 corners"
+                                   : "loop " + std::to_string(l) + "'s right-angle turns give #convex - #reflex = " +
+            std::to_string(polygon.Index) + " (a hole needs -4)");
     }
   }
   if (count == 1 && reflex == 0)
   {
-    return {};
+    return refuse("a disk with no reflex corner (the rectangle's case)");
   }
   std::swap(loops[0], loops[outer]);
   return loops;

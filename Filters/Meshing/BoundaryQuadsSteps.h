@@ -249,7 +249,8 @@ struct PolygonCorner
 
 /// Whether the right-angle turns (±π/2 within `tolerance`) of every boundary loop make rectilinear polygons: one
 /// outer loop with #convex − #reflex = 4, the others (holes) −4, and a reflex corner when there is one loop.
-bool HasRectilinearLoops(const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance);
+bool HasRectilinearLoops(
+  const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance, std::string* reason = nullptr);
 
 /// The quads of such a surface (BoundaryQuadsPolygon.cxx): fills `result`'s map, lattice, points, quads and
 /// corners; false with `error` set when the polygons cannot be built.

@@ -806,3 +806,38 @@ INSTANTIATE_TEST_SUITE_P(Shared, SharedBoundaryQuads,
     }
     return name;
   });
+
+// Degenerate loops of planar domains with 3 or more loops are refused with a reason, never a crash: a hole that is
+// a single missing triangle (3 loop vertices, too short for 4 corners), and a smooth outer loop with 3 vertices.
+TEST(BoundaryQuads, TinyLoopsAreRefusedCleanly)
+{
+  cm::SurfaceMesh mesh = DiskWithRoundHoles(2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) },
+    0.08, 0.0);
+  // Remove one interior triangle far from the holes: a third hole of 3 vertices.
+  int far = -1;
+  for (int f = 0; f < mesh.NumberOfFaces() && far < 0; ++f)
+  {
+    const int* v = mesh.Faces.Begin(f);
+    const Eigen::Vector3d c = (mesh.Points[v[0]] + mesh.Points[v[1]] + mesh.Points[v[2]]) / 3.0;
+    far = std::abs(c.x()) < 0.1 && c.y() > 1.0 && c.y() < 1.3 ? f : -1;
+  }
+  ASSERT_GE(far, 0);
+  cm::SurfaceMesh holed;
+  holed.Points = mesh.Points;
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    if (f != far)
+    {
+      const int* v = mesh.Faces.Begin(f);
+      holed.Faces.Add({ v[0], v[1], v[2] });
+    }
+  }
+  cm::MeshTopology topology(holed.NumberOfPoints(), holed.Faces);
+  ASSERT_EQ(topology.BoundaryLoops().size(), 4u);
+  cm::BoundaryQuadOptions options;
+  cm::BoundaryQuadMesh result;
+  std::string error;
+  EXPECT_FALSE(cm::ComputeBoundaryQuads(holed, topology, options, result, error));
+  EXPECT_FALSE(error.empty());
+  std::cout << "a 3-vertex hole: " << error << "\n";
+}
