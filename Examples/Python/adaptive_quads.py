@@ -4,7 +4,8 @@
 
 vtkQuadFromConeMetric places the cones (or takes the input's ConeValence point array, e.g. vtkConeMetric's
 output), computes the seamless integer grid map of their flat metric and reads the quads off it: every irregular
-vertex is a cone of its valence. Output 1 holds the cones. Writes adaptive_quads.vtp.
+vertex is a cone of its valence. Output 1 holds the cones, output 2 the T-mesh patch layout (the motorcycle graph
+traced from the cones; the quads get cell data PatchId). Writes adaptive_quads.vtp and adaptive_layout.vtp.
 Run with Debian's /usr/bin/python3 (or pvpython) and PYTHONPATH pointing at the build's site-packages."""
 import sys
 
@@ -38,10 +39,16 @@ print("%d quads, %d cones (valences %s), %d irregular vertices"
          int(fd.GetArray("IrregularVertices").GetValue(0))))
 print("Hausdorff distance %.2f%% of the diagonal, min scaled Jacobian %.2f"
       % (100 * fd.GetArray("HausdorffRelative").GetValue(0), fd.GetArray("MinScaledJacobian").GetValue(0)))
-# Every irregular vertex is a cone and Gauss-Bonnet holds exactly on the quads.
+layout = quads.GetOutput(2)
+print("T-mesh layout: %d traces, %d patches (%d rectangles), %d T-junctions"
+      % (layout.GetNumberOfCells(), int(fd.GetArray("Patches").GetValue(0)),
+         int(fd.GetArray("RectangularPatches").GetValue(0)), int(fd.GetArray("TJunctions").GetValue(0))))
+# Every irregular vertex is a cone and Gauss-Bonnet holds exactly on the quads; the traces cut them into rectangles.
 assert fd.GetArray("IrregularVertices").GetValue(0) == cones.GetNumberOfPoints()
 assert fd.GetArray("GaussBonnetResidual").GetValue(0) == 0 and fd.GetArray("ClosedManifold").GetValue(0) == 1
-writer = vtkXMLPolyDataWriter()
-writer.SetFileName("adaptive_quads.vtp")
-writer.SetInputData(out)
-writer.Write()
+assert fd.GetArray("RectangularPatches").GetValue(0) == fd.GetArray("Patches").GetValue(0)
+for data, name in ((out, "adaptive_quads.vtp"), (layout, "adaptive_layout.vtp")):
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(name)
+    writer.SetInputData(data)
+    writer.Write()
