@@ -257,6 +257,7 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
     }
     return reduced;
   };
+  SparseCholesky cholesky;
   for (result.Iterations = 0;; ++result.Iterations)
   {
     const long long flips = MakeDelaunay(triangulation, u);
@@ -279,7 +280,8 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
     {
       break;
     }
-    SparseCholesky cholesky(triangulation.ReducedLaplacian(weights, unknown, numUnknowns));
+    // One factorization object for all iterations: without flips the pattern repeats and its ordering is reused.
+    cholesky.Compute(triangulation.ReducedLaplacian(weights, unknown, numUnknowns));
     if (!cholesky.ok())
     {
       error = "the cone metric's Hessian (cotan Laplacian) could not be factored at iteration " +

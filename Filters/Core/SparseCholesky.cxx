@@ -4,6 +4,7 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -63,6 +64,9 @@ struct SparseCholesky::Impl
   Eigen::ComputationInfo Status = Eigen::InvalidInput;
   Eigen::Index Size = 0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> LDLT;
+  /// The pattern LDLT was analysed for (compressed: outer and inner indices), to reuse its analysis.
+  std::vector<int> Outer, Inner;
+  bool Analyzed = false;
 #ifdef CM_CHOLMOD_MODULE_DIR
   std::unique_ptr<cholmod_backend::Factorization> Cholmod;
 #endif
@@ -120,8 +124,24 @@ bool SparseCholesky::Compute(const Eigen::SparseMatrix<double>& matrix)
     return s.Status == Eigen::Success;
   }
 #endif
-  s.LDLT.analyzePattern(matrix);
-  if (s.LDLT.info() == Eigen::Success)
+  const bool samePattern = s.Analyzed && matrix.isCompressed() &&
+    static_cast<size_t>(matrix.outerSize() + 1) == s.Outer.size() &&
+    static_cast<size_t>(matrix.nonZeros()) == s.Inner.size() &&
+    std::equal(s.Outer.begin(), s.Outer.end(), matrix.outerIndexPtr()) &&
+    std::equal(s.Inner.begin(), s.Inner.end(), matrix.innerIndexPtr());
+  if (!samePattern)
+  {
+    s.LDLT.analyzePattern(matrix);
+    s.Analyzed = s.LDLT.info() == Eigen::Success && matrix.isCompressed();
+    s.Outer.clear();
+    s.Inner.clear();
+    if (s.Analyzed)
+    {
+      s.Outer.assign(matrix.outerIndexPtr(), matrix.outerIndexPtr() + matrix.outerSize() + 1);
+      s.Inner.assign(matrix.innerIndexPtr(), matrix.innerIndexPtr() + matrix.nonZeros());
+    }
+  }
+  if (samePattern || s.LDLT.info() == Eigen::Success)
   {
     // L's arrays are allocated, not yet written: advise before the factorization touches them.
     const auto& factor = s.LDLT.matrixL().nestedExpression();

@@ -32,7 +32,9 @@ public:
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
   /// Factors a square symmetric positive-definite matrix (its lower triangle is read). A singular matrix such
-  /// as a closed surface's Laplacian must be made definite first (pin a vertex). Returns ok().
+  /// as a closed surface's Laplacian must be made definite first (pin a vertex). Returns ok(). Called again with
+  /// a compressed matrix of the same sparsity pattern (a Newton iteration's Hessian), the fill-reducing ordering and
+  /// symbolic analysis of the last call are reused: the same factor, without the ordering's cost.
   bool Compute(const Eigen::SparseMatrix<double>& matrix);
 
   /// Solves A X = B for every column of B (B must have Rows() rows; throws std::invalid_argument otherwise,
