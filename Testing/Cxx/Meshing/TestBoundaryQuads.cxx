@@ -304,6 +304,38 @@ void ExpectStructure(const cm::BoundaryQuadMesh& r, int loops)
   EXPECT_EQ(static_cast<int>(r.Quads.size()), r.NU * r.NV);
 }
 
+/// The gate's facts for a planar domain of 3 loops mapped onto a rectangle with two rectangular holes, all 12
+/// corners chosen or sharp: the formula (4 − 4 − 4 = 4χ), no interior singular vertex, each loop one quad loop on
+/// the input boundary, no fold, the target count, and the Hausdorff distance.
+void ExpectThreeLoopPolygon(
+  const cm::SurfaceMesh& mesh, const cm::BoundaryQuadMesh& r, int chosen, int target, double hausdorff)
+{
+  ASSERT_TRUE(r.PolygonMap) << r.PolygonFallback;
+  EXPECT_EQ(r.Domain, cm::BoundaryDomain::Planar);
+  EXPECT_EQ(r.Corners.size(), 12u);
+  EXPECT_EQ(r.ChosenCorners, chosen);
+  EXPECT_LT(r.HoleRotationResidual, 0.01);
+  EXPECT_EQ(r.InteriorSingular, 0);
+  EXPECT_TRUE(r.FormulaHolds);
+  EXPECT_EQ(r.FormulaSum, -4);
+  EXPECT_TRUE(r.ClosedBoundaryLoops);
+  EXPECT_EQ(r.QuadBoundaryLoops, 3);
+  EXPECT_EQ(r.FoldedQuads, 0);
+  EXPECT_NEAR(static_cast<double>(r.Quads.size()), target, 0.1 * target);
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : mesh.Points)
+  {
+    box.extend(p);
+  }
+  double forward = 0.0, backward = 0.0;
+  cm::QuadSurfaceHausdorff(mesh, r.Points, r.Quads, forward, backward);
+  const double relative = std::max(forward, backward) / box.diagonal().norm();
+  EXPECT_LT(relative, hausdorff);
+  std::cout << "Hausdorff " << relative << " of the diagonal; ";
+  int count = 0;
+  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+}
+
 } // namespace
 
 TEST(BoundaryQuads, RectangleIsTheGrid)
@@ -489,21 +521,8 @@ TEST(BoundaryQuads, PlateWithTwoRoundHoles)
   cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
   ASSERT_EQ(topology.BoundaryLoops().size(), 3u);
   const cm::BoundaryQuadMesh r = Quads(mesh, 2000);
-  ASSERT_TRUE(r.PolygonMap) << r.PolygonFallback;
-  EXPECT_EQ(r.Domain, cm::BoundaryDomain::Planar);
-  EXPECT_EQ(r.Corners.size(), 12u);
-  EXPECT_EQ(r.ChosenCorners, 8);
+  ExpectThreeLoopPolygon(mesh, r, 8, 2000, 0.005);
   EXPECT_FALSE(r.SharpCorners);
-  EXPECT_LT(r.HoleRotationResidual, 0.01);
-  EXPECT_EQ(r.InteriorSingular, 0);
-  EXPECT_TRUE(r.FormulaHolds);
-  EXPECT_EQ(r.FormulaSum, -4);
-  EXPECT_TRUE(r.ClosedBoundaryLoops);
-  EXPECT_EQ(r.QuadBoundaryLoops, 3);
-  EXPECT_EQ(r.FoldedQuads, 0);
-  EXPECT_NEAR(static_cast<double>(r.Quads.size()), 2000.0, 200.0);
-  int count = 0;
-  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
   const double minJ = MinScaledJacobian(r);
   // The three quads at a chosen reflex corner share the 180° of a smooth stretch; the rounded corner positions
   // leave the worst of them at about 0.17 (the map itself flips a few triangles at the corners: MapFlippedTriangles).
@@ -598,38 +617,6 @@ TEST(BoundaryQuads, AnnulusFlatCylinder)
             << "\n";
 }
 
-/// The gate's facts for a planar domain of 3 loops mapped onto a rectangle with two rectangular holes, all 12
-/// corners chosen or sharp: the formula (4 − 4 − 4 = 4χ), no interior singular vertex, each loop one quad loop on
-/// the input boundary, no fold, the target count, and the Hausdorff distance.
-void ExpectThreeLoopPolygon(
-  const cm::SurfaceMesh& mesh, const cm::BoundaryQuadMesh& r, int chosen, double hausdorff)
-{
-  ASSERT_TRUE(r.PolygonMap) << r.PolygonFallback;
-  EXPECT_EQ(r.Domain, cm::BoundaryDomain::Planar);
-  EXPECT_EQ(r.Corners.size(), 12u);
-  EXPECT_EQ(r.ChosenCorners, chosen);
-  EXPECT_LT(r.HoleRotationResidual, 0.01);
-  EXPECT_EQ(r.InteriorSingular, 0);
-  EXPECT_TRUE(r.FormulaHolds);
-  EXPECT_EQ(r.FormulaSum, -4);
-  EXPECT_TRUE(r.ClosedBoundaryLoops);
-  EXPECT_EQ(r.QuadBoundaryLoops, 3);
-  EXPECT_EQ(r.FoldedQuads, 0);
-  EXPECT_NEAR(static_cast<double>(r.Quads.size()), 4000.0, 400.0);
-  Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3d& p : mesh.Points)
-  {
-    box.extend(p);
-  }
-  double forward = 0.0, backward = 0.0;
-  cm::QuadSurfaceHausdorff(mesh, r.Points, r.Quads, forward, backward);
-  const double relative = std::max(forward, backward) / box.diagonal().norm();
-  EXPECT_LT(relative, hausdorff);
-  std::cout << "Hausdorff " << relative << " of the diagonal; ";
-  int count = 0;
-  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
-}
-
 // The flat disk |z| < 2 with two round holes (no sharp turn anywhere): the outer circle, the loop that turns most
 // (2π; the holes −2π), gets the 4 convex corners of a smooth disk, each hole 4 reflex corners turned until its sides
 // are parallel to the outer ones.
@@ -640,7 +627,7 @@ TEST(BoundaryQuads, DiskWithTwoRoundHoles)
   cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
   ASSERT_EQ(topology.BoundaryLoops().size(), 3u);
   const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
-  ExpectThreeLoopPolygon(mesh, r, 12, 0.002);
+  ExpectThreeLoopPolygon(mesh, r, 12, 4000, 0.002);
   std::cout << "disk with two round holes: " << r.Quads.size() << " quads, hole rotation residual " << r.HoleRotationResidual << " rad, min scaled Jacobian "
             << MinScaledJacobian(r) << "\n";
 }
@@ -653,7 +640,7 @@ TEST(BoundaryQuads, PairOfPantsOnTheSphere)
   const cm::SurfaceMesh mesh =
     DiskWithRoundHoles(2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) }, 0.06, 3.0);
   const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
-  ExpectThreeLoopPolygon(mesh, r, 12, 0.01);
+  ExpectThreeLoopPolygon(mesh, r, 12, 4000, 0.01);
   std::cout << "pair of pants on the sphere: " << r.Quads.size() << " quads, hole rotation residual " << r.HoleRotationResidual << " rad, min scaled Jacobian "
             << MinScaledJacobian(r) << "\n";
 }
@@ -679,7 +666,7 @@ TEST(BoundaryQuads, PlateWithCutCornersChoosesItsOuterCorners)
   cm::BoundaryQuadMesh r;
   std::string error;
   ASSERT_TRUE(cm::ComputeBoundaryQuads(holes, topology, options, r, error)) << error;
-  ExpectThreeLoopPolygon(holes, r, 4, 0.005);
+  ExpectThreeLoopPolygon(holes, r, 4, 4000, 0.005);
   EXPECT_GT(MinScaledJacobian(r), 0.3);
   std::cout << "plate with cut corners: " << r.Quads.size() << " quads, min scaled Jacobian " << MinScaledJacobian(r) << "\n";
 }
