@@ -62,7 +62,8 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     ThrowFilterFailure(args.Positional[0], errors, filter->GetInvalidInput());
   }
   vtkPolyData* quads = filter->GetOutput(0);
-  for (const auto& [option, port] : std::map<std::string, int>{ { "-o", 0 }, { "--cones-out", 1 }, { "--layout-out", 2 } })
+  const std::map<std::string, int> ports{ { "-o", 0 }, { "--cones-out", 1 }, { "--layout-out", 2 } };
+  for (const auto& [option, port] : ports)
   {
     std::string error;
     if (args.Has(option) && !cm::WriteMeshFile(filter->GetOutput(port), args.Get(option), error))

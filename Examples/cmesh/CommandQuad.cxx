@@ -39,8 +39,8 @@ handled yet): boundary-aligned quads of its conformal rectangle (a disk: 4 corne
 turns), of the rectilinear polygons its right-angle turns make (an L, a U, plates with holes: convex corners of
 valence 2, reflex ones of valence 4; a smooth hole gets 4 chosen reflex corners, and with 3 or more loops a smooth
 outer loop 4 chosen convex ones) or of its flat cylinder (an annulus), 0 interior singular vertices ("method":
-"boundary_map"; reports corners, boundary_formula, conformal_modulus). Closed, genus 0 (a sphere topologically): box-type quads of the
-cube map (vtkSphericalConformalMap, vtkQuadFromCubeMap): 6 patches of n_a x n_b quads, exactly 8 vertices of
+"boundary_map"; reports corners, boundary_formula, conformal_modulus). Closed, genus 0 (a sphere
+topologically): box-type quads of the cube map (vtkSphericalConformalMap, vtkQuadFromCubeMap): 6 patches of n_a x n_b quads, exactly 8 vertices of
 valence 3, counts in proportion to the shape ("method": "cube_map"; --size, --target-quads, --area-balance (default
 1 there), -o, --no-hausdorff and --json apply). Genus >= 1: from the foliation of the Strebel
 differential (omega)^2, omega = -*h + i h, h harmonic with integer periods: vtkStrebelDifferential computes h

@@ -3,8 +3,9 @@
 // along each of its edges, and all traces advance one edge per round, straight on through the regular vertices
 // (at a valence-4 vertex, out along the edge opposite the one they came in by). A trace stops at another irregular
 // vertex, at the boundary, where it meets a trace coming the other way along its line (the two make one segment),
-// or where it meets a vertex some trace has already passed (a T-junction). The traces cut the surface into patches; each is a grid of n_a × n_b quads
-// when it is a disk with 4 corners and none concave (a rectangle), and the T-junctions lie on their sides. Pure C++.
+// or where it meets a vertex some trace has already passed (a T-junction). The traces cut the surface into
+// patches; each is a grid of n_a × n_b quads when it is a disk with 4 corners and none concave (a rectangle), and
+// the T-junctions lie on their sides. Pure C++.
 #pragma once
 
 #include <array>

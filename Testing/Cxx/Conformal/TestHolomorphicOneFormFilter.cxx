@@ -370,7 +370,8 @@ TEST(HolomorphicOneForm, AnnulusSymmetricFormHasTheBoundaryAsALeaf)
   const double tangential = worstComponent(false);
   EXPECT_LT(tangential, 1e-4);
   std::cout << "annulus symmetric form: invariance " << invariance << ", symmetry " << symmetry
-            << ", boundary leaf " << leaf << "; worst radial part of Re (leaf) " << radial << ", tangential part (orthogonal) " << tangential
+            << ", boundary leaf " << leaf << "; worst radial part of Re (leaf) " << radial
+            << ", tangential part (orthogonal) " << tangential
             << "\n";
 }
 

@@ -628,7 +628,8 @@ TEST(BoundaryQuads, DiskWithTwoRoundHoles)
   ASSERT_EQ(topology.BoundaryLoops().size(), 3u);
   const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
   ExpectThreeLoopPolygon(mesh, r, 12, 4000, 0.002);
-  std::cout << "disk with two round holes: " << r.Quads.size() << " quads, hole rotation residual " << r.HoleRotationResidual << " rad, min scaled Jacobian "
+  std::cout << "disk with two round holes: " << r.Quads.size() << " quads, hole rotation residual "
+            << r.HoleRotationResidual << " rad, min scaled Jacobian "
             << MinScaledJacobian(r) << "\n";
 }
 
@@ -641,7 +642,8 @@ TEST(BoundaryQuads, PairOfPantsOnTheSphere)
     DiskWithRoundHoles(2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) }, 0.06, 3.0);
   const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
   ExpectThreeLoopPolygon(mesh, r, 12, 4000, 0.01);
-  std::cout << "pair of pants on the sphere: " << r.Quads.size() << " quads, hole rotation residual " << r.HoleRotationResidual << " rad, min scaled Jacobian "
+  std::cout << "pair of pants on the sphere: " << r.Quads.size() << " quads, hole rotation residual "
+            << r.HoleRotationResidual << " rad, min scaled Jacobian "
             << MinScaledJacobian(r) << "\n";
 }
 
@@ -668,7 +670,8 @@ TEST(BoundaryQuads, PlateWithCutCornersChoosesItsOuterCorners)
   ASSERT_TRUE(cm::ComputeBoundaryQuads(holes, topology, options, r, error)) << error;
   ExpectThreeLoopPolygon(holes, r, 4, 4000, 0.005);
   EXPECT_GT(MinScaledJacobian(r), 0.3);
-  std::cout << "plate with cut corners: " << r.Quads.size() << " quads, min scaled Jacobian " << MinScaledJacobian(r) << "\n";
+  std::cout << "plate with cut corners: " << r.Quads.size() << " quads, min scaled Jacobian " << MinScaledJacobian(r)
+            << "\n";
 }
 
 TEST(BoundaryQuads, FilterRefusesClosedAndOtherTopologies)
