@@ -23,6 +23,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <random>
 #include <set>
 
 namespace
@@ -830,4 +831,93 @@ TEST(BoundaryQuads, TinyLoopsAreRefusedCleanly)
   EXPECT_FALSE(cm::ComputeBoundaryQuads(holed, topology, options, result, error));
   EXPECT_FALSE(error.empty());
   std::cout << "a 3-vertex hole: " << error << "\n";
+}
+
+// Random planar domains: grids of 4..14 cells a side with random cells dropped (staircase holes, notches, pieces cut
+// off), random bumps and diagonals, random targets. Every call either fails with a reason or returns quads that
+// satisfy the boundary formula, close every input loop into one quad loop and have no interior singular vertex;
+// never a crash or an exception.
+TEST(BoundaryQuads, RandomPlanarDomainsSucceedOrSayWhy)
+{
+  std::mt19937 random(20261218);
+  int succeeded = 0, refused = 0;
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    const int w = std::uniform_int_distribution<int>(4, 14)(random);
+    const int h = std::uniform_int_distribution<int>(4, 14)(random);
+    const double dropRate = std::uniform_real_distribution<double>(0.0, 0.25)(random);
+    const double bump = std::uniform_real_distribution<double>(0.0, 0.5)(random);
+    std::vector<char> dropped(static_cast<size_t>(w) * h, 0);
+    for (char& d : dropped)
+    {
+      d = std::uniform_real_distribution<double>(0.0, 1.0)(random) < dropRate ? 1 : 0;
+    }
+    cm::SurfaceMesh mesh;
+    std::map<std::pair<int, int>, int> id;
+    auto point = [&](int i, int j) {
+      const auto [it, inserted] = id.emplace(std::make_pair(i, j), mesh.NumberOfPoints());
+      if (inserted)
+      {
+        const double x = double(i) / w, y = double(j) / h;
+        mesh.Points.emplace_back(x, y, bump * std::sin(5.0 * x + trial) * std::cos(4.0 * y));
+      }
+      return it->second;
+    };
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        if (dropped[static_cast<size_t>(j) * w + i])
+        {
+          continue;
+        }
+        const int a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
+        if ((i + j + trial) % 3 == 0)
+        {
+          mesh.Faces.Add({ a, b, d });
+          mesh.Faces.Add({ b, c, d });
+        }
+        else
+        {
+          mesh.Faces.Add({ a, b, c });
+          mesh.Faces.Add({ a, c, d });
+        }
+      }
+    }
+    cm::ValidationOptions validation;
+    validation.RequireClosed = false;
+    validation.Faces = cm::RequiredFaces::Triangles;
+    const cm::ValidationReport report = cm::ValidateSurface(mesh, validation);
+    if (report.HasErrors() || report.Topology->BoundaryLoops().empty())
+    {
+      continue; // a pinched vertex between dropped cells, or pieces: not this function's input
+    }
+    cm::BoundaryQuadOptions options;
+    options.TargetQuadCount = std::uniform_int_distribution<int>(20, 800)(random);
+    cm::BoundaryQuadMesh r;
+    std::string error;
+    bool ok = false;
+    EXPECT_NO_THROW(ok = cm::ComputeBoundaryQuads(mesh, *report.Topology, options, r, error)) << "trial " << trial;
+    if (!ok)
+    {
+      EXPECT_FALSE(error.empty()) << "trial " << trial;
+      std::cout << "trial " << trial << " (" << report.Topology->BoundaryLoops().size() << " loops): " << error
+                << "\n";
+      ++refused;
+      continue;
+    }
+    ++succeeded;
+    EXPECT_TRUE(r.FormulaHolds) << "trial " << trial << ": " << r.FormulaSum << " vs 4 chi";
+    EXPECT_TRUE(r.ClosedBoundaryLoops) << "trial " << trial;
+    EXPECT_EQ(r.InteriorSingular, 0) << "trial " << trial;
+    for (const auto& q : r.Quads)
+    {
+      for (int p : q)
+      {
+        ASSERT_TRUE(p >= 0 && p < static_cast<int>(r.Points.size())) << "trial " << trial;
+      }
+    }
+  }
+  std::cout << "random planar domains: " << succeeded << " meshed, " << refused << " refused with a reason\n";
+  EXPECT_GT(succeeded, 0);
 }
