@@ -226,7 +226,12 @@ QuadLayout ComputeQuadLayout(int points, const std::vector<std::array<int, 4>>& 
     for (const Head& head : heads)
     {
       QuadLayoutTrace& trace = layout.Traces[head.Trace];
-      const int e = graph.EdgeIndex(head.At, head.Next);
+      const int e = head.Next < 0 ? -1 : graph.EdgeIndex(head.At, head.Next);
+      if (e < 0) // no straight continuation (a mesh that is not a manifold there): ends where it stands
+      {
+        trace.End = TraceEnd::Junction;
+        continue;
+      }
       if (traced[e]) // met head-on by a trace that took this edge first: ends where it stands
       {
         trace.End = TraceEnd::Meeting;
