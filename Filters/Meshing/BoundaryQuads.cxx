@@ -2,7 +2,6 @@
 #include "BoundaryQuadsSteps.h"
 
 #include "CotanOperators.h"
-#include "QuadMeshing.h"
 #include "SparseCholesky.h"
 #include "Timing.h"
 
@@ -55,12 +54,8 @@ bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eige
   }
   else
   {
-    // One grid step: the quads' edge length for the target count over the surface's area.
-    const double quads = options.Counts[0] > 0 && options.Counts[1] > 0
-      ? double(options.Counts[0]) * options.Counts[1]
-      : double(std::max(1, options.TargetQuadCount));
     at = ChooseDiskCorners(mesh, loop, turning, options.SharpTolerance, result.SharpCandidates,
-      result.ReflexCandidates, result.SharpCorners, std::sqrt(SurfaceArea(mesh) / quads), &result.BendCorners);
+      result.ReflexCandidates, result.SharpCorners, GridStep(mesh, options), &result.BendCorners);
   }
   for (int k = 0; k < 4; ++k)
   {

@@ -1,5 +1,6 @@
 // The corner choice, turning angles and lattice counts of the boundary-aligned quads (BoundaryQuads.h). Pure C++.
 #include "BoundaryQuads.h"
+#include "BoundaryQuadsSteps.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -175,11 +176,7 @@ std::array<int, 4> ChooseDiskCorners(const SurfaceMesh& mesh, const std::vector<
   }
   sharpCandidates = static_cast<int>(candidates.size());
   std::array<int, 4> at{};
-  std::vector<double> arc(n + 1, 0.0);
-  for (int k = 0; k < n; ++k)
-  {
-    arc[k + 1] = arc[k] + (mesh.Points[loop[(k + 1) % n]] - mesh.Points[loop[k]]).norm();
-  }
+  const std::vector<double> arc = boundaryquads::LoopArc(mesh, loop);
   sharp = sharpCandidates >= 4;
   if (sharp)
   {

@@ -1,5 +1,6 @@
 // The shared steps of the boundary-aligned quads (BoundaryQuadsSteps.h). Pure C++ (Eigen).
 #include "BoundaryQuadsSteps.h"
+#include "QuadMeshing.h"
 
 #include "SparseCholesky.h"
 
@@ -115,6 +116,25 @@ double SegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const
   const double l2 = d.squaredNorm();
   const double t = l2 > 0.0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
   return (p - (a + t * d)).norm();
+}
+
+std::vector<double> LoopArc(const SurfaceMesh& mesh, const std::vector<int>& loop)
+{
+  const size_t n = loop.size();
+  std::vector<double> arc(n + 1, 0.0);
+  for (size_t k = 0; k < n; ++k)
+  {
+    arc[k + 1] = arc[k] + (mesh.Points[loop[(k + 1) % n]] - mesh.Points[loop[k]]).norm();
+  }
+  return arc;
+}
+
+double GridStep(const SurfaceMesh& mesh, const BoundaryQuadOptions& options)
+{
+  const double quads = options.Counts[0] > 0 && options.Counts[1] > 0
+    ? double(options.Counts[0]) * options.Counts[1]
+    : double(std::max(1, options.TargetQuadCount));
+  return std::sqrt(SurfaceArea(mesh) / quads);
 }
 
 double PathLength(const SurfaceMesh& mesh, const std::vector<int>& path)

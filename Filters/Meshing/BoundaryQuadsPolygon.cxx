@@ -22,7 +22,6 @@
 //    located in the image triangles, side points interpolated along the input boundary (the side coordinate made
 //    monotone), corners the corner vertices themselves.
 #include "BoundaryQuadsPolygon.h"
-#include "QuadMeshing.h"
 
 #include <Eigen/Dense>
 #include <complex>
@@ -489,11 +488,7 @@ bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const E
   const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
   std::string& error)
 {
-  const double quads = options.Counts[0] > 0 && options.Counts[1] > 0
-    ? double(options.Counts[0]) * options.Counts[1]
-    : double(std::max(1, options.TargetQuadCount));
-  std::vector<LoopPolygon> loops =
-    LoopPolygons(mesh, topology, options.SharpTolerance, std::sqrt(SurfaceArea(mesh) / quads));
+  std::vector<LoopPolygon> loops = LoopPolygons(mesh, topology, options.SharpTolerance, GridStep(mesh, options));
   if (loops.empty())
   {
     error = "the right-angle boundary turns do not make rectilinear polygons (an outer loop with #convex − "

@@ -23,6 +23,7 @@ struct LoopPolygon
 {
   int Loop = 0;                         // index in topology.BoundaryLoops()
   std::vector<int> Vertices;            // the loop, surface on the left
+  std::vector<double> Arc;              // LoopArc of Vertices: arc length to each vertex, Arc.back() the length
   std::vector<PolygonCorner> Corners;   // positions in Vertices
   int Index = 0;                        // #convex − #reflex: 4 for the outer loop, −4 for a hole
   int Start = 0;                        // direction of side 0 (0 +x, 1 +y, 2 −x, 3 −y)

@@ -23,14 +23,10 @@ constexpr double Pi = 3.14159265358979323846;
 
 /// The 4 reflex corners of a smooth hole: at arc lengths Offset + kP/4 (P its length), each at its nearest loop
 /// vertex with the spread towards the exact point (PolygonCorner::Spread).
-void ChooseHoleCorners(const SurfaceMesh& mesh, LoopPolygon& loop)
+void ChooseHoleCorners(LoopPolygon& loop)
 {
   const int n = static_cast<int>(loop.Vertices.size());
-  std::vector<double> arc(n + 1, 0.0);
-  for (int k = 0; k < n; ++k)
-  {
-    arc[k + 1] = arc[k] + (mesh.Points[loop.Vertices[(k + 1) % n]] - mesh.Points[loop.Vertices[k]]).norm();
-  }
+  const std::vector<double>& arc = loop.Arc;
   const double length = arc[n];
   loop.Corners.clear();
   for (int k = 0; k < 4; ++k)
@@ -49,10 +45,11 @@ void ChooseHoleCorners(const SurfaceMesh& mesh, LoopPolygon& loop)
     loop.Corners.end()); // a loop too short for 4 corners: refused by the caller
 }
 
-/// The direction of each hole's first side, from the parallel transport of the flat metric along a dual spanning
-/// tree from the outer loop's first side (its direction +x); the largest deviation from a quarter turn. `theta`:
-/// per face the angle of that parallel field (the developing map's +x) in the face's frame.
-double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const MetricContext& context,
+/// The parallel field of the flat metric (transported along a dual spanning tree), turned so that the outer loop's
+/// mean direction is +x: `theta` per face the angle of that field (the developing map's +x) in the face's frame.
+/// Each hole gets its Rotation (the deviation of its mean direction from a quarter turn) and the Start direction of
+/// its first side.
+void OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const MetricContext& context,
   const Eigen::VectorXd& u, std::vector<LoopPolygon>& loops, std::vector<double>& theta)
 {
   const std::vector<conegrid::FaceFrame>& frames = context.Frames;
@@ -119,7 +116,6 @@ double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const 
   {
     t += mean[0]; // the outer loop's mean direction is the field's +x
   }
-  double residual = 0.0;
   for (size_t j = 1; j < loops.size(); ++j)
   {
     const double rotation = std::remainder(mean[j] - mean[0], Pi / 2);
@@ -127,9 +123,7 @@ double OrientHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const 
     const double turns = (conegrid::AngleInFrame(frames[face], edge) - theta[face] - rotation) / (Pi / 2);
     loops[j].Start = ((static_cast<int>(std::round(turns)) % 4) + 4) % 4;
     loops[j].Rotation = rotation;
-    residual = std::max(residual, std::abs(rotation));
   }
-  return residual;
 }
 
 /// The log conformal factor u of the flat metric with the corners' angles, to first order: L u = κ − K (L the
@@ -182,19 +176,19 @@ std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopolog
   const std::vector<double> turning = BoundaryTurningAngles(mesh, topology);
   const int count = static_cast<int>(topology.BoundaryLoops().size());
   std::vector<LoopPolygon> loops(count);
-  std::vector<double> total(count, 0.0), length(count, 0.0);
+  std::vector<double> total(count, 0.0);
   int outer = -1, reflex = 0;
   for (int l = 0; l < count; ++l)
   {
     LoopPolygon& polygon = loops[l];
     polygon.Loop = l;
     polygon.Vertices = topology.BoundaryLoops()[l]; // follows the faces' orientation: the surface on its left
+    polygon.Arc = LoopArc(mesh, polygon.Vertices);
     const int n = static_cast<int>(polygon.Vertices.size());
     for (int k = 0; k < n; ++k)
     {
       const double kappa = turning[polygon.Vertices[k]];
       total[l] += kappa;
-      length[l] += (mesh.Points[polygon.Vertices[(k + 1) % n]] - mesh.Points[polygon.Vertices[k]]).norm();
       if (std::abs(kappa - Pi / 2) < tolerance || std::abs(kappa + Pi / 2) < tolerance)
       {
         polygon.Corners.push_back({ k, kappa > 0.0 ? 1 : 3 });
@@ -209,7 +203,7 @@ std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopolog
     for (int l = 0; l < count; ++l)
     {
       const bool better = outer < 0 || total[l] > total[outer] + 1e-9 ||
-        (std::abs(total[l] - total[outer]) <= 1e-9 && length[l] > length[outer]);
+        (std::abs(total[l] - total[outer]) <= 1e-9 && loops[l].Arc.back() > loops[outer].Arc.back());
       outer = loops[l].Corners.empty() && better ? l : outer;
     }
     // Convex corners on a loop that turns concavely overall (a sphere with three small holes) would fold their
@@ -253,7 +247,7 @@ std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopolog
     if (l != outer && polygon.Corners.empty())
     {
       polygon.Chosen = true;
-      ChooseHoleCorners(mesh, polygon);
+      ChooseHoleCorners(polygon);
       polygon.Index = -static_cast<int>(polygon.Corners.size());
       reflex += 4;
     }
@@ -274,23 +268,13 @@ std::vector<LoopPolygon> LoopPolygons(const SurfaceMesh& mesh, const MeshTopolog
 
 /// The flat metric of the corners (LinearFlatMetric) and the holes' orientation (OrientHoles). The chosen corners
 /// of a smooth hole are then moved along it until its sides are parallel to the outer loop's: moving them by Δs
-/// turns the hole's sides by about −2πΔs / P (a circle's inscribed square), so Offset += Rotation · P / 2π, the
-/// direction reversed if the rotation grows; at most 6 such steps. The corners sit at loop vertices, so the rotation
-/// moves in steps of about 2π / n and the holes' metrics interact: a local search then moves one hole's corners
-/// by one mean edge at a time while that lowers the largest rotation, and the best corners seen are kept.
+/// turns the hole's sides by about −2πΔs / P (a circle's inscribed square; continuous, since a corner lies between
+/// vertices), so Offset += Rotation · P / 2π, the direction reversed if the rotation grows; at most 6 such steps
+/// (the holes' metrics interact a little), and the best corners seen are kept.
 bool TurnChosenHoles(const SurfaceMesh& mesh, const MeshTopology& topology, const MetricContext& context,
   std::vector<LoopPolygon>& loops, Eigen::VectorXd& u, std::vector<double>& theta, std::string& error)
 {
   const size_t count = loops.size();
-  std::vector<double> length(count, 0.0);
-  for (size_t j = 0; j < count; ++j)
-  {
-    const std::vector<int>& loop = loops[j].Vertices;
-    for (size_t k = 0; k < loop.size(); ++k)
-    {
-      length[j] += (mesh.Points[loop[(k + 1) % loop.size()]] - mesh.Points[loop[k]]).norm();
-    }
-  }
   auto solve = [&]() {
     if (!LinearFlatMetric(context, loops, u, error))
     {
@@ -309,7 +293,7 @@ bool TurnChosenHoles(const SurfaceMesh& mesh, const MeshTopology& topology, cons
   };
   auto place = [&](size_t j, double offset) {
     loops[j].Offset = offset;
-    ChooseHoleCorners(mesh, loops[j]);
+    ChooseHoleCorners(loops[j]);
     if (loops[j].Size() != 4)
     {
       error = "loop " + std::to_string(loops[j].Loop) + " is too short for 4 corners";
@@ -321,16 +305,10 @@ bool TurnChosenHoles(const SurfaceMesh& mesh, const MeshTopology& topology, cons
   {
     return false;
   }
-  std::vector<double> best(count, 0.0), direction(count, 1.0), before(count, Pi);
-  double bestWorst = std::numeric_limits<double>::infinity();
-  auto keep = [&]() {
-    if (worst() < bestWorst)
-    {
-      bestWorst = worst();
-      std::transform(loops.begin(), loops.end(), best.begin(), [](const LoopPolygon& l) { return l.Offset; });
-    }
-  };
-  keep();
+  std::vector<double> best(count), direction(count, 1.0), before(count, Pi);
+  std::transform(loops.begin(), loops.end(), best.begin(), [](const LoopPolygon& l) { return l.Offset; });
+  double bestWorst = worst();
+  bool atBest = true; // the metric and the field in `u`, `theta` are those of the best corners
   for (int iteration = 0; iteration < 6; ++iteration)
   {
     bool turned = false;
@@ -343,44 +321,30 @@ bool TurnChosenHoles(const SurfaceMesh& mesh, const MeshTopology& topology, cons
       }
       direction[j] *= std::abs(hole.Rotation) > before[j] ? -1.0 : 1.0;
       before[j] = std::abs(hole.Rotation);
-      if (!place(j, hole.Offset + direction[j] * hole.Rotation * length[j] / (2.0 * Pi)))
+      if (!place(j, hole.Offset + direction[j] * hole.Rotation * hole.Arc.back() / (2.0 * Pi)))
       {
         return false;
       }
       turned = true;
     }
-    if (!turned || !solve())
+    if (!turned)
     {
       break;
     }
-    keep();
+    if (!solve())
+    {
+      return false;
+    }
+    atBest = worst() < bestWorst;
+    if (atBest)
+    {
+      bestWorst = worst();
+      std::transform(loops.begin(), loops.end(), best.begin(), [](const LoopPolygon& l) { return l.Offset; });
+    }
   }
-  for (int pass = 0; pass < 3 && bestWorst >= 0.01; ++pass)
+  if (atBest)
   {
-    bool improved = false;
-    for (size_t j = 1; j < count; ++j)
-    {
-      for (const double step : { -1.0, 1.0 })
-      {
-        for (size_t i = 1; i < count && loops[j].Chosen; ++i)
-        {
-          if (loops[i].Chosen && !place(i, best[i] + (i == j ? step * length[j] / loops[j].Vertices.size() : 0.0)))
-          {
-            return false;
-          }
-        }
-        if (loops[j].Chosen && solve())
-        {
-          const double previous = bestWorst;
-          keep();
-          improved = improved || bestWorst < previous;
-        }
-      }
-    }
-    if (!improved)
-    {
-      break;
-    }
+    return true;
   }
   for (size_t j = 1; j < count; ++j)
   {

@@ -226,6 +226,12 @@ struct PointAdder
 
 double PathLength(const SurfaceMesh& mesh, const std::vector<int>& path);
 
+/// Arc length along a closed loop: arc[k] from loop[0] to loop[k], k = 0..n (arc[n] the loop's length).
+std::vector<double> LoopArc(const SurfaceMesh& mesh, const std::vector<int>& loop);
+
+/// One grid step: the quads' edge length for the target count (or the given counts) over the surface's area.
+double GridStep(const SurfaceMesh& mesh, const BoundaryQuadOptions& options);
+
 /// Loop vertices from position `from` to position `to` (inclusive), cyclically.
 std::vector<int> LoopPath(const std::vector<int>& loop, int from, int to);
 
@@ -247,8 +253,9 @@ struct PolygonCorner
   double Spread = 0.0;
 };
 
-/// Whether the right-angle turns (±π/2 within `tolerance`) of every boundary loop make rectilinear polygons: one
-/// outer loop with #convex − #reflex = 4, the others (holes) −4, and a reflex corner when there is one loop.
+/// Whether the boundary loops make rectilinear polygons (LoopPolygons in BoundaryQuadsPolygon.h): an outer loop whose
+/// right-angle turns (±π/2 within `tolerance`) have #convex − #reflex = 4, or with 3 or more loops a smooth one that
+/// turns convexly; every other loop −4 or smooth; a reflex corner when there is one loop. `reason` says why not.
 bool HasRectilinearLoops(
   const SurfaceMesh& mesh, const MeshTopology& topology, double tolerance, std::string* reason = nullptr);
 
