@@ -136,8 +136,9 @@ namespace
 {
 
 /// On a planar domain: the basis change that makes V_k = Im ∫ζ_k equal 1 on loop k + 1 and 0 on every other loop
-/// (the harmonic measures). V is integrated along a breadth-first tree of the first sheet from loop 0; false when
-/// the loop values are singular (not a planar domain's forms).
+/// (the harmonic measures). V is integrated along a breadth-first tree of the first sheet from loop 0 (on the double
+/// V is multivalued: a path through the mirror sheet would add a period); false when the loop values are singular
+/// (not a planar domain's forms).
 bool HarmonicMeasureChange(const DoubleCover& cover, const MeshTopology& topology, const Eigen::MatrixXd& imag,
   const std::vector<std::vector<int>>& loops, Eigen::MatrixXd& change)
 {
@@ -237,8 +238,8 @@ bool ComputeSymmetricForms(const DoubleCover& cover, const MeshTopology& topolog
   {
     result.HarmonicMeasureBasis = true;
     result.Coefficients = result.Coefficients * change;
-    result.Real = harmonic * result.Coefficients;
-    result.Imag = harmonic * (forms.LambdaT * result.Coefficients);
+    result.Real = result.Real * change; // the forms are linear in their coefficients
+    result.Imag = result.Imag * change;
   }
   const Eigen::MatrixXd realPulled = pullback(result.Real), imagPulled = pullback(result.Imag);
   for (int k = 0; k < g; ++k)

@@ -253,14 +253,8 @@ int vtkHolomorphicOneForm::RequestData(
         walk = std::move(folded);
       }
     }
-    std::vector<std::vector<std::vector<cm::Zero>>*> lists{ &result->Zeros };
-    if (symmetric)
-    {
-      lists.push_back(&symmetric->Zeros);
-    }
-    for (std::vector<std::vector<cm::Zero>>* list : lists)
-    {
-      for (std::vector<cm::Zero>& zeros : *list)
+    auto foldZeros = [&](std::vector<std::vector<cm::Zero>>& perForm) {
+      for (std::vector<cm::Zero>& zeros : perForm)
       {
         std::vector<cm::Zero> onSurface;
         for (cm::Zero z : zeros)
@@ -273,6 +267,11 @@ int vtkHolomorphicOneForm::RequestData(
         }
         zeros = std::move(onSurface);
       }
+    };
+    foldZeros(result->Zeros);
+    if (symmetric)
+    {
+      foldZeros(symmetric->Zeros);
     }
   }
   this->InvalidInput = false;

@@ -178,18 +178,13 @@ namespace
 /// the chart of a face at `from`): a shortest dual path by face centroids in the metric e^{2u} (Dijkstra), developed
 /// face by face with the matchings' quarter turns. 0 when no other cone is reached.
 std::complex<double> NearestConeOffset(const SurfaceMesh& mesh, const MeshTopology& topology,
-  const std::vector<FaceFrame>& frames, const CrossField& field, const std::vector<char>& cone, int from)
+  const std::vector<FaceFrame>& frames, const CrossField& field, const std::vector<Eigen::Vector3d>& centroids,
+  const std::vector<double>& scales, const std::vector<char>& cone, int from)
 {
   const FaceList& faces = topology.GetFaces();
   const int nf = topology.NumberOfFaces();
-  auto centroid = [&](int f) {
-    return (mesh.Points[faces.Vertex(f, 0)] + mesh.Points[faces.Vertex(f, 1)] + mesh.Points[faces.Vertex(f, 2)]) /
-      3.0;
-  };
-  auto scale = [&](int f) {
-    return std::exp((field.LogScale[faces.Vertex(f, 0)] + field.LogScale[faces.Vertex(f, 1)] +
-                      field.LogScale[faces.Vertex(f, 2)]) / 3.0);
-  };
+  auto centroid = [&](int f) { return centroids[f]; };
+  auto scale = [&](int f) { return scales[f]; };
   auto chart = [&](int f, const Eigen::Vector3d& w) { // w in face f's plane, in f's chart
     return std::polar(w.norm() * scale(f), AngleInFrame(frames[f], w) - field.Theta[f]);
   };
@@ -287,9 +282,19 @@ void AlignFieldWithCones(const SurfaceMesh& mesh, const MeshTopology& topology, 
     cone[v] = std::abs(kappa[v]) > 1e-9 ? 1 : 0;
     cones += cone[v];
   }
-  if (cones < 2)
+  if (cones < 3)
   {
-    return;
+    return; // two cones' offsets are trivially along one line: any rotation is as arbitrary as the start's
+  }
+  // Per face its centroid and conformal scale e^{mean u}, for the cones' shortest paths.
+  const FaceList& faces = topology.GetFaces();
+  std::vector<Eigen::Vector3d> centroids(topology.NumberOfFaces());
+  std::vector<double> scales(topology.NumberOfFaces());
+  for (int f = 0; f < topology.NumberOfFaces(); ++f)
+  {
+    const int a = faces.Vertex(f, 0), b = faces.Vertex(f, 1), c = faces.Vertex(f, 2);
+    centroids[f] = (mesh.Points[a] + mesh.Points[b] + mesh.Points[c]) / 3.0;
+    scales[f] = std::exp((field.LogScale[a] + field.LogScale[b] + field.LogScale[c]) / 3.0);
   }
   std::complex<double> sum(0.0, 0.0);
   double total = 0.0;
@@ -297,15 +302,16 @@ void AlignFieldWithCones(const SurfaceMesh& mesh, const MeshTopology& topology, 
   {
     if (cone[v])
     {
-      const std::complex<double> offset = NearestConeOffset(mesh, topology, frames, field, cone, v);
+      const std::complex<double> offset =
+        NearestConeOffset(mesh, topology, frames, field, centroids, scales, cone, v);
       sum += std::abs(offset) * std::polar(1.0, 4.0 * std::arg(offset));
       total += std::abs(offset);
     }
   }
   field.AlignmentConcentration = total > 0.0 ? std::abs(sum) / total : 0.0;
-  if (cones < 3 || field.AlignmentConcentration < 0.9)
+  if (field.AlignmentConcentration < 0.9)
   {
-    return; // two cones, or offsets in no common pair of directions: any rotation is as arbitrary as the start's
+    return; // offsets in no common pair of directions: any rotation is as arbitrary as the start's
   }
   const double phi = std::arg(sum) / 4.0;
   for (double& theta : field.Theta)

@@ -47,7 +47,7 @@ struct CrossField
   /// The rotation given to the whole field so that the cones' offsets lie along the grid's axes (radians).
   double AlignmentAngle = 0.0;
   /// |Σ ℓ e^{4iψ}| / Σ ℓ over the cones' nearest-cone offsets (length ℓ, direction ψ): 1 when they all lie along
-  /// two perpendicular directions.
+  /// two perpendicular directions (computed with at least 3 cones; 0 otherwise).
   double AlignmentConcentration = 0.0;
 };
 
