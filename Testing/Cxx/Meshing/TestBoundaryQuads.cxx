@@ -618,20 +618,26 @@ TEST(BoundaryQuads, AnnulusFlatCylinder)
             << "\n";
 }
 
+/// The disk |z| < 2 with holes of radius 0.4 at ±0.9 (spacing 0.06), flat or carried to the sphere by z / `sphere`,
+/// meshed with 4000 quads and held to the three-loop checks within `hausdorff` of the diagonal.
+void ExpectDiskWithTwoRoundHoles(double sphere, double hausdorff, const char* name)
+{
+  const cm::SurfaceMesh mesh =
+    DiskWithRoundHoles(2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) }, 0.06, sphere);
+  cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  ASSERT_EQ(topology.BoundaryLoops().size(), 3u);
+  const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
+  ExpectThreeLoopPolygon(mesh, r, 12, 4000, hausdorff);
+  std::cout << name << ": " << r.Quads.size() << " quads, hole rotation residual " << r.HoleRotationResidual
+            << " rad, min scaled Jacobian " << MinScaledJacobian(r) << "\n";
+}
+
 // The flat disk |z| < 2 with two round holes (no sharp turn anywhere): the outer circle, the loop that turns most
 // (2π; the holes −2π), gets the 4 convex corners of a smooth disk, each hole 4 reflex corners turned until its sides
 // are parallel to the outer ones.
 TEST(BoundaryQuads, DiskWithTwoRoundHoles)
 {
-  const cm::SurfaceMesh mesh =
-    DiskWithRoundHoles(2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) }, 0.06, 0.0);
-  cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
-  ASSERT_EQ(topology.BoundaryLoops().size(), 3u);
-  const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
-  ExpectThreeLoopPolygon(mesh, r, 12, 4000, 0.002);
-  std::cout << "disk with two round holes: " << r.Quads.size() << " quads, hole rotation residual "
-            << r.HoleRotationResidual << " rad, min scaled Jacobian "
-            << MinScaledJacobian(r) << "\n";
+  ExpectDiskWithTwoRoundHoles(0.0, 0.002, "disk with two round holes");
 }
 
 // A pair of pants on the unit sphere: the disk with two holes carried by the inverse stereographic projection of
@@ -639,13 +645,7 @@ TEST(BoundaryQuads, DiskWithTwoRoundHoles)
 // cancels the sphere's curvature as well; the same structure, within 1% of the diagonal (the bound).
 TEST(BoundaryQuads, PairOfPantsOnTheSphere)
 {
-  const cm::SurfaceMesh mesh =
-    DiskWithRoundHoles(2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) }, 0.06, 3.0);
-  const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
-  ExpectThreeLoopPolygon(mesh, r, 12, 4000, 0.01);
-  std::cout << "pair of pants on the sphere: " << r.Quads.size() << " quads, hole rotation residual "
-            << r.HoleRotationResidual << " rad, min scaled Jacobian "
-            << MinScaledJacobian(r) << "\n";
+  ExpectDiskWithTwoRoundHoles(3.0, 0.01, "pair of pants on the sphere");
 }
 
 // A plate with two square holes whose outer corners are cut at 45° (no right-angle turn within 10°): the outer loop
