@@ -17,37 +17,41 @@ Eigen::Vector3d TriangleNormal(const SurfaceMesh& surface, int f)
   return (surface.Points[t[1]] - a).cross(surface.Points[t[2]] - a);
 }
 
-// A corner at an input vertex (a zero or a cone sits there) is compared with the vertex's area-weighted normal,
-// the surface's normal at that point: one of the triangles around a sharp vertex can face away from a corner
-// that follows the surface.
+// A corner is folded when its normal opposes the surface's normal there in both readings of a triangle mesh: as
+// the polyhedral surface (the normal of the triangle the corner lies on; at an input vertex, the vertex's
+// area-weighted normal) and as the smooth surface it samples (the unit vertex normals interpolated at the
+// corner's barycentric coordinates). Either alone refuses quads that follow the surface: on a noisy scan or a
+// marching-cubes surface a small triangle can stand at 90° to its neighbours (measured: normal noise of a quarter
+// edge length tilts the triangles under planar square quads by 95–100°), while on a coarse model with sharp
+// features the interpolated normal turns away from a face that corners follow (the horns of spot).
 void CountFoldedCorners(const SurfaceMesh& surface, const QuadMesh& quads, QuadMeshGate& gate)
 {
   gate.FoldedQuad.assign(quads.Quads.size(), 0);
-  std::vector<Eigen::Vector3d> vertexNormal;
-  auto normalAt = [&](int p, int face) -> Eigen::Vector3d {
+  std::vector<Eigen::Vector3d> vertexNormal(surface.NumberOfPoints(), Eigen::Vector3d::Zero());
+  for (int f = 0; f < surface.NumberOfFaces(); ++f)
+  {
+    const Eigen::Vector3d n = TriangleNormal(surface, f);
+    for (int v : Triangle(surface, f))
+    {
+      vertexNormal[v] += n;
+    }
+  }
+  for (Eigen::Vector3d& n : vertexNormal)
+  {
+    const double length = n.norm();
+    n = length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+  }
+  auto opposes = [&](const Eigen::Vector3d& corner, int p, int face) {
     const Eigen::Vector3d& b = quads.PointBarycentric[p];
-    int corner = -1;
+    const std::array<int, 3> t = Triangle(surface, face);
+    int atVertex = -1;
     for (int c = 0; c < 3; ++c)
     {
-      corner = b[c] >= 1.0 - 1e-12 ? c : corner;
+      atVertex = b[c] >= 1.0 - 1e-12 ? t[c] : atVertex;
     }
-    if (corner < 0)
-    {
-      return TriangleNormal(surface, face);
-    }
-    if (vertexNormal.empty())
-    {
-      vertexNormal.assign(surface.NumberOfPoints(), Eigen::Vector3d::Zero());
-      for (int f = 0; f < surface.NumberOfFaces(); ++f)
-      {
-        const Eigen::Vector3d n = TriangleNormal(surface, f);
-        for (int v : Triangle(surface, f))
-        {
-          vertexNormal[v] += n;
-        }
-      }
-    }
-    return vertexNormal[Triangle(surface, face)[corner]];
+    const Eigen::Vector3d polyhedral = atVertex >= 0 ? vertexNormal[atVertex] : TriangleNormal(surface, face);
+    const Eigen::Vector3d smooth = b[0] * vertexNormal[t[0]] + b[1] * vertexNormal[t[1]] + b[2] * vertexNormal[t[2]];
+    return corner.dot(polyhedral) < 0.0 && corner.dot(smooth) < 0.0;
   };
   for (size_t q = 0; q < quads.Quads.size(); ++q)
   {
@@ -62,7 +66,7 @@ void CountFoldedCorners(const SurfaceMesh& surface, const QuadMesh& quads, QuadM
       }
       const Eigen::Vector3d corner =
         (quads.Points[next] - quads.Points[p]).cross(quads.Points[previous] - quads.Points[p]);
-      if (corner.dot(normalAt(p, face)) < 0.0)
+      if (opposes(corner, p, face))
       {
         ++gate.FoldedCorners;
         gate.FoldedQuad[q] = 1;
