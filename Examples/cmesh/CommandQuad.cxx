@@ -325,6 +325,7 @@ int RunQuad(const cmesh::Arguments& args)
     json["untangled_regions"] = result->Map.UntangledRegions;
     json["work_used"] = result->WorkUsed;
     json["refined_faces"] = result->RefinedFaces;
+    json["cancelled_zero_pairs"] = result->CancelledZeroPairs;
     json["even_leaves"] = evenLeaves || args.Has("--sweepable");
     if (!evenLeavesError.empty())
     {

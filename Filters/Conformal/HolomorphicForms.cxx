@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <chrono>
 #include <future>
 #include <cmath>
@@ -321,6 +322,65 @@ std::vector<Zero> ZerosOfForm(const IntrinsicTriangulation& triangulation, const
     }
   }
   return zeros;
+}
+
+bool CancelSpuriousZeros(const MeshTopology& topology, const std::vector<Zero>& zeros, int maxRings,
+  std::vector<Zero>& kept, int& pairs, std::string& error)
+{
+  pairs = 0;
+  kept.clear();
+  std::vector<int> order(topology.NumberOfVertices(), 0), ring(topology.NumberOfVertices(), -1);
+  for (const Zero& z : zeros)
+  {
+    order[z.Vertex] += z.Order;
+  }
+  std::vector<int> queue;
+  for (const Zero& z : zeros)
+  {
+    // Breadth first from the negative vertex, taking order from the positive zeros met, nearest first.
+    queue.assign(1, z.Vertex);
+    ring[z.Vertex] = 0;
+    for (size_t i = 0; i < queue.size() && order[z.Vertex] < 0; ++i)
+    {
+      const int v = queue[i];
+      if (order[v] > 0)
+      {
+        const int taken = std::min(order[v], -order[z.Vertex]);
+        order[v] -= taken;
+        order[z.Vertex] += taken;
+        pairs += taken;
+      }
+      for (int k = 0; k < topology.VertexDegree(v) && ring[v] < maxRings; ++k)
+      {
+        const std::array<int, 2>& ends = topology.EdgeVertices(topology.VertexEdge(v, k));
+        const int w = ends[0] == v ? ends[1] : ends[0];
+        if (ring[w] < 0)
+        {
+          ring[w] = ring[v] + 1;
+          queue.push_back(w);
+        }
+      }
+    }
+    for (int v : queue)
+    {
+      ring[v] = -1;
+    }
+    if (order[z.Vertex] < 0)
+    {
+      error = "the form has a point of order " + std::to_string(order[z.Vertex]) + " at vertex " +
+        std::to_string(z.Vertex) + " (an extremum of its primitive, e.g. from obtuse triangles) and no zero within " +
+        std::to_string(maxRings) + " edge rings to cancel it";
+      return false;
+    }
+  }
+  for (int v = 0; v < topology.NumberOfVertices(); ++v)
+  {
+    if (order[v] > 0)
+    {
+      kept.push_back({ v, order[v] });
+    }
+  }
+  return true;
 }
 
 bool ComputeHolomorphicForms(const SurfaceMesh& mesh, const HolomorphicFormsOptions& options,

@@ -452,12 +452,19 @@ bool QuadMeshOnSeparatedZeros(const SurfaceMesh& mesh, const MeshTopology& topol
 } // namespace
 
 bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
-  const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
+  const Eigen::VectorXd& dv, const std::vector<Zero>& givenZeros, const QuadMeshingOptions& options,
   QuadMeshingResult& result, std::string& error)
 {
   if (!(options.TargetEdgeLength > 0.0) && !(options.TargetQuadCount >= 1.0))
   {
     error = "give a positive target edge length or a target quad count of at least 1";
+    return false;
+  }
+  // Points of order −1 (extrema of the discrete primitive) are cancelled against the spurious zeros beside them;
+  // the map treats both as regular vertices and its untangling removes the small fold they leave.
+  std::vector<Zero> zeros;
+  if (!CancelSpuriousZeros(topology, givenZeros, SpuriousZeroRings, zeros, result.CancelledZeroPairs, error))
+  {
     return false;
   }
   // Zeros whose one-rings touch: separate them on a refined copy of the mesh, map the quads back to the input.

@@ -50,6 +50,9 @@ struct QuadMeshingResult
   std::vector<int> ClassPeriods;
   double FormArea = 0.0, SurfaceArea = 0.0;
   std::vector<Zero> Zeros;
+  /// Units of order cancelled between points of order −1 and the zeros beside them (CancelSpuriousZeros): the
+  /// quads are singular only at the zeros left (Zeros).
+  int CancelledZeroPairs = 0;
   /// The grid map. When it folded next to a zero, the faces around that zero were split at their centroids
   /// (RefinedFaces > 0 more faces than the input) and the map is on that refined mesh; the quads' PointFace,
   /// PointBarycentric and QuadFace always refer to the input faces.
@@ -86,7 +89,11 @@ bool FoliationForms(const HolomorphicForms& forms, const std::vector<int>& class
 /// Grid scales for the options: the target quad count is TargetQuadCount, or SurfaceArea / TargetEdgeLength².
 std::array<double, 2> GridScales(const QuadMeshingOptions& options, double surfaceArea, double formArea);
 
-/// Quad mesh from given foliation forms du = −*h, dv = h and the zeros of ω. When `result.Forms` already holds the
+/// How far (edge rings) a point of order −1 looks for the spurious zero it cancels against.
+constexpr int SpuriousZeroRings = 2;
+
+/// Quad mesh from given foliation forms du = −*h, dv = h and the zeros of ω (points of order −1 among them are
+/// cancelled first: QuadMeshingResult::CancelledZeroPairs). When `result.Forms` already holds the
 /// holomorphic forms of this mesh (as QuadMeshFromSurface leaves it), their harmonic basis corrects the periods
 /// (IntegerGridMapOptions::Harmonic); otherwise pass a fresh result. Where the map folds next to a zero, the
 /// faces around it are split and the map recomputed (QuadMeshingResult::RefinedFaces).

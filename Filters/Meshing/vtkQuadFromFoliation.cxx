@@ -501,6 +501,7 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldValue(fd, "ClosedManifold", check.ClosedManifold ? 1 : 0);
   cm::SetFieldValue(fd, "ScaleFactor", result->ScaleFactor);
   cm::SetFieldValue(fd, "SeparatedZeros", result->SeparatedZeros ? 1 : 0);
+  cm::SetFieldValue(fd, "CancelledZeroPairs", result->CancelledZeroPairs);
   cm::SetFieldValue(fd, "FoldedCorners", result->Gate.FoldedCorners);
   cm::SetFieldValue(fd, "Colorable", check.Colorable ? 1 : 0);
   cm::SetFieldValue(fd, "MinScaledJacobian", minJacobian);

@@ -5,7 +5,9 @@
 #include "TestSurfaces.h"
 #include "cmMeshConversion.h"
 #include "VTKTestUtilities.h"
+#include "vtkGenusSurfaceSource.h"
 #include "vtkQuadFromFoliation.h"
+#include "MeshValidation.h"
 
 #include "cmMeshIO.h"
 
@@ -304,4 +306,71 @@ TEST(QuadFromFoliation, GateRefusesQuadsTooCoarseForThinArms)
     std::string::npos)
     << errors.Messages;
   EXPECT_NE(errors.Messages.find("have a corner folded against the surface"), std::string::npos) << errors.Messages;
+}
+
+namespace
+{
+// A surface with every vertex moved along its (area-weighted) normal by a deterministic amount in
+// ±amplitude × the mean edge length: the normal noise of a scan, which tilts small triangles steeply and makes
+// some cotan weights negative.
+cm::SurfaceMesh NormalNoise(cm::SurfaceMesh mesh, double amplitude)
+{
+  std::vector<Eigen::Vector3d> normal(mesh.NumberOfPoints(), Eigen::Vector3d::Zero());
+  double length = 0.0;
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const std::array<int, 3> t = cm::Triangle(mesh, f);
+    const Eigen::Vector3d n =
+      (mesh.Points[t[1]] - mesh.Points[t[0]]).cross(mesh.Points[t[2]] - mesh.Points[t[0]]);
+    for (int c = 0; c < 3; ++c)
+    {
+      normal[t[c]] += n;
+      length += (mesh.Points[t[(c + 1) % 3]] - mesh.Points[t[c]]).norm();
+    }
+  }
+  length /= 3.0 * mesh.NumberOfFaces();
+  unsigned state = 12345u;
+  for (int v = 0; v < mesh.NumberOfPoints(); ++v)
+  {
+    state = state * 1664525u + 1013904223u;
+    const double uniform = 2.0 * (state >> 8) / 16777216.0 - 1.0;
+    mesh.Points[v] += amplitude * length * uniform * normal[v].normalized();
+  }
+  return mesh;
+}
+} // namespace
+
+// Normal noise of 0.75 mean edge lengths on the generated torus (marching cubes: small triangles, which the noise
+// tilts steeply) gives its discrete forms points of order −1 next to spurious zeros. The quads cancel them and
+// are the regular torus grid (no singular vertex), through the gate.
+TEST(SpuriousZeros, NoisyTorusGivesTheRegularGrid)
+{
+  vtkNew<vtkGenusSurfaceSource> source;
+  source->SetGenus(1);
+  source->SetResolution(40);
+  source->Update();
+  cm::SurfaceMesh clean;
+  std::string error;
+  ASSERT_TRUE(cm::FromPolyData(source->GetOutput(), clean, error)) << error;
+  const cm::SurfaceMesh noisy = NormalNoise(clean, 0.75);
+  const cm::ValidationReport report = cm::ValidateSurface(noisy);
+  ASSERT_FALSE(report.HasErrors()) << report.ErrorMessage();
+  cm::QuadMeshingOptions options;
+  options.TargetQuadCount = 1000;
+  cm::QuadMeshingResult result;
+  ASSERT_TRUE(cm::QuadMeshFromSurface(noisy, *report.Topology, options, result, error)) << error;
+  const std::vector<cm::Zero> raw = cm::ZerosOfForm(cm::MeshTopology(noisy.NumberOfPoints(), noisy.Faces),
+    result.H);
+  int negative = 0;
+  for (const cm::Zero& z : raw)
+  {
+    negative += z.Order < 0 ? -z.Order : 0;
+  }
+  std::cout << "points of order -1: " << negative << ", cancelled " << result.CancelledZeroPairs << "\n";
+  EXPECT_GT(negative, 0) << "the noise no longer makes a spurious zero: the test tests nothing";
+  EXPECT_EQ(result.CancelledZeroPairs, negative);
+  ASSERT_TRUE(result.Gate.Passed) << result.Gate.Reason;
+  EXPECT_TRUE(result.Zeros.empty());
+  EXPECT_TRUE(std::all_of(result.Quads.Valence.begin(), result.Quads.Valence.end(), [](int k) { return k == 4; }));
+  EXPECT_NEAR(static_cast<double>(result.Quads.Quads.size()), 1000.0, 100.0);
 }

@@ -319,3 +319,33 @@ TEST(QuadMeshGate, PassedByTheQuadsAndCatchesEachDefect)
   EXPECT_GE(folded.FoldedCorners, 2);
   EXPECT_NE(folded.Reason.find("quads have a corner folded against the surface"), std::string::npos) << folded.Reason;
 }
+
+// A point of order −1 is an extremum of the discrete primitive, which no holomorphic form has; it is cancelled
+// against the nearest positive zeros within the ring bound, and refused, with the vertex named, beyond it.
+TEST(SpuriousZeros, OrderMinusOneCancelsAgainstTheNearestZero)
+{
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(2.0, 0.7, 24, 12);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  const std::array<int, 2> edge = topology.EdgeVertices(0);
+  std::vector<cm::Zero> kept;
+  int pairs = -1;
+  std::string error;
+  // A pair of total index 0 on one edge: nothing is left (a torus form has no zeros).
+  ASSERT_TRUE(cm::CancelSpuriousZeros(topology, { { edge[0], -1 }, { edge[1], 1 } }, 2, kept, pairs, error));
+  EXPECT_TRUE(kept.empty());
+  EXPECT_EQ(pairs, 1);
+  // A double zero beside it keeps one order; a zero elsewhere is untouched, and the total is kept.
+  const int far = topology.EdgeVertices(topology.NumberOfEdges() / 2)[0];
+  ASSERT_TRUE(cm::CancelSpuriousZeros(topology, { { edge[0], -1 }, { edge[1], 2 }, { far, 1 } }, 2, kept, pairs,
+    error));
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(pairs, 1);
+  for (const cm::Zero& z : kept)
+  {
+    EXPECT_EQ(z.Order, 1);
+    EXPECT_TRUE(z.Vertex == edge[1] || z.Vertex == far);
+  }
+  // Beyond the ring bound: refused with the vertex.
+  EXPECT_FALSE(cm::CancelSpuriousZeros(topology, { { edge[0], -1 }, { far, 1 } }, 2, kept, pairs, error));
+  EXPECT_NE(error.find("at vertex " + std::to_string(edge[0])), std::string::npos) << error;
+}
