@@ -97,6 +97,21 @@ void RefineAroundZeros(const SurfaceMesh& mesh, const MeshTopology& topology, co
   AssembleRefinedMesh(points, faces, refined);
 }
 
+// Quads computed on a refined copy, back on its parent faces: their faces and barycentric coordinates.
+void MapQuadsToParents(const RefinedMesh& refined, QuadMesh& quads)
+{
+  for (size_t p = 0; p < quads.PointFace.size(); ++p)
+  {
+    const int f = quads.PointFace[p];
+    quads.PointBarycentric[p] = refined.Corners[f].transpose() * quads.PointBarycentric[p];
+    quads.PointFace[p] = refined.Parent[f];
+  }
+  for (int& f : quads.QuadFace)
+  {
+    f = refined.Parent[f];
+  }
+}
+
 // Vertices of the zeros with a folded chart triangle within `rings` rings.
 std::vector<char> ZerosNearFolds(const MeshTopology& topology, const IntegerGridMap& map, int rings)
 {
@@ -334,18 +349,7 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
   }
   if (!refinements.empty())
   {
-    // Back to the input faces: the quads' faces and barycentric coordinates.
-    const RefinedMesh& r = *refinements.back();
-    for (size_t p = 0; p < result.Quads.PointFace.size(); ++p)
-    {
-      const int f = result.Quads.PointFace[p];
-      result.Quads.PointBarycentric[p] = r.Corners[f].transpose() * result.Quads.PointBarycentric[p];
-      result.Quads.PointFace[p] = r.Parent[f];
-    }
-    for (int& f : result.Quads.QuadFace)
-    {
-      f = r.Parent[f];
-    }
+    MapQuadsToParents(*refinements.back(), result.Quads);
   }
   result.Check = CheckQuadMesh(result.Quads);
   result.Gate = GateQuadMesh(mesh, result.Quads, result.Check, zeros, topology.EulerCharacteristic());
@@ -473,16 +477,7 @@ bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, co
   {
     const bool made = QuadMeshOnSeparatedZeros(
       separated->Mesh, *separated->Topology, separated->DU, separated->DV, zeros, options, result, error);
-    for (size_t p = 0; p < result.Quads.PointFace.size(); ++p)
-    {
-      const int f = result.Quads.PointFace[p];
-      result.Quads.PointBarycentric[p] = separated->Corners[f].transpose() * result.Quads.PointBarycentric[p];
-      result.Quads.PointFace[p] = separated->Parent[f];
-    }
-    for (int& f : result.Quads.QuadFace)
-    {
-      f = separated->Parent[f];
-    }
+    MapQuadsToParents(*separated, result.Quads);
     result.SeparatingSplits = separated->Splits;
     result.RefinedFaces += separated->Mesh.NumberOfFaces() - mesh.NumberOfFaces();
     return made;
