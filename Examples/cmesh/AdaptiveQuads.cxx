@@ -106,6 +106,7 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     {
       json["max_holonomy_deviation"] = result->Placement.Metric.MaxHolonomyDeviation;
       json["area_spread"] = result->Placement.Spread;
+      json["cone_separation"] = result->Separation;
     }
     json["fit_residual"] = result->Map.FitResidual;
     json["rounded_fit_residual"] = result->Map.RoundedFitResidual;

@@ -43,39 +43,10 @@ std::unique_ptr<RefinedMesh> RefineConeStars(const SurfaceMesh& mesh, const Mesh
   return refined;
 }
 
-} // namespace
-
-bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, const ConeQuadsOptions& options,
+// The grid maps of the cones in result.Cones, attempt after attempt, until quads pass the gate.
+bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const ConeQuadsOptions& options,
   ConeQuadsResult& result, std::string& error)
 {
-  result = ConeQuadsResult();
-  if (!(options.TargetQuadCount >= 1.0))
-  {
-    error = "the target quad count must be at least 1";
-    return false;
-  }
-  auto start = std::chrono::steady_clock::now();
-  if (options.Cones.empty())
-  {
-    if (!PlaceCones(mesh, topology, options.Placement, result.Placement, error))
-    {
-      return false;
-    }
-    result.Cones = result.Placement.Cones;
-    result.Placed = true;
-  }
-  else
-  {
-    for (const Cone& cone : options.Cones)
-    {
-      if (cone.Valence != 4)
-      {
-        result.Cones.push_back(cone);
-      }
-    }
-  }
-  result.PlacementMs = MillisecondsSince(start);
-
   // Attempts (ConeQuads.h): the input, its cone stars refined ever finer, then subdivided; each at the target
   // scale and a slightly larger one, without and with rigid disks around the cones. The first to pass is kept.
   struct Attempt
@@ -111,7 +82,7 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
     }
     const SurfaceMesh& current = refined ? refined->Mesh : mesh;
     const MeshTopology& currentTopology = refined ? *refined->Topology : topology;
-    start = std::chrono::steady_clock::now();
+    auto start = std::chrono::steady_clock::now();
     ConeGridMapOptions mapOptions;
     mapOptions.TargetQuadCount = options.TargetQuadCount * attempt.ScaleFactor * attempt.ScaleFactor;
     mapOptions.ConeDiskWeight = attempt.RigidDisks ? 100.0 : 1.0;
@@ -135,16 +106,7 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
     const bool extracted = ExtractQuads(current, currentTopology, result.Map.Atlas, result.Quads, error);
     if (extracted && refined)
     {
-      for (size_t p = 0; p < result.Quads.PointFace.size(); ++p)
-      {
-        const int f = result.Quads.PointFace[p];
-        result.Quads.PointBarycentric[p] = refined->Corners[f].transpose() * result.Quads.PointBarycentric[p];
-        result.Quads.PointFace[p] = refined->Parent[f];
-      }
-      for (int& f : result.Quads.QuadFace)
-      {
-        f = refined->Parent[f];
-      }
+      MapToParentFaces(*refined, result.Quads.PointFace, result.Quads.PointBarycentric, result.Quads.QuadFace);
     }
     if (extracted)
     {
@@ -162,6 +124,72 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
   }
   error = "no valid quad mesh of these cones after " + std::to_string(result.Attempts) +
     " grid maps (the input, its cone stars refined, subdivided, two scales, rigid disks); the last: " + error;
+  return false;
+}
+
+} // namespace
+
+bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, const ConeQuadsOptions& options,
+  ConeQuadsResult& result, std::string& error)
+{
+  result = ConeQuadsResult();
+  if (!(options.TargetQuadCount >= 1.0))
+  {
+    error = "the target quad count must be at least 1";
+    return false;
+  }
+  if (!options.Cones.empty())
+  {
+    for (const Cone& cone : options.Cones)
+    {
+      if (cone.Valence != 4)
+      {
+        result.Cones.push_back(cone);
+      }
+    }
+    return QuadsOfCones(mesh, topology, options, result, error);
+  }
+  // Placed cones: kept SeparationInTargetEdges target quad edges apart first (genus ≥ 1), then, if no grid map of
+  // those passes, Placement.MinSeparation apart.
+  std::vector<double> separations;
+  const double inEdges = options.SeparationInTargetEdges / std::sqrt(options.TargetQuadCount);
+  if (topology.Genus() >= 1 && options.SeparationInTargetEdges > 0.0 && inEdges < options.Placement.MinSeparation)
+  {
+    separations.push_back(inEdges);
+  }
+  separations.push_back(options.Placement.MinSeparation);
+  std::string firstError;
+  double placementMs = 0.0;
+  int attempts = 0;
+  for (const double separation : separations)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    ConePlacementOptions placement = options.Placement;
+    placement.MinSeparation = separation;
+    result = ConeQuadsResult();
+    if (!PlaceCones(mesh, topology, placement, result.Placement, error))
+    {
+      return false;
+    }
+    result.Cones = result.Placement.Cones;
+    result.Placed = true;
+    result.Separation = separation;
+    placementMs += MillisecondsSince(start);
+    const bool made = QuadsOfCones(mesh, topology, options, result, error);
+    attempts += result.Attempts;
+    result.PlacementMs = placementMs;
+    result.Attempts = attempts;
+    if (made)
+    {
+      return true;
+    }
+    firstError = firstError.empty() ? error : firstError;
+  }
+  if (separations.size() > 1)
+  {
+    error = "cones " + std::to_string(options.SeparationInTargetEdges) + " target quad edges apart: " + firstError +
+      "; " + std::to_string(options.Placement.MinSeparation) + " sqrt(area) apart: " + error;
+  }
   return false;
 }
 

@@ -34,6 +34,11 @@ struct ConeQuadsOptions
   /// The divisor; empty: placed by PlaceCones with `Placement`.
   std::vector<Cone> Cones;
   ConePlacementOptions Placement;
+  /// Placed cones on genus ≥ 1 are first kept this many target quad edges apart (MinSeparation = it over
+  /// √TargetQuadCount, in units of √area, when that is below Placement.MinSeparation): cones a few quads apart
+  /// can follow the surface's features. When no grid map of those cones passes, they are placed again
+  /// Placement.MinSeparation apart. 0 or a separation not below Placement.MinSeparation: only the latter.
+  double SeparationInTargetEdges = 3.0;
 };
 
 struct ConeQuadsResult
@@ -42,6 +47,8 @@ struct ConeQuadsResult
   std::vector<Cone> Cones;
   bool Placed = false;
   ConePlacement Placement;
+  /// The placement's MinSeparation that gave the quads (units of √area; 0 for given cones).
+  double Separation = 0.0;
   /// The grid map that gave the quads (on the refined mesh when RefinedFaces > 0).
   ConeGridMap Map;
   int RefinedFaces = 0;

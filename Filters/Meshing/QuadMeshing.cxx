@@ -97,21 +97,6 @@ void RefineAroundZeros(const SurfaceMesh& mesh, const MeshTopology& topology, co
   AssembleRefinedMesh(points, faces, refined);
 }
 
-// Quads computed on a refined copy, back on its parent faces: their faces and barycentric coordinates.
-void MapQuadsToParents(const RefinedMesh& refined, QuadMesh& quads)
-{
-  for (size_t p = 0; p < quads.PointFace.size(); ++p)
-  {
-    const int f = quads.PointFace[p];
-    quads.PointBarycentric[p] = refined.Corners[f].transpose() * quads.PointBarycentric[p];
-    quads.PointFace[p] = refined.Parent[f];
-  }
-  for (int& f : quads.QuadFace)
-  {
-    f = refined.Parent[f];
-  }
-}
-
 // Vertices of the zeros with a folded chart triangle within `rings` rings.
 std::vector<char> ZerosNearFolds(const MeshTopology& topology, const IntegerGridMap& map, int rings)
 {
@@ -349,7 +334,7 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
   }
   if (!refinements.empty())
   {
-    MapQuadsToParents(*refinements.back(), result.Quads);
+    MapToParentFaces(*refinements.back(), result.Quads.PointFace, result.Quads.PointBarycentric, result.Quads.QuadFace);
   }
   result.Check = CheckQuadMesh(result.Quads);
   result.Gate = GateQuadMesh(mesh, result.Quads, result.Check, zeros, topology.EulerCharacteristic());
@@ -477,7 +462,7 @@ bool QuadMeshFromForms(const SurfaceMesh& mesh, const MeshTopology& topology, co
   {
     const bool made = QuadMeshOnSeparatedZeros(
       separated->Mesh, *separated->Topology, separated->DU, separated->DV, zeros, options, result, error);
-    MapQuadsToParents(*separated, result.Quads);
+    MapToParentFaces(*separated, result.Quads.PointFace, result.Quads.PointBarycentric, result.Quads.QuadFace);
     result.SeparatingSplits = separated->Splits;
     result.RefinedFaces += separated->Mesh.NumberOfFaces() - mesh.NumberOfFaces();
     return made;

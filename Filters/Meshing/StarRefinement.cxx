@@ -246,4 +246,19 @@ int RefineStar(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& f
   return splits;
 }
 
+void MapToParentFaces(const RefinedMesh& refined, std::vector<int>& pointFace,
+  std::vector<Eigen::Vector3d>& pointBarycentric, std::vector<int>& faces)
+{
+  for (size_t p = 0; p < pointFace.size(); ++p)
+  {
+    const int f = pointFace[p];
+    pointBarycentric[p] = refined.Corners[f].transpose() * pointBarycentric[p];
+    pointFace[p] = refined.Parent[f];
+  }
+  for (int& f : faces)
+  {
+    f = refined.Parent[f];
+  }
+}
+
 } // namespace cm

@@ -68,6 +68,10 @@ int RefineStar(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& f
 // the original points keep their ids): the same polyhedral surface, four times the faces.
 void SubdivideAtMidpoints(std::vector<Eigen::Vector3d>& points, std::vector<RefinedFace>& faces);
 
+// Points on the refined mesh's faces (a face and barycentric coordinates each), moved to its parent faces.
+void MapToParentFaces(const RefinedMesh& refined, std::vector<int>& pointFace,
+  std::vector<Eigen::Vector3d>& pointBarycentric, std::vector<int>& faces);
+
 // The refined mesh, its topology, parents and corner coordinates, and the forms read off the face charts.
 void AssembleRefinedMesh(const std::vector<Eigen::Vector3d>& points, const std::vector<RefinedFace>& faces,
   RefinedMesh& refined);

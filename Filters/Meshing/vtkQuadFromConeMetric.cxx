@@ -200,6 +200,7 @@ int vtkQuadFromConeMetric::RequestData(
   cm::SetFieldValue(fd, "ConesPlaced", result->Placed ? 1 : 0);
   cm::SetFieldValue(fd, "MaxHolonomyDeviation", result->Placed ? result->Placement.Metric.MaxHolonomyDeviation : -1.0);
   cm::SetFieldValue(fd, "AreaSpread", result->Placed ? result->Placement.Spread : -1.0);
+  cm::SetFieldValue(fd, "ConeSeparation", result->Separation);
   cm::SetFieldValue(fd, "FitResidual", result->Map.FitResidual);
   cm::SetFieldValue(fd, "RoundedFitResidual", result->Map.RoundedFitResidual);
   cm::SetFieldValue(fd, "RefinedFaces", result->RefinedFaces);

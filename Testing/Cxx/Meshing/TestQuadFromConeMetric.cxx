@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -248,7 +250,32 @@ TEST_P(SharedAdaptive, IssueCountsAtFourThousandQuads)
   EXPECT_GE(Field(quads, "MinScaledJacobian"), 0.3);
   EXPECT_EQ(Field(quads, "RectangularPatches"), Field(quads, "Patches")); // the T-mesh layout
   std::cout << GetParam().File << ": Hausdorff " << 100.0 * Field(quads, "HausdorffRelative") << "% of the diagonal, "
-            << Field(quads, "Cones") << " cones\n";
+            << Field(quads, "Cones") << " cones, " << Field(quads, "ConeSeparation") << " sqrt(area) apart\n";
+}
+
+// The kitten's cones 3 target quad edges apart (ConeQuadsOptions::SeparationInTargetEdges) follow its ears and
+// tail: issue 13's 1% Hausdorff distance at 4000 quads is met (1.62% with the cones 0.08 sqrt(area) apart). The
+// tiny Bob (250 vertices) folds with its cones that close and passes with them 0.08 apart: the fallback.
+TEST(SharedAdaptive, KittenWithinOnePercentAndBobFallsBackToTheWiderSeparation)
+{
+  for (const auto& [file, separation, hausdorff] :
+    { std::tuple{ "g1_kitten.obj", 3.0 / std::sqrt(4000.0), 0.01 }, std::tuple{ "g1_bob_small.obj", 0.08, 0.01 } })
+  {
+    CM_REQUIRE_SHARED_FILE(path, file);
+    std::string error;
+    vtkSmartPointer<vtkPolyData> surface = cm::ReadSurfaceFile(path, error);
+    ASSERT_NE(surface, nullptr) << error;
+    vtkNew<vtkQuadFromConeMetric> filter;
+    filter->SetInputData(surface);
+    filter->SetTargetQuadCount(4000);
+    filter->Update();
+    ASSERT_NE(filter->GetResult(), nullptr) << file;
+    vtkPolyData* quads = filter->GetOutput(0);
+    EXPECT_NEAR(Field(quads, "ConeSeparation"), separation, 1e-12) << file;
+    EXPECT_LE(Field(quads, "HausdorffRelative"), hausdorff) << file;
+    EXPECT_LE(Field(quads, "IrregularVertices"), 12) << file;
+    EXPECT_GE(Field(quads, "MinScaledJacobian"), 0.3) << file;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, SharedAdaptive,
