@@ -82,7 +82,9 @@ metric and its iso-lines (vtkQuadFromConeMetric). Default target 4000 quads. The
                      size on the surface is proportional to 1/|omega|: large on protrusions where |omega| is
                      small, e.g. ears); 1 deforms the grid map, as rigidly as possible and without folds,
                      towards quads of equal surface area (same valences, zeros, quad count and periods; the
-                     quads are no longer conformal). Reports area_distortion before and after
+                     quads are no longer conformal). Reports area_distortion before and after. With
+                     boundary (a disk mapped onto a rectangle): the same for the rectangle map, each side
+                     sliding along its line (JSON area_balance_iterations)
   -o OUT             write the quad mesh (.vtu or .vtp; point data Valence, Singular; cell data CylinderId)
   --edges-out F      write the quad edges with their red/blue Color (0 along leaves, 1 across)
   --no-hausdorff     skip the Hausdorff distance

@@ -1,4 +1,5 @@
 #include "OpenSurface.h"
+#include "PipelineSteps.h"
 
 #include "BoundaryQuads.h"
 #include "QuadMeshing.h"
@@ -79,7 +80,7 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
 }
 
 vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(
-  vtkPolyData* surface, int targetQuads, bool hausdorff, std::string& failure, bool& invalidInput)
+  vtkPolyData* surface, int targetQuads, bool hausdorff, std::string& failure, bool& invalidInput, double areaBalance)
 {
   auto filter = vtkSmartPointer<vtkQuadFromBoundaryMap>::New();
   const ProgressLines progress(filter, "boundary quads");
@@ -87,6 +88,7 @@ vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(
   filter->SetInputData(surface);
   filter->SetTargetQuadCount(targetQuads);
   filter->SetComputeHausdorff(hausdorff);
+  filter->SetAreaBalance(areaBalance);
   filter->Update();
   invalidInput = filter->GetInvalidInput();
   if (!filter->GetResult() || filter->GetOutput()->GetNumberOfCells() == 0)
@@ -142,6 +144,7 @@ Json BoundaryQuadsJson(vtkPolyData* quads)
   json["closed_boundary_loops"] = FieldNumber(quads, "ClosedBoundaryLoops") == 1.0;
   json["max_boundary_distance_relative"] = FieldNumber(quads, "MaxBoundaryDistanceRelative");
   json["folded_quads"] = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
+  json["area_balance_iterations"] = static_cast<int>(FieldNumber(quads, "AreaBalanceIterations"));
   json["min_scaled_jacobian"] = FieldNumber(quads, "MinScaledJacobian");
   json["mean_scaled_jacobian"] = FieldNumber(quads, "MeanScaledJacobian");
   json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);
@@ -152,8 +155,7 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
 {
   const auto start = std::chrono::steady_clock::now();
   const std::string& name = args.Positional[0];
-  for (const char* option : { "--class", "--tree-cotree", "--even-leaves", "--sweepable", "--area-balance",
-         "--edges-out" })
+  for (const char* option : { "--class", "--tree-cotree", "--even-leaves", "--sweepable", "--edges-out" })
   {
     if (args.Has(option))
     {
@@ -165,7 +167,7 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
   bool invalidInput = false;
   const auto filter = GatedBoundaryQuads(input.Surface,
     TargetQuadsArgument(args, cm::SurfaceArea(input.Mesh), 1000, 1), !args.Has("--no-hausdorff"), failure,
-    invalidInput);
+    invalidInput, AreaBalanceArgument(args));
   if (!filter)
   {
     if (invalidInput)

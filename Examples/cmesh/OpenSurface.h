@@ -24,7 +24,8 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads);
 /// vtkQuadFromBoundaryMap on `surface` held to the gate (BoundaryQuadsGateFailure); null with `failure` set when the
 /// filter fails (`invalidInput` then says whether it blamed its input) or the quads fail the gate.
 vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(
-  vtkPolyData* surface, int targetQuads, bool hausdorff, std::string& failure, bool& invalidInput);
+  vtkPolyData* surface, int targetQuads, bool hausdorff, std::string& failure, bool& invalidInput,
+  double areaBalance = 0.0);
 
 /// The figures of the boundary quads for the JSON reports ("method": "boundary_map", domain, map, corners,
 /// boundary_formula, ...).

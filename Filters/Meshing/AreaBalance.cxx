@@ -2,6 +2,7 @@
 // that deform a fold-free map towards quads of equal surface area while keeping every period, every zero value and
 // the rigid disks exact.
 #include "IntegerGridMapSteps.h"
+#include "IsometricFrames.h"
 
 #include "Timing.h"
 
@@ -62,29 +63,11 @@ int BalanceChartAreas(const MeshTopology& topology, const std::vector<Eigen::Vec
 {
   const int numFaces = topology.NumberOfFaces();
   const FaceList& faces = topology.GetFaces();
-  // Isometric frame per face: X0 = 0, X1 = (l, 0), X2 = (p, q) with q > 0; side c runs from corner c to c + 1.
-  std::vector<Eigen::Matrix2d> frameInverse(numFaces);
-  std::vector<std::array<Eigen::Vector2d, 3>> side(numFaces);
-  std::vector<std::array<double, 3>> halfCot(numFaces);
-  std::vector<double> area(numFaces);
-  for (int f = 0; f < numFaces; ++f)
-  {
-    const Eigen::Vector3d& p0 = points[faces.Vertex(f, 0)];
-    const Eigen::Vector3d a = points[faces.Vertex(f, 1)] - p0, b = points[faces.Vertex(f, 2)] - p0;
-    const double l = a.norm();
-    const Eigen::Vector2d x1(l, 0.0), x2(a.dot(b) / l, a.cross(b).norm() / l);
-    Eigen::Matrix2d frame;
-    frame << x1, x2;
-    frameInverse[f] = frame.inverse();
-    side[f] = { x1, x2 - x1, -x2 };
-    area[f] = 0.5 * l * x2.y();
-    for (int c = 0; c < 3; ++c)
-    {
-      // The corner opposite side c is c + 2; its edges are −side(c + 2) and side(c + 1).
-      const Eigen::Vector2d u = -side[f][(c + 2) % 3], v = side[f][(c + 1) % 3];
-      halfCot[f][c] = 0.5 * u.dot(v) / std::abs(u.x() * v.y() - u.y() * v.x());
-    }
-  }
+  const IsometricFrames frames(faces, points);
+  const auto& frameInverse = frames.FrameInverse;
+  const auto& side = frames.Side;
+  const auto& halfCot = frames.HalfCot;
+  const auto& area = frames.Area;
   auto sideValue = [&](const Eigen::MatrixXd& m, int f, int c) -> Eigen::Vector2d {
     return topology.FaceEdgeSign(f, c) * m.row(topology.FaceEdge(f, c)).transpose();
   };
@@ -94,19 +77,12 @@ int BalanceChartAreas(const MeshTopology& topology, const std::vector<Eigen::Vec
     return Eigen::Matrix2d(chart * frameInverse[f]);
   };
 
-  std::vector<double> sigma(numFaces);
-  double chartArea = 0.0, weighted = 0.0;
+  std::vector<double> determinant(numFaces);
   for (int f = 0; f < numFaces; ++f)
   {
-    const double det = std::max(jacobian(map, f).determinant(), 1e-300);
-    sigma[f] = std::pow(det, 0.5 * (1.0 - balance));
-    chartArea += det * area[f];
-    weighted += sigma[f] * sigma[f] * area[f];
+    determinant[f] = std::max(jacobian(map, f).determinant(), 1e-300);
   }
-  for (double& s : sigma)
-  {
-    s *= std::sqrt(chartArea / weighted);
-  }
+  const std::vector<double> sigma = BalancedScales(determinant, area, balance);
 
   const Eigen::MatrixXd base = map;
   Eigen::MatrixXd phi = Eigen::MatrixXd::Zero(topology.NumberOfVertices(), 2);
@@ -140,10 +116,7 @@ int BalanceChartAreas(const MeshTopology& topology, const std::vector<Eigen::Vec
     for (int f = 0; f < numFaces; ++f)
     {
       const Eigen::Matrix2d j = jacobian(map, f);
-      const double angle = std::atan2(j(1, 0) - j(0, 1), j(0, 0) + j(1, 1));
-      Eigen::Matrix2d target;
-      target << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-      target *= sigma[f];
+      const Eigen::Matrix2d target = ScaledClosestRotation(j, sigma[f]);
       energy += area[f] * (j - target).squaredNorm();
       for (int c = 0; c < 3; ++c)
       {

@@ -23,6 +23,27 @@ namespace
 constexpr double Pi = 3.14159265358979323846;
 
 /// The disk's map onto the unit square (u, v) (the rectangle [0, M] × [0, 1] scaled by 1/M in u) and its lattice.
+// Area balancing of the disk's map (BoundaryQuadOptions::AreaBalance) on the rectangle [0, M] × [0, 1], where the
+// conformal map is a similarity per face; u and v follow the balanced map.
+bool BalanceDiskMap(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian,
+  const std::array<std::vector<char>, 2>& fixed, double balance, BoundaryQuadMesh& result, Eigen::VectorXd& u,
+  Eigen::VectorXd& v, std::string& error)
+{
+  for (Eigen::Vector2d& x : result.Map)
+  {
+    x.x() *= result.Modulus;
+  }
+  result.AreaBalanceIterations =
+    BalanceBoundaryMap(topology, mesh.Points, laplacian, fixed, std::min(balance, 1.0), 50, result.Map, error);
+  for (size_t i = 0; i < result.Map.size(); ++i)
+  {
+    result.Map[i].x() /= result.Modulus;
+    u[i] = result.Map[i].x();
+    v[i] = result.Map[i].y();
+  }
+  return result.AreaBalanceIterations >= 0;
+}
+
 bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian,
   const BoundaryQuadOptions& options, BoundaryQuadMesh& result, std::string& error)
 {
@@ -94,6 +115,11 @@ bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eige
   for (int i = 0; i < nv; ++i)
   {
     result.Map[i] = Eigen::Vector2d(u[i], v[i]);
+  }
+  if (options.AreaBalance > 0.0 &&
+    !BalanceDiskMap(mesh, topology, laplacian, { fixedU, fixedV }, options.AreaBalance, result, u, v, error))
+  {
+    return false;
   }
   const ImageLocator locator(ImageTriangles(topology, result.Map, nullptr, result.MapFlippedTriangles));
 

@@ -69,6 +69,10 @@ struct BoundaryQuadOptions
   /// Otherwise, with ≥ 4 sharp convex corners the 4 that turn most are the rectangle's corners, else the shape
   /// rule (ChooseDiskCorners).
   double SharpTolerance = 0.7853981633974483; // π/4
+  /// Disks: area balancing β in [0, 1] of the rectangle map (BalanceBoundaryMap): 0 keeps the conformal map, 1
+  /// moves it towards quads of equal surface area (protrusions, which the conformal map shrinks, get their share).
+  /// The corners, the sides and the counts are unchanged.
+  double AreaBalance = 0.0;
 };
 
 struct BoundaryQuadMesh
@@ -99,6 +103,7 @@ struct BoundaryQuadMesh
   /// Per input vertex: (u, v) ∈ [0, 1]² (v mod 1 on the annulus).
   std::vector<Eigen::Vector2d> Map;
   int MapFlippedTriangles = 0; // image triangles of signed area ≤ 0 (0: the discrete map is fold-free)
+  int AreaBalanceIterations = 0; // of BoundaryQuadOptions::AreaBalance (disks)
   /// Boundary ears (triangles with all three vertices on the boundary) whose interior edge was split before the map
   /// (a refined copy; PointFace refers to the input faces).
   int SplitEars = 0;

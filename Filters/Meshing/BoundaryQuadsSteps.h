@@ -45,6 +45,15 @@ private:
 bool SolveFixed(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed,
   const Eigen::VectorXd& values, const Eigen::VectorXd* source, Eigen::VectorXd& x, std::string& error);
 
+/// Area balancing of a fold-free boundary map (BoundaryQuadsBalance.cxx): as-rigid-as-possible iterations towards
+/// target scales λ_f^{1−β} s^β (λ_f the map's own scale, s one common scale), coordinate c held at the vertices
+/// with fixed[c] set (the others slide along their side). The map (in a frame where the lattice is square) stays
+/// fold-free: a step that would fold a face is halved. Returns the iterations, 0 when the map given folds, −1 with
+/// `error` when the Laplacian cannot be factored.
+int BalanceBoundaryMap(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
+  const Eigen::SparseMatrix<double>& laplacian, const std::array<std::vector<char>, 2>& fixed, double balance,
+  int maxIterations, std::vector<Eigen::Vector2d>& map, std::string& error);
+
 inline double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 {
   return a.x() * b.y() - a.y() * b.x();

@@ -2,8 +2,10 @@
 add_library(ConformalMeshingMeshingMath STATIC IntegerGridMap.cxx GridMapRounding.cxx GridMapCorrection.cxx
   GridMapUntangling.cxx AreaBalance.cxx QuadExtraction.cxx QuadMeshGate.cxx QuadMeshing.cxx
   SurfaceDistance.cxx CubeMapQuads.cxx CubeMapRelaxation.cxx BoundaryQuads.cxx
-  BoundaryQuadsCorners.cxx BoundaryQuadsLattice.cxx BoundaryQuadsPolygon.cxx BoundaryQuadsPolygonMetric.cxx
-  StarRefinement.cxx ConeGridMap.cxx ConeGridMapField.cxx ConeGridMapFit.cxx ConeQuads.cxx QuadLayout.cxx)
+  BoundaryQuadsCorners.cxx BoundaryQuadsLattice.cxx BoundaryQuadsBalance.cxx BoundaryQuadsPolygon.cxx
+  BoundaryQuadsPolygonMetric.cxx
+  StarRefinement.cxx IsometricFrames.cxx ConeGridMap.cxx ConeGridMapField.cxx ConeGridMapFit.cxx ConeQuads.cxx
+  QuadLayout.cxx)
 target_include_directories(ConformalMeshingMeshingMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(ConformalMeshingMeshingMath PUBLIC ConformalMeshing::Core ConformalMeshingConformalMath)
 install(TARGETS ConformalMeshingMeshingMath EXPORT ConformalMeshing ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")

@@ -110,6 +110,7 @@ int vtkQuadFromBoundaryMap::RequestData(
 
   cm::BoundaryQuadOptions options;
   options.TargetQuadCount = this->TargetQuadCount;
+  options.AreaBalance = this->AreaBalance;
   options.Counts = { this->Counts[0], this->Counts[1] };
   options.SharpTolerance = this->SharpToleranceDegrees * 3.14159265358979323846 / 180.0;
   auto result = std::make_unique<cm::BoundaryQuadMesh>();
@@ -163,6 +164,7 @@ int vtkQuadFromBoundaryMap::RequestData(
   cm::SetFieldValue(fd, "ClosedBoundaryLoops", result->ClosedBoundaryLoops ? 1 : 0);
   cm::SetFieldValue(fd, "FoldedQuads", result->FoldedQuads);
   cm::SetFieldValue(fd, "MapFlippedTriangles", result->MapFlippedTriangles);
+  cm::SetFieldValue(fd, "AreaBalanceIterations", result->AreaBalanceIterations);
   cm::SetFieldValue(fd, "InteriorSingularVertices", result->InteriorSingular);
   cm::SetFieldValue(fd, "BoundaryFormulaSum", result->FormulaSum);
   cm::SetFieldValue(fd, "EulerCharacteristic", result->EulerCharacteristic);
@@ -172,6 +174,11 @@ int vtkQuadFromBoundaryMap::RequestData(
   cm::SetFieldValue(fd, "MaxBoundaryDistanceRelative", result->MaxBoundaryDistance);
   cm::SetFieldValue(fd, "HausdorffRelative", hausdorff);
   cm::SetFieldValue(fd, "QuadsMs", result->TotalMs);
+  if (this->AreaBalance > 0.0 && (!disk || result->PolygonMap))
+  {
+    vtkWarningMacro(<< "vtkQuadFromBoundaryMap: AreaBalance applies to disks mapped onto a rectangle; this "
+                    << (result->PolygonMap ? "polygon" : "cylinder") << " map is not balanced");
+  }
   if (result->FoldedQuads > 0 || result->MapFlippedTriangles > 0 || !result->ClosedBoundaryLoops)
   {
     vtkWarningMacro(<< "vtkQuadFromBoundaryMap: " << result->FoldedQuads << " quads fold against the surface, "
@@ -195,6 +202,7 @@ void vtkQuadFromBoundaryMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TargetQuadCount: " << this->TargetQuadCount << "\n";
+  os << indent << "AreaBalance: " << this->AreaBalance << "\n";
   os << indent << "Counts: " << this->Counts[0] << " " << this->Counts[1] << "\n";
   os << indent << "SharpToleranceDegrees: " << this->SharpToleranceDegrees << "\n";
   os << indent << "ComputeHausdorff: " << this->ComputeHausdorff << "\n";

@@ -62,6 +62,13 @@ public:
   ///@}
 
   ///@{
+  /// Disks: area balancing in [0, 1] of the rectangle map (0, the default: conformal; 1: towards quads of equal
+  /// surface area, so protrusions such as a nose get their share). Corners, sides and counts are unchanged.
+  vtkSetClampMacro(AreaBalance, double, 0.0, 1.0);
+  vtkGetMacro(AreaBalance, double);
+  ///@}
+
+  ///@{
   /// Compute the Hausdorff distance to the input (field data). Default on.
   vtkSetMacro(ComputeHausdorff, bool);
   vtkGetMacro(ComputeHausdorff, bool);
@@ -85,6 +92,7 @@ protected:
   int TargetQuadCount = 4000;
   int Counts[2] = { 0, 0 };
   double SharpToleranceDegrees = 45.0;
+  double AreaBalance = 0.0;
   bool ComputeHausdorff = true;
   bool InvalidInput = false;
   std::unique_ptr<cm::BoundaryQuadMesh> Result;

@@ -187,6 +187,11 @@ cm_add_cli_test(cli.quad.boundary_foliation_option EXIT 2
   ARGS quad "${local}/annulus_1_2.obj" --class meridians
   STDERR "--class applies to closed surfaces"
   LABELS quad)
+cm_add_cli_test(cli.quad.boundary_disk_area_balance EXIT 0 JSON
+  ARGS quad "${local}/open_square.obj" --target-quads 100 --area-balance 1 --no-hausdorff --json
+  JSON_EQUAL method=boundary_map domain=disk map=rectangle interior_singular_vertices=0 boundary_formula.holds=true
+    closed_boundary_loops=true folded_quads=0
+  LABELS quad)
 cm_add_cli_test(cli.quad.boundary_open_square_text EXIT 0
   ARGS quad "${local}/open_square.obj" --target-quads 100 --no-hausdorff
   STDOUT "open_square\\.obj: [0-9]+ boundary-aligned quads \\(disk onto its rectangle, modulus 1"

@@ -769,6 +769,47 @@ TEST_P(SharedBoundaryQuads, AlignedQuadsAtFourThousand)
   }
 }
 
+// A square with a tall narrow bump (height 0.5, width 0.1): the conformal rectangle shrinks the bump, so its quads
+// are coarse there. Area balancing (BoundaryQuadOptions::AreaBalance) gives the bump its share of the quads: the
+// Hausdorff distance falls by about half, while the corners, the sides on the boundary, the counts and the fold-free map stay.
+TEST(BoundaryQuads, AreaBalanceGivesABumpItsQuads)
+{
+  cm::SurfaceMesh mesh = Rectangle(1.0, 1.0, 100, 100);
+  for (Eigen::Vector3d& p : mesh.Points)
+  {
+    p.z() = 0.4 * std::exp(-((p.x() - 0.5) * (p.x() - 0.5) + (p.y() - 0.5) * (p.y() - 0.5)) / 0.02);
+  }
+  const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : mesh.Points)
+  {
+    box.extend(p);
+  }
+  double hausdorff[2] = { 0.0, 0.0 };
+  std::vector<int> corners[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    cm::BoundaryQuadOptions options;
+    options.TargetQuadCount = 900;
+    options.AreaBalance = k == 0 ? 0.0 : 1.0;
+    cm::BoundaryQuadMesh r;
+    std::string error;
+    ASSERT_TRUE(cm::ComputeBoundaryQuads(mesh, topology, options, r, error)) << error;
+    ExpectStructure(r, 1);
+    EXPECT_EQ(k == 0, r.AreaBalanceIterations == 0);
+    corners[k] = r.Corners;
+    int count = 0;
+    EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+    double forward = 0.0, backward = 0.0;
+    cm::QuadSurfaceHausdorff(mesh, r.Points, r.Quads, forward, backward);
+    hausdorff[k] = std::max(forward, backward) / box.diagonal().norm();
+    std::cout << "area balance " << options.AreaBalance << ": " << r.Quads.size() << " quads, Hausdorff "
+              << 100.0 * hausdorff[k] << "% of the diagonal, " << r.AreaBalanceIterations << " iterations\n";
+  }
+  EXPECT_EQ(corners[0], corners[1]);
+  EXPECT_LT(hausdorff[1], 0.6 * hausdorff[0]); // measured: 1.79% -> 0.92%
+}
+
 // The targets on the face scan, not met yet: 1 triangle flips in the map (the cotan Laplacian of the scan
 // has negative weights; no intrinsic Delaunay remeshing here yet), 4 quads fold, and quads bridge two parts of the
 // surface: Hausdorff 12.5% (quads -> input 11.2%), min scaled Jacobian 0.058 (mean 0.969), 72 x 56 quads.
