@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <sstream>
 
 namespace cm
 {
@@ -159,7 +160,7 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
   }
   separations.push_back(options.Placement.MinSeparation);
   std::string firstError;
-  double placementMs = 0.0;
+  double placementMs = 0.0, gridMapMs = 0.0, extractionMs = 0.0;
   int attempts = 0;
   for (const double separation : separations)
   {
@@ -176,9 +177,11 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
     result.Separation = separation;
     placementMs += MillisecondsSince(start);
     const bool made = QuadsOfCones(mesh, topology, options, result, error);
-    attempts += result.Attempts;
+    // Both placements' work is reported.
+    result.Attempts = attempts += result.Attempts;
     result.PlacementMs = placementMs;
-    result.Attempts = attempts;
+    result.GridMapMs = gridMapMs += result.GridMapMs;
+    result.ExtractionMs = extractionMs += result.ExtractionMs;
     if (made)
     {
       return true;
@@ -187,8 +190,10 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
   }
   if (separations.size() > 1)
   {
-    error = "cones " + std::to_string(options.SeparationInTargetEdges) + " target quad edges apart: " + firstError +
-      "; " + std::to_string(options.Placement.MinSeparation) + " sqrt(area) apart: " + error;
+    std::ostringstream both;
+    both << "cones " << options.SeparationInTargetEdges << " target quad edges apart: " << firstError << "; "
+         << options.Placement.MinSeparation << " sqrt(area) apart: " << error;
+    error = both.str();
   }
   return false;
 }
