@@ -332,6 +332,12 @@
         default_values="1.3862943611198906">
         <Documentation>Stop adding valence-3/5 pairs when the spread of the area factor is at most this (ln 4).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="ConeSeparation" command="SetConeSeparation" number_of_elements="1"
+        default_values="3">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Genus 1 and up: placed cones first this many target quad edges apart, then, if their quads
+          fail, 0.08 sqrt(area) apart (0: only the latter).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseInputCones" command="SetUseInputCones" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Use the input's ConeValence point array when present.</Documentation>

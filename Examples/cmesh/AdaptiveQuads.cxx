@@ -54,6 +54,15 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     }
     filter->SetTargetAreaDistortion(x);
   }
+  if (args.Has("--cone-separation"))
+  {
+    const double edges = args.GetDouble("--cone-separation", -1.0);
+    if (!(edges >= 0.0))
+    {
+      throw BadInput("--cone-separation must be at least 0 (target quad edges)");
+    }
+    filter->SetConeSeparation(edges);
+  }
   filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
   filter->Update();
   const cm::ConeQuadsResult* result = filter->GetResult();

@@ -31,7 +31,8 @@ const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] 
                  [--edges-out EDGES.vtp]
                  [--no-hausdorff] [--json]
        cmesh quad IN --singularities adaptive [--size H | --target-quads N] [--max-singularities N]
-                 [--target-distortion X] [-o OUT] [--cones-out CONES.vtp] [--layout-out LAYOUT.vtp]
+                 [--target-distortion X] [--cone-separation E] [-o OUT] [--cones-out CONES.vtp]
+                 [--layout-out LAYOUT.vtp]
                  [--no-hausdorff] [--json]
 
 Builds a quad mesh of an oriented triangle surface. With boundary (genus 0; genus >= 1 with boundary is not
@@ -59,6 +60,8 @@ metric and its iso-lines (vtkQuadFromConeMetric). Default target 4000 quads. The
   --max-singularities N  adaptive: at most N cones (default: the Gauss-Bonnet cones and 12 more)
   --target-distortion X  adaptive: stop adding cone pairs when the area factor's spread (ln of the 95th over the
                      5th percentile) is at most X (default ln 4)
+  --cone-separation E  adaptive, genus >= 1: cones first E target quad edges apart (default 3), then, if
+                     their quads fail, 0.08 sqrt(area) apart (0: only that); JSON cone_separation (sqrt(area))
   --cones-out F      adaptive: write the cones (vertices with their Valence)
   --layout-out F     adaptive: write the T-mesh patch layout, the motorcycle graph traced from the cones
                      (polylines with Trace, TraceEnd; JSON "layout"; the quads get cell data PatchId)
@@ -127,7 +130,8 @@ int RunQuad(const cmesh::Arguments& args)
   {
     throw cmesh::BadInput("--singularities must be zeros or adaptive, not '" + singularities + "'");
   }
-  for (const char* option : { "--max-singularities", "--target-distortion", "--cones-out", "--layout-out" })
+  for (const char* option :
+    { "--max-singularities", "--target-distortion", "--cone-separation", "--cones-out", "--layout-out" })
   {
     if (args.Has(option))
     {
@@ -400,7 +404,7 @@ int RunQuad(const cmesh::Arguments& args)
 
 const cmesh::CommandRegistrar registrar({ "quad", "quad mesh from the Strebel foliation", Usage,
   { "-o", "--size", "--target-quads", "--class", "--edges-out", "--area-balance", "--singularities",
-    "--max-singularities", "--target-distortion", "--cones-out", "--layout-out" },
+    "--max-singularities", "--target-distortion", "--cone-separation", "--cones-out", "--layout-out" },
   { "--json", "--even-leaves", "--sweepable", "--tree-cotree", "--no-hausdorff" },
   RunQuad });
 

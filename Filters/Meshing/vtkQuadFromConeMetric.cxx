@@ -131,6 +131,7 @@ int vtkQuadFromConeMetric::RequestData(
   options.TargetQuadCount = this->TargetQuadCount;
   options.Placement.MaxSingularities = this->MaxSingularities;
   options.Placement.TargetAreaDistortion = this->TargetAreaDistortion;
+  options.SeparationInTargetEdges = this->ConeSeparation;
   std::vector<std::pair<int, int>> given;
   if (this->UseInputCones && !cm::ReadValenceArray(input, "ConeValence", topology, given, error))
   {
@@ -236,6 +237,7 @@ void vtkQuadFromConeMetric::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetQuadCount: " << this->TargetQuadCount << "\n";
   os << indent << "MaxSingularities: " << this->MaxSingularities << "\n";
   os << indent << "TargetAreaDistortion: " << this->TargetAreaDistortion << "\n";
+  os << indent << "ConeSeparation: " << this->ConeSeparation << "\n";
   os << indent << "UseInputCones: " << this->UseInputCones << "\n";
   os << indent << "ComputeHausdorff: " << this->ComputeHausdorff << "\n";
 }

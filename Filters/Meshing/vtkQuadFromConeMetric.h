@@ -66,6 +66,14 @@ public:
   ///@}
 
   ///@{
+  /// Placement on genus ≥ 1: cones first kept this many target quad edges apart, then, if no grid map of those
+  /// passes, 0.08 √area apart (default 3; 0: only the latter;
+  /// cm::ConeQuadsOptions::SeparationInTargetEdges).
+  vtkSetClampMacro(ConeSeparation, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ConeSeparation, double);
+  ///@}
+
+  ///@{
   /// Use the input's `ConeValence` point array when present (default on).
   vtkSetMacro(UseInputCones, bool);
   vtkGetMacro(UseInputCones, bool);
@@ -96,6 +104,7 @@ protected:
   int TargetQuadCount = 4000;
   int MaxSingularities = -1;
   double TargetAreaDistortion = 1.3862943611198906;
+  double ConeSeparation = 3.0;
   bool UseInputCones = true;
   bool ComputeHausdorff = true;
   bool InvalidInput = false;

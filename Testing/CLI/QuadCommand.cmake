@@ -216,6 +216,16 @@ cm_add_cli_test(cli.quad.adaptive_torus EXIT 0 JSON
   LABELS quad)
 set_tests_properties(cli.quad.adaptive_torus PROPERTIES FIXTURES_REQUIRED quad_torus)
 # A sphere: eight valence-3 cones (Gauss–Bonnet), nothing else irregular.
+cm_add_cli_test(cli.quad.adaptive_torus_wide_cones EXIT 0
+  ARGS quad "${quad_dir}/torus.vtp" --singularities adaptive --target-quads 500 --cone-separation 0 --json
+  STDOUT "\"cone_separation\": 0\\.08,"
+  LABELS quad)
+set_tests_properties(cli.quad.adaptive_torus_wide_cones PROPERTIES FIXTURES_REQUIRED quad_torus)
+cm_add_cli_test(cli.quad.adaptive_bad_cone_separation EXIT 2
+  ARGS quad "${quad_dir}/torus.vtp" --singularities adaptive --cone-separation -1
+  STDERR "--cone-separation must be at least 0"
+  LABELS quad)
+set_tests_properties(cli.quad.adaptive_bad_cone_separation PROPERTIES FIXTURES_REQUIRED quad_torus)
 cm_add_cli_test(cli.quad.adaptive_icosphere EXIT 0 JSON
   ARGS quad "${local}/icosphere_642.obj" --singularities adaptive --target-quads 600 --json
   JSON_EQUAL method=cone_metric closed_manifold=true gauss_bonnet_residual=0 folded_quads=0 irregular_vertices=8
