@@ -137,9 +137,9 @@ std::vector<Zero> ZerosOfForm(const IntrinsicTriangulation& triangulation, const
 /// A discrete form can have vertices of order −1, extrema of its local primitive (where cotan weights are
 /// negative), which no holomorphic form has. The orders still sum to −χ, so each sits beside a spurious simple
 /// zero: a pair of total index 0 at the scale of one triangle. Each order −1 is cancelled against the nearest
-/// positive-order zeros within `maxRings` edge rings (breadth first, ties by vertex id). `kept` gets the zeros
-/// left, all of positive order and with the same total; `pairs` counts the cancelled units of order. False, with
-/// the vertex named, when a negative order finds no partner that close.
+/// positive-order zeros within `maxRings` edge rings (breadth first, ties in the mesh's edge order). `kept` gets
+/// the zeros left (by vertex id), all of positive order and with the same total; `pairs` counts the cancelled
+/// units of order. False, with the vertex named, when a negative order finds no partner that close.
 bool CancelSpuriousZeros(const MeshTopology& topology, const std::vector<Zero>& zeros, int maxRings,
   std::vector<Zero>& kept, int& pairs, std::string& error);
 
