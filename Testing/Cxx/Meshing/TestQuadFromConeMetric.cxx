@@ -226,6 +226,19 @@ class SharedAdaptive : public ::testing::TestWithParam<SharedCase>
 {
 };
 
+// vtkQuadFromConeMetric at its defaults and 4000 quads on a shared model (GetResult() null when it failed).
+vtkSmartPointer<vtkQuadFromConeMetric> AdaptiveQuadsAtFourThousand(const std::string& path)
+{
+  std::string error;
+  vtkSmartPointer<vtkPolyData> surface = cm::ReadSurfaceFile(path, error);
+  EXPECT_NE(surface, nullptr) << error;
+  auto filter = vtkSmartPointer<vtkQuadFromConeMetric>::New();
+  filter->SetInputData(surface);
+  filter->SetTargetQuadCount(4000);
+  filter->Update();
+  return filter;
+}
+
 } // namespace
 
 TEST_P(SharedAdaptive, IssueCountsAtFourThousandQuads)
@@ -235,13 +248,7 @@ TEST_P(SharedAdaptive, IssueCountsAtFourThousandQuads)
   // reported (Documentation/ConeMetric.md §6): 0.5–1.7% here, the issue's 1% is not met on all of them yet. Cup's
   // two valence-8 cones pass only when kept apart in the flat metric (ConePlacementOptions::SeparationInFlatMetric).
   CM_REQUIRE_SHARED_FILE(path, GetParam().File);
-  std::string error;
-  vtkSmartPointer<vtkPolyData> surface = cm::ReadSurfaceFile(path, error);
-  ASSERT_NE(surface, nullptr) << error;
-  vtkNew<vtkQuadFromConeMetric> filter;
-  filter->SetInputData(surface);
-  filter->SetTargetQuadCount(4000);
-  filter->Update();
+  const vtkSmartPointer<vtkQuadFromConeMetric> filter = AdaptiveQuadsAtFourThousand(path);
   ASSERT_NE(filter->GetResult(), nullptr);
   vtkPolyData* quads = filter->GetOutput(0);
   ExpectIrregularExactlyAtTheCones(filter);
@@ -262,13 +269,7 @@ TEST(SharedAdaptive, KittenWithinOnePercentAndBobFallsBackToTheWiderSeparation)
     { std::tuple{ "g1_kitten.obj", 3.0 / std::sqrt(4000.0), 0.01 }, std::tuple{ "g1_bob_small.obj", 0.08, 0.01 } })
   {
     CM_REQUIRE_SHARED_FILE(path, file);
-    std::string error;
-    vtkSmartPointer<vtkPolyData> surface = cm::ReadSurfaceFile(path, error);
-    ASSERT_NE(surface, nullptr) << error;
-    vtkNew<vtkQuadFromConeMetric> filter;
-    filter->SetInputData(surface);
-    filter->SetTargetQuadCount(4000);
-    filter->Update();
+    const vtkSmartPointer<vtkQuadFromConeMetric> filter = AdaptiveQuadsAtFourThousand(path);
     ASSERT_NE(filter->GetResult(), nullptr) << file;
     vtkPolyData* quads = filter->GetOutput(0);
     EXPECT_NEAR(Field(quads, "ConeSeparation"), separation, 1e-12) << file;
