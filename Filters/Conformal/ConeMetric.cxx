@@ -217,6 +217,54 @@ bool ValidateDivisor(const MeshTopology& topology, const std::vector<Cone>& cone
   return true;
 }
 
+// Solves hessian · step = rhs to the relative residual `tolerance`: first by conjugate gradients preconditioned
+// with the workspace's factor of an earlier Hessian (a few iterations when the metric moved little), else by
+// factoring this Hessian, which then becomes the workspace's factor. False when the factorization fails.
+bool NewtonStep(const Eigen::SparseMatrix<double>& hessian, const Eigen::VectorXd& rhs, double tolerance,
+  NewtonWorkspace& workspace, Eigen::VectorXd& step)
+{
+  constexpr int maxIterations = 8; // 8 preconditioned solves cost about one factorization of these Laplacians
+  const double target = tolerance * rhs.norm();
+  if (workspace.FactorSize == hessian.rows() && workspace.Factor.ok())
+  {
+    step = Eigen::VectorXd::Zero(rhs.size());
+    Eigen::VectorXd residual = rhs;
+    Eigen::VectorXd z = workspace.Factor.Solve(residual);
+    Eigen::VectorXd direction = z;
+    double rz = residual.dot(z);
+    for (int i = 0; i < maxIterations && rz > 0.0; ++i)
+    {
+      ++workspace.ConjugateGradientIterations;
+      const Eigen::VectorXd image = hessian.selfadjointView<Eigen::Lower>() * direction;
+      const double curvature = direction.dot(image);
+      if (!(curvature > 0.0))
+      {
+        break;
+      }
+      const double alpha = rz / curvature;
+      step += alpha * direction;
+      residual -= alpha * image;
+      if (residual.norm() <= target)
+      {
+        return true;
+      }
+      z = workspace.Factor.Solve(residual);
+      const double next = residual.dot(z);
+      direction = z + (next / rz) * direction;
+      rz = next;
+    }
+  }
+  ++workspace.Factorizations;
+  if (!workspace.Factor.Compute(hessian))
+  {
+    workspace.FactorSize = 0;
+    return false;
+  }
+  workspace.FactorSize = hessian.rows();
+  step = workspace.Factor.Solve(rhs);
+  return true;
+}
+
 } // namespace
 
 // Newton's method with a line search on the directional derivative of the convex energy, g(u + tδ)·δ (it
@@ -224,8 +272,10 @@ bool ValidateDivisor(const MeshTopology& topology, const std::vector<Cone>& cone
 // the exact line search would; the full step is also accepted when it shrinks the gradient (quadratic
 // convergence near the solution).
 bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::VectorXd& theta,
-  const ConeMetricOptions& options, ConeMetric& result, std::string& error)
+  const ConeMetricOptions& options, ConeMetric& result, std::string& error, NewtonWorkspace* workspace)
 {
+  NewtonWorkspace local;
+  NewtonWorkspace& shared = workspace ? *workspace : local;
   const int n = triangulation.NumberOfVertices();
   Eigen::VectorXd u = result.U.size() == n ? result.U : Eigen::VectorXd::Zero(n);
   Eigen::VectorXd sums, weights, trial;
@@ -257,18 +307,23 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
     }
     return reduced;
   };
-  SparseCholesky cholesky;
+  // Whether the accepted line-search trial left u Delaunay with its angle sums and weights computed.
+  bool evaluated = false;
   for (result.Iterations = 0;; ++result.Iterations)
   {
-    const long long flips = MakeDelaunay(triangulation, u);
-    if (flips < 0)
+    if (!evaluated)
     {
-      error = "the cone metric did not become Delaunay within the flip bound (iteration " +
-        std::to_string(result.Iterations) + ")";
-      return false;
+      const long long flips = MakeDelaunay(triangulation, u);
+      if (flips < 0)
+      {
+        error = "the cone metric did not become Delaunay within the flip bound (iteration " +
+          std::to_string(result.Iterations) + ")";
+        return false;
+      }
+      result.Flips += flips;
+      AngleSums(triangulation, u, sums, &weights);
     }
-    result.Flips += flips;
-    AngleSums(triangulation, u, sums, &weights);
+    evaluated = false;
     const Eigen::VectorXd gradient = theta - sums;
     result.CurvatureError = gradient.cwiseAbs().maxCoeff();
     if (result.CurvatureError <= options.Tolerance)
@@ -280,15 +335,14 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
     {
       break;
     }
-    // One factorization object for all iterations: without flips the pattern repeats and its ordering is reused.
-    cholesky.Compute(triangulation.ReducedLaplacian(weights, unknown, numUnknowns));
-    if (!cholesky.ok())
+    Eigen::VectorXd reducedStep;
+    if (!NewtonStep(triangulation.ReducedLaplacian(weights, unknown, numUnknowns), -gather(gradient),
+          std::min(1e-2, result.CurvatureError), shared, reducedStep))
     {
       error = "the cone metric's Hessian (cotan Laplacian) could not be factored at iteration " +
         std::to_string(result.Iterations);
       return false;
     }
-    const Eigen::VectorXd reducedStep = cholesky.Solve(-gather(gradient));
     Eigen::VectorXd step = Eigen::VectorXd::Zero(n);
     for (int v = 0; v < n; ++v)
     {
@@ -304,7 +358,7 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
       trial = u + t * step;
       const long long trialFlips = MakeDelaunay(triangulation, trial);
       result.Flips += std::max(0LL, trialFlips);
-      AngleSums(triangulation, trial, sums, nullptr);
+      AngleSums(triangulation, trial, sums, &weights); // the Hessian is built: its weights are free to reuse
       const Eigen::VectorXd trialGradient = theta - sums;
       // The full step is also taken when it shrinks the gradient: at the Newton step the directional derivative
       // is only zero to second order and may be slightly positive, and halving it there would make the
@@ -312,6 +366,7 @@ bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::Ve
       if (trialFlips >= 0 &&
         (trialGradient.dot(step) <= 0.0 || (t == 1.0 && trialGradient.norm() < (1.0 - 1e-4) * gradient.norm())))
       {
+        evaluated = true;
         break;
       }
     }

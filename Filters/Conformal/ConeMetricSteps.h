@@ -4,6 +4,7 @@
 
 #include "ConeMetric.h"
 #include "HolomorphicForms.h"
+#include "SparseCholesky.h"
 
 namespace cm
 {
@@ -11,11 +12,24 @@ namespace cm
 /// Length of intrinsic edge e in the metric scaled by u: e^{(u_i + u_j)/2} l_e.
 double FlatLength(const IntrinsicTriangulation& triangulation, const Eigen::VectorXd& u, int e);
 
+/// What successive Newton solves on one triangulation share: the factor of an earlier Hessian. The Hessians of
+/// successive iterations, and of neighbouring cone sets, differ little (away from the moved cones the scaled
+/// metric barely changes), so conjugate gradients preconditioned by an old factor replace most factorizations.
+struct NewtonWorkspace
+{
+  SparseCholesky Factor;
+  Eigen::Index FactorSize = 0;
+  int Factorizations = 0;
+  int ConjugateGradientIterations = 0;
+};
+
 /// Newton's method for the conformal factor with angle sums `theta` (any targets that sum to π × faces), from
 /// result.U when it has one value per vertex (else from 0), on `triangulation`, which is Ptolemy-flipped in place.
 /// Sets U, Iterations, Converged and CurvatureError and adds to Flips; false with `error` when it did not converge.
+/// Steps are inexact (relative residual min(10⁻², |gradient|∞), which keeps the convergence quadratic); `workspace`,
+/// when given, carries the factor from one call to the next.
 bool SolveConformalFactor(IntrinsicTriangulation& triangulation, const Eigen::VectorXd& theta,
-  const ConeMetricOptions& options, ConeMetric& result, std::string& error);
+  const ConeMetricOptions& options, ConeMetric& result, std::string& error, NewtonWorkspace* workspace = nullptr);
 
 /// Shifts result.U so that the flat metric has area `inputArea`; fills FlatLengths and LogAreaFactorSpread.
 void NormalizeConeMetric(double inputArea, const std::vector<Cone>& cones, ConeMetric& result);

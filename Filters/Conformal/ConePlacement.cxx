@@ -35,6 +35,8 @@ struct Placer
   /// Per cone vertex: the flat-metric distance of every vertex from it up to Separation (beyond: infinity), for
   /// the current u; cleared by every solve.
   mutable std::map<int, std::vector<double>> Balls;
+  /// The factor that every solve's Newton steps start from (ConeMetricSteps.h).
+  NewtonWorkspace Newton;
 
   Placer(const SurfaceMesh& mesh, const ConePlacementOptions& options, ConePlacement& result)
     : Mesh(mesh)
@@ -84,7 +86,7 @@ struct Placer
     }
     ++Result.Solves;
     Balls.clear();
-    return SolveConformalFactor(*Result.Metric.Triangulation, theta, Options.Metric, Result.Metric, error);
+    return SolveConformalFactor(*Result.Metric.Triangulation, theta, Options.Metric, Result.Metric, error, &Newton);
   }
 
   // Whether v is at least `distance` from the cone at vertex `cone`: in the flat metric e^{2u} g (normalised to

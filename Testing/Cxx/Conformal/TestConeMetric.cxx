@@ -393,3 +393,44 @@ TEST(ConeMetric, DiskWithFourRightAngledCornersBecomesASquare)
     EXPECT_NEAR(length, std::sqrt(area), 1e-8 * std::sqrt(area)) << "side " << side;
   }
 }
+
+TEST(ConeMetric, NewtonStepsFromAnEarlierFactorGiveTheSameMetric)
+{
+  // The conformal factor of a divisor is unique up to a constant, so Newton's method must reach the same u whether
+  // its steps come from factoring each Hessian or from conjugate gradients preconditioned by the factor of an
+  // earlier metric (NewtonWorkspace, as cone placement chains its solves): here that of another divisor.
+  const int nu = 64, nv = 32;
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.0, nu, nv);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  const auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  const auto targets = [&](const std::vector<std::pair<int, int>>& cones) {
+    Eigen::VectorXd theta = Eigen::VectorXd::Constant(torus.NumberOfPoints(), 2.0 * M_PI); // χ = 0
+    for (const auto& [vertex, valence] : cones)
+    {
+      theta[vertex] = 0.5 * M_PI * valence;
+    }
+    return theta;
+  };
+  const auto first = targets({ { id(8, 5), 3 }, { id(-8, -5), 3 }, { id(24, 12), 5 }, { id(-24, -12), 5 } });
+  const auto second = targets({ { id(10, 6), 3 }, { id(-10, -6), 3 }, { id(24, 12), 5 }, { id(-24, -12), 5 } });
+  std::string error;
+
+  cm::IntrinsicTriangulation chained(topology, torus.Points);
+  chained.FlipToDelaunay();
+  cm::ConeMetric chainedMetric;
+  cm::NewtonWorkspace workspace;
+  ASSERT_TRUE(cm::SolveConformalFactor(chained, first, {}, chainedMetric, error, &workspace)) << error;
+  const int factorizationsBefore = workspace.Factorizations;
+  ASSERT_TRUE(cm::SolveConformalFactor(chained, second, {}, chainedMetric, error, &workspace)) << error;
+  EXPECT_LE(chainedMetric.CurvatureError, 1e-10);
+  EXPECT_LT(workspace.Factorizations - factorizationsBefore, chainedMetric.Iterations)
+    << "the second solve factored every Hessian";
+
+  cm::IntrinsicTriangulation fresh(topology, torus.Points);
+  fresh.FlipToDelaunay();
+  cm::ConeMetric freshMetric;
+  ASSERT_TRUE(cm::SolveConformalFactor(fresh, second, {}, freshMetric, error)) << error;
+  const Eigen::VectorXd a = chainedMetric.U.array() - chainedMetric.U.mean();
+  const Eigen::VectorXd b = freshMetric.U.array() - freshMetric.U.mean();
+  EXPECT_LE((a - b).cwiseAbs().maxCoeff(), 1e-8);
+}
