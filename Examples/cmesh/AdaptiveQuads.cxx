@@ -121,6 +121,7 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     json["rounded_fit_residual"] = result->Map.RoundedFitResidual;
     json["refined_faces"] = result->RefinedFaces;
     json["stiffening_iterations"] = result->Map.StiffeningIterations;
+    json["grid_map_attempts"] = result->Attempts;
     json["layout"] = { { "patches", result->Layout.Patches },
       { "rectangular_patches", result->Layout.RectangularPatches }, { "t_junctions", result->Layout.Junctions },
       { "traces", static_cast<int>(result->Layout.Traces.size()) } };

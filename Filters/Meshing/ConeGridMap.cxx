@@ -386,6 +386,7 @@ bool Stiffen(const MeshTopology& topology, const std::vector<FaceFrame>& frames,
   {
     elimination.Add(x.Terms, n - x.Constant);
   }
+  ReducedFit stiff; // one factorization object: the weights change, the pattern and so its ordering do not
   for (int iteration = 0; iteration < options.StiffeningIterations; ++iteration)
   {
     for (size_t f = 0; f < weight.size(); ++f)
@@ -393,7 +394,6 @@ bool Stiffen(const MeshTopology& topology, const std::vector<FaceFrame>& frames,
       weight[f] *= 1.0 + std::min(distortion[f], 4.0);
     }
     fit = BuildFit(topology, frames, field, result.Scale, seams.Wedge, result.Wedges, weight);
-    ReducedFit stiff;
     if (!ReduceFit(fit, elimination, seams.NumWedgeVariables, stiff, error))
     {
       return false;

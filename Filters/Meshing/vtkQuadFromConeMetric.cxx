@@ -206,6 +206,7 @@ int vtkQuadFromConeMetric::RequestData(
   cm::SetFieldValue(fd, "RoundedFitResidual", result->Map.RoundedFitResidual);
   cm::SetFieldValue(fd, "RefinedFaces", result->RefinedFaces);
   cm::SetFieldValue(fd, "StiffeningIterations", result->Map.StiffeningIterations);
+  cm::SetFieldValue(fd, "GridMapAttempts", result->Attempts);
   cm::SetFieldValue(fd, "PlacementMs", result->PlacementMs);
   cm::SetFieldValue(fd, "GridMapMs", result->GridMapMs);
   cm::SetFieldValue(fd, "ExtractionMs", result->ExtractionMs);
