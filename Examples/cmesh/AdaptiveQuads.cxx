@@ -127,6 +127,7 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
       { "traces", static_cast<int>(result->Layout.Traces.size()) } };
     json["timings_ms"] = { { "read", readMs }, { "placement", result->PlacementMs },
       { "grid_map", result->GridMapMs }, { "extraction", result->ExtractionMs },
+      { "hausdorff", FieldNumber(quads, "HausdorffMs", 0.0) },
       { "total", readMs + MillisecondsSince(start) } };
     PrintJson(json);
   }

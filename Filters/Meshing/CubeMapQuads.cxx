@@ -244,31 +244,14 @@ double QuadScaledJacobian(
 void QuadSurfaceHausdorff(const SurfaceMesh& surface, const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads, double& forward, double& backward)
 {
-  std::vector<Eigen::Vector3d> samples;
-  samples.reserve(5 * quads.size());
-  for (const auto& q : quads)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      samples.push_back(0.5 * (points[q[c]] + points[q[(c + 1) % 4]]));
-    }
-    samples.push_back(0.25 * (points[q[0]] + points[q[1]] + points[q[2]] + points[q[3]]));
-  }
   std::vector<std::array<int, 3>> triangles(surface.NumberOfFaces());
   for (int f = 0; f < surface.NumberOfFaces(); ++f)
   {
     triangles[f] = Triangle(surface, f);
   }
-  int where = -1;
-  forward = MaxDistance(TriangleGrid(surface.Points, triangles), samples, where);
-  std::vector<std::array<int, 3>> quadTriangles;
-  quadTriangles.reserve(2 * quads.size());
-  for (const auto& q : quads)
-  {
-    quadTriangles.push_back({ q[0], q[1], q[2] });
-    quadTriangles.push_back({ q[0], q[2], q[3] });
-  }
-  backward = MaxDistance(TriangleGrid(points, quadTriangles), surface.Points, where);
+  const QuadSurfaceDistances distances = MeasureQuadSurfaceDistances(surface.Points, triangles, points, quads);
+  forward = distances.QuadToSurface;
+  backward = distances.SurfaceToQuads;
 }
 
 namespace

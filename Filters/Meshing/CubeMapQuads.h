@@ -110,9 +110,8 @@ std::array<int, 3> CubeCounts(const Eigen::Vector3d& extents, int targetQuads);
 double QuadScaledJacobian(
   const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& p3);
 
-/// Hausdorff distances between quads and a triangle surface: quad edge midpoints and centroids to the surface
-/// (`forward`; the quad vertices lie on it), surface vertices to the quads split into two triangles each
-/// (`backward`).
+/// Hausdorff distances between quads (bilinear patches) and a triangle surface, densely sampled both ways
+/// (cm::MeasureQuadSurfaceDistances): quads to the surface (`forward`), the surface to the quads (`backward`).
 void QuadSurfaceHausdorff(const SurfaceMesh& surface, const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads, double& forward, double& backward);
 

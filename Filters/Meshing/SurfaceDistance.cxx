@@ -245,4 +245,79 @@ double MaxDistance(const TriangleGrid& grid, const std::vector<Eigen::Vector3d>&
   return std::sqrt(worst);
 }
 
+namespace
+{
+
+Eigen::Vector3d Bilinear(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q, double s, double t)
+{
+  return (1.0 - s) * (1.0 - t) * points[q[0]] + s * (1.0 - t) * points[q[1]] + s * t * points[q[2]] +
+    (1.0 - s) * t * points[q[3]];
+}
+
+} // namespace
+
+QuadSurfaceDistances MeasureQuadSurfaceDistances(const std::vector<Eigen::Vector3d>& surfacePoints,
+  const std::vector<std::array<int, 3>>& triangles, const std::vector<Eigen::Vector3d>& quadPoints,
+  const std::vector<std::array<int, 4>>& quads, int subdivisions)
+{
+  const int n = std::max(1, subdivisions);
+  const int lattice = (n + 1) * (n + 1);
+  std::vector<Eigen::Vector3d> quadSamples, patchPoints;
+  std::vector<std::array<int, 3>> patchTriangles;
+  quadSamples.reserve(lattice * quads.size());
+  patchTriangles.reserve(2 * n * n * quads.size());
+  for (const auto& q : quads)
+  {
+    const int base = static_cast<int>(quadSamples.size());
+    for (int i = 0; i <= n; ++i)
+    {
+      for (int j = 0; j <= n; ++j)
+      {
+        quadSamples.push_back(Bilinear(quadPoints, q, double(i) / n, double(j) / n));
+      }
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        const int k = base + i * (n + 1) + j;
+        patchTriangles.push_back({ k, k + n + 1, k + n + 2 });
+        patchTriangles.push_back({ k, k + n + 2, k + 1 });
+      }
+    }
+  }
+  std::vector<Eigen::Vector3d> surfaceSamples = surfacePoints;
+  surfaceSamples.reserve(surfacePoints.size() + triangles.size() * (n + 1) * (n + 2) / 2);
+  for (const auto& t : triangles)
+  {
+    // Barycentric lattice points other than the corners (those are the surface's points, already in).
+    for (int i = 0; i <= n; ++i)
+    {
+      for (int j = 0; i + j <= n; ++j)
+      {
+        if ((i == n) || (j == n) || (i == 0 && j == 0))
+        {
+          continue;
+        }
+        const double a = double(i) / n, b = double(j) / n;
+        surfaceSamples.push_back(
+          (1.0 - a - b) * surfacePoints[t[0]] + a * surfacePoints[t[1]] + b * surfacePoints[t[2]]);
+      }
+    }
+  }
+  QuadSurfaceDistances result;
+  int where = -1;
+  result.QuadToSurface = MaxDistance(TriangleGrid(surfacePoints, triangles), quadSamples, where);
+  if (where >= 0)
+  {
+    result.QuadToSurfaceWhere = quadSamples[where];
+  }
+  result.SurfaceToQuads = MaxDistance(TriangleGrid(quadSamples, patchTriangles), surfaceSamples, where);
+  if (where >= 0)
+  {
+    result.SurfaceToQuadsWhere = surfaceSamples[where];
+  }
+  return result;
+}
+
 } // namespace cm

@@ -42,4 +42,21 @@ private:
 /// maximum (such a sample cannot raise it), so most samples cost one or two triangle tests.
 double MaxDistance(const TriangleGrid& grid, const std::vector<Eigen::Vector3d>& samples, int& where);
 
+/// The two one-sided Hausdorff distances between a quad mesh and a triangle surface, and where each is reached.
+struct QuadSurfaceDistances
+{
+  double QuadToSurface = 0.0, SurfaceToQuads = 0.0;
+  Eigen::Vector3d QuadToSurfaceWhere = Eigen::Vector3d::Zero(), SurfaceToQuadsWhere = Eigen::Vector3d::Zero();
+};
+
+/// Dense samples both ways. A quad's surface is its bilinear patch: splitting it along one diagonal would make
+/// the distance depend on which corner is listed first (on a quad bent over a crease, by half an edge). Each
+/// quad is sampled on a (Subdivisions + 1)² lattice of its patch and measured against the triangles; every
+/// triangle is sampled on a barycentric lattice of `Subdivisions` steps per edge and measured against the patches,
+/// each as 2 Subdivisions² triangles (the bilinear patch is ruled: this is exact along the lattice lines and
+/// within twist / (8 Subdivisions²) elsewhere).
+QuadSurfaceDistances MeasureQuadSurfaceDistances(const std::vector<Eigen::Vector3d>& surfacePoints,
+  const std::vector<std::array<int, 3>>& triangles, const std::vector<Eigen::Vector3d>& quadPoints,
+  const std::vector<std::array<int, 4>>& quads, int subdivisions = 4);
+
 } // namespace cm

@@ -3,6 +3,7 @@
 #include "ConeQuads.h"
 #include "CubeMapQuads.h"
 #include "MeshValidation.h"
+#include "Timing.h"
 #include "cmMeshConversion.h"
 #include "vtkQuadScaledJacobian.h"
 
@@ -166,12 +167,14 @@ int vtkQuadFromConeMetric::RequestData(
   }
   double minJacobian = 0.0, meanJacobian = 0.0;
   vtkSmartPointer<vtkPolyData> quads = QuadPolyData(result->Quads, minJacobian, meanJacobian);
-  double hausdorff = -1.0, forward = -1.0, backward = -1.0;
+  double hausdorff = -1.0, forward = -1.0, backward = -1.0, hausdorffMs = 0.0;
   if (this->ComputeHausdorff)
   {
     // Relative to the input's bounding-box diagonal, which is 1 in the normalized frame.
+    const auto start = std::chrono::steady_clock::now();
     cm::QuadSurfaceHausdorff(mesh, result->Quads.Points, result->Quads.Quads, forward, backward);
     hausdorff = std::max(forward, backward);
+    hausdorffMs = cm::MillisecondsSince(start);
   }
   // Back to the input's units.
   cm::ToWorld(frame, result->Quads.Points);
@@ -210,6 +213,7 @@ int vtkQuadFromConeMetric::RequestData(
   cm::SetFieldValue(fd, "PlacementMs", result->PlacementMs);
   cm::SetFieldValue(fd, "GridMapMs", result->GridMapMs);
   cm::SetFieldValue(fd, "ExtractionMs", result->ExtractionMs);
+  cm::SetFieldValue(fd, "HausdorffMs", hausdorffMs);
   WriteLayout(result->Layout, output, vtkPolyData::GetData(outputVector, 2));
 
   // Output 1: the cones.

@@ -429,49 +429,22 @@ int vtkQuadFromFoliation::RequestData(
     oversized += d > 5.0 * targetEdge ? 1 : 0;
   }
 
-  // Hausdorff distance, both directions: quad edge midpoints and centroids to the input surface (the quad
-  // vertices lie on it by construction); input vertices to the quad mesh (its quads split into two triangles).
+  // Hausdorff distance, both directions, densely sampled; the quads are their bilinear patches.
   double hausdorff = -1.0, forward = -1.0, backward = -1.0;
   Eigen::Vector3d forwardWhere = Eigen::Vector3d::Zero(), backwardWhere = Eigen::Vector3d::Zero();
   if (this->ComputeHausdorff && numQuads > 0)
   {
-    std::vector<Eigen::Vector3d> samples;
-    samples.reserve(quads.Edges.size() + quads.Quads.size());
-    for (const auto& e : quads.Edges)
-    {
-      samples.push_back(0.5 * (quads.Points[e[0]] + quads.Points[e[1]]));
-    }
-    for (const auto& q : quads.Quads)
-    {
-      samples.push_back(
-        0.25 * (quads.Points[q[0]] + quads.Points[q[1]] + quads.Points[q[2]] + quads.Points[q[3]]));
-    }
     std::vector<std::array<int, 3>> inputTriangles(mesh.NumberOfFaces());
     for (int f = 0; f < mesh.NumberOfFaces(); ++f)
     {
       inputTriangles[f] = cm::Triangle(mesh, f);
     }
-    int where = -1;
-    const cm::TriangleGrid toInput(mesh.Points, inputTriangles);
-    forward = cm::MaxDistance(toInput, samples, where);
-    if (where >= 0)
-    {
-      forwardWhere = samples[where];
-    }
-    // The quads as two triangles each (a closest point on a non-planar quad is only approximate).
-    std::vector<std::array<int, 3>> quadTriangles;
-    quadTriangles.reserve(2 * quads.Quads.size());
-    for (const auto& q : quads.Quads)
-    {
-      quadTriangles.push_back({ q[0], q[1], q[2] });
-      quadTriangles.push_back({ q[0], q[2], q[3] });
-    }
-    const cm::TriangleGrid toQuads(quads.Points, quadTriangles);
-    backward = cm::MaxDistance(toQuads, mesh.Points, where);
-    if (where >= 0)
-    {
-      backwardWhere = mesh.Points[where];
-    }
+    const cm::QuadSurfaceDistances distances =
+      cm::MeasureQuadSurfaceDistances(mesh.Points, inputTriangles, quads.Points, quads.Quads);
+    forward = distances.QuadToSurface;
+    backward = distances.SurfaceToQuads;
+    forwardWhere = distances.QuadToSurfaceWhere;
+    backwardWhere = distances.SurfaceToQuadsWhere;
     hausdorff = std::max(forward, backward);
   }
 
