@@ -249,6 +249,51 @@ TEST(SurfaceDistance, GridMatchesBruteForce)
   EXPECT_DOUBLE_EQ(cm::PointTriangleDistance2({ 2.0, 2.0, 0.0 }, a, b, c), 4.5);
 }
 
+TEST(SurfaceDistance, QuadsAreMeasuredAsTheirBilinearPatches)
+{
+  // The saddle z = x y over [0, 1]², finely triangulated, and the one quad with its four corners: the quad's
+  // bilinear patch is that saddle, so both distances vanish up to the triangulation's own error (a 64-grid: its
+  // chords are off the saddle by at most 1/(4·64²)). Split along a diagonal the quad would be 1/4 off at the
+  // centre, and which diagonal would depend on the corner listed first; the measure must not.
+  const int n = 64;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3>> triangles;
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      const double x = double(i) / n, y = double(j) / n;
+      points.emplace_back(x, y, x * y);
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const int k = i * (n + 1) + j;
+      triangles.push_back({ k, k + n + 1, k + n + 2 });
+      triangles.push_back({ k, k + n + 2, k + 1 });
+    }
+  }
+  const std::vector<Eigen::Vector3d> corners{ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 1 }, { 0, 1, 0 } };
+  const double chordError = 1.0 / (4.0 * n * n);
+  for (int first = 0; first < 4; ++first)
+  {
+    const std::array<int, 4> quad{ first, (first + 1) % 4, (first + 2) % 4, (first + 3) % 4 };
+    const cm::QuadSurfaceDistances d = cm::MeasureQuadSurfaceDistances(points, triangles, corners, { quad });
+    EXPECT_LE(d.QuadToSurface, chordError) << "first corner " << first;
+    // The patch as 2·4² triangles is itself off the saddle by at most 1/(4·4²).
+    EXPECT_LE(d.SurfaceToQuads, 1.0 / 64.0 + chordError) << "first corner " << first;
+  }
+  // A flat quad one unit above a flat square: both distances are exactly that unit, reached everywhere.
+  const std::vector<Eigen::Vector3d> square{ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
+  const std::vector<Eigen::Vector3d> lifted{ { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+  const cm::QuadSurfaceDistances flat =
+    cm::MeasureQuadSurfaceDistances(square, { { 0, 1, 2 }, { 0, 2, 3 } }, lifted, { { 0, 1, 2, 3 } });
+  EXPECT_NEAR(flat.QuadToSurface, 1.0, 1e-14);
+  EXPECT_NEAR(flat.SurfaceToQuads, 1.0, 1e-14);
+}
+
 // Issue 17: scale. The same torus scaled by 1e-6 and 1e6 has the same conformal structure and must give the same
 // quads: the same modulus τ, the same quad connectivity, and quad points that are the unit-scale points scaled.
 TEST(Scale, TorusFormsAndQuadsAreScaleInvariant)
