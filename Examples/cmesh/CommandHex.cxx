@@ -245,6 +245,8 @@ int RunHex(const cmesh::Arguments& args)
     json["rings"] = result->Rings;
     json["inverted_before_untangling"] = result->InvertedBeforeUntangling;
     json["untangled_vertices"] = result->UntangledVertices;
+    json["singular_edges"] =
+      cmesh::SingularEdgesJson(result->SingularEdges.Interior, result->SingularEdges.Boundary);
     json["volume"] = result->Volume;
     json["surface_volume"] = surfaceVolume;
     json["volume_relative_error"] = surfaceVolume != 0.0 ? (result->Volume - surfaceVolume) / surfaceVolume : 0.0;

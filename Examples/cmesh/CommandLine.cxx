@@ -122,6 +122,24 @@ void PrintJson(const Json& object)
   std::cout << object.dump(2) << std::endl;
 }
 
+Json SingularEdgesJson(const std::map<int, int>& interior, const std::map<int, int>& boundary)
+{
+  Json result = Json::object();
+  for (const auto& [name, counts] : { std::make_pair("interior", &interior), std::make_pair("boundary", &boundary) })
+  {
+    Json byValence = Json::object();
+    int total = 0;
+    for (const auto& [valence, count] : *counts)
+    {
+      byValence[std::to_string(valence)] = count;
+      total += count;
+    }
+    result[name] = byValence;
+    result[std::string(name) + "_count"] = total;
+  }
+  return result;
+}
+
 bool PictureRequested(const Arguments& args, std::array<int, 2>& size)
 {
   if (!args.Has("--png"))

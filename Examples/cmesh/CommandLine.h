@@ -86,4 +86,8 @@ bool PictureRequested(const Arguments& args, std::array<int, 2>& size);
 /// Prints exactly one JSON object on stdout.
 void PrintJson(const Json& object);
 
+/// The singular edges of a hex mesh (cm::HexSingularEdges, as two valence → count maps) as
+/// {"interior": {"3": n, ...}, "boundary": {...}, "interior_count": N, "boundary_count": M}.
+Json SingularEdgesJson(const std::map<int, int>& interior, const std::map<int, int>& boundary);
+
 } // namespace cmesh

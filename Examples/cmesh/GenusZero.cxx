@@ -291,6 +291,7 @@ int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double rea
     json["tet_points"] = result->TetPoints;
     json["not_located"] = result->NotLocated;
     json["inverted_before_untangling"] = result->InvertedBeforeImprovement;
+    json["singular_edges"] = SingularEdgesJson(result->SingularEdges.Interior, result->SingularEdges.Boundary);
     json["volume"] = volume;
     json["surface_volume"] = surfaceVolume;
     json["volume_relative_error"] = surfaceVolume != 0.0 ? (volume - surfaceVolume) / surfaceVolume : 0.0;
@@ -411,7 +412,8 @@ Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, 
       { "inverted", result->Inverted }, { "min_scaled_jacobian", FieldNumber(hexes, "MinScaledJacobian") },
       { "mean_scaled_jacobian", FieldNumber(hexes, "MeanScaledJacobian") }, { "tets", result->Tetrahedra },
       { "volume", volume }, { "surface_volume", surfaceVolume },
-      { "volume_relative_error", surfaceVolume != 0.0 ? (volume - surfaceVolume) / surfaceVolume : 0.0 } };
+      { "volume_relative_error", surfaceVolume != 0.0 ? (volume - surfaceVolume) / surfaceVolume : 0.0 },
+      { "singular_edges", SingularEdgesJson(result->SingularEdges.Interior, result->SingularEdges.Boundary) } };
     write(hexes, prefix + "-hex.vtu");
   }
   report["steps"]["hex"] = hexStep;

@@ -352,6 +352,7 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
         { "twist", swept->Structure.Twist }, { "block_size", swept->BlockSize }, { "rings", swept->Rings },
         { "inverted_before_untangling", swept->InvertedBeforeUntangling },
         { "untangled_vertices", swept->UntangledVertices }, { "volume", swept->Volume },
+        { "singular_edges", SingularEdgesJson(swept->SingularEdges.Interior, swept->SingularEdges.Boundary) },
         { "surface_volume", surfaceVolume },
         { "volume_relative_error", surfaceVolume != 0.0 ? (swept->Volume - surfaceVolume) / surfaceVolume : 0.0 },
         { "timings_ms",

@@ -488,6 +488,7 @@ BallHexStatus BuildBallHexMesh(const SurfaceMesh& surface, const std::vector<Eig
   result.MeanScaledJacobian = mesh.Hexes.empty() ? 0.0 : sum / static_cast<double>(mesh.Hexes.size());
   result.Volume = HexMeshVolume(mesh);
   result.BoundaryMatchesQuads = BoundaryEqualsQuads(mesh, quadSurface);
+  result.SingularEdges = CountSingularEdges(mesh);
   result.TotalMs = MillisecondsSince(start);
   if (!result.BoundaryMatchesQuads)
   {

@@ -99,6 +99,9 @@ struct BallHexResult
   bool ImprovementReverted = false;
   /// The faces of exactly one hex are exactly the quads.
   bool BoundaryMatchesQuads = false;
+  /// Edges of valence ≠ 4 inside, ≠ 2 on the boundary: with padding the core cube's 4(n_x + n_y + n_z) edges
+  /// and its 8 corners' diagonals out to the surface corners, all valence 3.
+  HexSingularEdges SingularEdges;
   /// Σ of the trilinear hexes' exact volumes; the volume the bilinear quads enclose.
   double Volume = 0.0, QuadSurfaceVolume = 0.0;
   double TetGenMs = 0.0, HarmonicMapMs = 0.0, LocateMs = 0.0, ImproveMs = 0.0, TotalMs = 0.0;

@@ -577,6 +577,7 @@ HexSweepStatus SweepHexMesh(
 
   result.Volume = HexMeshVolume(mesh);
   result.BoundaryMatchesInput = BoundaryEqualsQuads(mesh, quads);
+  result.SingularEdges = CountSingularEdges(mesh);
   if (!result.BoundaryMatchesInput)
   {
     error = "internal error: the hex mesh's boundary is not the input quad mesh";

@@ -90,6 +90,8 @@ struct HexSweepResult
   int UntangleSweeps = 0, UntangledVertices = 0;
   /// The boundary faces of the hex mesh (faces of exactly one hex) are the input quads (as vertex sets).
   bool BoundaryMatchesInput = false;
+  /// Edges of valence ≠ 4 inside, ≠ 2 on the boundary: the O-grid's 4 block corners swept, 4 per row, valence 3.
+  HexSingularEdges SingularEdges;
   /// Σ of the hex volumes (the trilinear cells' exact volumes) and the volume enclosed by the input quads.
   double Volume = 0.0, QuadSurfaceVolume = 0.0;
   /// When the input is rejected: 1 / 0 the hex-existence verdict of the quads (CheckHexExistence), −1 unknown.

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace cm
 {
@@ -139,6 +142,85 @@ double EnclosedVolume(const SurfaceMesh& mesh)
     }
   }
   return volume / 6.0;
+}
+
+int HexSingularEdges::InteriorCount() const
+{
+  int n = 0;
+  for (const auto& [valence, count] : Interior)
+  {
+    n += count;
+  }
+  return n;
+}
+
+int HexSingularEdges::BoundaryCount() const
+{
+  int n = 0;
+  for (const auto& [valence, count] : Boundary)
+  {
+    n += count;
+  }
+  return n;
+}
+
+HexSingularEdges CountSingularEdges(const HexMesh& mesh)
+{
+  constexpr int edges[12][2] = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 4, 5 }, { 5, 6 }, { 6, 7 }, { 7, 4 },
+    { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
+  constexpr int faces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 },
+    { 3, 0, 4, 7 } };
+  const auto edgeKey = [](int a, int b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+  };
+  std::unordered_map<std::uint64_t, int> valence;
+  std::map<std::array<int, 4>, int> faceUses;
+  for (const auto& h : mesh.Hexes)
+  {
+    for (const auto& e : edges)
+    {
+      ++valence[edgeKey(h[e[0]], h[e[1]])];
+    }
+    for (const auto& face : faces)
+    {
+      std::array<int, 4> key{ h[face[0]], h[face[1]], h[face[2]], h[face[3]] };
+      std::sort(key.begin(), key.end());
+      ++faceUses[key];
+    }
+  }
+  // Boundary edges: the sides of the faces used by one hex.
+  std::unordered_set<std::uint64_t> onBoundary;
+  for (const auto& h : mesh.Hexes)
+  {
+    for (const auto& face : faces)
+    {
+      std::array<int, 4> key{ h[face[0]], h[face[1]], h[face[2]], h[face[3]] };
+      std::sort(key.begin(), key.end());
+      if (faceUses[key] == 1)
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          onBoundary.insert(edgeKey(h[face[i]], h[face[(i + 1) % 4]]));
+        }
+      }
+    }
+  }
+  HexSingularEdges result;
+  for (const auto& [key, n] : valence)
+  {
+    if (onBoundary.count(key))
+    {
+      if (n != 2)
+      {
+        ++result.Boundary[n];
+      }
+    }
+    else if (n != 4)
+    {
+      ++result.Interior[n];
+    }
+  }
+  return result;
 }
 
 bool BoundaryEqualsQuads(const HexMesh& mesh, const SurfaceMesh& quads)

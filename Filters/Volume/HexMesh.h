@@ -11,6 +11,7 @@
 #include <algorithm>
 
 #include <array>
+#include <map>
 #include <vector>
 
 namespace cm
@@ -69,6 +70,19 @@ void HexQualityCensus(const HexMesh& mesh, int& inverted, double& smallest);
 bool OrientHexesPositively(HexMesh& mesh);
 /// The vertices joined to each vertex by a hex edge, sorted, once each.
 std::vector<std::vector<int>> HexEdgeNeighbours(const HexMesh& mesh);
+
+/// The singular edges of a hex mesh, by valence (the number of hexes around the edge): an interior edge is regular
+/// with 4, an edge on the boundary (on a face used by one hex) with 2. Where they lie says what structure the
+/// mesh has: the sweep's are the O-grid block corners swept around the longitude, the ball's the core cube's edges
+/// and its corners' diagonals through the padding.
+struct HexSingularEdges
+{
+  std::map<int, int> Interior; // valence ≠ 4 → number of interior edges with it
+  std::map<int, int> Boundary; // valence ≠ 2 → number of boundary edges with it
+  int InteriorCount() const;
+  int BoundaryCount() const;
+};
+HexSingularEdges CountSingularEdges(const HexMesh& mesh);
 
 /// Signed volume enclosed by a closed oriented polygon surface: quads as bilinear patches (exact), other faces
 /// fanned into triangles.

@@ -14,9 +14,11 @@ set_tests_properties(cli.hex.make_genus2 PROPERTIES FIXTURES_SETUP hex_genus2)
 cm_add_cli_test(cli.hex.torus EXIT 0 JSON
   ARGS hex "${hex_dir}/torus.vtp" --target-quads 1500 --json -o "${hex_dir}/torus_hex.vtu"
     --quads-out "${hex_dir}/torus_quads.vtp"
-  JSON_EQUAL boundary_matches_input=true inverted=0
+  JSON_EQUAL boundary_matches_input=true inverted=0 singular_edges.boundary_count=0
   STDOUT "\"hexes\": [1-9]" "\"min_scaled_jacobian\": 0\\.[5-9]" "\"meridian_edges\": [0-9]+" "\"tets\": [1-9]"
     "\"not_located\": 0"
+    # the only singular edges: the O-grid block's corners swept, valence 3
+    "\"interior\": \\{\n +\"3\": [1-9][0-9]*\n +\\}"
   LABELS hex)
 set_tests_properties(cli.hex.torus PROPERTIES FIXTURES_REQUIRED hex_torus FIXTURES_SETUP hex_torus_mesh)
 # The written hex mesh reads back and converts to Gmsh.

@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -38,6 +39,8 @@ struct BallFigures
 {
   int Hexes = 0, Quads = 0, Inverted = 0;
   double Min = 0.0, Mean = 0.0, CoreMin = 0.0, VolumeError = 0.0, Ms = 0.0, HexMs = 0.0;
+  std::array<int, 3> Counts{ 0, 0, 0 };
+  cm::HexSingularEdges SingularEdges;
 };
 
 double Field(vtkDataObject* data, const char* name)
@@ -73,6 +76,8 @@ BallFigures RunBall(vtkPolyData* surface, int targetQuads, bool padding = true, 
   vtkUnstructuredGrid* hexes = ball->GetOutput();
   vtkPolyData* boundary = vtkPolyData::SafeDownCast(ball->GetOutputDataObject(1));
   const auto& n = quads->Counts;
+  figures.Counts = { n[0], n[1], n[2] };
+  figures.SingularEdges = result->SingularEdges;
   figures.Quads = static_cast<int>(quads->Quads.size());
   figures.Hexes = static_cast<int>(hexes->GetNumberOfCells());
   EXPECT_EQ(figures.Hexes, n[0] * n[1] * n[2] + (padding ? figures.Quads : 0));
@@ -171,6 +176,12 @@ TEST(BallHexMesh, PaddedSphereIsAnOGridBall)
   // The exact P1 harmonic map of a round ball onto the unit ball is affine (linear precision), so the inner cube
   // is flat and the padding radial: the O-grid, whose worst corner is the inner cube's, 1/√3.
   EXPECT_NEAR(f.CoreMin, 1.0 / std::sqrt(3.0), 1e-3);
+  // Its singular edges: the core cube's 4(n_x + n_y + n_z) edges (one core hex and the two padding hexes of the
+  // faces beside it) and the 8 diagonals from the core's corners to the surface's (three padding hexes), all of
+  // valence 3; the surface's cube curves are regular boundary edges (two padding hexes).
+  const auto& n = f.Counts;
+  EXPECT_EQ(f.SingularEdges.Interior, (std::map<int, int>{ { 3, 4 * (n[0] + n[1] + n[2]) + 8 } }));
+  EXPECT_TRUE(f.SingularEdges.Boundary.empty());
 }
 
 TEST(BallHexMesh, BoxDomainIsValidButBendsTheLattice)
@@ -203,6 +214,11 @@ TEST(BallHexMesh, WithoutPaddingTheBoxEdgesFlatten)
   const BallFigures bare = RunBall(sphere, 1500, false);
   EXPECT_LT(bare.Min, padded.Min);
   EXPECT_LE(bare.VolumeError, 0.01);
+  // Unpadded, the lattice's box edges lie on the surface with one hex each: 4(n_x + n_y + n_z) boundary edges of
+  // valence 1, and nothing singular inside.
+  const auto& n = bare.Counts;
+  EXPECT_TRUE(bare.SingularEdges.Interior.empty());
+  EXPECT_EQ(bare.SingularEdges.Boundary, (std::map<int, int>{ { 1, 4 * (n[0] + n[1] + n[2]) } }));
 }
 
 // Input 1: the quads of a vtkQuadFromCubeMap already run (cmesh gates them first) are used as they are: the cube

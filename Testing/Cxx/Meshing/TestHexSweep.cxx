@@ -140,6 +140,11 @@ TEST(HexSweep, AnalyticTorusGrid)
   EXPECT_EQ(result.BlockSize, 6);
   EXPECT_EQ(result.DiskQuads, 36 + result.Rings * 24);
   EXPECT_EQ(static_cast<int>(result.Mesh.Hexes.size()), 64 * result.DiskQuads);
+  // The only singular edges are the block's 4 corners swept through the 64 rows (3 hexes around each); the
+  // boundary, a torus grid, has none.
+  EXPECT_EQ(result.SingularEdges.Interior, (std::map<int, int>{ { 3, 4 * 64 } }));
+  EXPECT_TRUE(result.SingularEdges.Boundary.empty());
+  EXPECT_EQ(result.SingularEdges.InteriorCount(), 256);
 }
 
 // Both placements (TetGen volumetric harmonic map, the default, and the structured grid's own harmonic map) meet
