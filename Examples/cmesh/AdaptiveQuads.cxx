@@ -122,6 +122,9 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     json["refined_faces"] = result->RefinedFaces;
     json["stiffening_iterations"] = result->Map.StiffeningIterations;
     json["grid_map_attempts"] = result->Attempts;
+    json["min_scaled_jacobian_before_quality"] = result->MinScaledJacobianBeforeQuality;
+    json["quality_sweeps"] = result->QualitySweeps;
+    json["quality_moved_points"] = result->QualityMovedPoints;
     json["layout"] = { { "patches", result->Layout.Patches },
       { "rectangular_patches", result->Layout.RectangularPatches }, { "t_junctions", result->Layout.Junctions },
       { "traces", static_cast<int>(result->Layout.Traces.size()) } };

@@ -1,7 +1,7 @@
 # Pure math of this module (no VTK types): the integer grid map, the quad extraction and the pipeline.
 add_library(ConformalMeshingMeshingMath STATIC IntegerGridMap.cxx GridMapRounding.cxx GridMapCorrection.cxx
   GridMapUntangling.cxx AreaBalance.cxx QuadExtraction.cxx QuadMeshGate.cxx QuadMeshing.cxx
-  SurfaceDistance.cxx CubeMapQuads.cxx CubeMapRelaxation.cxx BoundaryQuads.cxx
+  SurfaceDistance.cxx CubeMapQuads.cxx CubeMapRelaxation.cxx QuadSurfaceRelaxation.cxx BoundaryQuads.cxx
   BoundaryQuadsCorners.cxx BoundaryQuadsLattice.cxx BoundaryQuadsBalance.cxx BoundaryQuadsPolygon.cxx
   BoundaryQuadsPolygonMetric.cxx
   StarRefinement.cxx IsometricFrames.cxx ConeGridMap.cxx ConeGridMapField.cxx ConeGridMapFit.cxx ConeQuads.cxx

@@ -1,8 +1,11 @@
 #include "ConeQuads.h"
 
+#include "CubeMapQuads.h" // QuadScaledJacobian
+#include "QuadSurfaceRelaxation.h"
 #include "StarRefinement.h"
 #include "Timing.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -42,6 +45,74 @@ std::unique_ptr<RefinedMesh> RefineConeStars(const SurfaceMesh& mesh, const Mesh
   }
   AssembleRefinedMesh(points, faces, *refined);
   return refined;
+}
+
+double WorstQuad(const QuadMesh& quads)
+{
+  double worst = 1.0;
+  for (const auto& q : quads.Quads)
+  {
+    worst = std::min(worst, QuadScaledJacobian(quads.Points[q[0]], quads.Points[q[1]], quads.Points[q[2]],
+                              quads.Points[q[3]]));
+  }
+  return worst;
+}
+
+// ConeQuadsOptions::QualityTarget: the worst quads' points moved on the surface while that raises them. A quad
+// next to two close cones or on a sharp bend can come out of the rounding with a corner of 8° although its
+// neighbours would let it open; moving its points evens the angles out. The gate is run again.
+void ImproveWorstQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const ConeQuadsOptions& options,
+  ConeQuadsResult& result)
+{
+  QuadMesh& quads = result.Quads;
+  result.MinScaledJacobianBeforeQuality = WorstQuad(quads);
+  if (options.QualitySweeps <= 0 || !(result.MinScaledJacobianBeforeQuality < options.QualityTarget))
+  {
+    return;
+  }
+  const QuadMesh before = quads;
+  std::vector<std::array<int, 3>> triangles(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    triangles[f] = Triangle(mesh, f);
+  }
+  QuadSurfaceRelaxation moves(mesh.Points, triangles, quads.Quads, quads.Points, quads.PointFace,
+    quads.PointBarycentric);
+  std::vector<char> moved(quads.Points.size(), 0);
+  // A candidate's worth: the worst quad at the point, or −1 when a corner it changes folds against the surface.
+  const auto objective = [&](int p) {
+    return moves.WorstSurfaceCornerAround(p) > 0.0 ? moves.WorstQuadAround(p) : -1.0;
+  };
+  const auto better = [](double was, double now) { return now > was; };
+  for (int sweep = 0; sweep < options.QualitySweeps; ++sweep)
+  {
+    const std::vector<char> active = moves.PointsAround([&](int q) {
+      const auto& quad = quads.Quads[q];
+      return QuadScaledJacobian(quads.Points[quad[0]], quads.Points[quad[1]], quads.Points[quad[2]],
+               quads.Points[quad[3]]) < options.QualityTarget;
+    });
+    const std::vector<Eigen::Vector3d> points = quads.Points;
+    const int count = moves.Sweep(active, objective, better);
+    ++result.QualitySweeps;
+    for (size_t p = 0; p < points.size(); ++p)
+    {
+      moved[p] = moved[p] || points[p] != quads.Points[p];
+    }
+    if (count == 0 || !(WorstQuad(quads) < options.QualityTarget))
+    {
+      break;
+    }
+  }
+  result.QualityMovedPoints = static_cast<int>(std::count(moved.begin(), moved.end(), 1));
+  const QuadMeshGate gate =
+    GateConeQuadMesh(mesh, quads, result.Check, result.Map.Cones, topology.EulerCharacteristic());
+  if (!gate.Passed)
+  {
+    quads = before; // the moves never fold a corner, so this is a safeguard
+    result.QualityMovedPoints = 0;
+    return;
+  }
+  result.Gate = gate;
 }
 
 // The grid maps of the cones in result.Cones, attempt after attempt, until quads pass the gate.
@@ -119,6 +190,7 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
     result.ExtractionMs += MillisecondsSince(start);
     if (extracted && result.Gate.Passed)
     {
+      ImproveWorstQuads(mesh, topology, options, result);
       result.Layout = ComputeQuadLayout(static_cast<int>(result.Quads.Points.size()), result.Quads.Quads);
       return true;
     }

@@ -39,6 +39,12 @@ struct ConeQuadsOptions
   /// can follow the surface's features. When no grid map of those cones passes, they are placed again
   /// Placement.MinSeparation apart. 0 or a separation not below Placement.MinSeparation: only the latter.
   double SeparationInTargetEdges = 3.0;
+  /// After the gate: while some quad's scaled Jacobian (Verdict's) is below QualityTarget, the points of those quads
+  /// and their edge neighbours are moved on the surface (QuadSurfaceRelaxation.h), each to the candidate that
+  /// raises the worst quad at it without folding a corner against the surface; at most QualitySweeps sweeps.
+  /// Connectivity is kept; the gate is run again and the moves undone if it fails. 0 sweeps: off.
+  double QualityTarget = 0.3;
+  int QualitySweeps = 10;
 };
 
 struct ConeQuadsResult
@@ -58,6 +64,9 @@ struct ConeQuadsResult
   QuadMesh Quads;
   QuadMeshCheck Check;
   QuadMeshGate Gate;
+  /// The worst quad scaled Jacobian before the quality sweeps, the sweeps made and the points they moved.
+  double MinScaledJacobianBeforeQuality = 0.0;
+  int QualitySweeps = 0, QualityMovedPoints = 0;
   /// The T-mesh patch layout of the quads that passed: the motorcycle graph traced from the cones (QuadLayout.h).
   QuadLayout Layout;
   double PlacementMs = 0.0, GridMapMs = 0.0, ExtractionMs = 0.0;

@@ -210,6 +210,9 @@ int vtkQuadFromConeMetric::RequestData(
   cm::SetFieldValue(fd, "RefinedFaces", result->RefinedFaces);
   cm::SetFieldValue(fd, "StiffeningIterations", result->Map.StiffeningIterations);
   cm::SetFieldValue(fd, "GridMapAttempts", result->Attempts);
+  cm::SetFieldValue(fd, "MinScaledJacobianBeforeQuality", result->MinScaledJacobianBeforeQuality);
+  cm::SetFieldValue(fd, "QualitySweeps", result->QualitySweeps);
+  cm::SetFieldValue(fd, "QualityMovedPoints", result->QualityMovedPoints);
   cm::SetFieldValue(fd, "PlacementMs", result->PlacementMs);
   cm::SetFieldValue(fd, "GridMapMs", result->GridMapMs);
   cm::SetFieldValue(fd, "ExtractionMs", result->ExtractionMs);

@@ -18,7 +18,9 @@
  * `MinScaledJacobian`, `MeanScaledJacobian`, `HausdorffRelative` (symmetric, over the input's bounding-box
  * diagonal; −1 when not computed), `HausdorffQuadToInputRelative`, `HausdorffInputToQuadRelative`,
  * `ConesPlaced`, `MaxHolonomyDeviation` and `AreaSpread` (placed cones), `FitResidual`, `RoundedFitResidual`,
- * `RefinedFaces`, `StiffeningIterations`, `GridMapAttempts`, `PlacementMs`, `GridMapMs`, `ExtractionMs`, `HausdorffMs` (the measurement's own time).
+ * `RefinedFaces`, `StiffeningIterations`, `GridMapAttempts`, `MinScaledJacobianBeforeQuality`, `QualitySweeps`,
+ * `QualityMovedPoints` (cm::ConeQuadsOptions::QualityTarget), `PlacementMs`, `GridMapMs`, `ExtractionMs`,
+ * `HausdorffMs` (the measurement's own time).
  * Output 1: the cones as vertices (point data `Valence`, `InputPoint`).
  * Output 2: the T-mesh patch layout: the motorcycle graph traced from the irregular vertices (cm::QuadLayout) as
  * polylines through the quad points (cell data `Trace`, `TraceEnd`: 0 at a cone, 1 on the boundary, 2 at a

@@ -244,8 +244,9 @@ vtkSmartPointer<vtkQuadFromConeMetric> AdaptiveQuadsAtFourThousand(const std::st
 TEST_P(SharedAdaptive, IssueCountsAtFourThousandQuads)
 {
   // Issue 13's counts on the shared models the adaptive quads pass on: irregular vertices ≤ 12 + (2g − 2) (all
-  // of them cones), quad count within ±10%, min scaled Jacobian ≥ 0.3, no folds. The Hausdorff distance is
-  // reported (Documentation/ConeMetric.md §6): 0.5–1.7% here, the issue's 1% is not met on all of them yet. Cup's
+  // of them cones), quad count within ±10%, min scaled Jacobian ≥ 0.3 (fertility and thingi1146164 through the
+  // quality sweeps: 0.14 and 0.21 before), no folds. The Hausdorff distance is reported
+  // (Documentation/ConeMetric.md §6): 0.4–7.5% here, the issue's 1% is not met on all of them yet. Cup's
   // two valence-8 cones pass only when kept apart in the flat metric (ConePlacementOptions::SeparationInFlatMetric).
   CM_REQUIRE_SHARED_FILE(path, GetParam().File);
   const vtkSmartPointer<vtkQuadFromConeMetric> filter = AdaptiveQuadsAtFourThousand(path);
@@ -282,7 +283,8 @@ TEST(SharedAdaptive, KittenWithinOnePercentAndBobFallsBackToTheWiderSeparation)
 INSTANTIATE_TEST_SUITE_P(Models, SharedAdaptive,
   ::testing::Values(SharedCase{ "g1_kitten.obj", 1 }, SharedCase{ "g2_eight_gu.obj", 2 },
     SharedCase{ "g3_3holes_2k.obj", 3 }, SharedCase{ "g0_spot.obj", 0 }, SharedCase{ "g2_cup.off", 2 },
-    SharedCase{ "g1_bob_small.obj", 1 }),
+    SharedCase{ "g1_bob_small.obj", 1 }, SharedCase{ "g4_fertility.off", 4 },
+    SharedCase{ "g4_thingi1146164.off", 4 }),
   [](const ::testing::TestParamInfo<SharedCase>& info) {
     std::string name = info.param.File;
     return name.substr(0, name.find('.'));

@@ -1,7 +1,9 @@
 // The integer grid map and the quad extraction (pure C++ core) on analytic tori: a torus of revolution has a
 // holomorphic 1-form without zeros, so its Strebel quad mesh is a perfectly regular grid.
 #include "MeshValidation.h"
+#include "CubeMapQuads.h"
 #include "QuadMeshing.h"
+#include "QuadSurfaceRelaxation.h"
 #include "SurfaceDistance.h"
 #include "TestSurfaces.h"
 
@@ -393,4 +395,98 @@ TEST(SpuriousZeros, OrderMinusOneCancelsAgainstTheNearestZero)
   // Beyond the ring bound: refused with the vertex.
   EXPECT_FALSE(cm::CancelSpuriousZeros(topology, { { edge[0], -1 }, { far, 1 } }, 2, kept, pairs, error));
   EXPECT_NE(error.find("at vertex " + std::to_string(edge[0])), std::string::npos) << error;
+}
+
+TEST(QuadSurfaceRelaxation, RaisesTheWorstQuadAndKeepsThePointsOnTheSurface)
+{
+  // A 6 × 6 grid of unit quads on the plane z = 0, which is triangulated 60 × 60 under it; one interior point is
+  // pushed 0.45 along a diagonal, which leaves a quad with a corner of 11° (scaled Jacobian 0.198). Moving the points towards their
+  // neighbours' mean, each move kept only when it raises the worst quad at the point, restores the grid.
+  const int n = 60, m = 6;
+  std::vector<Eigen::Vector3d> surface;
+  std::vector<std::array<int, 3>> triangles;
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      surface.emplace_back(double(m) * i / n, double(m) * j / n, 0.0);
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const int k = i * (n + 1) + j;
+      triangles.push_back({ k, k + n + 1, k + n + 2 });
+      triangles.push_back({ k, k + n + 2, k + 1 });
+    }
+  }
+  // The triangle holding (x, y) and its barycentric coordinates (the plane's own parametrization).
+  const auto locate = [&](double x, double y, int& face, Eigen::Vector3d& bary) {
+    const double h = double(m) / n;
+    const int i = std::min(n - 1, static_cast<int>(x / h)), j = std::min(n - 1, static_cast<int>(y / h));
+    const double s = x / h - i, t = y / h - j;
+    face = 2 * (i * n + j) + (s >= t ? 0 : 1);
+    bary = s >= t ? Eigen::Vector3d(1 - s, s - t, t) : Eigen::Vector3d(1 - t, s, t - s);
+  };
+  std::vector<Eigen::Vector3d> points;
+  std::vector<int> pointFace;
+  std::vector<Eigen::Vector3d> pointBarycentric;
+  for (int i = 0; i <= m; ++i)
+  {
+    for (int j = 0; j <= m; ++j)
+    {
+      const bool pushed = i == 3 && j == 3;
+      const double x = i + (pushed ? 0.45 : 0.0), y = j + (pushed ? 0.45 : 0.0);
+      points.emplace_back(x, y, 0.0);
+      int face = 0;
+      Eigen::Vector3d bary;
+      locate(x, y, face, bary);
+      pointFace.push_back(face);
+      pointBarycentric.push_back(bary);
+    }
+  }
+  std::vector<std::array<int, 4>> quads;
+  for (int i = 0; i < m; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const int k = i * (m + 1) + j;
+      quads.push_back({ k, k + m + 1, k + m + 2, k + 1 }); // counter-clockwise seen from +z
+    }
+  }
+  const auto worst = [&]() {
+    double w = 1.0;
+    for (const auto& q : quads)
+    {
+      w = std::min(w, cm::QuadScaledJacobian(points[q[0]], points[q[1]], points[q[2]], points[q[3]]));
+    }
+    return w;
+  };
+  ASSERT_LT(worst(), 0.3);
+  cm::QuadSurfaceRelaxation moves(surface, triangles, quads, points, pointFace, pointBarycentric);
+  EXPECT_EQ(moves.FoldedQuads(), 0);
+  const auto objective = [&](int p) {
+    return moves.WorstSurfaceCornerAround(p) > 0.0 ? moves.WorstQuadAround(p) : -1.0;
+  };
+  for (int sweep = 0; sweep < 20 && worst() < 0.95; ++sweep)
+  {
+    const auto active = moves.PointsAround([&](int q) {
+      const auto& quad = quads[q];
+      return cm::QuadScaledJacobian(points[quad[0]], points[quad[1]], points[quad[2]], points[quad[3]]) < 0.95;
+    });
+    moves.Sweep(active, objective, [](double was, double now) { return now > was; });
+  }
+  EXPECT_GE(worst(), 0.95);
+  EXPECT_EQ(moves.FoldedQuads(), 0);
+  for (size_t p = 0; p < points.size(); ++p)
+  {
+    // On the surface, and where its triangle and barycentric coordinates say.
+    EXPECT_EQ(points[p].z(), 0.0);
+    const auto& t = triangles[pointFace[p]];
+    const Eigen::Vector3d& b = pointBarycentric[p];
+    EXPECT_LT((b[0] * surface[t[0]] + b[1] * surface[t[1]] + b[2] * surface[t[2]] - points[p]).norm(), 1e-12);
+  }
+  // The boundary of the grid only moves along itself: its corners stay where they are (their quads are square).
+  EXPECT_EQ(points[0], Eigen::Vector3d(0, 0, 0));
 }
