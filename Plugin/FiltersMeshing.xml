@@ -338,6 +338,11 @@
         <Documentation>Genus 1 and up: placed cones first this many target quad edges apart, then, if their quads
           fail, 0.08 sqrt(area) apart (0: only the latter).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="AreaBalance" command="SetAreaBalance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>0: the quads of the cones' flat metric; up to 1: quads more even in size where the area
+          factor stays uneven (the map is no longer conformal away from the cones).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseInputCones" command="SetUseInputCones" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Use the input's ConeValence point array when present.</Documentation>

@@ -24,7 +24,7 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
       std::to_string(input.Report.Summary.BoundaryLoops) + " boundary loops); surfaces with boundary get "
       "boundary-aligned quads without it");
   }
-  for (const char* option : { "--class", "--tree-cotree", "--even-leaves", "--sweepable", "--area-balance" })
+  for (const char* option : { "--class", "--tree-cotree", "--even-leaves", "--sweepable" })
   {
     if (args.Has(option))
     {
@@ -62,6 +62,15 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
       throw BadInput("--cone-separation must be at least 0 (target quad edges)");
     }
     filter->SetConeSeparation(edges);
+  }
+  if (args.Has("--area-balance"))
+  {
+    const double balance = args.GetDouble("--area-balance", -1.0);
+    if (!(balance >= 0.0 && balance <= 1.0))
+    {
+      throw BadInput("--area-balance must be between 0 and 1");
+    }
+    filter->SetAreaBalance(balance);
   }
   filter->SetComputeHausdorff(!args.Has("--no-hausdorff"));
   filter->Update();
@@ -122,6 +131,7 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     json["refined_faces"] = result->RefinedFaces;
     json["stiffening_iterations"] = result->Map.StiffeningIterations;
     json["grid_map_attempts"] = result->Attempts;
+    json["area_balance"] = filter->GetAreaBalance();
     json["min_scaled_jacobian_before_quality"] = result->MinScaledJacobianBeforeQuality;
     json["quality_sweeps"] = result->QualitySweeps;
     json["quality_moved_points"] = result->QualityMovedPoints;

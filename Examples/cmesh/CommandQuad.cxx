@@ -31,7 +31,7 @@ const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] 
                  [--edges-out EDGES.vtp]
                  [--no-hausdorff] [--json]
        cmesh quad IN --singularities adaptive [--size H | --target-quads N] [--max-singularities N]
-                 [--target-distortion X] [--cone-separation E] [-o OUT] [--cones-out CONES.vtp]
+                 [--target-distortion X] [--cone-separation E] [--area-balance B] [-o OUT] [--cones-out CONES.vtp]
                  [--layout-out LAYOUT.vtp]
                  [--no-hausdorff] [--json]
 
@@ -87,7 +87,9 @@ metric and its iso-lines (vtkQuadFromConeMetric). Default target 4000 quads. The
                      towards quads of equal surface area (same valences, zeros, quad count and periods; the
                      quads are no longer conformal). Reports area_distortion before and after. With
                      boundary (a disk mapped onto a rectangle): the same for the rectangle map, each side
-                     sliding along its line (JSON area_balance_iterations)
+                     sliding along its line (JSON area_balance_iterations). With --singularities adaptive:
+                     the cone grid map targets the flat metric's scale to the power 1 - B (quads more even
+                     in size where the cones leave the area factor uneven)
   -o OUT             write the quad mesh (.vtu or .vtp; point data Valence, Singular; cell data CylinderId)
   --edges-out F      write the quad edges with their red/blue Color (0 along leaves, 1 across)
   --no-hausdorff     skip the Hausdorff distance

@@ -553,6 +553,12 @@ bool ComputeConeGridMap(const SurfaceMesh& mesh, const MeshTopology& topology, c
   {
     return false;
   }
+  if (!(options.AreaBalance >= 0.0 && options.AreaBalance <= 1.0))
+  {
+    error = "the area balance must be in [0, 1]";
+    return false;
+  }
+  field.LogScale *= 1.0 - options.AreaBalance;
   double area = 0.0, flatArea = 0.0;
   for (int f = 0; f < topology.NumberOfFaces(); ++f)
   {

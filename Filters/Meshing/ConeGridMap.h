@@ -44,6 +44,10 @@ struct ConeGridMapOptions
   double ConeDiskWeight = 1.0;
   /// Largest number of local-stiffening solves after the rounding while the map folds (0: none).
   int StiffeningIterations = 10;
+  /// In [0, 1]: the fit's target scale is e^{(1 − AreaBalance) u} instead of the flat metric's e^u (renormalised to
+  /// the same quad count), so quads are more even in size where the cones leave the area factor uneven; the map is
+  /// then no longer conformal away from the cones. 0: the flat metric's quads.
+  double AreaBalance = 0.0;
 };
 
 struct ConeGridMap
@@ -53,7 +57,8 @@ struct ConeGridMap
   bool InvalidDivisor = false;
   GridAtlas Atlas;
   std::vector<Cone> Cones;
-  /// Per vertex the log conformal factor u of the flat metric (mean 0 in the area-weighted sense of e^{2u}).
+  /// Per vertex the log conformal factor u of the flat metric (mean 0 in the area-weighted sense of e^{2u}), times
+  /// 1 − AreaBalance: the scale the fit targets.
   Eigen::VectorXd LogScale;
   /// Per face the cross field's angle in the face's frame (first edge along x), per edge the matching r_e: the
   /// chart of the right face is i^{r_e} × the chart of the left face (plus a translation) on cut edges.

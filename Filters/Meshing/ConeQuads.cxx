@@ -158,6 +158,7 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
     ConeGridMapOptions mapOptions;
     mapOptions.TargetQuadCount = options.TargetQuadCount * attempt.ScaleFactor * attempt.ScaleFactor;
     mapOptions.ConeDiskWeight = attempt.RigidDisks ? 100.0 : 1.0;
+    mapOptions.AreaBalance = options.AreaBalance;
     ++result.Attempts;
     if (!ComputeConeGridMap(current, currentTopology, result.Cones, mapOptions, result.Map, error))
     {

@@ -39,6 +39,8 @@ struct ConeQuadsOptions
   /// can follow the surface's features. When no grid map of those cones passes, they are placed again
   /// Placement.MinSeparation apart. 0 or a separation not below Placement.MinSeparation: only the latter.
   double SeparationInTargetEdges = 3.0;
+  /// The grid maps' ConeGridMapOptions::AreaBalance (0: the flat metric's quads).
+  double AreaBalance = 0.0;
   /// After the gate: while some quad's scaled Jacobian (Verdict's) is below QualityTarget, the points of those quads
   /// and their edge neighbours are moved on the surface (QuadSurfaceRelaxation.h), each to the candidate that
   /// raises the worst quad at it without folding a corner against the surface; at most QualitySweeps sweeps.

@@ -133,6 +133,7 @@ int vtkQuadFromConeMetric::RequestData(
   options.Placement.MaxSingularities = this->MaxSingularities;
   options.Placement.TargetAreaDistortion = this->TargetAreaDistortion;
   options.SeparationInTargetEdges = this->ConeSeparation;
+  options.AreaBalance = this->AreaBalance;
   std::vector<std::pair<int, int>> given;
   if (this->UseInputCones && !cm::ReadValenceArray(input, "ConeValence", topology, given, error))
   {
@@ -205,6 +206,7 @@ int vtkQuadFromConeMetric::RequestData(
   cm::SetFieldValue(fd, "MaxHolonomyDeviation", result->Placed ? result->Placement.Metric.MaxHolonomyDeviation : -1.0);
   cm::SetFieldValue(fd, "AreaSpread", result->Placed ? result->Placement.Spread : -1.0);
   cm::SetFieldValue(fd, "ConeSeparation", result->Separation);
+  cm::SetFieldValue(fd, "AreaBalance", this->AreaBalance);
   cm::SetFieldValue(fd, "FitResidual", result->Map.FitResidual);
   cm::SetFieldValue(fd, "RoundedFitResidual", result->Map.RoundedFitResidual);
   cm::SetFieldValue(fd, "RefinedFaces", result->RefinedFaces);
@@ -246,6 +248,7 @@ void vtkQuadFromConeMetric::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxSingularities: " << this->MaxSingularities << "\n";
   os << indent << "TargetAreaDistortion: " << this->TargetAreaDistortion << "\n";
   os << indent << "ConeSeparation: " << this->ConeSeparation << "\n";
+  os << indent << "AreaBalance: " << this->AreaBalance << "\n";
   os << indent << "UseInputCones: " << this->UseInputCones << "\n";
   os << indent << "ComputeHausdorff: " << this->ComputeHausdorff << "\n";
 }

@@ -76,6 +76,13 @@ public:
   ///@}
 
   ///@{
+  /// In [0, 1] (default 0): the grid map's target scale is the flat metric's to the power 1 − AreaBalance, so quads
+  /// are more even in size where the cones leave the area factor uneven (cm::ConeGridMapOptions::AreaBalance).
+  vtkSetClampMacro(AreaBalance, double, 0.0, 1.0);
+  vtkGetMacro(AreaBalance, double);
+  ///@}
+
+  ///@{
   /// Use the input's `ConeValence` point array when present (default on).
   vtkSetMacro(UseInputCones, bool);
   vtkGetMacro(UseInputCones, bool);
@@ -107,6 +114,7 @@ protected:
   int MaxSingularities = -1;
   double TargetAreaDistortion = 1.3862943611198906;
   double ConeSeparation = 3.0;
+  double AreaBalance = 0.0;
   bool UseInputCones = true;
   bool ComputeHausdorff = true;
   bool InvalidInput = false;

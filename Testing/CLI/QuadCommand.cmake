@@ -221,6 +221,17 @@ cm_add_cli_test(cli.quad.adaptive_torus_wide_cones EXIT 0
   STDOUT "\"cone_separation\": 0\\.08,"
   LABELS quad)
 set_tests_properties(cli.quad.adaptive_torus_wide_cones PROPERTIES FIXTURES_REQUIRED quad_torus)
+# --area-balance with adaptive quads: the cone grid map's target scale evened out (same checks, its value echoed).
+cm_add_cli_test(cli.quad.adaptive_torus_area_balance EXIT 0 JSON
+  ARGS quad "${quad_dir}/torus.vtp" --singularities adaptive --target-quads 500 --area-balance 0.5 --json
+  JSON_EQUAL method=cone_metric closed_manifold=true gauss_bonnet_residual=0 folded_quads=0 area_balance=0.5
+  LABELS quad)
+set_tests_properties(cli.quad.adaptive_torus_area_balance PROPERTIES FIXTURES_REQUIRED quad_torus)
+cm_add_cli_test(cli.quad.adaptive_bad_area_balance EXIT 2
+  ARGS quad "${quad_dir}/torus.vtp" --singularities adaptive --area-balance 1.5
+  STDERR "--area-balance must be between 0 and 1" STDOUT_NOT "."
+  LABELS quad)
+set_tests_properties(cli.quad.adaptive_bad_area_balance PROPERTIES FIXTURES_REQUIRED quad_torus)
 cm_add_cli_test(cli.quad.adaptive_bad_cone_separation EXIT 2
   ARGS quad "${quad_dir}/torus.vtp" --singularities adaptive --cone-separation -1
   STDERR "--cone-separation must be at least 0"

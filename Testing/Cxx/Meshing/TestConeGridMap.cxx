@@ -25,12 +25,14 @@ struct Extracted
 };
 
 // Computes the map and its quads; fails the test on an error.
-Extracted QuadsOfCones(const cm::SurfaceMesh& mesh, const std::vector<cm::Cone>& cones, double targetQuads)
+Extracted QuadsOfCones(
+  const cm::SurfaceMesh& mesh, const std::vector<cm::Cone>& cones, double targetQuads, double areaBalance = 0.0)
 {
   Extracted out;
   const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
   cm::ConeGridMapOptions options;
   options.TargetQuadCount = targetQuads;
+  options.AreaBalance = areaBalance;
   std::string error;
   EXPECT_TRUE(cm::ComputeConeGridMap(mesh, topology, cones, options, out.Map, error)) << error;
   EXPECT_EQ(out.Map.InvertedFaces, 0);
@@ -264,6 +266,33 @@ TEST(ConeQuads, PlacedConesEvenTheQuadSizesOfAFatTorus)
   EXPECT_NEAR(static_cast<double>(result.Quads.Quads.size()), 2000.0, 200.0);
   const double spreadPlain = QuadAreaSpread(plain.Quads), spreadCones = QuadAreaSpread(result.Quads);
   EXPECT_LE(spreadCones, 0.7 * spreadPlain) << spreadPlain << " without cones, " << spreadCones << " with";
+}
+
+TEST(ConeGridMap, AreaBalanceEvensTheQuadSizesOfAFatTorusWithoutCones)
+{
+  // The same fat torus with no cone at all. Its flat metric's quads have sides ∝ ρ = R + r cos φ (the distance to
+  // the axis) both ways, so their areas ∝ ρ². With the target scale e^{(1 − b) u} = ρ^{b − 1} the map is no longer
+  // conformal, but every parallel still carries the same number of quads (no cone can change that): only the
+  // spacing along the meridians follows the target, and the areas become ∝ ρ · ρ^{1 − b}. Their log spread is
+  // then (2 − b)/2 of the conformal one. The quads stay the torus grid with no singular point, in the count asked
+  // for; an area balance outside [0, 1] is refused.
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(3.0, 1.8, 96, 48, 0.1);
+  const Extracted plain = QuadsOfCones(torus, {}, 2000.0);
+  const Extracted balanced = QuadsOfCones(torus, {}, 2000.0, 0.6);
+  ExpectSingularitiesAreTheCones(torus, plain, {});
+  ExpectSingularitiesAreTheCones(torus, balanced, {});
+  EXPECT_NEAR(static_cast<double>(balanced.Quads.Quads.size()), 2000.0, 200.0);
+  const double spreadPlain = QuadAreaSpread(plain.Quads), spreadBalanced = QuadAreaSpread(balanced.Quads);
+  EXPECT_GE(spreadPlain, 2.0);
+  EXPECT_NEAR(spreadBalanced / spreadPlain, (2.0 - 0.6) / 2.0, 0.03) << spreadPlain << " conformal, "
+                                                                    << spreadBalanced << " balanced";
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  cm::ConeGridMapOptions options;
+  options.AreaBalance = 1.5;
+  cm::ConeGridMap map;
+  std::string error;
+  EXPECT_FALSE(cm::ComputeConeGridMap(torus, topology, {}, options, map, error));
+  EXPECT_NE(error.find("area balance"), std::string::npos) << error;
 }
 
 TEST(ConeQuads, GivenConesAreUsedAndInvalidDivisorsRefused)
