@@ -145,6 +145,8 @@ Json BoundaryQuadsJson(vtkPolyData* quads)
   json["max_boundary_distance_relative"] = FieldNumber(quads, "MaxBoundaryDistanceRelative");
   json["folded_quads"] = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
   json["area_balance_iterations"] = static_cast<int>(FieldNumber(quads, "AreaBalanceIterations"));
+  json["folded_quads_before_relaxation"] = static_cast<int>(FieldNumber(quads, "FoldedQuadsBeforeRelaxation"));
+  json["relaxation_iterations"] = static_cast<int>(FieldNumber(quads, "RelaxationIterations"));
   json["min_scaled_jacobian"] = FieldNumber(quads, "MinScaledJacobian");
   json["mean_scaled_jacobian"] = FieldNumber(quads, "MeanScaledJacobian");
   json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);

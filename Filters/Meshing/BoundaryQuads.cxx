@@ -2,6 +2,7 @@
 #include "BoundaryQuadsSteps.h"
 
 #include "CotanOperators.h"
+#include "QuadSurfaceRelaxation.h"
 #include "SparseCholesky.h"
 #include "Timing.h"
 
@@ -385,6 +386,7 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
   }
   result.IsCorner.assign(np, 0);
   result.FormulaSum = 0;
+  result.InteriorSingular = result.BoundarySingular = 0; // counted afresh (RelaxFolds checks again)
   bool loopsOk = true;
   std::map<int, int> loopOfComponent;
   for (int p = 0; p < np; ++p)
@@ -432,6 +434,59 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
     }
     result.FoldedQuads += folded ? 1 : 0;
   }
+}
+
+// BoundaryQuadOptions::FoldRelaxation: the interior points of folded quads and their neighbours move on the
+// surface (QuadSurfaceRelaxation.h, the cube-map quads' rule): a move is kept when it raises the worst corner it
+// changes where one was folded, or keeps it ≥ min(before, 0.2). The boundary points stay where the map put them,
+// on the input boundary. The checks are run again.
+void RelaxFolds(const SurfaceMesh& mesh, const BoundaryQuadOptions& options, BoundaryQuadMesh& result)
+{
+  result.FoldedQuadsBeforeRelaxation = result.FoldedQuads;
+  if (options.FoldRelaxation <= 0)
+  {
+    return;
+  }
+  std::vector<std::array<int, 3>> triangles(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    triangles[f] = Triangle(mesh, f);
+  }
+  std::vector<Eigen::Vector3d> bary(result.Points.size());
+  for (size_t p = 0; p < result.Points.size(); ++p)
+  {
+    const auto& t = triangles[result.PointFace[p]];
+    ClosestPointOnTriangle(result.Points[p], mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]], bary[p]);
+  }
+  QuadSurfaceRelaxation moves(mesh.Points, triangles, result.Quads, result.Points, result.PointFace, bary);
+  constexpr double keep = 0.2;
+  for (int sweep = 0; sweep < options.FoldRelaxation && moves.FoldedQuads() > 0; ++sweep)
+  {
+    std::vector<char> active = moves.PointsAround([&](int q) {
+      for (int c = 0; c < 4; ++c)
+      {
+        if (!(moves.SurfaceCorner(q, c) > 0.0))
+        {
+          return true;
+        }
+      }
+      return false;
+    });
+    for (size_t p = 0; p < active.size(); ++p)
+    {
+      active[p] = active[p] && result.PointLoop[p] < 0;
+    }
+    ++result.RelaxationIterations;
+    const auto worst = [&](int p) { return moves.WorstSurfaceCornerAround(p); };
+    const auto accept = [keep](double before, double after) {
+      return before > 0.0 ? after >= std::min(before, keep) : after > before;
+    };
+    if (moves.Sweep(active, worst, accept) == 0)
+    {
+      break;
+    }
+  }
+  CheckQuads(mesh, result);
 }
 
 // Boundary ears: triangles whose three vertices all lie on the boundary. With Dirichlet data on the boundary they
@@ -590,6 +645,10 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
       f = f >= 0 ? parent[f] : f;
     }
     result.Map.resize(mesh.NumberOfPoints());
+  }
+  if (result.FoldedQuads > 0)
+  {
+    RelaxFolds(mesh, options, result);
   }
   result.TotalMs = MillisecondsSince(start);
   return true;

@@ -73,6 +73,9 @@ struct BoundaryQuadOptions
   /// moves it towards quads of equal surface area (protrusions, which the conformal map shrinks, get their share).
   /// The corners, the sides and the counts are unchanged.
   double AreaBalance = 0.0;
+  /// When quads fold against the surface: at most this many sweeps moving the interior points of folded quads
+  /// and their neighbours on the surface (QuadSurfaceRelaxation.h; boundary points stay). 0: none.
+  int FoldRelaxation = 10;
 };
 
 struct BoundaryQuadMesh
@@ -123,6 +126,8 @@ struct BoundaryQuadMesh
   int QuadBoundaryLoops = 0;
   bool ClosedBoundaryLoops = false; // each input loop is exactly one closed quad boundary loop
   int FoldedQuads = 0;              // quads with a corner whose normal opposes the input triangle's normal
+  int FoldedQuadsBeforeRelaxation = 0; // FoldedQuads before the FoldRelaxation sweeps
+  int RelaxationIterations = 0;     // those sweeps
   int InteriorSingular = 0;         // interior points of valence ≠ 4
   int BoundarySingular = 0;         // boundary points of valence ≠ 3 (the disk's corners)
   int FormulaSum = 0;               // Σ_int (4 − k) + Σ_bdry (3 − k)

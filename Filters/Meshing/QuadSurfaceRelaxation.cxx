@@ -10,12 +10,9 @@
 namespace cm
 {
 
-namespace
-{
-
 // Closest point of the triangle (a, b, c) to p and its barycentric coordinates (Ericson, Real-Time Collision
 // Detection 5.1.5: by the Voronoi regions of the vertices and edges).
-Eigen::Vector3d ClosestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   const Eigen::Vector3d& c, Eigen::Vector3d& bary)
 {
   const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
@@ -70,8 +67,6 @@ Eigen::Vector3d ClosestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3
   bary = { 1 - v - w, v, w };
   return a + v * ab + w * ac;
 }
-
-} // namespace
 
 QuadSurfaceRelaxation::QuadSurfaceRelaxation(const std::vector<Eigen::Vector3d>& surfacePoints,
   const std::vector<std::array<int, 3>>& triangles, const std::vector<std::array<int, 4>>& quads,
@@ -202,7 +197,7 @@ Eigen::Vector3d QuadSurfaceRelaxation::Project(const Eigen::Vector3d& x, double 
   }
   auto closest = [&](int f, Eigen::Vector3d& b) {
     const auto& t = this->Triangles[f];
-    return ClosestOnTriangle(x, P[t[0]], P[t[1]], P[t[2]], b);
+    return ClosestPointOnTriangle(x, P[t[0]], P[t[1]], P[t[2]], b);
   };
   Eigen::Vector3d best = closest(face, bary);
   double bestDistance = (best - x).norm();

@@ -14,6 +14,10 @@
 namespace cm
 {
 
+/// Closest point of the triangle (a, b, c) to p, and its barycentric coordinates there.
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+  const Eigen::Vector3d& c, Eigen::Vector3d& bary);
+
 class QuadSurfaceRelaxation
 {
 public:

@@ -165,6 +165,8 @@ int vtkQuadFromBoundaryMap::RequestData(
   cm::SetFieldValue(fd, "FoldedQuads", result->FoldedQuads);
   cm::SetFieldValue(fd, "MapFlippedTriangles", result->MapFlippedTriangles);
   cm::SetFieldValue(fd, "AreaBalanceIterations", result->AreaBalanceIterations);
+  cm::SetFieldValue(fd, "FoldedQuadsBeforeRelaxation", result->FoldedQuadsBeforeRelaxation);
+  cm::SetFieldValue(fd, "RelaxationIterations", result->RelaxationIterations);
   cm::SetFieldValue(fd, "InteriorSingularVertices", result->InteriorSingular);
   cm::SetFieldValue(fd, "BoundaryFormulaSum", result->FormulaSum);
   cm::SetFieldValue(fd, "EulerCharacteristic", result->EulerCharacteristic);

@@ -17,7 +17,8 @@
  * `BoundaryLoops`, `Corners` (tuples (input vertex id, edge valence: 2 convex, 4 reflex); none on an annulus),
  * `SharpCorners`, `ConformalModulus` (disk: rectangle width/height, a polygon's bounding box's; annulus:
  * height/circumference), `QuadCount`, `Counts`
- * (n_u, n_v), `ClosedBoundaryLoops`, `FoldedQuads`, `MapFlippedTriangles`, `InteriorSingularVertices`,
+ * (n_u, n_v), `ClosedBoundaryLoops`, `FoldedQuads` (after the fold relaxation; before it
+ * `FoldedQuadsBeforeRelaxation`, its sweeps `RelaxationIterations`), `MapFlippedTriangles`, `InteriorSingularVertices`,
  * `BoundaryFormulaSum` (Σ_int (4 − k) + Σ_bdry (3 − k)), `EulerCharacteristic`, `BoundaryFormula` (1 when the sum
  * is 4χ), `MinScaledJacobian`, `MeanScaledJacobian`, `MaxBoundaryDistanceRelative`, `HausdorffRelative` (over the
  * input's bounding-box diagonal; −1 when not computed), `QuadsMs`.

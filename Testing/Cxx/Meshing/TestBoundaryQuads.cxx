@@ -7,6 +7,7 @@
 #include "MeshValidation.h"
 #include "RoundHolePlate.h"
 #include "SharedData.h"
+#include "SurfaceDistance.h"
 #include "TestSurfaces.h"
 #include "VTKTestUtilities.h"
 #include "cmMeshConversion.h"
@@ -961,4 +962,47 @@ TEST(BoundaryQuads, RandomPlanarDomainsSucceedOrSayWhy)
   }
   std::cout << "random planar domains: " << succeeded << " meshed, " << refused << " refused with a reason\n";
   EXPECT_GT(succeeded, 0);
+}
+
+// A narrower bump (height 0.4, width 0.12): at 400 quads the conformal rectangle leaves one quad folded at its
+// flank, although the discrete map itself flips no triangle. The fold relaxation (BoundaryQuadOptions::FoldRelaxation) moves the interior points around it on the surface
+// until none folds; the boundary points, the corners, the counts and the structure stay, and every point is on its
+// input triangle. Without it the fold stays (and cmesh refuses the quads).
+TEST(BoundaryQuads, FoldRelaxationUnfoldsTheQuadsOverABump)
+{
+  cm::SurfaceMesh mesh = Rectangle(1.0, 1.0, 100, 100);
+  for (Eigen::Vector3d& p : mesh.Points)
+  {
+    p.z() = 0.4 * std::exp(-((p.x() - 0.5) * (p.x() - 0.5) + (p.y() - 0.5) * (p.y() - 0.5)) / 0.015);
+  }
+  const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  cm::BoundaryQuadMesh plain, relaxed;
+  for (cm::BoundaryQuadMesh* r : { &plain, &relaxed })
+  {
+    cm::BoundaryQuadOptions options;
+    options.TargetQuadCount = 400;
+    options.FoldRelaxation = r == &plain ? 0 : 10;
+    std::string error;
+    ASSERT_TRUE(cm::ComputeBoundaryQuads(mesh, topology, options, *r, error)) << error;
+    int count = 0;
+    EXPECT_LT(BoundaryDistance(mesh, r->Points, r->Quads, count), 1e-12);
+  }
+  ExpectStructure(relaxed, 1); // folds included
+  EXPECT_EQ(plain.MapFlippedTriangles, 0);
+  EXPECT_GT(plain.FoldedQuads, 0);
+  EXPECT_EQ(relaxed.FoldedQuadsBeforeRelaxation, plain.FoldedQuads);
+  EXPECT_EQ(relaxed.FoldedQuads, 0);
+  EXPECT_GT(relaxed.RelaxationIterations, 0);
+  EXPECT_EQ(relaxed.Corners, plain.Corners);
+  EXPECT_EQ(relaxed.Quads, plain.Quads);
+  for (size_t p = 0; p < relaxed.Points.size(); ++p)
+  {
+    const int* t = mesh.Faces.Begin(relaxed.PointFace[p]);
+    EXPECT_LT(cm::PointTriangleDistance2(relaxed.Points[p], mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]]),
+      1e-24);
+    if (relaxed.PointLoop[p] >= 0)
+    {
+      EXPECT_EQ(relaxed.Points[p], plain.Points[p]) << "boundary point " << p << " moved";
+    }
+  }
 }
