@@ -44,6 +44,11 @@
         possible and without folds, towards quads of equal surface area; valences, zeros, quad count and
         sweepability are kept (field data AreaDistortionBefore/After).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FoldRelaxation" command="SetFoldRelaxation" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Sweeps that move the points of quads folded against the surface (the zeros fixed) when that is
+        all the validation gate refuses; 0: off (field data FoldedQuadsBeforeRelaxation, RelaxationIterations).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UseInputFoliation" command="SetUseInputFoliation" number_of_elements="1"
         default_values="1">
         <BooleanDomain name="bool"/>

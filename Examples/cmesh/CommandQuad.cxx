@@ -334,6 +334,8 @@ int RunQuad(const cmesh::Arguments& args)
     json["work_used"] = result->WorkUsed;
     json["refined_faces"] = result->RefinedFaces;
     json["cancelled_zero_pairs"] = result->CancelledZeroPairs;
+    json["folded_quads_before_relaxation"] = result->FoldedQuadsBeforeRelaxation;
+    json["relaxation_iterations"] = result->RelaxationIterations;
     json["even_leaves"] = evenLeaves || args.Has("--sweepable");
     if (!evenLeavesError.empty())
     {

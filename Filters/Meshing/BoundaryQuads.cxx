@@ -437,9 +437,8 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
 }
 
 // BoundaryQuadOptions::FoldRelaxation: the interior points of folded quads and their neighbours move on the
-// surface (QuadSurfaceRelaxation.h, the cube-map quads' rule): a move is kept when it raises the worst corner it
-// changes where one was folded, or keeps it ≥ min(before, 0.2). The boundary points stay where the map put them,
-// on the input boundary. The checks are run again.
+// surface (QuadSurfaceRelaxation::UnfoldSweep, the cube-map quads' rule). The boundary points stay where the map
+// put them, on the input boundary. The checks are run again.
 void RelaxFolds(const SurfaceMesh& mesh, const BoundaryQuadOptions& options, BoundaryQuadMesh& result)
 {
   result.FoldedQuadsBeforeRelaxation = result.FoldedQuads;
@@ -459,29 +458,15 @@ void RelaxFolds(const SurfaceMesh& mesh, const BoundaryQuadOptions& options, Bou
     ClosestPointOnTriangle(result.Points[p], mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]], bary[p]);
   }
   QuadSurfaceRelaxation moves(mesh.Points, triangles, result.Quads, result.Points, result.PointFace, bary);
-  constexpr double keep = 0.2;
+  std::vector<char> onBoundary(result.Points.size(), 0);
+  for (size_t p = 0; p < onBoundary.size(); ++p)
+  {
+    onBoundary[p] = result.PointLoop[p] >= 0 ? 1 : 0;
+  }
   for (int sweep = 0; sweep < options.FoldRelaxation && moves.FoldedQuads() > 0; ++sweep)
   {
-    std::vector<char> active = moves.PointsAround([&](int q) {
-      for (int c = 0; c < 4; ++c)
-      {
-        if (!(moves.SurfaceCorner(q, c) > 0.0))
-        {
-          return true;
-        }
-      }
-      return false;
-    });
-    for (size_t p = 0; p < active.size(); ++p)
-    {
-      active[p] = active[p] && result.PointLoop[p] < 0;
-    }
     ++result.RelaxationIterations;
-    const auto worst = [&](int p) { return moves.WorstSurfaceCornerAround(p); };
-    const auto accept = [keep](double before, double after) {
-      return before > 0.0 ? after >= std::min(before, keep) : after > before;
-    };
-    if (moves.Sweep(active, worst, accept) == 0)
+    if (moves.UnfoldSweep(onBoundary, 0.2, true) == 0)
     {
       break;
     }

@@ -219,24 +219,8 @@ public:
 
   // One Gauss–Seidel sweep over the points of folded quads and their edge neighbours (the rest of the layout is
   // left as it is: smoothing it all pulled the grid out of the protrusions and raised the Hausdorff distance, see
-  // GenusZero.md); a move is kept when the worst corner it changes gets better (where one was folded) or stays
-  // ≥ min(before, keep).
-  void Sweep(double keep)
-  {
-    const std::vector<char> active = this->Moves.PointsAround([&](int q) {
-      for (int c = 0; c < 4; ++c)
-      {
-        if (!(this->Moves.SurfaceCorner(q, c) > 0.0))
-        {
-          return true;
-        }
-      }
-      return false;
-    });
-    this->Moves.Sweep(
-      active, [&](int p) { return this->Moves.WorstSurfaceCornerAround(p); },
-      [keep](double before, double after) { return before > 0.0 ? after >= std::min(before, keep) : after > before; });
-  }
+  // GenusZero.md).
+  void Sweep(double keep) { this->Moves.UnfoldSweep({}, keep); }
 
   double MeanEdge = 1.0;
 

@@ -1,4 +1,6 @@
 #include "QuadMeshing.h"
+#include "CubeMapQuads.h" // QuadScaledJacobian
+#include "QuadSurfaceRelaxation.h"
 #include "StarRefinement.h"
 #include "Timing.h"
 
@@ -260,6 +262,55 @@ void TranslateGrid(const SurfaceMesh& mesh, const MeshTopology& topology, QuadMe
   }
 }
 
+// QuadMeshingOptions::FoldRelaxation: quads that pass every check but the fold test get their folded corners' points
+// and neighbours moved on the surface (the zeros' points stay); kept when the gate then passes.
+void UnfoldOnSurface(const SurfaceMesh& mesh, const MeshTopology& topology, const std::vector<Zero>& zeros,
+  const QuadMeshingOptions& options, QuadMeshingResult& result)
+{
+  if (options.FoldRelaxation <= 0)
+  {
+    return;
+  }
+  QuadMesh moved = result.Quads;
+  std::vector<std::array<int, 3>> triangles(mesh.NumberOfFaces());
+  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    triangles[f] = Triangle(mesh, f);
+  }
+  std::vector<char> isZero(moved.Points.size(), 0);
+  for (size_t p = 0; p < isZero.size(); ++p)
+  {
+    isZero[p] = moved.PointZero[p] >= 0 ? 1 : 0;
+  }
+  QuadSurfaceRelaxation moves(mesh.Points, triangles, moved.Quads, moved.Points, moved.PointFace,
+    moved.PointBarycentric);
+  int sweeps = 0;
+  // The filter counts a quad of non-positive scaled Jacobian as folded too: those are moved, and must be gone.
+  const auto nonConvex = [](const QuadMesh& quads) {
+    int count = 0;
+    for (const auto& q : quads.Quads)
+    {
+      count += QuadScaledJacobian(quads.Points[q[0]], quads.Points[q[1]], quads.Points[q[2]], quads.Points[q[3]]) > 0.0
+        ? 0
+        : 1;
+    }
+    return count;
+  };
+  while (sweeps < options.FoldRelaxation && (moves.FoldedQuads() > 0 || nonConvex(moved) > 0) &&
+    moves.UnfoldSweep(isZero, 0.2, true) > 0)
+  {
+    ++sweeps;
+  }
+  QuadMeshGate gate = GateQuadMesh(mesh, moved, result.Check, zeros, topology.EulerCharacteristic());
+  if (gate.Passed && nonConvex(moved) == 0)
+  {
+    result.FoldedQuadsBeforeRelaxation = result.Gate.FoldedQuads;
+    result.RelaxationIterations = sweeps;
+    result.Quads = std::move(moved);
+    result.Gate = std::move(gate);
+  }
+}
+
 // The grid map at the given scales, refined around zeros where it folds, and its quads.
 bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& du,
   const Eigen::VectorXd& dv, const std::vector<Zero>& zeros, const QuadMeshingOptions& options,
@@ -341,6 +392,11 @@ bool QuadMeshAtScales(const SurfaceMesh& mesh, const MeshTopology& topology, con
   if (!result.Gate.Passed && zeros.empty() && refinements.empty())
   {
     TranslateGrid(mesh, topology, result);
+  }
+  result.FoldedQuadsBeforeRelaxation = result.RelaxationIterations = 0;
+  if (!result.Gate.Passed && result.Gate.FoldedQuads > 0 && result.Check.ClosedManifold)
+  {
+    UnfoldOnSurface(mesh, topology, zeros, options, result);
   }
   result.ExtractionMs = MillisecondsSince(start);
   return true;

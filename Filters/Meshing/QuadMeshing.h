@@ -34,6 +34,10 @@ struct QuadMeshingOptions
   /// Area balancing β in [0, 1] (IntegerGridMapOptions::AreaBalance): 0 keeps the natural coordinate of ω, 1 makes
   /// the quads about equally large on the surface.
   double AreaBalance = 0.0;
+  /// When the quads pass every check but some fold against the surface: at most this many sweeps moving the points
+  /// of folded quads and their neighbours on the surface (QuadSurfaceRelaxation::UnfoldSweep; the zeros' points
+  /// stay, the connectivity is kept), then the gate again. 0: none.
+  int FoldRelaxation = 10;
   /// Integer periods of h on a_1..a_g, b_1..b_g; empty: 0 on the a_i, 1 on the b_i.
   std::vector<int> ClassPeriods;
   HodgeStarEstimate HodgeStar = HodgeStarEstimate::Symmetrized;
@@ -68,6 +72,9 @@ struct QuadMeshingResult
   /// Genus 1: the translation of the integer grid (grid units) with which the quads passed the gate, (0, 0) when
   /// the grid as computed passed.
   std::array<double, 2> GridShift{ 0.0, 0.0 };
+  /// Folded quads of the attempt that passed before its fold relaxation, and the sweeps it took (0, 0 when the
+  /// quads passed as extracted).
+  int FoldedQuadsBeforeRelaxation = 0, RelaxationIterations = 0;
   /// The factor applied to the grid's ScaleU: 1, or that of the first retry (ScaleU × 1.04, × 0.96, ScaleV ± 1
   /// with ScaleU keeping the quad count, ScaleU × 1.08, × 0.92) for which the map untangled and the quads form a
   /// closed manifold (the rounding of periods and zeros depends on the scales).

@@ -231,6 +231,32 @@ Eigen::Vector3d QuadSurfaceRelaxation::Project(const Eigen::Vector3d& x, double 
   return best;
 }
 
+int QuadSurfaceRelaxation::UnfoldSweep(const std::vector<char>& fixed, double keep, bool quadJacobian)
+{
+  std::vector<char> active = this->PointsAround([&](int q) {
+    for (int c = 0; c < 4; ++c)
+    {
+      if (!(this->SurfaceCorner(q, c) > 0.0))
+      {
+        return true;
+      }
+    }
+    const auto& quad = this->Quads[q];
+    return quadJacobian && !(QuadScaledJacobian(X[quad[0]], X[quad[1]], X[quad[2]], X[quad[3]]) > 0.0);
+  });
+  for (size_t p = 0; p < fixed.size() && p < active.size(); ++p)
+  {
+    active[p] = active[p] && !fixed[p];
+  }
+  return this->Sweep(
+    active,
+    [&](int p) {
+      const double surface = this->WorstSurfaceCornerAround(p);
+      return quadJacobian ? std::min(surface, this->WorstQuadAround(p)) : surface;
+    },
+    [keep](double before, double after) { return before > 0.0 ? after >= std::min(before, keep) : after > before; });
+}
+
 int QuadSurfaceRelaxation::Sweep(const std::vector<char>& active, const std::function<double(int)>& objective,
   const std::function<bool(double, double)>& accept)
 {

@@ -46,6 +46,15 @@ public:
   int Sweep(const std::vector<char>& active, const std::function<double(int)>& objective,
     const std::function<bool(double, double)>& accept);
 
+  /// The sweep that unfolds quads (the cube-map, boundary and Strebel quads use it): over the points of quads with
+  /// a corner folded against the surface and their edge neighbours, except those with fixed[p] (boundary points,
+  /// zeros; empty: none), a move kept when it raises the worst SurfaceCorner it changes where one was folded, or
+  /// keeps it ≥ min(before, keep) elsewhere. Only the folded quads' neighbourhoods move: relaxing every point
+  /// pulls a grid out of protrusions (GenusZero.md). With `quadJacobian` the quads' own scaled Jacobians
+  /// (WorstQuadAround) count too: non-convex quads are moved like folded ones, and no move makes a quad
+  /// non-convex. Returns the number of points moved.
+  int UnfoldSweep(const std::vector<char>& fixed, double keep = 0.2, bool quadJacobian = false);
+
   const Eigen::Vector3d& FaceNormal(int f) const { return this->Normal[f]; }
   /// (quad, corner) pairs at each point.
   const std::vector<std::vector<std::pair<int, int>>>& CornersAt() const { return this->Corners; }

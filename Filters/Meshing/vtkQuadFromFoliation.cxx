@@ -58,6 +58,7 @@ void vtkQuadFromFoliation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EvenLeaves: " << this->EvenLeaves << "\n";
   os << indent << "Sweepable: " << this->Sweepable << "\n";
   os << indent << "AreaBalance: " << this->AreaBalance << "\n";
+  os << indent << "FoldRelaxation: " << this->FoldRelaxation << "\n";
   os << indent << "UseInputFoliation: " << this->UseInputFoliation << "\n";
   os << indent << "ComputeHausdorff: " << this->ComputeHausdorff << "\n";
   os << indent << "ClassPeriods:";
@@ -297,6 +298,7 @@ int vtkQuadFromFoliation::RequestData(
   options.EvenLeaves = this->EvenLeaves;
   options.Sweepable = this->Sweepable;
   options.AreaBalance = this->AreaBalance;
+  options.FoldRelaxation = this->FoldRelaxation;
   options.ClassPeriods = this->ClassPeriods;
   // ParaView's progress bar, and its abort button (AbortExecute) between the grid-scale attempts.
   options.Progress = [this](double fraction) {
@@ -475,6 +477,8 @@ int vtkQuadFromFoliation::RequestData(
   cm::SetFieldValue(fd, "ScaleFactor", result->ScaleFactor);
   cm::SetFieldValue(fd, "SeparatedZeros", result->SeparatedZeros ? 1 : 0);
   cm::SetFieldValue(fd, "CancelledZeroPairs", result->CancelledZeroPairs);
+  cm::SetFieldValue(fd, "FoldedQuadsBeforeRelaxation", result->FoldedQuadsBeforeRelaxation);
+  cm::SetFieldValue(fd, "RelaxationIterations", result->RelaxationIterations);
   cm::SetFieldValue(fd, "FoldedCorners", result->Gate.FoldedCorners);
   cm::SetFieldValue(fd, "Colorable", check.Colorable ? 1 : 0);
   cm::SetFieldValue(fd, "MinScaledJacobian", minJacobian);

@@ -96,6 +96,15 @@ public:
   ///@}
 
   ///@{
+  /// Sweeps of the fold relaxation (default 10; 0: off; cm::QuadMeshingOptions::FoldRelaxation): quads that pass
+  /// every check of the gate but fold against the surface get the points of their folded and non-convex quads moved
+  /// on the surface, the zeros fixed; kept when the gate then passes. Field data FoldedQuadsBeforeRelaxation,
+  /// RelaxationIterations.
+  vtkSetClampMacro(FoldRelaxation, int, 0, 1000);
+  vtkGetMacro(FoldRelaxation, int);
+  ///@}
+
+  ///@{
   /// Use the foliation the input carries (vtkStrebelDifferential's FoliationH, FoliationStarH and Zeros) when
   /// it fits the input's edges (default on); off: always compute the forms (ClassPeriods).
   vtkSetMacro(UseInputFoliation, bool);
@@ -147,6 +156,7 @@ protected:
   bool EvenLeaves = false;
   bool Sweepable = false;
   double AreaBalance = 0.0;
+  int FoldRelaxation = 10;
   bool UseInputFoliation = true;
   bool ComputeHausdorff = true;
   bool InvalidInput = false;

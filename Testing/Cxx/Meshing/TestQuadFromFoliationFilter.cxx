@@ -1,4 +1,5 @@
 // vtkQuadFromFoliation on the shared test meshes (genus 1 to 4) and on a generated torus.
+#include "CubeMapQuads.h"
 #include "QuadInvariants.h"
 #include "QuadMeshing.h"
 #include "SharedData.h"
@@ -131,9 +132,10 @@ class HigherGenus : public ::testing::TestWithParam<std::pair<const char*, int>>
 {
 };
 
-// 5000 quads: at 3000 (and at 4000 area-balanced, 4500 natural) on fertility some quads on its thin arms are larger than the surface's radius of curvature
-// there and stand up from it (a corner normal 95-120 degrees from the surface normal); the validation gate refuses
-// them at every scale tried (QuadFromFoliation.GateRefusesQuadsTooCoarseForThinArms).
+// 5000 quads: at 3000 (and at 4000 area-balanced, 4500 natural) on fertility some quads on its thin arms are larger
+// than the surface's radius of curvature there and stand up from it (a corner normal 95-120 degrees from the surface
+// normal); the validation gate refuses them at every scale tried unless the fold relaxation moves them
+// (QuadFromFoliation.GateRefusesQuadsTooCoarseForThinArms).
 constexpr int HigherGenusTarget = 5000;
 
 TEST_P(HigherGenus, SingularitiesAtTheZeros)
@@ -291,6 +293,9 @@ TEST(QuadFromFoliation, AdjacentZerosAreSeparatedNotReported)
   }
 }
 
+// Fertility at 3000 quads: quads on its thin arms are larger than the arms' radius of curvature and stand up from
+// the surface; without the fold relaxation the gate refuses them at every scale tried. With it (the default) their
+// points are moved on the surface until none folds: the quads pass, every invariant holds.
 TEST(QuadFromFoliation, GateRefusesQuadsTooCoarseForThinArms)
 {
   CM_REQUIRE_SHARED_FILE(path, "g4_fertility.off");
@@ -299,6 +304,7 @@ TEST(QuadFromFoliation, GateRefusesQuadsTooCoarseForThinArms)
   cmtest::ErrorCatcher errors(filter);
   filter->SetInputData(surface);
   filter->SetTargetQuadCount(3000);
+  filter->SetFoldRelaxation(0);
   filter->Update();
   EXPECT_EQ(filter->GetResult(), nullptr);
   EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
@@ -306,6 +312,15 @@ TEST(QuadFromFoliation, GateRefusesQuadsTooCoarseForThinArms)
     std::string::npos)
     << errors.Messages;
   EXPECT_NE(errors.Messages.find("have a corner folded against the surface"), std::string::npos) << errors.Messages;
+
+  vtkNew<vtkQuadFromFoliation> relaxed;
+  relaxed->SetInputData(surface);
+  relaxed->SetTargetQuadCount(3000);
+  relaxed->Update();
+  ASSERT_NE(relaxed->GetResult(), nullptr);
+  cmtest::CheckQuadInvariants(relaxed, 4);
+  EXPECT_GT(Field(relaxed->GetOutput(0), "FoldedQuadsBeforeRelaxation"), 0);
+  EXPECT_EQ(Field(relaxed->GetOutput(0), "FoldedQuads"), 0);
 }
 
 namespace
@@ -373,4 +388,47 @@ TEST(SpuriousZeros, NoisyTorusGivesTheRegularGrid)
   EXPECT_TRUE(result.Zeros.empty());
   EXPECT_TRUE(std::all_of(result.Quads.Valence.begin(), result.Quads.Valence.end(), [](int k) { return k == 4; }));
   EXPECT_NEAR(static_cast<double>(result.Quads.Quads.size()), 1000.0, 100.0);
+}
+
+// Twice that noise (1.5 mean edges along the normals): at 1000 quads every grid-scale attempt leaves quads folded
+// against the surface, and none passes without the fold relaxation. With it (QuadMeshingOptions::FoldRelaxation)
+// the points of the folded quads and their neighbours move on the surface until none folds: the regular grid,
+// every quad convex, every point on its input triangle.
+TEST(SpuriousZeros, FoldRelaxationUnfoldsAVeryNoisyTorus)
+{
+  vtkNew<vtkGenusSurfaceSource> source;
+  source->SetGenus(1);
+  source->SetResolution(40);
+  source->Update();
+  cm::SurfaceMesh clean;
+  std::string error;
+  ASSERT_TRUE(cm::FromPolyData(source->GetOutput(), clean, error)) << error;
+  const cm::SurfaceMesh noisy = NormalNoise(clean, 1.5);
+  const cm::ValidationReport report = cm::ValidateSurface(noisy);
+  ASSERT_FALSE(report.HasErrors()) << report.ErrorMessage();
+  cm::QuadMeshingOptions options;
+  options.TargetQuadCount = 1000;
+  options.FoldRelaxation = 0;
+  cm::QuadMeshingResult plain;
+  EXPECT_FALSE(cm::QuadMeshFromSurface(noisy, *report.Topology, options, plain, error));
+  EXPECT_NE(error.find("folded against the surface"), std::string::npos) << error;
+  options.FoldRelaxation = 10;
+  cm::QuadMeshingResult result;
+  ASSERT_TRUE(cm::QuadMeshFromSurface(noisy, *report.Topology, options, result, error)) << error;
+  ASSERT_TRUE(result.Gate.Passed) << result.Gate.Reason;
+  EXPECT_GT(result.FoldedQuadsBeforeRelaxation, 0);
+  EXPECT_EQ(result.Gate.FoldedQuads, 0);
+  EXPECT_TRUE(std::all_of(result.Quads.Valence.begin(), result.Quads.Valence.end(), [](int k) { return k == 4; }));
+  EXPECT_NEAR(static_cast<double>(result.Quads.Quads.size()), 1000.0, 100.0);
+  const auto& X = result.Quads.Points;
+  for (const auto& q : result.Quads.Quads)
+  {
+    EXPECT_GT(cm::QuadScaledJacobian(X[q[0]], X[q[1]], X[q[2]], X[q[3]]), 0.0);
+  }
+  for (size_t p = 0; p < X.size(); ++p)
+  {
+    const int* t = noisy.Faces.Begin(result.Quads.PointFace[p]);
+    const Eigen::Vector3d& b = result.Quads.PointBarycentric[p];
+    EXPECT_LT((b[0] * noisy.Points[t[0]] + b[1] * noisy.Points[t[1]] + b[2] * noisy.Points[t[2]] - X[p]).norm(), 1e-9);
+  }
 }
