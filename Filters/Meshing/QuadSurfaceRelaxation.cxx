@@ -251,8 +251,14 @@ int QuadSurfaceRelaxation::UnfoldSweep(const std::vector<char>& fixed, double ke
   return this->Sweep(
     active,
     [&](int p) {
+      // With quadJacobian a corner folded against the surface ranks below every unfolded state (scaled Jacobians
+      // are ≥ −1), so no move trades a surface fold for a convex quad.
       const double surface = this->WorstSurfaceCornerAround(p);
-      return quadJacobian ? std::min(surface, this->WorstQuadAround(p)) : surface;
+      if (!quadJacobian)
+      {
+        return surface;
+      }
+      return surface > 0.0 ? std::min(surface, this->WorstQuadAround(p)) : surface - 2.0;
     },
     [keep](double before, double after) { return before > 0.0 ? after >= std::min(before, keep) : after > before; });
 }
