@@ -274,16 +274,8 @@ int vtkBallHexMesh::RequestData(
   cm::SetFieldValue(fd, "EnclosedVolume", result->QuadSurfaceVolume * cube);
   cm::SetFieldValue(fd, "BoundaryMatchesQuads", result->BoundaryMatchesQuads ? 1 : 0);
   // (valence, count) pairs: interior edges of valence ≠ 4, boundary edges of valence ≠ 2.
-  for (const auto& [name, counts] : { std::make_pair("InteriorSingularEdges", &result->SingularEdges.Interior),
-         std::make_pair("BoundarySingularEdges", &result->SingularEdges.Boundary) })
-  {
-    std::vector<double> pairs;
-    for (const auto& [valence, count] : *counts)
-    {
-      pairs.insert(pairs.end(), { double(valence), double(count) });
-    }
-    cm::SetFieldArray(fd, name, 2, pairs);
-  }
+  cm::SetFieldArray(fd, "InteriorSingularEdges", 2, cm::HexSingularEdges::Pairs(result->SingularEdges.Interior));
+  cm::SetFieldArray(fd, "BoundarySingularEdges", 2, cm::HexSingularEdges::Pairs(result->SingularEdges.Boundary));
   cm::SetFieldValue(fd, "FoldedQuads", quads->FoldedQuads);
   cm::SetFieldValue(fd, "InvertedBeforeImprovement", result->InvertedBeforeImprovement);
   cm::SetFieldValue(fd, "NotLocated", result->NotLocated);

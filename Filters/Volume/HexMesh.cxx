@@ -164,6 +164,16 @@ int HexSingularEdges::BoundaryCount() const
   return n;
 }
 
+std::vector<double> HexSingularEdges::Pairs(const std::map<int, int>& counts)
+{
+  std::vector<double> pairs;
+  for (const auto& [valence, count] : counts)
+  {
+    pairs.insert(pairs.end(), { double(valence), double(count) });
+  }
+  return pairs;
+}
+
 HexSingularEdges CountSingularEdges(const HexMesh& mesh)
 {
   constexpr int edges[12][2] = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 4, 5 }, { 5, 6 }, { 6, 7 }, { 7, 4 },

@@ -81,6 +81,8 @@ struct HexSingularEdges
   std::map<int, int> Boundary; // valence ≠ 2 → number of boundary edges with it
   int InteriorCount() const;
   int BoundaryCount() const;
+  /// (valence, count, valence, count, ...) for field data.
+  static std::vector<double> Pairs(const std::map<int, int>& counts);
 };
 HexSingularEdges CountSingularEdges(const HexMesh& mesh);
 

@@ -353,6 +353,19 @@ cm::SurfaceMesh NormalNoise(cm::SurfaceMesh mesh, double amplitude)
   }
   return mesh;
 }
+
+// vtkGenusSurfaceSource's torus at resolution 40 (marching cubes: small, unevenly shaped triangles).
+cm::SurfaceMesh GeneratedTorus()
+{
+  vtkNew<vtkGenusSurfaceSource> source;
+  source->SetGenus(1);
+  source->SetResolution(40);
+  source->Update();
+  cm::SurfaceMesh mesh;
+  std::string error;
+  EXPECT_TRUE(cm::FromPolyData(source->GetOutput(), mesh, error)) << error;
+  return mesh;
+}
 } // namespace
 
 // Normal noise of 0.75 mean edge lengths on the generated torus (marching cubes: small triangles, which the noise
@@ -360,14 +373,8 @@ cm::SurfaceMesh NormalNoise(cm::SurfaceMesh mesh, double amplitude)
 // are the regular torus grid (no singular vertex), through the gate.
 TEST(SpuriousZeros, NoisyTorusGivesTheRegularGrid)
 {
-  vtkNew<vtkGenusSurfaceSource> source;
-  source->SetGenus(1);
-  source->SetResolution(40);
-  source->Update();
-  cm::SurfaceMesh clean;
   std::string error;
-  ASSERT_TRUE(cm::FromPolyData(source->GetOutput(), clean, error)) << error;
-  const cm::SurfaceMesh noisy = NormalNoise(clean, 0.75);
+  const cm::SurfaceMesh noisy = NormalNoise(GeneratedTorus(), 0.75);
   const cm::ValidationReport report = cm::ValidateSurface(noisy);
   ASSERT_FALSE(report.HasErrors()) << report.ErrorMessage();
   cm::QuadMeshingOptions options;
@@ -396,14 +403,8 @@ TEST(SpuriousZeros, NoisyTorusGivesTheRegularGrid)
 // every quad convex, every point on its input triangle.
 TEST(SpuriousZeros, FoldRelaxationUnfoldsAVeryNoisyTorus)
 {
-  vtkNew<vtkGenusSurfaceSource> source;
-  source->SetGenus(1);
-  source->SetResolution(40);
-  source->Update();
-  cm::SurfaceMesh clean;
   std::string error;
-  ASSERT_TRUE(cm::FromPolyData(source->GetOutput(), clean, error)) << error;
-  const cm::SurfaceMesh noisy = NormalNoise(clean, 1.5);
+  const cm::SurfaceMesh noisy = NormalNoise(GeneratedTorus(), 1.5);
   const cm::ValidationReport report = cm::ValidateSurface(noisy);
   ASSERT_FALSE(report.HasErrors()) << report.ErrorMessage();
   cm::QuadMeshingOptions options;
