@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <sstream>
 
@@ -136,8 +137,16 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
   int lastSplits = -1;
   bool sameMesh = false; // this attempt's mesh is the one of an earlier group: skip it
   std::unique_ptr<RefinedMesh> refined;
-  for (const Attempt& attempt : attempts)
+  const int numAttempts = static_cast<int>(std::size(attempts));
+  for (int index = 0; index < numAttempts; ++index)
   {
+    const Attempt& attempt = attempts[index];
+    // The grid maps are the second half of the work (placement the first).
+    if (options.Progress && !options.Progress(0.5 + 0.5 * index / numAttempts))
+    {
+      error = "aborted";
+      return false;
+    }
     if (std::make_pair(attempt.Subdivisions, attempt.AngleFactor) != last)
     {
       last = { attempt.Subdivisions, attempt.AngleFactor };
@@ -237,6 +246,11 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
   int attempts = 0;
   for (const double separation : separations)
   {
+    if (options.Progress && !options.Progress(0.0))
+    {
+      error = "aborted";
+      return false;
+    }
     const auto start = std::chrono::steady_clock::now();
     ConePlacementOptions placement = options.Placement;
     placement.MinSeparation = separation;

@@ -21,6 +21,7 @@
 #include "QuadLayout.h"
 #include "QuadMeshGate.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,9 @@ struct ConeQuadsOptions
   /// Connectivity is kept; the gate is run again and the moves undone if it fails. 0 sweeps: off.
   double QualityTarget = 0.3;
   int QualitySweeps = 10;
+  /// Called with the fraction done (0 to 1) after each placement and before each grid map; returning false stops
+  /// the work (QuadMeshFromCones returns false with error "aborted").
+  std::function<bool(double)> Progress;
 };
 
 struct ConeQuadsResult

@@ -134,6 +134,11 @@ int vtkQuadFromConeMetric::RequestData(
   options.Placement.TargetAreaDistortion = this->TargetAreaDistortion;
   options.SeparationInTargetEdges = this->ConeSeparation;
   options.AreaBalance = this->AreaBalance;
+  // ParaView's progress bar, and its abort button (AbortExecute) between the placements and the grid maps.
+  options.Progress = [this](double fraction) {
+    this->UpdateProgress(0.9 * fraction);
+    return !this->GetAbortExecute();
+  };
   std::vector<std::pair<int, int>> given;
   if (this->UseInputCones && !cm::ReadValenceArray(input, "ConeValence", topology, given, error))
   {
@@ -238,6 +243,7 @@ int vtkQuadFromConeMetric::RequestData(
   conesOutput->GetPointData()->AddArray(valence);
   conesOutput->GetPointData()->AddArray(inputPoint);
   this->Result = std::move(result);
+  this->UpdateProgress(1.0);
   return 1;
 }
 

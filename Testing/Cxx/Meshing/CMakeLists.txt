@@ -83,8 +83,8 @@ endif ()
 # vtkQuadFromConeMetric: placed and given cones, refusals, the shared models at 4000 quads.
 cm_add_gtest(cmQuadFromConeMetricTests
   SOURCES TestQuadFromConeMetric.cxx
-  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common ConformalMeshingMeshingMath
-    cmTestSupport VTK::CommonCore VTK::CommonDataModel
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources
+    ConformalMeshingMeshingMath cmTestSupport VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore
   LABELS meshing)
 
 # The motorcycle graph and patch layout of quad meshes (the T-mesh of issue 13) on exact generated quad surfaces.

@@ -4,6 +4,7 @@
 #include "ConeQuads.h"
 #include "SharedData.h"
 #include "TestSurfaces.h"
+#include "VTKTestUtilities.h"
 #include "cmMeshConversion.h"
 #include "cmMeshIO.h"
 #include "vtkQuadFromConeMetric.h"
@@ -19,6 +20,7 @@
 
 #include <tuple>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -289,3 +291,33 @@ INSTANTIATE_TEST_SUITE_P(Models, SharedAdaptive,
     std::string name = info.param.File;
     return name.substr(0, name.find('.'));
   });
+
+// ParaView's progress bar and abort button: progress rises to 1; AbortExecute set at the second progress event
+// (after the placement) stops the filter before its grid maps, with no quads and the error "aborted".
+TEST(QuadFromConeMetric, ReportsProgressAndHonoursAbortExecute)
+{
+  vtkSmartPointer<vtkPolyData> torus = cm::ToPolyData(cmtest::TorusOfRevolution(3.0, 1.0, 48, 24, 0.1));
+  for (const bool abort : { false, true })
+  {
+    SCOPED_TRACE(abort);
+    vtkNew<vtkQuadFromConeMetric> filter;
+    cmtest::ErrorCatcher errors(filter);
+    cmtest::ProgressWatch watch(filter, abort ? 2 : 0);
+    filter->SetInputData(torus);
+    filter->SetTargetQuadCount(500);
+    filter->Update();
+    ASSERT_GE(watch.Progress.size(), 2u);
+    EXPECT_TRUE(std::is_sorted(watch.Progress.begin(), watch.Progress.end()));
+    if (abort)
+    {
+      EXPECT_EQ(filter->GetResult(), nullptr);
+      EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
+      EXPECT_NE(errors.Messages.find("vtkQuadFromConeMetric: aborted"), std::string::npos) << errors.Messages;
+    }
+    else
+    {
+      ASSERT_NE(filter->GetResult(), nullptr) << errors.Messages;
+      EXPECT_EQ(watch.Progress.back(), 1.0);
+    }
+  }
+}

@@ -228,24 +228,8 @@ TEST(QuadFromFoliation, ReportsProgressAndHonoursAbortExecute)
     SCOPED_TRACE(abort);
     vtkNew<vtkQuadFromFoliation> filter;
     cmtest::ErrorCatcher errors(filter);
-    std::vector<double> progress;
-    vtkNew<vtkCallbackCommand> observer;
-    struct Watch
-    {
-      std::vector<double>* Progress;
-      vtkQuadFromFoliation* Filter;
-      bool Abort;
-    } watch{ &progress, filter, abort };
-    observer->SetClientData(&watch);
-    observer->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      auto* w = static_cast<Watch*>(self);
-      w->Progress->push_back(*static_cast<double*>(data));
-      if (w->Abort && w->Progress->size() == 2)
-      {
-        w->Filter->SetAbortExecute(1);
-      }
-    });
-    filter->AddObserver(vtkCommand::ProgressEvent, observer);
+    cmtest::ProgressWatch watch(filter, abort ? 2 : 0);
+    const std::vector<double>& progress = watch.Progress;
     filter->SetInputData(torus);
     filter->SetTargetQuadCount(600);
     filter->Update();

@@ -3,6 +3,7 @@
 
 #include "vtkGenusSurfaceSource.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
@@ -36,6 +37,31 @@ struct ErrorCatcher
     });
     object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
     object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  }
+};
+
+/// Records the progress a VTK algorithm reports and, when abortAt > 0, sets its AbortExecute at that event (what
+/// ParaView's abort button does).
+struct ProgressWatch
+{
+  std::vector<double> Progress;
+  vtkAlgorithm* Algorithm = nullptr;
+  size_t AbortAt = 0;
+  vtkNew<vtkCallbackCommand> Callback;
+  ProgressWatch(vtkAlgorithm* algorithm, size_t abortAt)
+    : Algorithm(algorithm)
+    , AbortAt(abortAt)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      auto* w = static_cast<ProgressWatch*>(self);
+      w->Progress.push_back(*static_cast<double*>(data));
+      if (w->AbortAt > 0 && w->Progress.size() == w->AbortAt)
+      {
+        w->Algorithm->SetAbortExecute(1);
+      }
+    });
+    algorithm->AddObserver(vtkCommand::ProgressEvent, this->Callback);
   }
 };
 
