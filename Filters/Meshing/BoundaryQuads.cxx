@@ -2,6 +2,7 @@
 #include "BoundaryQuadsSteps.h"
 
 #include "CotanOperators.h"
+#include "DomainGeometry.h"
 #include "QuadSurfaceRelaxation.h"
 #include "SparseCholesky.h"
 #include "Timing.h"
@@ -446,11 +447,7 @@ void RelaxFolds(const SurfaceMesh& mesh, const BoundaryQuadOptions& options, Bou
   {
     return;
   }
-  std::vector<std::array<int, 3>> triangles(mesh.NumberOfFaces());
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    triangles[f] = Triangle(mesh, f);
-  }
+  const std::vector<std::array<int, 3>> triangles = TriangulateFaces(mesh);
   std::vector<Eigen::Vector3d> bary(result.Points.size());
   for (size_t p = 0; p < result.Points.size(); ++p)
   {
@@ -463,14 +460,7 @@ void RelaxFolds(const SurfaceMesh& mesh, const BoundaryQuadOptions& options, Bou
   {
     onBoundary[p] = result.PointLoop[p] >= 0 ? 1 : 0;
   }
-  for (int sweep = 0; sweep < options.FoldRelaxation && moves.FoldedQuads() > 0; ++sweep)
-  {
-    ++result.RelaxationIterations;
-    if (moves.UnfoldSweep(onBoundary, 0.2, true) == 0)
-    {
-      break;
-    }
-  }
+  result.RelaxationIterations = moves.Unfold(onBoundary, options.FoldRelaxation, true);
   CheckQuads(mesh, result);
 }
 

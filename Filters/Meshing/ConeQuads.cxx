@@ -1,6 +1,7 @@
 #include "ConeQuads.h"
 
-#include "CubeMapQuads.h" // QuadScaledJacobian
+#include "CubeMapQuads.h" // MinQuadScaledJacobian
+#include "DomainGeometry.h"
 #include "QuadSurfaceRelaxation.h"
 #include "StarRefinement.h"
 #include "Timing.h"
@@ -48,17 +49,6 @@ std::unique_ptr<RefinedMesh> RefineConeStars(const SurfaceMesh& mesh, const Mesh
   return refined;
 }
 
-double WorstQuad(const QuadMesh& quads)
-{
-  double worst = 1.0;
-  for (const auto& q : quads.Quads)
-  {
-    worst = std::min(worst, QuadScaledJacobian(quads.Points[q[0]], quads.Points[q[1]], quads.Points[q[2]],
-                              quads.Points[q[3]]));
-  }
-  return worst;
-}
-
 // ConeQuadsOptions::QualityTarget: the worst quads' points moved on the surface while that raises them. A quad
 // next to two close cones or on a sharp bend can come out of the rounding with a corner of 8° although its
 // neighbours would let it open; moving its points evens the angles out. The gate is run again.
@@ -66,45 +56,34 @@ void ImproveWorstQuads(const SurfaceMesh& mesh, const MeshTopology& topology, co
   ConeQuadsResult& result)
 {
   QuadMesh& quads = result.Quads;
-  result.MinScaledJacobianBeforeQuality = WorstQuad(quads);
+  result.MinScaledJacobianBeforeQuality = MinQuadScaledJacobian(quads.Points, quads.Quads);
   if (options.QualitySweeps <= 0 || !(result.MinScaledJacobianBeforeQuality < options.QualityTarget))
   {
     return;
   }
   const QuadMesh before = quads;
-  std::vector<std::array<int, 3>> triangles(mesh.NumberOfFaces());
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    triangles[f] = Triangle(mesh, f);
-  }
+  const std::vector<std::array<int, 3>> triangles = TriangulateFaces(mesh);
   QuadSurfaceRelaxation moves(mesh.Points, triangles, quads.Quads, quads.Points, quads.PointFace,
     quads.PointBarycentric);
-  std::vector<char> moved(quads.Points.size(), 0);
   // A candidate's worth: the worst quad at the point, or −1 when a corner it changes folds against the surface.
   const auto objective = [&](int p) {
     return moves.WorstSurfaceCornerAround(p) > 0.0 ? moves.WorstQuadAround(p) : -1.0;
   };
   const auto better = [](double was, double now) { return now > was; };
-  for (int sweep = 0; sweep < options.QualitySweeps; ++sweep)
+  const auto poor = [&](int q) { return moves.QuadJacobian(q) < options.QualityTarget; };
+  while (result.QualitySweeps < options.QualitySweeps)
   {
-    const std::vector<char> active = moves.PointsAround([&](int q) {
-      const auto& quad = quads.Quads[q];
-      return QuadScaledJacobian(quads.Points[quad[0]], quads.Points[quad[1]], quads.Points[quad[2]],
-               quads.Points[quad[3]]) < options.QualityTarget;
-    });
-    const std::vector<Eigen::Vector3d> points = quads.Points;
-    const int count = moves.Sweep(active, objective, better);
     ++result.QualitySweeps;
-    for (size_t p = 0; p < points.size(); ++p)
-    {
-      moved[p] = moved[p] || points[p] != quads.Points[p];
-    }
-    if (count == 0 || !(WorstQuad(quads) < options.QualityTarget))
+    if (moves.Sweep(moves.PointsAround(poor), objective, better) == 0 ||
+      !(MinQuadScaledJacobian(quads.Points, quads.Quads) < options.QualityTarget))
     {
       break;
     }
   }
-  result.QualityMovedPoints = static_cast<int>(std::count(moved.begin(), moved.end(), 1));
+  for (size_t p = 0; p < quads.Points.size(); ++p)
+  {
+    result.QualityMovedPoints += quads.Points[p] != before.Points[p] ? 1 : 0;
+  }
   const QuadMeshGate gate =
     GateConeQuadMesh(mesh, quads, result.Check, result.Map.Cones, topology.EulerCharacteristic());
   if (!gate.Passed)

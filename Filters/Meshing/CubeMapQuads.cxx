@@ -1,6 +1,7 @@
 #include "CubeMapQuads.h"
 #include "CubeMapQuadsSteps.h"
 
+#include "DomainGeometry.h"
 #include "SurfaceDistance.h"
 #include "Timing.h"
 
@@ -241,15 +242,29 @@ double QuadScaledJacobian(
   return worst;
 }
 
+double MinQuadScaledJacobian(
+  const std::vector<Eigen::Vector3d>& points, const std::vector<std::array<int, 4>>& quads, int* nonPositive)
+{
+  double smallest = 1.0;
+  int count = 0;
+  for (const auto& q : quads)
+  {
+    const double j = QuadScaledJacobian(points[q[0]], points[q[1]], points[q[2]], points[q[3]]);
+    smallest = std::min(smallest, j);
+    count += j > 0.0 ? 0 : 1;
+  }
+  if (nonPositive)
+  {
+    *nonPositive = count;
+  }
+  return smallest;
+}
+
 void QuadSurfaceHausdorff(const SurfaceMesh& surface, const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads, double& forward, double& backward)
 {
-  std::vector<std::array<int, 3>> triangles(surface.NumberOfFaces());
-  for (int f = 0; f < surface.NumberOfFaces(); ++f)
-  {
-    triangles[f] = Triangle(surface, f);
-  }
-  const QuadSurfaceDistances distances = MeasureQuadSurfaceDistances(surface.Points, triangles, points, quads);
+  const QuadSurfaceDistances distances =
+    MeasureQuadSurfaceDistances(surface.Points, TriangulateFaces(surface), points, quads);
   forward = distances.QuadToSurface;
   backward = distances.SurfaceToQuads;
 }

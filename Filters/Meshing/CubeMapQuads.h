@@ -109,6 +109,9 @@ std::array<int, 3> CubeCounts(const Eigen::Vector3d& extents, int targetQuads);
 /// diagonals' cross product: 1 for a square, sin θ at a corner of angle θ, ≤ 0 when folded.
 double QuadScaledJacobian(
   const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& p3);
+/// The smallest QuadScaledJacobian of `quads` (1 for none) and, when asked, how many are ≤ 0 (non-convex).
+double MinQuadScaledJacobian(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads, int* nonPositive = nullptr);
 
 /// Hausdorff distances between quads (bilinear patches) and a triangle surface, densely sampled both ways
 /// (cm::MeasureQuadSurfaceDistances): quads to the surface (`forward`), the surface to the quads (`backward`).

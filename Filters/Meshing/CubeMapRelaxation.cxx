@@ -20,10 +20,6 @@ namespace cubemap
 namespace
 {
 
-// A move may lower the worst corner it changes to this scaled Jacobian (not below, unless that corner was already
-// worse).
-constexpr double RelaxationKeep = 0.2;
-
 // Post-layout relaxation on the input surface (CubeMapOptions::SurfaceRelaxation), by the moves of
 // QuadSurfaceRelaxation.h; the quads' connectivity never changes, so the box structure stays exact.
 
@@ -217,10 +213,10 @@ public:
     return worst / this->MeanEdge;
   }
 
-  // One Gauss–Seidel sweep over the points of folded quads and their edge neighbours (the rest of the layout is
-  // left as it is: smoothing it all pulled the grid out of the protrusions and raised the Hausdorff distance, see
-  // GenusZero.md).
-  void Sweep(double keep) { this->Moves.UnfoldSweep({}, keep); }
+  // Gauss–Seidel sweeps over the points of folded quads and their edge neighbours (the rest of the layout is left
+  // as it is: smoothing it all pulled the grid out of the protrusions and raised the Hausdorff distance, see
+  // GenusZero.md); the sweeps made.
+  int Unfold(int maxSweeps) { return this->Moves.Unfold({}, maxSweeps, false); }
 
   double MeanEdge = 1.0;
 
@@ -241,12 +237,7 @@ void RelaxOnSurface(const SurfaceMesh& mesh, const SurfaceFrame& s, const CubeMa
   result.FoldedQuadsBeforeRelaxation = relax.Folded();
   result.CoverageBefore = relax.Assign();
   result.Coverage = result.CoverageBefore;
-  const double keep = RelaxationKeep;
-  for (int it = 0; it < options.SurfaceRelaxation && relax.Folded() > 0; ++it)
-  {
-    relax.Sweep(keep);
-    ++result.RelaxationIterations;
-  }
+  result.RelaxationIterations = relax.Unfold(options.SurfaceRelaxation);
   result.Coverage = result.RelaxationIterations > 0 ? relax.Assign() : result.CoverageBefore;
   // The sphere images follow the points (the layout map interpolated in their new triangles).
   for (size_t p = 0; p < result.Points.size() && result.RelaxationIterations > 0; ++p)

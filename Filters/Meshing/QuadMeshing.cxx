@@ -1,5 +1,6 @@
 #include "QuadMeshing.h"
-#include "CubeMapQuads.h" // QuadScaledJacobian
+#include "CubeMapQuads.h" // MinQuadScaledJacobian
+#include "DomainGeometry.h"
 #include "QuadSurfaceRelaxation.h"
 #include "StarRefinement.h"
 #include "Timing.h"
@@ -272,11 +273,7 @@ void UnfoldOnSurface(const SurfaceMesh& mesh, const MeshTopology& topology, cons
     return;
   }
   QuadMesh moved = result.Quads;
-  std::vector<std::array<int, 3>> triangles(mesh.NumberOfFaces());
-  for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-  {
-    triangles[f] = Triangle(mesh, f);
-  }
+  const std::vector<std::array<int, 3>> triangles = TriangulateFaces(mesh);
   std::vector<char> isZero(moved.Points.size(), 0);
   for (size_t p = 0; p < isZero.size(); ++p)
   {
@@ -284,25 +281,12 @@ void UnfoldOnSurface(const SurfaceMesh& mesh, const MeshTopology& topology, cons
   }
   QuadSurfaceRelaxation moves(mesh.Points, triangles, moved.Quads, moved.Points, moved.PointFace,
     moved.PointBarycentric);
-  int sweeps = 0;
   // The filter counts a quad of non-positive scaled Jacobian as folded too: those are moved, and must be gone.
-  const auto nonConvex = [](const QuadMesh& quads) {
-    int count = 0;
-    for (const auto& q : quads.Quads)
-    {
-      count += QuadScaledJacobian(quads.Points[q[0]], quads.Points[q[1]], quads.Points[q[2]], quads.Points[q[3]]) > 0.0
-        ? 0
-        : 1;
-    }
-    return count;
-  };
-  while (sweeps < options.FoldRelaxation && (moves.FoldedQuads() > 0 || nonConvex(moved) > 0) &&
-    moves.UnfoldSweep(isZero, 0.2, true) > 0)
-  {
-    ++sweeps;
-  }
+  const int sweeps = moves.Unfold(isZero, options.FoldRelaxation, true);
+  int nonConvex = 0;
+  MinQuadScaledJacobian(moved.Points, moved.Quads, &nonConvex);
   QuadMeshGate gate = GateQuadMesh(mesh, moved, result.Check, zeros, topology.EulerCharacteristic());
-  if (gate.Passed && nonConvex(moved) == 0)
+  if (gate.Passed && nonConvex == 0)
   {
     result.FoldedQuadsBeforeRelaxation = result.Gate.FoldedQuads;
     result.RelaxationIterations = sweeps;

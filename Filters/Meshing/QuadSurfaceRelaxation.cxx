@@ -138,13 +138,18 @@ double QuadSurfaceRelaxation::WorstSurfaceCornerAround(int p) const
   return worst;
 }
 
+double QuadSurfaceRelaxation::QuadJacobian(int q) const
+{
+  const auto& quad = this->Quads[q];
+  return QuadScaledJacobian(X[quad[0]], X[quad[1]], X[quad[2]], X[quad[3]]);
+}
+
 double QuadSurfaceRelaxation::WorstQuadAround(int p) const
 {
   double worst = std::numeric_limits<double>::infinity();
   for (const auto& [q, c] : this->Corners[p])
   {
-    const auto& quad = this->Quads[q];
-    worst = std::min(worst, QuadScaledJacobian(X[quad[0]], X[quad[1]], X[quad[2]], X[quad[3]]));
+    worst = std::min(worst, this->QuadJacobian(q));
   }
   return worst;
 }
@@ -231,8 +236,9 @@ Eigen::Vector3d QuadSurfaceRelaxation::Project(const Eigen::Vector3d& x, double 
   return best;
 }
 
-int QuadSurfaceRelaxation::UnfoldSweep(const std::vector<char>& fixed, double keep, bool quadJacobian)
+int QuadSurfaceRelaxation::UnfoldSweep(const std::vector<char>& fixed, bool quadJacobian)
 {
+  constexpr double keep = 0.2; // a move may lower the worst corner it changes to this, not below
   std::vector<char> active = this->PointsAround([&](int q) {
     for (int c = 0; c < 4; ++c)
     {
@@ -241,8 +247,7 @@ int QuadSurfaceRelaxation::UnfoldSweep(const std::vector<char>& fixed, double ke
         return true;
       }
     }
-    const auto& quad = this->Quads[q];
-    return quadJacobian && !(QuadScaledJacobian(X[quad[0]], X[quad[1]], X[quad[2]], X[quad[3]]) > 0.0);
+    return quadJacobian && !(this->QuadJacobian(q) > 0.0);
   });
   for (size_t p = 0; p < fixed.size() && p < active.size(); ++p)
   {
@@ -261,6 +266,34 @@ int QuadSurfaceRelaxation::UnfoldSweep(const std::vector<char>& fixed, double ke
       return surface > 0.0 ? std::min(surface, this->WorstQuadAround(p)) : surface - 2.0;
     },
     [keep](double before, double after) { return before > 0.0 ? after >= std::min(before, keep) : after > before; });
+}
+
+int QuadSurfaceRelaxation::Unfold(const std::vector<char>& fixed, int maxSweeps, bool quadJacobian)
+{
+  const auto unfinished = [&]() {
+    if (this->FoldedQuads() > 0)
+    {
+      return true;
+    }
+    for (int q = 0; quadJacobian && q < static_cast<int>(this->Quads.size()); ++q)
+    {
+      if (!(this->QuadJacobian(q) > 0.0))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  int sweeps = 0;
+  while (sweeps < maxSweeps && unfinished())
+  {
+    ++sweeps;
+    if (this->UnfoldSweep(fixed, quadJacobian) == 0)
+    {
+      break;
+    }
+  }
+  return sweeps;
 }
 
 int QuadSurfaceRelaxation::Sweep(const std::vector<char>& active, const std::function<double(int)>& objective,

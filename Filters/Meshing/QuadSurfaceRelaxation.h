@@ -32,7 +32,8 @@ public:
   double SurfaceCorner(int q, int c) const;
   /// The worst SurfaceCorner that moving point p changes: its own corners and the two next to each.
   double WorstSurfaceCornerAround(int p) const;
-  /// The worst quad scaled Jacobian (cm::QuadScaledJacobian, Verdict's measure) among the quads at p.
+  /// The scaled Jacobian of quad q (cm::QuadScaledJacobian, Verdict's measure), and the worst among the quads at p.
+  double QuadJacobian(int q) const;
   double WorstQuadAround(int p) const;
   /// Quads with a corner whose SurfaceCorner is ≤ 0.
   int FoldedQuads() const;
@@ -49,11 +50,14 @@ public:
   /// The sweep that unfolds quads (the cube-map, boundary and Strebel quads use it): over the points of quads with
   /// a corner folded against the surface and their edge neighbours, except those with fixed[p] (boundary points,
   /// zeros; empty: none), a move kept when it raises the worst SurfaceCorner it changes where one was folded, or
-  /// keeps it ≥ min(before, keep) elsewhere. Only the folded quads' neighbourhoods move: relaxing every point
+  /// keeps it ≥ min(before, 0.2) elsewhere. Only the folded quads' neighbourhoods move: relaxing every point
   /// pulls a grid out of protrusions (GenusZero.md). With `quadJacobian` the quads' own scaled Jacobians
   /// (WorstQuadAround) count too: non-convex quads are moved like folded ones, and no move makes a quad
   /// non-convex. Returns the number of points moved.
-  int UnfoldSweep(const std::vector<char>& fixed, double keep = 0.2, bool quadJacobian = false);
+  int UnfoldSweep(const std::vector<char>& fixed, bool quadJacobian);
+  /// UnfoldSweep at most maxSweeps times, while a quad folds (or, with quadJacobian, is non-convex) and
+  /// a sweep still moves a point. Returns the sweeps made.
+  int Unfold(const std::vector<char>& fixed, int maxSweeps, bool quadJacobian);
 
   const Eigen::Vector3d& FaceNormal(int f) const { return this->Normal[f]; }
   /// (quad, corner) pairs at each point.

@@ -1,6 +1,7 @@
 #include "vtkQuadFromFoliation.h"
 
 #include "CotanOperators.h"
+#include "DomainGeometry.h"
 #include "HomologyBasis.h"
 #include "MeshValidation.h"
 #include "QuadMeshing.h"
@@ -436,13 +437,8 @@ int vtkQuadFromFoliation::RequestData(
   Eigen::Vector3d forwardWhere = Eigen::Vector3d::Zero(), backwardWhere = Eigen::Vector3d::Zero();
   if (this->ComputeHausdorff && numQuads > 0)
   {
-    std::vector<std::array<int, 3>> inputTriangles(mesh.NumberOfFaces());
-    for (int f = 0; f < mesh.NumberOfFaces(); ++f)
-    {
-      inputTriangles[f] = cm::Triangle(mesh, f);
-    }
     const cm::QuadSurfaceDistances distances =
-      cm::MeasureQuadSurfaceDistances(mesh.Points, inputTriangles, quads.Points, quads.Quads);
+      cm::MeasureQuadSurfaceDistances(mesh.Points, cm::TriangulateFaces(mesh), quads.Points, quads.Quads);
     forward = distances.QuadToSurface;
     backward = distances.SurfaceToQuads;
     forwardWhere = distances.QuadToSurfaceWhere;
