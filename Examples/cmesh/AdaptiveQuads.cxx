@@ -131,6 +131,7 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     json["refined_faces"] = result->RefinedFaces;
     json["stiffening_iterations"] = result->Map.StiffeningIterations;
     json["grid_map_attempts"] = result->Attempts;
+    json["work_used"] = result->WorkUsed;
     json["area_balance"] = filter->GetAreaBalance();
     json["min_scaled_jacobian_before_quality"] = result->MinScaledJacobianBeforeQuality;
     json["quality_sweeps"] = result->QualitySweeps;

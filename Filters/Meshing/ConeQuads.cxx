@@ -2,6 +2,7 @@
 
 #include "CubeMapQuads.h" // MinQuadScaledJacobian
 #include "DomainGeometry.h"
+#include "IntegerGridMap.h" // GridMapWorkBudget
 #include "QuadSurfaceRelaxation.h"
 #include "StarRefinement.h"
 #include "Timing.h"
@@ -11,7 +12,9 @@
 #include <cmath>
 #include <iterator>
 #include <memory>
+#include <set>
 #include <sstream>
+#include <tuple>
 
 namespace cm
 {
@@ -95,9 +98,10 @@ void ImproveWorstQuads(const SurfaceMesh& mesh, const MeshTopology& topology, co
   result.Gate = gate;
 }
 
-// The grid maps of the cones in result.Cones, attempt after attempt, until quads pass the gate.
+// The grid maps of the cones in result.Cones, attempt after attempt, until quads pass the gate or the work bound
+// is reached.
 bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const ConeQuadsOptions& options,
-  ConeQuadsResult& result, std::string& error)
+  GridMapWorkBudget& budget, ConeQuadsResult& result, std::string& error)
 {
   // Attempts (ConeQuads.h): the input, its cone stars refined ever finer, then subdivided; each at the target
   // scale and a slightly larger one, without and with rigid disks around the cones. The first to pass is kept.
@@ -108,13 +112,13 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
     double ScaleFactor;
     bool RigidDisks;
   };
-  const Attempt attempts[] = { { 0, 0.0, 1.0, false }, { 0, 0.0, 1.0, true }, { 0, 0.0, 1.04, false },
-    { 0, 0.0, 1.04, true }, { 0, 0.8, 1.0, false }, { 0, 0.8, 1.0, true }, { 0, 0.8, 1.04, false },
+  const Attempt attempts[] = { { 0, 0.0, 1.0, false }, { 0, 0.8, 1.0, false }, { 0, 0.0, 1.0, true },
+    { 0, 0.8, 1.0, true }, { 0, 0.0, 1.04, false }, { 0, 0.0, 1.04, true }, { 0, 0.8, 1.04, false },
     { 0, 0.6, 1.0, false }, { 0, 0.6, 1.0, true }, { 0, 0.45, 1.0, false }, { 1, 0.0, 1.0, false },
     { 1, 0.0, 1.0, true }, { 1, 0.8, 1.0, false }, { 1, 0.8, 1.0, true } };
-  std::pair<int, double> last{ -1, -1.0 };
-  int lastSplits = -1;
-  bool sameMesh = false; // this attempt's mesh is the one of an earlier group: skip it
+  // A refinement that splits as many faces as another gives the same mesh (the splits are deterministic): each
+  // (mesh, scale, disks) is tried once.
+  std::set<std::tuple<int, int, double, bool>> tried;
   std::unique_ptr<RefinedMesh> refined;
   const int numAttempts = static_cast<int>(std::size(attempts));
   for (int index = 0; index < numAttempts; ++index)
@@ -126,24 +130,30 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
       error = "aborted";
       return false;
     }
-    if (std::make_pair(attempt.Subdivisions, attempt.AngleFactor) != last)
-    {
-      last = { attempt.Subdivisions, attempt.AngleFactor };
-      refined = RefineConeStars(mesh, topology, result.Cones, attempt.Subdivisions, attempt.AngleFactor);
-      const int splits = refined ? refined->Splits : 0;
-      sameMesh = splits == lastSplits;
-      lastSplits = splits;
-    }
     // Subdividing helps a mesh coarse against the grid only (fewer than 4 triangles per quad); on a fine one it
     // would only cost time and memory.
-    if (sameMesh || (attempt.Subdivisions > 0 && mesh.NumberOfFaces() >= 4.0 * options.TargetQuadCount))
+    if (attempt.Subdivisions > 0 && mesh.NumberOfFaces() >= 4.0 * options.TargetQuadCount)
+    {
+      continue;
+    }
+    refined = RefineConeStars(mesh, topology, result.Cones, attempt.Subdivisions, attempt.AngleFactor);
+    const int splits = refined ? refined->Splits : 0;
+    if (!tried.insert({ attempt.Subdivisions, splits, attempt.ScaleFactor, attempt.RigidDisks }).second)
     {
       continue;
     }
     const SurfaceMesh& current = refined ? refined->Mesh : mesh;
     const MeshTopology& currentTopology = refined ? *refined->Topology : topology;
-    auto start = std::chrono::steady_clock::now();
     ConeGridMapOptions mapOptions;
+    // No map starts that could exceed the bound: at most the fit, the disks' refit and every stiffening solve.
+    const long long mostWork =
+      static_cast<long long>(2 + mapOptions.StiffeningIterations) * currentTopology.NumberOfVertices();
+    if (budget.Used + mostWork > budget.Limit)
+    {
+      result.WorkBoundReached = true;
+      continue; // a later attempt on a smaller mesh may still fit
+    }
+    auto start = std::chrono::steady_clock::now();
     mapOptions.TargetQuadCount = options.TargetQuadCount * attempt.ScaleFactor * attempt.ScaleFactor;
     mapOptions.ConeDiskWeight = attempt.RigidDisks ? 100.0 : 1.0;
     mapOptions.AreaBalance = options.AreaBalance;
@@ -158,6 +168,8 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
     }
     result.RefinedFaces = refined ? static_cast<int>(refined->Parent.size()) - mesh.NumberOfFaces() : 0;
     result.GridMapMs += MillisecondsSince(start);
+    const int factorizations = 1 + (result.Map.DiskFaces > 0 ? 1 : 0) + result.Map.StiffeningIterations;
+    budget.Used += static_cast<long long>(factorizations) * currentTopology.NumberOfVertices();
     if (result.Map.InvertedFaces > 0)
     {
       error = "the grid map of the cones folds " + std::to_string(result.Map.InvertedFaces) + " triangles";
@@ -185,7 +197,8 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
     }
   }
   error = "no valid quad mesh of these cones after " + std::to_string(result.Attempts) +
-    " grid maps (the input, its cone stars refined, subdivided, two scales, rigid disks); the last: " + error;
+    " grid maps (the input, its cone stars refined, subdivided, two scales, rigid disks" +
+    (result.WorkBoundReached ? "; then the work bound was reached" : "") + "); the last: " + error;
   return false;
 }
 
@@ -200,6 +213,13 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
     error = "the target quad count must be at least 1";
     return false;
   }
+  if (!(options.WorkPerVertex > 0.0) || !(options.WorkFloor >= 0.0))
+  {
+    error = "the work bound needs WorkPerVertex > 0 and WorkFloor >= 0";
+    return false;
+  }
+  GridMapWorkBudget budget;
+  budget.Limit = static_cast<long long>(options.WorkPerVertex * mesh.NumberOfPoints() + options.WorkFloor);
   if (!options.Cones.empty())
   {
     for (const Cone& cone : options.Cones)
@@ -209,7 +229,9 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
         result.Cones.push_back(cone);
       }
     }
-    return QuadsOfCones(mesh, topology, options, result, error);
+    const bool made = QuadsOfCones(mesh, topology, options, budget, result, error);
+    result.WorkUsed = budget.Used;
+    return made;
   }
   // Placed cones: kept SeparationInTargetEdges target quad edges apart first (genus ≥ 1), then, if no grid map of
   // those passes, Placement.MinSeparation apart.
@@ -223,8 +245,13 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
   std::string firstError;
   double placementMs = 0.0, gridMapMs = 0.0, extractionMs = 0.0;
   int attempts = 0;
-  for (const double separation : separations)
+  bool boundReached = false;
+  const long long limit = budget.Limit;
+  for (size_t placementIndex = 0; placementIndex < separations.size(); ++placementIndex)
   {
+    const double separation = separations[placementIndex];
+    // The first of two placements may use half of the work, so that the second always gets its share.
+    budget.Limit = placementIndex + 1 == separations.size() ? limit : limit / 2;
     if (options.Progress && !options.Progress(0.0))
     {
       error = "aborted";
@@ -242,9 +269,11 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
     result.Placed = true;
     result.Separation = separation;
     placementMs += MillisecondsSince(start);
-    const bool made = QuadsOfCones(mesh, topology, options, result, error);
+    const bool made = QuadsOfCones(mesh, topology, options, budget, result, error);
     // Both placements' work is reported.
     result.Attempts = attempts += result.Attempts;
+    result.WorkUsed = budget.Used;
+    result.WorkBoundReached = boundReached = boundReached || result.WorkBoundReached;
     result.PlacementMs = placementMs;
     result.GridMapMs = gridMapMs += result.GridMapMs;
     result.ExtractionMs = extractionMs += result.ExtractionMs;

@@ -10,7 +10,8 @@
 // (StarRefinement.h: widest edge split at its bisector until every angle subtended at the cone is at most
 // f · 4π/k, f = 0.8, 0.6, 0.45), last, for a mesh with fewer than 4 triangles per target quad, on the input
 // subdivided once at its edge midpoints (the same surface, four times the faces: a coarse mesh has too few
-// unknowns near the cones). The first quads that pass are kept; they
+// unknowns near the cones). The stars refined at f = 0.8 come second, as they are what most often removes a
+// fold. All attempts share one work bound (ConeQuadsOptions::WorkPerVertex). The first quads that pass are kept; they
 // always refer to the input's faces. Closed, connected, oriented triangle meshes that passed ValidateSurface.
 // Pure C++ (Eigen).
 #pragma once
@@ -48,6 +49,14 @@ struct ConeQuadsOptions
   /// Connectivity is kept; the gate is run again and the moves undone if it fails. 0 sweeps: off.
   double QualityTarget = 0.3;
   int QualitySweeps = 10;
+  /// The work bound of all grid maps together, both placements included, so that a surface on which every
+  /// attempt fails fails in bounded time: a grid map charges its mesh's vertices times its factorizations (the
+  /// fit, the rigid disks' refit, each stiffening solve), and none starts whose most work (2 + the stiffening
+  /// iterations factorizations) would exceed the bound. Limit: WorkPerVertex × input vertices + WorkFloor; the
+  /// first placement may use half of it, so that the second always gets a share. Counted in work, not seconds,
+  /// so that the same input gives the same result on a busy machine.
+  double WorkPerVertex = 30.0;
+  double WorkFloor = 100000.0;
   /// Called with the fraction done (0 to 1) after each placement and before each grid map; returning false stops
   /// the work (QuadMeshFromCones returns false with error "aborted").
   std::function<bool(double)> Progress;
@@ -64,8 +73,11 @@ struct ConeQuadsResult
   /// The grid map that gave the quads (on the refined mesh when RefinedFaces > 0).
   ConeGridMap Map;
   int RefinedFaces = 0;
-  /// Grid maps computed (the attempts).
+  /// Grid maps computed (the attempts), the work they were charged (ConeQuadsOptions::WorkPerVertex) and whether
+  /// attempts were left out because the work bound was reached.
   int Attempts = 0;
+  long long WorkUsed = 0;
+  bool WorkBoundReached = false;
   /// PointFace, PointBarycentric and QuadFace refer to the input's faces; PointZero indexes Cones.
   QuadMesh Quads;
   QuadMeshCheck Check;

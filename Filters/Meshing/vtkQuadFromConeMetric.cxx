@@ -217,6 +217,7 @@ int vtkQuadFromConeMetric::RequestData(
   cm::SetFieldValue(fd, "RefinedFaces", result->RefinedFaces);
   cm::SetFieldValue(fd, "StiffeningIterations", result->Map.StiffeningIterations);
   cm::SetFieldValue(fd, "GridMapAttempts", result->Attempts);
+  cm::SetFieldValue(fd, "WorkUsed", static_cast<double>(result->WorkUsed));
   cm::SetFieldValue(fd, "MinScaledJacobianBeforeQuality", result->MinScaledJacobianBeforeQuality);
   cm::SetFieldValue(fd, "QualitySweeps", result->QualitySweeps);
   cm::SetFieldValue(fd, "QualityMovedPoints", result->QualityMovedPoints);

@@ -18,7 +18,8 @@
  * `MinScaledJacobian`, `MeanScaledJacobian`, `HausdorffRelative` (symmetric, over the input's bounding-box
  * diagonal; −1 when not computed), `HausdorffQuadToInputRelative`, `HausdorffInputToQuadRelative`,
  * `ConesPlaced`, `MaxHolonomyDeviation` and `AreaSpread` (placed cones), `FitResidual`, `RoundedFitResidual`,
- * `RefinedFaces`, `StiffeningIterations`, `GridMapAttempts`, `MinScaledJacobianBeforeQuality`, `QualitySweeps`,
+ * `RefinedFaces`, `StiffeningIterations`, `GridMapAttempts`, `WorkUsed` (cm::ConeQuadsOptions::WorkPerVertex),
+ * `MinScaledJacobianBeforeQuality`, `QualitySweeps`,
  * `QualityMovedPoints` (cm::ConeQuadsOptions::QualityTarget), `PlacementMs`, `GridMapMs`, `ExtractionMs`,
  * `HausdorffMs` (the measurement's own time).
  * Output 1: the cones as vertices (point data `Valence`, `InputPoint`).

@@ -193,6 +193,35 @@ TEST(ConeGridMap, AThreeFivePairOnATorusHasNoSeamlessMap)
   }
 }
 
+TEST(ConeQuads, ConesWithoutAQuadMeshFailWithinTheWorkBound)
+{
+  // The lone 3/5 pair folds on every attempt, so every attempt is made that the work bound allows: each grid map
+  // charges its vertices times its factorizations, and none starts whose most work (2 + StiffeningIterations
+  // factorizations) would exceed the bound.
+  cm::SurfaceMesh torus;
+  cm::ConeQuadsOptions options;
+  options.TargetQuadCount = 2000.0;
+  options.Cones = TorusCones(32, { { 0.0, 0.0, 3 }, { 0.25, 0.25, 5 } }, torus);
+  const cm::MeshTopology topology(torus.NumberOfPoints(), torus.Faces);
+  const double vertices = torus.NumberOfPoints();
+  const double mostPerMap = (2 + cm::ConeGridMapOptions().StiffeningIterations) * vertices;
+  cm::ConeQuadsResult result;
+  std::string error;
+  EXPECT_FALSE(cm::QuadMeshFromCones(torus, topology, options, result, error));
+  EXPECT_GE(result.Attempts, 2) << error;
+  EXPECT_LE(result.WorkUsed, options.WorkPerVertex * vertices + options.WorkFloor);
+  // Room for one map's most work only: the first map (folding, so stiffened) leaves too little for a second.
+  options.WorkPerVertex = mostPerMap / vertices + 1.0;
+  options.WorkFloor = 0.0;
+  EXPECT_FALSE(cm::QuadMeshFromCones(torus, topology, options, result, error));
+  EXPECT_EQ(result.Attempts, 1);
+  EXPECT_TRUE(result.WorkBoundReached);
+  EXPECT_NE(error.find("the work bound was reached"), std::string::npos) << error;
+  options.WorkPerVertex = 0.0;
+  EXPECT_FALSE(cm::QuadMeshFromCones(torus, topology, options, result, error));
+  EXPECT_NE(error.find("WorkPerVertex"), std::string::npos) << error;
+}
+
 TEST(ConeGridMap, SymmetricThreeFiveDivisorOnATorus)
 {
   const int nu = 64, nv = 32;
