@@ -124,6 +124,10 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
     {
       json["max_holonomy_deviation"] = result->Placement.Metric.MaxHolonomyDeviation;
       json["area_spread"] = result->Placement.Spread;
+      if (!result->Placement.GaussBonnetSpreads.empty())
+      {
+        json["gauss_bonnet_spreads"] = result->Placement.GaussBonnetSpreads;
+      }
       json["cone_separation"] = result->Separation;
     }
     json["fit_residual"] = result->Map.FitResidual;

@@ -493,6 +493,61 @@ bool AdjustForAbelJacobi(Placer& placer, const MeshTopology& topology, const Hol
 }
 
 // 3. Least-norm moves while they help, then single-edge steps down the residual; the best cones are kept.
+// Step 1b: each Gauss–Bonnet cone placed again at the extreme of u with the others fixed, round after round, until
+// none moves. The first cones were placed while the curvature of the others was still spread evenly, so they can
+// sit where one cone stands for two (on the generated genus-3 chain the four valence-8 cones came to x = 0.99, 1.19,
+// 1.80, 2.26 instead of the two junctions' tops and bottoms, and the spread was 3.0 instead of 1.4). Kept only when
+// the spread goes down.
+bool SweepGaussBonnetCones(Placer& placer, int chi, std::string& error)
+{
+  std::vector<Cone>& cones = placer.Result.Cones;
+  const int count = static_cast<int>(cones.size());
+  // Genus 0 keeps its eight cones as placed: the sweeps nearly tripled the placement's time on the shared spheres
+  // (bunny 0.10 → 0.28 s) and gave the same cones or a spread lower by 0.02.
+  if (placer.Topology->Genus() < 2 || count > placer.Options.GaussBonnetSweepCones ||
+    placer.Options.GaussBonnetSweeps <= 0)
+  {
+    return true;
+  }
+  const std::vector<Cone> start = cones;
+  const Eigen::VectorXd startU = placer.Result.Metric.U;
+  const double startSpread = placer.Spread();
+  for (int round = 0; round < placer.Options.GaussBonnetSweeps; ++round)
+  {
+    bool moved = false;
+    for (int c = 0; c < count; ++c)
+    {
+      const Cone cone = cones[c];
+      cones.erase(cones.begin() + c);
+      placer.Index -= 4 - cone.Valence;
+      if (!placer.Solve(chi, error))
+      {
+        return false;
+      }
+      const int vertex = placer.Extreme(cone.Valence > 4); // negative curvature where u is largest
+      cones.insert(cones.begin() + c, { vertex >= 0 ? vertex : cone.Vertex, cone.Valence });
+      placer.Index += 4 - cone.Valence;
+      moved = moved || cones[c].Vertex != cone.Vertex;
+    }
+    if (!placer.Solve(chi, error))
+    {
+      return false;
+    }
+    if (!moved)
+    {
+      break;
+    }
+  }
+  placer.Result.GaussBonnetSpreads = { startSpread, placer.Spread() };
+  if (!(placer.Spread() < startSpread))
+  {
+    cones = start;
+    placer.Result.Metric.U = startU;
+    return placer.Solve(chi, error);
+  }
+  return true;
+}
+
 bool MoveConesForAbelJacobi(Placer& placer, const MeshTopology& topology, const HolomorphicForms& forms, int chi,
   std::string& error)
 {
@@ -568,6 +623,10 @@ bool PlaceCones(const SurfaceMesh& mesh, const MeshTopology& topology, const Con
     {
       return false;
     }
+  }
+  if (!SweepGaussBonnetCones(placer, chi, error))
+  {
+    return false;
   }
   // 2. Valence-3/5 pairs while the area factor spreads too far, keeping a pair only when it helps.
   double spread = placer.Spread();

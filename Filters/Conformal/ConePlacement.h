@@ -6,7 +6,8 @@
 // 1. Gauss–Bonnet first: the curvature 2πχ that no cone carries yet is spread evenly by area (a metric of constant
 //    curvature in the conformal class), and cones are placed one at a time at the extremes of its conformal factor
 //    (genus 0: eight valence-3 cones; genus ≥ 2: valence-NegativeValence cones; genus 1: none) until the divisor's
-//    index is 4χ and the metric is flat.
+//    index is 4χ and the metric is flat. On genus ≥ 2 each of them is then placed again with the others fixed
+//    (GaussBonnetSweeps), kept when the spread goes down.
 // 2. Then valence-3/5 pairs at the minimum and the maximum of u while the area factor e^{2u} spreads over more
 //    than TargetAreaDistortion and the budget MaxSingularities allows.
 // 3. Genus ≥ 1: the cones move towards the Abel–Jacobi condition μ(D − 4(φ)) ≡ 0 (seed 001; Zheng et al. 2021):
@@ -31,6 +32,11 @@ struct ConePlacementOptions
   /// Stop adding pairs when the spread of the area factor (ConePlacement::Spread) is at most this (ln 4: the
   /// middle 90% of the surface has area factors within 4×).
   double TargetAreaDistortion = 1.3862943611198906;
+  /// Genus ≥ 2: after the Gauss–Bonnet cones are placed, each is placed again at the extreme of u with the others
+  /// fixed, for at most GaussBonnetSweeps rounds (until none moves), when there are at most GaussBonnetSweepCones
+  /// of them (each round costs one solve per cone); kept only if the spread goes down. 0 rounds: off.
+  int GaussBonnetSweeps = 3;
+  int GaussBonnetSweepCones = 12;
   /// Valence of the negative cones that genus ≥ 2 needs (8: index −4, the 2g − 2 simple zeros of a holomorphic
   /// 1-form; 6: index −2, twice as many, the zeros of a quadratic differential). Must be ≥ 5.
   int NegativeValence = 8;
@@ -55,6 +61,8 @@ struct ConePlacement
   /// over the vertices farther than MinSeparation / 2 from every cone; after each valence-3/5 pair (the first
   /// entry: before any pair), and at the end (with the cones moved for Abel–Jacobi).
   std::vector<double> SpreadHistory;
+  /// The spread with the Gauss–Bonnet cones as first placed and after their sweeps (empty: no sweep).
+  std::vector<double> GaussBonnetSpreads;
   double Spread = 0.0;
   /// MaxHolonomyDeviation before the Abel–Jacobi moves and after each (genus ≥ 1).
   std::vector<double> HolonomyHistory;

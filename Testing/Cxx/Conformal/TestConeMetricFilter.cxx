@@ -324,3 +324,38 @@ TEST(ConeMetricFilter, GeneratedGenusTwoPlacementMovesTowardsAbelJacobi)
   EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.6 * placement.HolonomyHistory.front());
   EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.15);
 }
+
+TEST(ConeMetricFilter, GeneratedGenusThreeGaussBonnetConesSitTwoAtEachJunction)
+{
+  // The generated genus-3 surface is a tube around a chain of three loops that meet at x = 1 and x = 2. Each
+  // junction is a sphere with four holes (χ = −2) and the tubes are annuli (χ = 0), so Gauss–Bonnet puts two of
+  // the four valence-8 cones (2 · (−2π) = 2π · (−2)) at each junction. Placed one at a time they do, but the
+  // area factor spreads by 2.9 (ln of the 95th over the 5th percentile) and the grid map of those cones folds a
+  // quarter of the faces; placed again with the others fixed (the pair at x = 1 then lies symmetrically on both
+  // sides of the chain), the spread is 1.75 and the quads pass (QuadFromConeMetric test below).
+  vtkSmartPointer<vtkPolyData> surface = cmtest::GenusSurface(3, 20);
+  cm::SurfaceMesh mesh;
+  cm::ValidationReport report;
+  std::string error;
+  ASSERT_TRUE(cm::ToValidSurface(surface, {}, mesh, report, error)) << error;
+  cm::ConePlacementOptions options;
+  options.MinSeparation = 3.0 / std::sqrt(4000.0); // the adaptive quads' first placement at 4000 quads
+  cm::ConePlacement placement;
+  ASSERT_TRUE(cm::PlaceCones(mesh, *report.Topology, options, placement, error)) << error;
+  ASSERT_EQ(placement.GaussBonnetSpreads.size(), 2u);
+  EXPECT_LT(placement.GaussBonnetSpreads[1], placement.GaussBonnetSpreads[0] - 0.5);
+  int atJunction[2] = { 0, 0 };
+  for (const cm::Cone& cone : placement.Cones)
+  {
+    if (cone.Valence == 8)
+    {
+      const double x = mesh.Points[cone.Vertex].x();
+      for (int j = 0; j < 2; ++j)
+      {
+        atJunction[j] += std::abs(x - (j + 1)) < 0.3 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(atJunction[0], 2);
+  EXPECT_EQ(atJunction[1], 2);
+}

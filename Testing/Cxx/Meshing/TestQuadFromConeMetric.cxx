@@ -99,6 +99,31 @@ TEST(QuadFromConeMetric, PlacedConesAtAnyScale)
   }
 }
 
+TEST(QuadFromConeMetric, GeneratedGenusThreeChainGetsItsFourValenceEightCones)
+{
+  // Without shared data: the generated chain of three loops (ConeMetricFilter test of the same surface). Its four
+  // Gauss–Bonnet cones placed one at a time gave a grid map that folds a quarter of the faces at every resolution
+  // (20, 30, 45); placed again with the others fixed, the quads pass with exactly those cones.
+  vtkNew<vtkQuadFromConeMetric> filter;
+  filter->SetInputData(cmtest::GenusSurface(3, 20));
+  filter->SetTargetQuadCount(4000);
+  filter->Update();
+  ASSERT_NE(filter->GetResult(), nullptr);
+  vtkPolyData* quads = filter->GetOutput(0);
+  EXPECT_NEAR(quads->GetNumberOfCells(), 4000, 400);
+  ExpectIrregularExactlyAtTheCones(filter);
+  vtkDataArray* valence = filter->GetOutput(1)->GetPointData()->GetArray("Valence");
+  ASSERT_NE(valence, nullptr);
+  int eights = 0;
+  for (vtkIdType c = 0; c < valence->GetNumberOfTuples(); ++c)
+  {
+    eights += valence->GetComponent(c, 0) == 8 ? 1 : 0;
+  }
+  EXPECT_EQ(eights, 4); // 2g − 2 simple zeros' worth of negative curvature
+  // Not held to issue 13's 1%: measured 3.4% (2.3% at resolution 30). The Abel–Jacobi moves and the pairs after
+  // the sweep take the spread from 1.75 back to 4.1 (ConeMetric.md §6).
+}
+
 TEST(QuadFromConeMetric, ConeValenceArrayIsUsed)
 {
   const int nu = 64, nv = 32;
@@ -187,11 +212,13 @@ TEST(QuadFromConeMetric, BadConesAndOpenSurfacesAreRefused)
   torus->GetPointData()->AddArray(valence);
   vtkNew<vtkQuadFromConeMetric> filter;
   filter->SetInputData(torus);
-  filter->GlobalWarningDisplayOff();
+  // Observed rather than silenced globally (GlobalWarningDisplayOff would silence every later test's filters).
+  cmtest::ErrorCatcher errors(filter);
   filter->Update();
   EXPECT_EQ(filter->GetResult(), nullptr);
   EXPECT_TRUE(filter->GetInvalidInput());
   EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
+  EXPECT_NE(errors.Messages.find("Gauss-Bonnet"), std::string::npos) << errors.Messages;
 
   vtkNew<vtkIntArray> shortArray; // one value too few
   shortArray->SetName("ConeValence");
