@@ -98,10 +98,14 @@ void ImproveWorstQuads(const SurfaceMesh& mesh, const MeshTopology& topology, co
   result.Gate = gate;
 }
 
-// The grid maps of the cones in result.Cones, attempt after attempt, until quads pass the gate or the work bound
-// is reached.
+// The attempts made for one divisor: (subdivisions, splits, scale, rigid disks). A refinement that splits as many
+// faces as another gives the same mesh (the splits are deterministic), so each (mesh, scale, disks) is tried once.
+using AttemptsTried = std::set<std::tuple<int, int, double, bool>>;
+
+// The grid maps of the cones in result.Cones, attempt after attempt (those not in `tried`), until quads pass the
+// gate or the work bound is reached.
 bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const ConeQuadsOptions& options,
-  GridMapWorkBudget& budget, ConeQuadsResult& result, std::string& error)
+  GridMapWorkBudget& budget, AttemptsTried& tried, ConeQuadsResult& result, std::string& error)
 {
   // Attempts (ConeQuads.h): the input, its cone stars refined ever finer, then subdivided; each at the target
   // scale and a slightly larger one, without and with rigid disks around the cones. The first to pass is kept.
@@ -116,9 +120,6 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
     { 0, 0.8, 1.0, true }, { 0, 0.0, 1.04, false }, { 0, 0.0, 1.04, true }, { 0, 0.8, 1.04, false },
     { 0, 0.6, 1.0, false }, { 0, 0.6, 1.0, true }, { 0, 0.45, 1.0, false }, { 1, 0.0, 1.0, false },
     { 1, 0.0, 1.0, true }, { 1, 0.8, 1.0, false }, { 1, 0.8, 1.0, true } };
-  // A refinement that splits as many faces as another gives the same mesh (the splits are deterministic): each
-  // (mesh, scale, disks) is tried once.
-  std::set<std::tuple<int, int, double, bool>> tried;
   std::unique_ptr<RefinedMesh> refined;
   const int numAttempts = static_cast<int>(std::size(attempts));
   for (int index = 0; index < numAttempts; ++index)
@@ -138,7 +139,8 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
     }
     refined = RefineConeStars(mesh, topology, result.Cones, attempt.Subdivisions, attempt.AngleFactor);
     const int splits = refined ? refined->Splits : 0;
-    if (!tried.insert({ attempt.Subdivisions, splits, attempt.ScaleFactor, attempt.RigidDisks }).second)
+    const auto key = std::make_tuple(attempt.Subdivisions, splits, attempt.ScaleFactor, attempt.RigidDisks);
+    if (tried.count(key) > 0)
     {
       continue;
     }
@@ -153,6 +155,7 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
       result.WorkBoundReached = true;
       continue; // a later attempt on a smaller mesh may still fit
     }
+    tried.insert(key);
     auto start = std::chrono::steady_clock::now();
     mapOptions.TargetQuadCount = options.TargetQuadCount * attempt.ScaleFactor * attempt.ScaleFactor;
     mapOptions.ConeDiskWeight = attempt.RigidDisks ? 100.0 : 1.0;
@@ -229,7 +232,8 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
         result.Cones.push_back(cone);
       }
     }
-    const bool made = QuadsOfCones(mesh, topology, options, budget, result, error);
+    AttemptsTried tried;
+    const bool made = QuadsOfCones(mesh, topology, options, budget, tried, result, error);
     result.WorkUsed = budget.Used;
     return made;
   }
@@ -246,6 +250,8 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
   double placementMs = 0.0, gridMapMs = 0.0, extractionMs = 0.0;
   int attempts = 0;
   bool boundReached = false;
+  std::vector<std::pair<int, int>> previousDivisor; // (vertex, valence), sorted
+  AttemptsTried tried;
   const long long limit = budget.Limit;
   for (size_t placementIndex = 0; placementIndex < separations.size(); ++placementIndex)
   {
@@ -269,7 +275,20 @@ bool QuadMeshFromCones(const SurfaceMesh& mesh, const MeshTopology& topology, co
     result.Placed = true;
     result.Separation = separation;
     placementMs += MillisecondsSince(start);
-    const bool made = QuadsOfCones(mesh, topology, options, budget, result, error);
+    // The grid maps are deterministic: when the wider separation did not bind, the maps of its cones are the
+    // ones already made, so only the attempts not made yet are made (with the whole budget).
+    std::vector<std::pair<int, int>> divisor;
+    for (const Cone& cone : result.Cones)
+    {
+      divisor.emplace_back(cone.Vertex, cone.Valence);
+    }
+    std::sort(divisor.begin(), divisor.end());
+    if (divisor != previousDivisor)
+    {
+      tried.clear();
+      previousDivisor = divisor;
+    }
+    const bool made = QuadsOfCones(mesh, topology, options, budget, tried, result, error);
     // Both placements' work is reported.
     result.Attempts = attempts += result.Attempts;
     result.WorkUsed = budget.Used;
