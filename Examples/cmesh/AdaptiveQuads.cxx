@@ -128,6 +128,10 @@ int RunAdaptiveQuad(const Arguments& args, const SurfaceInput& input, double rea
       {
         json["gauss_bonnet_spreads"] = result->Placement.GaussBonnetSpreads;
       }
+      if (result->Placement.GaussBonnetForm >= 0)
+      {
+        json["gauss_bonnet_form"] = result->Placement.GaussBonnetForm;
+      }
       json["cone_separation"] = result->Separation;
     }
     json["fit_residual"] = result->Map.FitResidual;

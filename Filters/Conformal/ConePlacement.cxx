@@ -431,6 +431,118 @@ int PolishAbelJacobi(Placer& placer, const MeshTopology& topology, const Holomor
   return taken;
 }
 
+// Step 1b: each Gauss–Bonnet cone placed again at the extreme of u with the others fixed, round after round, until
+// none moves. The first cones were placed while the curvature of the others was still spread evenly (on the
+// generated genus-3 chain: spread 2.88 as placed, 1.75 swept). Kept only when the spread goes down.
+bool SweepGaussBonnetCones(Placer& placer, int chi, std::string& error)
+{
+  std::vector<Cone>& cones = placer.Result.Cones;
+  const int count = static_cast<int>(cones.size());
+  // Genus 0 keeps its eight cones as placed: the sweeps nearly tripled the placement's time on the shared spheres
+  // (bunny 0.10 → 0.28 s) and gave the same cones or a spread lower by 0.02.
+  if (placer.Topology->Genus() < 2 || count > placer.Options.GaussBonnetSweepCones ||
+    placer.Options.GaussBonnetSweeps <= 0)
+  {
+    return true;
+  }
+  const std::vector<Cone> start = cones;
+  const Eigen::VectorXd startU = placer.Result.Metric.U;
+  const double startSpread = placer.Spread();
+  for (int round = 0; round < placer.Options.GaussBonnetSweeps; ++round)
+  {
+    bool moved = false;
+    for (int c = 0; c < count; ++c)
+    {
+      const Cone cone = cones[c];
+      cones.erase(cones.begin() + c);
+      placer.Index -= 4 - cone.Valence;
+      if (!placer.Solve(chi, error))
+      {
+        return false;
+      }
+      const int vertex = placer.Extreme(cone.Valence > 4); // negative curvature where u is largest
+      cones.insert(cones.begin() + c, { vertex >= 0 ? vertex : cone.Vertex, cone.Valence });
+      placer.Index += 4 - cone.Valence;
+      moved = moved || cones[c].Vertex != cone.Vertex;
+    }
+    if (!placer.Solve(chi, error))
+    {
+      return false;
+    }
+    if (!moved)
+    {
+      break;
+    }
+  }
+  placer.Result.GaussBonnetSpreads = { startSpread, placer.Spread() };
+  if (!(placer.Spread() < startSpread))
+  {
+    cones = start;
+    placer.Result.Metric.U = startU;
+    return placer.Solve(chi, error);
+  }
+  return true;
+}
+
+// Step 1c (genus ≥ 2): the zeros of a holomorphic form are a divisor whose flat metric |ω|² has trivial holonomy,
+// so the Abel–Jacobi condition holds up to the vertex spacing. Candidates: the sum of the normalised basis forms
+// ζ_k and the form whose real part has a-periods 0 and b-periods 1 (c = i (Im Ω)⁻¹ 1), the meridian class the
+// Strebel quads use. A candidate with simple or multiple zeros (valence 4 + 4 · order) whose cones keep the
+// separation replaces the placed cones when its spread is lower. On the generated genus-3 chain: the sum's
+// zeros sit at the junctions' tops and bottoms (spread 1.39, holonomy 0.003 rad, against 1.75 and 0.23 swept).
+bool TryZerosOfForms(Placer& placer, const MeshTopology& topology, const HolomorphicForms& forms, int chi,
+  std::string& error)
+{
+  const int g = forms.Genus;
+  // A basis form alone concentrates on its handle (its |ω| is small on the others): not tried.
+  std::vector<Eigen::VectorXcd> coefficients{ Eigen::VectorXcd::Ones(g) };
+  const Eigen::MatrixXd imaginaryPeriods = forms.PeriodsB.imag();
+  const Eigen::VectorXd y = imaginaryPeriods.ldlt().solve(Eigen::VectorXd::Ones(g));
+  coefficients.push_back(std::complex<double>(0.0, 1.0) * y.cast<std::complex<double>>());
+  ConePlacement& result = placer.Result;
+  std::vector<Cone> best = result.Cones;
+  double bestSpread = placer.Spread();
+  for (size_t candidate = 0; candidate < coefficients.size(); ++candidate)
+  {
+    const Eigen::VectorXcd& c = coefficients[candidate];
+    const Eigen::VectorXd real = forms.HolomorphicReal * c.real() - forms.HolomorphicImag * c.imag();
+    std::vector<Zero> zeros;
+    int pairs = 0;
+    std::string ignored;
+    if (!CancelSpuriousZeros(topology, ZerosOfForm(topology, real), 2, zeros, pairs, ignored))
+    {
+      continue; // a discrete form with an extremum no zero cancels: not a divisor of this kind
+    }
+    std::vector<Cone> cones;
+    for (const Zero& zero : zeros)
+    {
+      cones.push_back({ zero.Vertex, 4 + 4 * zero.Order });
+    }
+    result.Cones = cones;
+    if (!placer.Solve(chi, error))
+    {
+      return false;
+    }
+    bool apart = true;
+    for (size_t i = 0; i < cones.size() && apart; ++i)
+    {
+      for (size_t j = i + 1; j < cones.size() && apart; ++j)
+      {
+        apart = placer.Apart(cones[i].Vertex, cones[j].Vertex, placer.Separation);
+      }
+    }
+    const double spread = placer.Spread();
+    if (apart && spread < bestSpread)
+    {
+      best = cones;
+      bestSpread = spread;
+      result.GaussBonnetForm = static_cast<int>(candidate);
+    }
+  }
+  result.Cones = best;
+  return placer.Solve(chi, error);
+}
+
 // Solves, normalises and measures the holonomy of the current cones.
 bool Measure(Placer& placer, const MeshTopology& topology, const HolomorphicForms& forms, int chi, std::string& error)
 {
@@ -493,61 +605,6 @@ bool AdjustForAbelJacobi(Placer& placer, const MeshTopology& topology, const Hol
 }
 
 // 3. Least-norm moves while they help, then single-edge steps down the residual; the best cones are kept.
-// Step 1b: each Gauss–Bonnet cone placed again at the extreme of u with the others fixed, round after round, until
-// none moves. The first cones were placed while the curvature of the others was still spread evenly, so they can
-// sit where one cone stands for two (on the generated genus-3 chain the four valence-8 cones came to x = 0.99, 1.19,
-// 1.80, 2.26 instead of the two junctions' tops and bottoms, and the spread was 3.0 instead of 1.4). Kept only when
-// the spread goes down.
-bool SweepGaussBonnetCones(Placer& placer, int chi, std::string& error)
-{
-  std::vector<Cone>& cones = placer.Result.Cones;
-  const int count = static_cast<int>(cones.size());
-  // Genus 0 keeps its eight cones as placed: the sweeps nearly tripled the placement's time on the shared spheres
-  // (bunny 0.10 → 0.28 s) and gave the same cones or a spread lower by 0.02.
-  if (placer.Topology->Genus() < 2 || count > placer.Options.GaussBonnetSweepCones ||
-    placer.Options.GaussBonnetSweeps <= 0)
-  {
-    return true;
-  }
-  const std::vector<Cone> start = cones;
-  const Eigen::VectorXd startU = placer.Result.Metric.U;
-  const double startSpread = placer.Spread();
-  for (int round = 0; round < placer.Options.GaussBonnetSweeps; ++round)
-  {
-    bool moved = false;
-    for (int c = 0; c < count; ++c)
-    {
-      const Cone cone = cones[c];
-      cones.erase(cones.begin() + c);
-      placer.Index -= 4 - cone.Valence;
-      if (!placer.Solve(chi, error))
-      {
-        return false;
-      }
-      const int vertex = placer.Extreme(cone.Valence > 4); // negative curvature where u is largest
-      cones.insert(cones.begin() + c, { vertex >= 0 ? vertex : cone.Vertex, cone.Valence });
-      placer.Index += 4 - cone.Valence;
-      moved = moved || cones[c].Vertex != cone.Vertex;
-    }
-    if (!placer.Solve(chi, error))
-    {
-      return false;
-    }
-    if (!moved)
-    {
-      break;
-    }
-  }
-  placer.Result.GaussBonnetSpreads = { startSpread, placer.Spread() };
-  if (!(placer.Spread() < startSpread))
-  {
-    cones = start;
-    placer.Result.Metric.U = startU;
-    return placer.Solve(chi, error);
-  }
-  return true;
-}
-
 bool MoveConesForAbelJacobi(Placer& placer, const MeshTopology& topology, const HolomorphicForms& forms, int chi,
   std::string& error)
 {
@@ -628,6 +685,27 @@ bool PlaceCones(const SurfaceMesh& mesh, const MeshTopology& topology, const Con
   {
     return false;
   }
+  // The holomorphic forms: for the zeros-of-forms divisors (genus ≥ 2) and the Abel–Jacobi moves (genus ≥ 1).
+  HolomorphicForms forms;
+  const bool needForms = topology.Genus() >= 1 &&
+    (options.Metric.ComputeHolonomy || options.Metric.ComputeAbelJacobi || options.ZerosOfForms);
+  if (needForms)
+  {
+    HolomorphicFormsOptions formOptions;
+    formOptions.IntrinsicDelaunay = true;
+    const auto formsStart = std::chrono::steady_clock::now();
+    if (!ComputeHolomorphicForms(mesh, topology, formOptions, forms, error))
+    {
+      error = "the holomorphic forms for the cone placement failed: " + error;
+      return false;
+    }
+    metric.FormsMs = MillisecondsSince(formsStart);
+    placer.Zeta = forms.Holomorphic();
+  }
+  if (topology.Genus() >= 2 && options.ZerosOfForms && !TryZerosOfForms(placer, topology, forms, chi, error))
+  {
+    return false;
+  }
   // 2. Valence-3/5 pairs while the area factor spreads too far, keeping a pair only when it helps.
   double spread = placer.Spread();
   result.SpreadHistory.push_back(spread);
@@ -671,17 +749,6 @@ bool PlaceCones(const SurfaceMesh& mesh, const MeshTopology& topology, const Con
   bool ok = true;
   if (topology.Genus() >= 1 && (options.Metric.ComputeHolonomy || options.Metric.ComputeAbelJacobi))
   {
-    HolomorphicFormsOptions formOptions;
-    formOptions.IntrinsicDelaunay = true;
-    HolomorphicForms forms;
-    const auto formsStart = std::chrono::steady_clock::now();
-    if (!ComputeHolomorphicForms(mesh, topology, formOptions, forms, error))
-    {
-      error = "the holomorphic forms for the Abel–Jacobi moves failed: " + error;
-      return false;
-    }
-    metric.FormsMs = MillisecondsSince(formsStart);
-    placer.Zeta = forms.Holomorphic();
     ok = options.AbelJacobiIterations > 0 ? MoveConesForAbelJacobi(placer, topology, forms, chi, error)
                                           : Measure(placer, topology, forms, chi, error);
   }

@@ -7,7 +7,8 @@
 //    curvature in the conformal class), and cones are placed one at a time at the extremes of its conformal factor
 //    (genus 0: eight valence-3 cones; genus ≥ 2: valence-NegativeValence cones; genus 1: none) until the divisor's
 //    index is 4χ and the metric is flat. On genus ≥ 2 each of them is then placed again with the others fixed
-//    (GaussBonnetSweeps), kept when the spread goes down.
+//    (GaussBonnetSweeps), kept when the spread goes down, and the zeros of two holomorphic forms are tried
+//    instead (ZerosOfForms).
 // 2. Then valence-3/5 pairs at the minimum and the maximum of u while the area factor e^{2u} spreads over more
 //    than TargetAreaDistortion and the budget MaxSingularities allows.
 // 3. Genus ≥ 1: the cones move towards the Abel–Jacobi condition μ(D − 4(φ)) ≡ 0 (seed 001; Zheng et al. 2021):
@@ -37,6 +38,10 @@ struct ConePlacementOptions
   /// of them (each round costs one solve per cone); kept only if the spread goes down. 0 rounds: off.
   int GaussBonnetSweeps = 3;
   int GaussBonnetSweepCones = 12;
+  /// Genus ≥ 2: then the zeros of two holomorphic forms (the sum of the basis forms, the meridian class) are
+  /// tried as the divisor (valence 4 + 4 · order, a flat metric of trivial holonomy); one replaces the placed cones
+  /// when its cones keep MinSeparation and its spread is lower.
+  bool ZerosOfForms = true;
   /// Valence of the negative cones that genus ≥ 2 needs (8: index −4, the 2g − 2 simple zeros of a holomorphic
   /// 1-form; 6: index −2, twice as many, the zeros of a quadratic differential). Must be ≥ 5.
   int NegativeValence = 8;
@@ -63,6 +68,9 @@ struct ConePlacement
   std::vector<double> SpreadHistory;
   /// The spread with the Gauss–Bonnet cones as first placed and after their sweeps (empty: no sweep).
   std::vector<double> GaussBonnetSpreads;
+  /// The zeros-of-forms candidate that replaced the Gauss–Bonnet cones (0: the sum of the basis forms, 1: the
+  /// meridian class), or −1.
+  int GaussBonnetForm = -1;
   double Spread = 0.0;
   /// MaxHolonomyDeviation before the Abel–Jacobi moves and after each (genus ≥ 1).
   std::vector<double> HolonomyHistory;

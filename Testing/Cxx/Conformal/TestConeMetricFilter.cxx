@@ -316,23 +316,33 @@ TEST(ConeMetricFilter, GeneratedGenusTwoPlacementMovesTowardsAbelJacobi)
   cm::ValidationReport report;
   std::string error;
   ASSERT_TRUE(cm::ToValidSurface(surface, {}, mesh, report, error)) << error;
+  // The moves themselves, from the greedy cones (the zeros-of-forms candidates off).
+  cm::ConePlacementOptions greedy;
+  greedy.ZerosOfForms = false;
   cm::ConePlacement placement;
-  ASSERT_TRUE(cm::PlaceCones(mesh, *report.Topology, {}, placement, error)) << error;
+  ASSERT_TRUE(cm::PlaceCones(mesh, *report.Topology, greedy, placement, error)) << error;
   EXPECT_EQ(placement.Metric.DivisorIndex, -8);
   EXPECT_LE(placement.Metric.CurvatureError, 1e-10);
   ASSERT_GE(placement.HolonomyHistory.size(), 2u);
   EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.6 * placement.HolonomyHistory.front());
   EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.15);
+  // By default the zeros of the sum of the basis forms replace them (a lower spread), and a form's flat metric
+  // has trivial holonomy up to the vertex spacing: measured 0.017 rad before any move, which no move improves.
+  cm::ConePlacement zeros;
+  ASSERT_TRUE(cm::PlaceCones(mesh, *report.Topology, {}, zeros, error)) << error;
+  EXPECT_EQ(zeros.Metric.DivisorIndex, -8);
+  EXPECT_GE(zeros.GaussBonnetForm, 0);
+  EXPECT_LE(zeros.Metric.MaxHolonomyDeviation, 0.03);
 }
 
-TEST(ConeMetricFilter, GeneratedGenusThreeGaussBonnetConesSitTwoAtEachJunction)
+TEST(ConeMetricFilter, GeneratedGenusThreeGetsTheZerosOfAFormAtItsJunctions)
 {
   // The generated genus-3 surface is a tube around a chain of three loops that meet at x = 1 and x = 2. Each
-  // junction is a sphere with four holes (χ = −2) and the tubes are annuli (χ = 0), so Gauss–Bonnet puts two of
-  // the four valence-8 cones (2 · (−2π) = 2π · (−2)) at each junction. Placed one at a time they do, but the
-  // area factor spreads by 2.9 (ln of the 95th over the 5th percentile) and the grid map of those cones folds a
-  // quarter of the faces; placed again with the others fixed (the pair at x = 1 then lies symmetrically on both
-  // sides of the chain), the spread is 1.75 and the quads pass (QuadFromConeMetric test below).
+  // junction is a sphere with four holes (χ = −2), the tubes are annuli (χ = 0): a flat metric whose meridians
+  // are geodesics has two of the four valence-8 cones (2 · (−2π) = 2π · (−2)) at each junction. Placed one at a
+  // time the cones spread the area factor by 2.88 (ln of the 95th over the 5th percentile), swept 1.75, with a
+  // holonomy 0.23 rad off a quarter turn; the zeros of the sum of the basis forms (the junctions' tops and
+  // bottoms) spread it by 1.38, and a holomorphic form's flat metric has trivial holonomy: 0.003 rad here.
   vtkSmartPointer<vtkPolyData> surface = cmtest::GenusSurface(3, 20);
   cm::SurfaceMesh mesh;
   cm::ValidationReport report;
@@ -344,6 +354,8 @@ TEST(ConeMetricFilter, GeneratedGenusThreeGaussBonnetConesSitTwoAtEachJunction)
   ASSERT_TRUE(cm::PlaceCones(mesh, *report.Topology, options, placement, error)) << error;
   ASSERT_EQ(placement.GaussBonnetSpreads.size(), 2u);
   EXPECT_LT(placement.GaussBonnetSpreads[1], placement.GaussBonnetSpreads[0] - 0.5);
+  EXPECT_GE(placement.GaussBonnetForm, 0);
+  EXPECT_LE(placement.Metric.MaxHolonomyDeviation, 0.01);
   int atJunction[2] = { 0, 0 };
   for (const cm::Cone& cone : placement.Cones)
   {
@@ -352,7 +364,7 @@ TEST(ConeMetricFilter, GeneratedGenusThreeGaussBonnetConesSitTwoAtEachJunction)
       const double x = mesh.Points[cone.Vertex].x();
       for (int j = 0; j < 2; ++j)
       {
-        atJunction[j] += std::abs(x - (j + 1)) < 0.3 ? 1 : 0;
+        atJunction[j] += std::abs(x - (j + 1)) < 0.2 ? 1 : 0;
       }
     }
   }

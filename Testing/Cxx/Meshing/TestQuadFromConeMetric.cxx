@@ -103,7 +103,7 @@ TEST(QuadFromConeMetric, GeneratedGenusThreeChainGetsItsFourValenceEightCones)
 {
   // Without shared data: the generated chain of three loops (ConeMetricFilter test of the same surface). Its four
   // Gauss–Bonnet cones placed one at a time gave a grid map that folds a quarter of the faces at every resolution
-  // (20, 30, 45); placed again with the others fixed, the quads pass with exactly those cones.
+  // (20, 30, 45); with the zeros of a holomorphic form as the cones the first grid map passes.
   vtkNew<vtkQuadFromConeMetric> filter;
   filter->SetInputData(cmtest::GenusSurface(3, 20));
   filter->SetTargetQuadCount(4000);
@@ -119,9 +119,9 @@ TEST(QuadFromConeMetric, GeneratedGenusThreeChainGetsItsFourValenceEightCones)
   {
     eights += valence->GetComponent(c, 0) == 8 ? 1 : 0;
   }
-  EXPECT_EQ(eights, 4); // 2g − 2 simple zeros' worth of negative curvature
-  // Not held to issue 13's 1%: measured 3.4% (2.3% at resolution 30). The Abel–Jacobi moves and the pairs after
-  // the sweep take the spread from 1.75 back to 4.1 (ConeMetric.md §6).
+  EXPECT_EQ(eights, 4); // 2g − 2 simple zeros
+  EXPECT_EQ(Field(quads, "GridMapAttempts"), 1.0);
+  EXPECT_LE(Field(quads, "HausdorffRelative"), 0.01); // issue 13's bound; measured 0.73%
 }
 
 TEST(QuadFromConeMetric, ConeValenceArrayIsUsed)
