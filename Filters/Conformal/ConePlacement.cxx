@@ -37,6 +37,31 @@ struct Placer
   mutable std::map<int, std::vector<double>> Balls;
   /// The factor that every solve's Newton steps start from (ConeMetricSteps.h).
   NewtonWorkspace Newton;
+  /// Per vertex its widest input angle (OpenStar).
+  std::vector<double> Widest;
+
+  // Whether a cone of this valence may sit at v: ConePlacementOptions::OpenConeStars (a cone of valence k ≥ 5
+  // multiplies the angles at its vertex by k/4 in the quads' charts; see MoveConesToOpenStars).
+  bool OpenStar(int v, int valence) const
+  {
+    return valence < 5 || !Options.OpenConeStars || Widest.empty() || Widest[v] <= 1.5 * 4.0 * M_PI / valence;
+  }
+
+  void MeasureWidestAngles(const MeshTopology& topology)
+  {
+    const FaceList& faces = topology.GetFaces();
+    Widest.assign(topology.NumberOfVertices(), 0.0);
+    for (int f = 0; f < topology.NumberOfFaces(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const int v = faces.Vertex(f, c);
+        const Eigen::Vector3d a = Mesh.Points[faces.Vertex(f, (c + 1) % 3)] - Mesh.Points[v];
+        const Eigen::Vector3d b = Mesh.Points[faces.Vertex(f, (c + 2) % 3)] - Mesh.Points[v];
+        Widest[v] = std::max(Widest[v], std::atan2(a.cross(b).norm(), a.dot(b)));
+      }
+    }
+  }
 
   Placer(const SurfaceMesh& mesh, const ConePlacementOptions& options, ConePlacement& result)
     : Mesh(mesh)
@@ -271,6 +296,10 @@ LocalForms FitLocalForms(const SurfaceMesh& mesh, const MeshTopology& topology, 
 int WalkTowards(const Placer& placer, const MeshTopology& topology, int from, const Eigen::Vector3d& target, int self)
 {
   const auto allowed = [&](int w) {
+    if (!placer.OpenStar(w, placer.Result.Cones[self].Valence))
+    {
+      return false;
+    }
     for (int c = 0; c < static_cast<int>(placer.Result.Cones.size()); ++c)
     {
       if (c != self && !placer.Apart(placer.Result.Cones[c].Vertex, w, placer.Separation))
@@ -356,7 +385,7 @@ int PolishAbelJacobi(Placer& placer, const MeshTopology& topology, const Holomor
       const int e = topology.VertexEdge(v, i);
       const auto& ends = topology.EdgeVertices(e);
       const int w = ends[0] == v ? ends[1] : ends[0];
-      bool allowed = true;
+      bool allowed = placer.OpenStar(w, cones[c].Valence);
       for (int other = 0; other < n && allowed; ++other)
       {
         allowed = other == c || placer.Apart(cones[other].Vertex, w, placer.Separation);
@@ -543,6 +572,73 @@ bool TryZerosOfForms(Placer& placer, const MeshTopology& topology, const Holomor
   return placer.Solve(chi, error);
 }
 
+// Step 4: a cone of valence k ≥ 5 opens every angle at its vertex by k/4 in the quads' charts, so an input angle
+// wider than 4π/k there becomes a chart angle wider than π, which no straight chart triangle has: the grid map
+// must fold or refine the cone's star. The star refinement and the stiffening of the grid map cope up to about
+// 1.5 times that (the shared models' valence-8 cones pass with angles up to 130°); a cone with a wider angle (the
+// generated genus-3 chain's at 142° and 172°) moves to the vertex within two edge rings whose widest angle is
+// smallest, if that is smaller and keeps MinSeparation from the other cones; the Abel–Jacobi moves after it step
+// only onto such vertices (Placer::OpenStar). Moving every cone wider than 4π/k (90° for valence 8) made fertility
+// and thingi1146164 fail. Returns whether one moved.
+bool MoveConesToOpenStars(Placer& placer, const MeshTopology& topology)
+{
+  const std::vector<double>& widest = placer.Widest;
+  std::vector<Cone>& cones = placer.Result.Cones;
+  std::vector<char> isCone(topology.NumberOfVertices(), 0);
+  for (const Cone& cone : cones)
+  {
+    isCone[cone.Vertex] = 1;
+  }
+  bool moved = false;
+  for (size_t c = 0; c < cones.size(); ++c)
+  {
+    const int v = cones[c].Vertex;
+    if (placer.OpenStar(v, cones[c].Valence))
+    {
+      continue;
+    }
+    std::vector<int> ring{ v }; // v and its first two edge rings
+    const auto addNeighbours = [&](int a) {
+      for (int k = 0; k < topology.VertexDegree(a); ++k)
+      {
+        const auto& ends = topology.EdgeVertices(topology.VertexEdge(a, k));
+        const int w = ends[0] == a ? ends[1] : ends[0];
+        if (std::find(ring.begin(), ring.end(), w) == ring.end())
+        {
+          ring.push_back(w);
+        }
+      }
+    };
+    addNeighbours(v);
+    const size_t firstRing = ring.size();
+    for (size_t i = 1; i < firstRing; ++i)
+    {
+      addNeighbours(ring[i]);
+    }
+    int best = v;
+    for (const int w : ring)
+    {
+      bool apart = !isCone[w];
+      for (size_t other = 0; other < cones.size() && apart; ++other)
+      {
+        apart = other == c || placer.Apart(cones[other].Vertex, w, placer.Separation);
+      }
+      if (apart && widest[w] < widest[best])
+      {
+        best = w;
+      }
+    }
+    if (best != v)
+    {
+      isCone[v] = 0;
+      isCone[best] = 1;
+      cones[c].Vertex = best;
+      moved = true;
+    }
+  }
+  return moved;
+}
+
 // Solves, normalises and measures the holonomy of the current cones.
 bool Measure(Placer& placer, const MeshTopology& topology, const HolomorphicForms& forms, int chi, std::string& error)
 {
@@ -666,6 +762,7 @@ bool PlaceCones(const SurfaceMesh& mesh, const MeshTopology& topology, const Con
   Placer placer(mesh, options, result);
   placer.Topology = &topology;
   placer.MeasureAreas(*metric.Triangulation);
+  placer.MeasureWidestAngles(topology);
 
   // 1. The cones Gauss–Bonnet needs: positive ones where u is smallest, negative ones where it is largest.
   if (!placer.Solve(chi, error))
@@ -743,6 +840,11 @@ bool PlaceCones(const SurfaceMesh& mesh, const MeshTopology& topology, const Con
     }
     spread = next;
     result.SpreadHistory.push_back(spread);
+  }
+  // 4. Cones off vertices whose stars would fold, before the Abel–Jacobi moves (which then keep them off).
+  if (MoveConesToOpenStars(placer, topology) && !placer.Solve(chi, error))
+  {
+    return false;
   }
   metric.DivisorIndex = placer.Index;
   metric.FourChi = 4 * chi;

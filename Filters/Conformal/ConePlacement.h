@@ -50,6 +50,10 @@ struct ConePlacementOptions
   /// Measure that distance in the flat metric of the cones placed so far (normalised to the surface's area: the
   /// quads' metric, in which a cone of angle 4π shrinks its surroundings) rather than in R³.
   bool SeparationInFlatMetric = true;
+  /// Before the Abel–Jacobi moves, a cone of valence k ≥ 5 at a vertex with an angle wider than 1.5 · 4π/k (a chart
+  /// angle wider than 1.5π: its star folds) moves to the vertex within two edge rings with the smallest widest
+  /// angle, keeping MinSeparation; the moves then step only onto vertices without such an angle.
+  bool OpenConeStars = true;
   /// Largest number of Abel–Jacobi moves (genus ≥ 1; 0: none), and the holonomy deviation (radians) at which
   /// they stop.
   int AbelJacobiIterations = 8;

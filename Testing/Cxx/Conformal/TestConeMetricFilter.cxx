@@ -371,3 +371,41 @@ TEST(ConeMetricFilter, GeneratedGenusThreeGetsTheZerosOfAFormAtItsJunctions)
   EXPECT_EQ(atJunction[0], 2);
   EXPECT_EQ(atJunction[1], 2);
 }
+
+TEST(ConeMetricFilter, PlacedValenceEightConesAvoidVerticesWithWideAngles)
+{
+  // A valence-8 cone doubles every angle at its vertex in the quads' charts. On the generated genus-3 chain at
+  // resolution 45 (35k vertices) the placed cones sat at vertices with 142° and 172° angles, and every grid map
+  // of them folded in their stars; moved to the widest-angle minimum within two edge rings, the quads pass.
+  vtkSmartPointer<vtkPolyData> surface = cmtest::GenusSurface(3, 45);
+  cm::SurfaceMesh mesh;
+  cm::ValidationReport report;
+  std::string error;
+  ASSERT_TRUE(cm::ToValidSurface(surface, {}, mesh, report, error)) << error;
+  cm::ConePlacementOptions options;
+  options.MinSeparation = 3.0 / std::sqrt(4000.0);
+  cm::ConePlacement placement;
+  ASSERT_TRUE(cm::PlaceCones(mesh, *report.Topology, options, placement, error)) << error;
+  const cm::FaceList& faces = report.Topology->GetFaces();
+  for (const cm::Cone& cone : placement.Cones)
+  {
+    double widest = 0.0;
+    for (int f = 0; f < report.Topology->NumberOfFaces(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (faces.Vertex(f, c) == cone.Vertex)
+        {
+          const Eigen::Vector3d a = mesh.Points[faces.Vertex(f, (c + 1) % 3)] - mesh.Points[cone.Vertex];
+          const Eigen::Vector3d b = mesh.Points[faces.Vertex(f, (c + 2) % 3)] - mesh.Points[cone.Vertex];
+          widest = std::max(widest, std::atan2(a.cross(b).norm(), a.dot(b)));
+        }
+      }
+    }
+    if (cone.Valence >= 5)
+    {
+      EXPECT_LE(widest, 1.5 * 4.0 * M_PI / cone.Valence) << "cone at " << cone.Vertex; // measured ≤ 94°
+    }
+  }
+  EXPECT_EQ(placement.Metric.DivisorIndex, -16);
+}
