@@ -518,7 +518,7 @@ bool SweepGaussBonnetCones(Placer& placer, int chi, std::string& error)
 // ζ_k and the form whose real part has a-periods 0 and b-periods 1 (c = i (Im Ω)⁻¹ 1), the meridian class the
 // Strebel quads use. A candidate with simple or multiple zeros (valence 4 + 4 · order) whose cones keep the
 // separation replaces the placed cones when its spread is lower. On the generated genus-3 chain: the sum's
-// zeros sit at the junctions' tops and bottoms (spread 1.39, holonomy 0.003 rad, against 1.75 and 0.23 swept).
+// zeros sit at the junctions' tops and bottoms (spread 1.38, holonomy 0.003 rad, against 1.75 and 0.23 swept).
 bool TryZerosOfForms(Placer& placer, const MeshTopology& topology, const HolomorphicForms& forms, int chi,
   std::string& error)
 {
@@ -784,8 +784,9 @@ bool PlaceCones(const SurfaceMesh& mesh, const MeshTopology& topology, const Con
   }
   // The holomorphic forms: for the zeros-of-forms divisors (genus ≥ 2) and the Abel–Jacobi moves (genus ≥ 1).
   HolomorphicForms forms;
-  const bool needForms = topology.Genus() >= 1 &&
-    (options.Metric.ComputeHolonomy || options.Metric.ComputeAbelJacobi || options.ZerosOfForms);
+  const bool measureHolonomy = options.Metric.ComputeHolonomy || options.Metric.ComputeAbelJacobi;
+  const bool needForms =
+    (topology.Genus() >= 1 && measureHolonomy) || (topology.Genus() >= 2 && options.ZerosOfForms);
   if (needForms)
   {
     HolomorphicFormsOptions formOptions;
@@ -849,7 +850,7 @@ bool PlaceCones(const SurfaceMesh& mesh, const MeshTopology& topology, const Con
   metric.DivisorIndex = placer.Index;
   metric.FourChi = 4 * chi;
   bool ok = true;
-  if (topology.Genus() >= 1 && (options.Metric.ComputeHolonomy || options.Metric.ComputeAbelJacobi))
+  if (topology.Genus() >= 1 && measureHolonomy)
   {
     ok = options.AbelJacobiIterations > 0 ? MoveConesForAbelJacobi(placer, topology, forms, chi, error)
                                           : Measure(placer, topology, forms, chi, error);

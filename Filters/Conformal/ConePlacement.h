@@ -11,6 +11,8 @@
 //    instead (ZerosOfForms).
 // 2. Then valence-3/5 pairs at the minimum and the maximum of u while the area factor e^{2u} spreads over more
 //    than TargetAreaDistortion and the budget MaxSingularities allows.
+//    Cones of valence ≥ 5 at a vertex with an angle wider than 1.5 · 4π/k, whose star would fold in the quads'
+//    charts, move to a vertex nearby without one (OpenConeStars).
 // 3. Genus ≥ 1: the cones move towards the Abel–Jacobi condition μ(D − 4(φ)) ≡ 0 (seed 001; Zheng et al. 2021):
 //    the displacements of least norm that cancel the residual to first order, Σ_c (k_c − 4) ζ(p_c) δz_c = −r,
 //    each cone then walked along edges to the vertex nearest its target, the metric solved again; kept while the
