@@ -531,6 +531,7 @@ bool TryZerosOfForms(Placer& placer, const MeshTopology& topology, const Holomor
   ConePlacement& result = placer.Result;
   std::vector<Cone> best = result.Cones;
   double bestSpread = placer.Spread();
+  bool bestSolved = true; // the metric in placer is the best divisor's
   for (size_t candidate = 0; candidate < coefficients.size(); ++candidate)
   {
     const Eigen::VectorXcd& c = coefficients[candidate];
@@ -552,6 +553,7 @@ bool TryZerosOfForms(Placer& placer, const MeshTopology& topology, const Holomor
     {
       return false;
     }
+    bestSolved = false;
     bool apart = true;
     for (size_t i = 0; i < cones.size() && apart; ++i)
     {
@@ -565,11 +567,12 @@ bool TryZerosOfForms(Placer& placer, const MeshTopology& topology, const Holomor
     {
       best = cones;
       bestSpread = spread;
+      bestSolved = true;
       result.GaussBonnetForm = static_cast<int>(candidate);
     }
   }
   result.Cones = best;
-  return placer.Solve(chi, error);
+  return bestSolved || placer.Solve(chi, error);
 }
 
 // Step 4: a cone of valence k ≥ 5 opens every angle at its vertex by k/4 in the quads' charts, so an input angle

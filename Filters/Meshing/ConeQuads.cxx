@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -120,7 +121,8 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
     { 0, 0.8, 1.0, true }, { 0, 0.0, 1.04, false }, { 0, 0.0, 1.04, true }, { 0, 0.8, 1.04, false },
     { 0, 0.6, 1.0, false }, { 0, 0.6, 1.0, true }, { 0, 0.45, 1.0, false }, { 1, 0.0, 1.0, false },
     { 1, 0.0, 1.0, true }, { 1, 0.8, 1.0, false }, { 1, 0.8, 1.0, true } };
-  std::unique_ptr<RefinedMesh> refined;
+  // The refined meshes, one per (subdivisions, angle factor): the attempts alternate between them (null: the input).
+  std::map<std::pair<int, double>, std::unique_ptr<RefinedMesh>> refinedMeshes;
   const int numAttempts = static_cast<int>(std::size(attempts));
   for (int index = 0; index < numAttempts; ++index)
   {
@@ -137,7 +139,12 @@ bool QuadsOfCones(const SurfaceMesh& mesh, const MeshTopology& topology, const C
     {
       continue;
     }
-    refined = RefineConeStars(mesh, topology, result.Cones, attempt.Subdivisions, attempt.AngleFactor);
+    auto [entry, isNew] = refinedMeshes.try_emplace({ attempt.Subdivisions, attempt.AngleFactor });
+    if (isNew)
+    {
+      entry->second = RefineConeStars(mesh, topology, result.Cones, attempt.Subdivisions, attempt.AngleFactor);
+    }
+    const RefinedMesh* refined = entry->second.get();
     const int splits = refined ? refined->Splits : 0;
     const auto key = std::make_tuple(attempt.Subdivisions, splits, attempt.ScaleFactor, attempt.RigidDisks);
     if (tried.count(key) > 0)

@@ -78,6 +78,13 @@ cm::SurfaceMesh MidpointSubdivision(const cm::SurfaceMesh& mesh)
   return out;
 }
 
+// The generated surface of this genus and resolution (vtkGenusSurfaceSource), validated; a failed test otherwise.
+void GeneratedSurface(int genus, int resolution, cm::SurfaceMesh& mesh, cm::ValidationReport& report)
+{
+  std::string error;
+  ASSERT_TRUE(cm::ToValidSurface(cmtest::GenusSurface(genus, resolution), {}, mesh, report, error)) << error;
+}
+
 } // namespace
 
 TEST(ConeMetricFilter, ValenceArrayWithAThreeFivePairIsRefusedNamingTheLoop)
@@ -311,11 +318,10 @@ TEST(ConeMetricFilter, GeneratedGenusTwoPlacementMovesTowardsAbelJacobi)
   // Without shared data: a generated genus-2 surface gets the Gauss–Bonnet cones (index 4χ = −8) and the moves
   // bring the holonomy towards quarter turns (measured 0.22 → 0.11 rad at this resolution, 7k vertices; the
   // remainder is of the order of the vertex spacing).
-  vtkSmartPointer<vtkPolyData> surface = cmtest::GenusSurface(2, 30);
   cm::SurfaceMesh mesh;
   cm::ValidationReport report;
+  ASSERT_NO_FATAL_FAILURE(GeneratedSurface(2, 30, mesh, report));
   std::string error;
-  ASSERT_TRUE(cm::ToValidSurface(surface, {}, mesh, report, error)) << error;
   // The moves themselves, from the greedy cones (the zeros-of-forms candidates off).
   cm::ConePlacementOptions greedy;
   greedy.ZerosOfForms = false;
@@ -343,11 +349,10 @@ TEST(ConeMetricFilter, GeneratedGenusThreeGetsTheZerosOfAFormAtItsJunctions)
   // time the cones spread the area factor by 2.88 (ln of the 95th over the 5th percentile), swept 1.75, with a
   // holonomy 0.23 rad off a quarter turn; the zeros of the sum of the basis forms (the junctions' tops and
   // bottoms) spread it by 1.38, and a holomorphic form's flat metric has trivial holonomy: 0.003 rad here.
-  vtkSmartPointer<vtkPolyData> surface = cmtest::GenusSurface(3, 20);
   cm::SurfaceMesh mesh;
   cm::ValidationReport report;
+  ASSERT_NO_FATAL_FAILURE(GeneratedSurface(3, 20, mesh, report));
   std::string error;
-  ASSERT_TRUE(cm::ToValidSurface(surface, {}, mesh, report, error)) << error;
   cm::ConePlacementOptions options;
   options.MinSeparation = 3.0 / std::sqrt(4000.0); // the adaptive quads' first placement at 4000 quads
   cm::ConePlacement placement;
@@ -377,11 +382,10 @@ TEST(ConeMetricFilter, PlacedValenceEightConesAvoidVerticesWithWideAngles)
   // A valence-8 cone doubles every angle at its vertex in the quads' charts. On the generated genus-3 chain at
   // resolution 45 (35k vertices) the placed cones sat at vertices with 142° and 172° angles, and every grid map
   // of them folded in their stars; moved to the widest-angle minimum within two edge rings, the quads pass.
-  vtkSmartPointer<vtkPolyData> surface = cmtest::GenusSurface(3, 45);
   cm::SurfaceMesh mesh;
   cm::ValidationReport report;
+  ASSERT_NO_FATAL_FAILURE(GeneratedSurface(3, 45, mesh, report));
   std::string error;
-  ASSERT_TRUE(cm::ToValidSurface(surface, {}, mesh, report, error)) << error;
   cm::ConePlacementOptions options;
   options.MinSeparation = 3.0 / std::sqrt(4000.0);
   cm::ConePlacement placement;
