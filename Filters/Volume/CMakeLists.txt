@@ -9,6 +9,7 @@ add_library(ConformalMeshingVolume STATIC
   TetPointLocation.cxx
   HexMesh.cxx
   HexMeshImprovement.cxx
+  HexUntangling.cxx
 )
 add_library(ConformalMeshing::Volume ALIAS ConformalMeshingVolume)
 target_include_directories(ConformalMeshingVolume PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 namespace cm
@@ -762,7 +763,12 @@ void RaiseQualityToTarget(HexMesh& mesh, int numFixed, const std::vector<std::ve
 void ImproveHexMesh(HexMesh& mesh, int numFixed, const std::vector<std::vector<int>>& neighbours,
   const HexImprovementOptions& options, HexImprovementStatistics& statistics)
 {
-  HexStars stars(mesh, numFixed, neighbours);
+  const int mode = options.Sweeps > 0 ? options.GlobalUntangling : 0; // Sweeps = 0: no improvement at all
+  if (mode == 2)
+  {
+    UntangleHexMeshGlobally(mesh, numFixed, HexUntanglingOptions(), statistics.Global);
+  }
+  auto stars = std::make_unique<HexStars>(mesh, numFixed, neighbours);
   auto clock = std::chrono::steady_clock::now();
   auto lap = [&clock] {
     const auto now = std::chrono::steady_clock::now();
@@ -770,14 +776,25 @@ void ImproveHexMesh(HexMesh& mesh, int numFixed, const std::vector<std::vector<i
     clock = now;
     return ms;
   };
-  UntangleInvertedHexes(mesh, numFixed, neighbours, stars, 10 * options.Sweeps, statistics);
+  UntangleInvertedHexes(mesh, numFixed, neighbours, *stars, 10 * options.Sweeps, statistics);
   statistics.UntangleMs += lap();
-  stars.ForgetFailures();
+  if (mode == 1)
+  {
+    int inverted = 0;
+    double smallest = 0.0;
+    HexQualityCensus(mesh, inverted, smallest);
+    if (inverted > 0 && (UntangleHexMeshGlobally(mesh, numFixed, HexUntanglingOptions(), statistics.Global), true))
+    {
+      stars = std::make_unique<HexStars>(mesh, numFixed, neighbours); // its cached corners are stale
+    }
+    statistics.UntangleMs += lap();
+  }
+  stars->ForgetFailures();
   statistics.SmoothingPasses +=
-    GuardedSmoothing(mesh, numFixed, neighbours, stars, options.SmoothingIterations);
+    GuardedSmoothing(mesh, numFixed, neighbours, *stars, options.SmoothingIterations);
   statistics.SmoothingMs += lap();
-  stars.ForgetFailures();
-  RaiseQualityToTarget(mesh, numFixed, neighbours, stars, options, statistics);
+  stars->ForgetFailures();
+  RaiseQualityToTarget(mesh, numFixed, neighbours, *stars, options, statistics);
   statistics.QualityMs += lap();
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "HexMesh.h"
+#include "HexUntangling.h"
 
 #include <string>
 #include <vector>
@@ -28,6 +29,8 @@ struct HexImprovementOptions
   int SmoothingIterations = 10;
   /// Corner scaled Jacobian the quality descent aims at.
   double Target = 0.2;
+  /// The global untangling (HexUntangling.h): 0 off, 1 when the local untangling leaves inverted hexes, 2 first.
+  int GlobalUntangling = 1;
 };
 
 struct HexImprovementStatistics
@@ -38,6 +41,7 @@ struct HexImprovementStatistics
   /// Σ over sweeps of the vertices visited (the work done), per phase.
   long long UntangleVisits = 0, QualityVisits = 0;
   double UntangleMs = 0.0, SmoothingMs = 0.0, QualityMs = 0.0;
+  HexUntanglingStatistics Global;
 };
 
 /// Untangles, smooths and improves the hex mesh in place, vertices below `numFixed` fixed. `neighbours` as

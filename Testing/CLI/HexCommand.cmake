@@ -129,3 +129,11 @@ foreach (model IN ITEMS g1_kitten g1_bob_small g1_torus_gu)
     STDOUT "\"volume_relative_error\": -?0\\.0[01][0-9]*(e-[0-9]+)?,\n" "\"mean_scaled_jacobian\": 0\\.(8[5-9]|9)"
     LABELS hex)
 endforeach ()
+
+# A scanned genus-0 model: spot at 4000 quads (its cube-map quads pass the gate) gets valid ball hexes since the
+# global untangling (Documentation/GenusZero.md): exit 0, 0 inverted, boundary = the quads.
+cm_add_cli_test(cli.hex.shared.g0_spot_ball EXIT 0 JSON
+  REQUIRES "${shared}/g0_spot.obj"
+  ARGS hex "${shared}/g0_spot.obj" --target-quads 4000 --json
+  JSON_EQUAL method=cube_map inverted=0 boundary_matches_input=true quads.folded_quads=0
+  LABELS hex)

@@ -439,8 +439,8 @@ TEST_P(SharedBall, DISABLED_IssueTargetsAtSixThousandQuads)
 
 // g0_spot at 4000 quads, where its cube-map quads pass cmesh's gate (0 folded): the O-grid's padding edges run
 // through the legs and ears (457 inverted hexes, all padding); the padding thinned along the inward normals and
-// improved is kept and ends with fewer (measured 47, 103 before the improvement's guards against inverting a hex
-// that was not; the issue's 0 is not met, the disabled test above states it).
+// improved is kept and ends with fewer: the local untangling leaves 47, the global one (HexUntangling.h) none.
+// Its quality misses the issue's (min 0.001–0.01, mean 0.685 against 0.2 / 0.85; the disabled test above).
 TEST(BallHexMesh, SpotThinnedPaddingInvertsLessThanTheOGrid)
 {
   CM_REQUIRE_SHARED_FILE(path, "g0_spot.obj");
@@ -457,8 +457,7 @@ TEST(BallHexMesh, SpotThinnedPaddingInvertsLessThanTheOGrid)
   EXPECT_TRUE(result->BoundaryMatchesQuads);
   EXPECT_GT(result->InvertedOGrid, 0);
   EXPECT_TRUE(result->ThinnedPadding);
-  EXPECT_LT(result->Inverted, result->InvertedOGrid);
-  EXPECT_LE(result->Inverted, 60);
+  EXPECT_EQ(result->Inverted, 0);
   EXPECT_LE(std::abs(result->Volume / result->QuadSurfaceVolume - 1.0), 0.01);
   std::cout << "spot 4000: O-grid placement " << result->InvertedOGrid << " inverted, thinned and improved "
             << result->Inverted << ", min " << result->MinScaledJacobian << " mean " << result->MeanScaledJacobian
