@@ -712,6 +712,13 @@ void RaiseQualityToTarget(HexMesh& mesh, int numFixed, const std::vector<std::ve
       }
       const Eigen::Vector3d origin = mesh.Points[v];
       const double scale = stars.Reference[v];
+      if (!(scale > 0.0))
+      {
+        // Every edge at v had length 0 in the placement: no step size to search (the halving below would never
+        // fall under a smallest step of 0, and looped forever on a collapsed interior).
+        stars.Failed(v);
+        continue;
+      }
       const double worstBefore = stars.LocalMinimum(v);
       const double norm = gradient.norm();
       double& hint = stepHint[v];

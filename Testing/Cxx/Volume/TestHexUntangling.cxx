@@ -150,3 +150,34 @@ TEST(HexUntangling, ImpossibleBoundaryIsReportedAndNothingGetsWorse)
 }
 
 } // namespace
+
+namespace
+{
+
+// The whole improvement on a collapsed interior: every interior edge has length 0 in the placement, which gave the
+// quality descent a step size of 0 whose halving never ended (a hang). Now the local phases skip those vertices and
+// return; the global untangling rebuilds the interior.
+TEST(HexUntangling, ImprovementOfACollapsedInteriorEnds)
+{
+  for (int global : { 0, 1 })
+  {
+    cm::HexMesh mesh;
+    const int n = 6, numFixed = CubeGrid(n, mesh);
+    for (size_t v = numFixed; v < mesh.Points.size(); ++v)
+    {
+      mesh.Points[v] = Eigen::Vector3d(0.5, 0.5, 0.5);
+    }
+    cm::HexImprovementOptions options;
+    options.GlobalUntangling = global;
+    cm::HexImprovementStatistics statistics;
+    cm::ImproveHexMesh(mesh, numFixed, cm::HexEdgeNeighbours(mesh), options, statistics);
+    EXPECT_LE(statistics.QualitySweeps, options.Sweeps);
+    if (global == 1)
+    {
+      EXPECT_EQ(Inverted(mesh), 0);
+      EXPECT_NEAR(cm::HexMeshVolume(mesh), 1.0, 1e-12);
+    }
+  }
+}
+
+} // namespace
