@@ -10,6 +10,7 @@ add_library(ConformalMeshingVolume STATIC
   HexMesh.cxx
   HexMeshImprovement.cxx
   HexUntangling.cxx
+  FoldoverFreeEnergy.cxx
 )
 add_library(ConformalMeshing::Volume ALIAS ConformalMeshingVolume)
 target_include_directories(ConformalMeshingVolume PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

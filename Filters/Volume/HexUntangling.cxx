@@ -1,11 +1,12 @@
 #include "HexUntangling.h"
 
+#include "FoldoverFreeEnergy.h"
+
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -15,16 +16,6 @@ namespace cm
 
 namespace
 {
-
-// χ(D, ε) = (D + √(ε² + D²)) / 2 and its derivative in D.
-double Chi(double d, double epsilon)
-{
-  return 0.5 * (d + std::sqrt(epsilon * epsilon + d * d));
-}
-double ChiDerivative(double d, double epsilon)
-{
-  return 0.5 * (1.0 + d / std::sqrt(epsilon * epsilon + d * d));
-}
 
 // One hex corner: its vertex, its three neighbours (HexCornerNeighbours order) and 1/h of its hex.
 struct CornerElement
@@ -138,28 +129,21 @@ public:
     {
       gradient->setZero(this->Size());
     }
-    const double shape = 1.0 - this->VolumeWeight, volume = this->VolumeWeight;
     double total = 0.0;
+    Eigen::Matrix3d derivative;
     for (const CornerElement& e : this->Elements)
     {
-      const Eigen::Matrix3d j = this->Jacobian(e);
-      const double d = j.determinant(), trace = j.squaredNorm();
-      const double chi = Chi(d, epsilon), chiPrime = ChiDerivative(d, epsilon);
-      const double chiTwoThirds = std::cbrt(chi * chi);
-      total += shape * trace / (3.0 * chiTwoThirds) + volume * (d * d + 1.0) / (2.0 * chi);
+      total += FoldoverFreeElementEnergy<3>(this->Jacobian(e), epsilon, this->VolumeWeight,
+        gradient ? &derivative : nullptr);
       if (!gradient)
       {
         continue;
       }
-      // ∂f/∂J = a J + b cof(J), cof(J) = ∂ det J / ∂J (columns j₁ × j₂, j₂ × j₀, j₀ × j₁).
-      const double a = 2.0 * shape / (3.0 * chiTwoThirds);
-      const double b = -2.0 * shape * trace * chiPrime / (9.0 * chiTwoThirds * chi) +
-        volume * (d / chi - (d * d + 1.0) * chiPrime / (2.0 * chi * chi));
+      // J's column i is (x_i − x_c) / h: ∂f/∂x_i is column i of ∂f/∂J over h, ∂f/∂x_c minus their sum.
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (int i = 0; i < 3; ++i)
       {
-        const Eigen::Vector3d cofactor = j.col((i + 1) % 3).cross(j.col((i + 2) % 3));
-        const Eigen::Vector3d g = (a * j.col(i) + b * cofactor) * e.InverseSize;
+        const Eigen::Vector3d g = derivative.col(i) * e.InverseSize;
         sum += g;
         if (const int f = this->Free[e.Neighbour[i]]; f >= 0)
         {
@@ -195,90 +179,6 @@ private:
   double MeanSize = 0.0;
 };
 
-// Minimizes F_ε from the energy's current points by L-BFGS with a backtracking (Armijo) line search; returns the
-// iterations made. The first step moves no point by more than a tenth of the mean hex size.
-int MinimizeLbfgs(UntanglingEnergy& energy, double epsilon, int iterations, int memory)
-{
-  Eigen::VectorXd x = energy.Gather(), gradient;
-  double value = energy.Evaluate(epsilon, &gradient);
-  std::deque<std::pair<Eigen::VectorXd, Eigen::VectorXd>> pairs; // (s, y)
-  std::vector<double> alpha;
-  int made = 0;
-  for (; made < iterations; ++made)
-  {
-    // Two-loop recursion: direction = −H ∇F.
-    Eigen::VectorXd q = gradient;
-    alpha.assign(pairs.size(), 0.0);
-    for (int i = static_cast<int>(pairs.size()) - 1; i >= 0; --i)
-    {
-      alpha[i] = pairs[i].first.dot(q) / pairs[i].second.dot(pairs[i].first);
-      q -= alpha[i] * pairs[i].second;
-    }
-    if (!pairs.empty())
-    {
-      q *= pairs.back().first.dot(pairs.back().second) / pairs.back().second.squaredNorm();
-    }
-    else
-    {
-      const double largest = gradient.cwiseAbs().maxCoeff();
-      q *= largest > 0.0 ? 0.1 * energy.MeanHexSize() / largest : 0.0;
-    }
-    for (size_t i = 0; i < pairs.size(); ++i)
-    {
-      const double beta = pairs[i].second.dot(q) / pairs[i].second.dot(pairs[i].first);
-      q += (alpha[i] - beta) * pairs[i].first;
-    }
-    Eigen::VectorXd direction = -q;
-    double slope = gradient.dot(direction);
-    if (!(slope < 0.0))
-    {
-      pairs.clear();
-      const double largest = gradient.cwiseAbs().maxCoeff();
-      direction = -gradient * (largest > 0.0 ? 0.1 * energy.MeanHexSize() / largest : 0.0);
-      slope = gradient.dot(direction);
-      if (!(slope < 0.0))
-      {
-        break; // a stationary point
-      }
-    }
-    double step = 1.0, trialValue = value;
-    Eigen::VectorXd trial, trialGradient;
-    bool accepted = false;
-    for (int halving = 0; halving < 40 && !accepted; ++halving, step *= 0.5)
-    {
-      trial = x + step * direction;
-      energy.Scatter(trial);
-      trialValue = energy.Evaluate(epsilon, &trialGradient);
-      accepted = std::isfinite(trialValue) && trialValue <= value + 1e-4 * step * slope;
-    }
-    if (!accepted)
-    {
-      energy.Scatter(x);
-      break;
-    }
-    Eigen::VectorXd s = trial - x, y = trialGradient - gradient;
-    if (s.dot(y) > 1e-12 * s.norm() * y.norm())
-    {
-      pairs.emplace_back(std::move(s), std::move(y));
-      if (static_cast<int>(pairs.size()) > memory)
-      {
-        pairs.pop_front();
-      }
-    }
-    const double decrease = value - trialValue;
-    x = std::move(trial);
-    gradient = std::move(trialGradient);
-    value = trialValue;
-    if (!(decrease > 1e-12 * std::abs(value)))
-    {
-      ++made;
-      break;
-    }
-  }
-  energy.Scatter(x);
-  return made;
-}
-
 // The ε sequence on one region (Algorithm 1 of the paper): ε from the smallest determinant, then, with σ the
 // relative decrease of F_ε over the last minimization (at least 0.1) and μ = (1 − σ) χ(D_min, ε),
 // ε = 2 √(μ (μ − D_min)) while D_min < μ (HexUntanglingOptions::MinimumDecrease replaces the paper's 0.1).
@@ -297,7 +197,18 @@ int UntangleRegion(UntanglingEnergy& energy, const HexUntanglingOptions& options
   {
     ++statistics.OuterIterations;
     const double before = energy.Evaluate(epsilon, nullptr);
-    statistics.InnerIterations += MinimizeLbfgs(energy, epsilon, options.InnerIterations, options.Memory);
+    LbfgsOptions lbfgs;
+    lbfgs.Iterations = options.InnerIterations;
+    lbfgs.Memory = options.Memory;
+    lbfgs.FirstStep = 0.1 * energy.MeanHexSize();
+    Eigen::VectorXd x = energy.Gather();
+    statistics.InnerIterations += MinimizeLbfgs(
+      [&](const Eigen::VectorXd& point, Eigen::VectorXd& gradient) {
+        energy.Scatter(point);
+        return energy.Evaluate(epsilon, &gradient);
+      },
+      x, lbfgs);
+    energy.Scatter(x);
     const double after = energy.Evaluate(epsilon, nullptr);
     const double sigma = std::max(1.0 - after / before, minimumDecrease);
     minDeterminant = energy.MinDeterminant(&corners);
@@ -305,8 +216,7 @@ int UntangleRegion(UntanglingEnergy& energy, const HexUntanglingOptions& options
       (statistics.CornerEvaluations - workBefore);
     sinceFewest = corners < fewest ? 0 : sinceFewest + 1;
     fewest = std::min(fewest, corners);
-    const double mu = (1.0 - sigma) * Chi(minDeterminant, epsilon);
-    epsilon = minDeterminant < mu ? 2.0 * std::sqrt(mu * (mu - minDeterminant)) : 1e-8;
+    epsilon = FoldoverFreeNextEpsilon(epsilon, minDeterminant, sigma);
   }
   statistics.EnergyEvaluations += energy.Evaluations;
   return corners;
@@ -384,7 +294,7 @@ bool UntangleHexMeshGlobally(HexMesh& mesh, int numFixed, const HexUntanglingOpt
     if (startEpsilon == 0.0)
     {
       const double minDeterminant = energy.MinDeterminant();
-      startEpsilon = std::sqrt(1e-12 + 0.04 * minDeterminant * minDeterminant);
+      startEpsilon = FoldoverFreeFirstEpsilon(minDeterminant);
     }
     UntangleRegion(energy, options, minimumDecrease, startEpsilon, workLimit, statistics);
     HexMesh trial = current;

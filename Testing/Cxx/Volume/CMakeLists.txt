@@ -1,4 +1,4 @@
 cm_add_gtest(cmHexUntanglingTests
-  SOURCES TestHexUntangling.cxx
+  SOURCES TestHexUntangling.cxx TestFoldoverFreeEnergy.cxx
   LIBRARIES ConformalMeshing::Volume
   LABELS fast)
