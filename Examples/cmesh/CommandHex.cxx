@@ -245,6 +245,9 @@ int RunHex(const cmesh::Arguments& args)
     json["rings"] = result->Rings;
     json["inverted_before_untangling"] = result->InvertedBeforeUntangling;
     json["untangled_vertices"] = result->UntangledVertices;
+    const cm::HexUntanglingStatistics& global = result->GlobalUntangling;
+    json["global_untangling"] =
+      cmesh::GlobalUntanglingJson(global.InvertedBefore, global.InvertedAfter, global.OuterIterations, global.Ms);
     json["singular_edges"] =
       cmesh::SingularEdgesJson(result->SingularEdges.Interior, result->SingularEdges.Boundary);
     json["volume"] = result->Volume;

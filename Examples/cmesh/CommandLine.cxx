@@ -122,6 +122,12 @@ void PrintJson(const Json& object)
   std::cout << object.dump(2) << std::endl;
 }
 
+Json GlobalUntanglingJson(int invertedBefore, int invertedAfter, int rounds, double ms)
+{
+  return Json{ { "inverted_before", invertedBefore }, { "inverted_after", invertedAfter }, { "rounds", rounds },
+    { "ms", ms } };
+}
+
 Json SingularEdgesJson(const std::map<int, int>& interior, const std::map<int, int>& boundary)
 {
   Json result = Json::object();

@@ -89,5 +89,8 @@ void PrintJson(const Json& object);
 /// The singular edges of a hex mesh (cm::HexSingularEdges, as two valence → count maps) as
 /// {"interior": {"3": n, ...}, "boundary": {...}, "interior_count": N, "boundary_count": M}.
 Json SingularEdgesJson(const std::map<int, int>& interior, const std::map<int, int>& boundary);
+/// The global untangling of a hex mesh (cm::HexUntanglingStatistics): the inverted hexes the local untangling left
+/// it (0: it did not run), those it left, its rounds of ε and its time.
+Json GlobalUntanglingJson(int invertedBefore, int invertedAfter, int rounds, double ms);
 
 } // namespace cmesh

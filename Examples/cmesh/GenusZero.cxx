@@ -291,6 +291,9 @@ int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double rea
     json["tet_points"] = result->TetPoints;
     json["not_located"] = result->NotLocated;
     json["inverted_before_untangling"] = result->InvertedBeforeImprovement;
+    const cm::HexUntanglingStatistics& global = result->Improvement.Global;
+    json["global_untangling"] =
+      GlobalUntanglingJson(global.InvertedBefore, global.InvertedAfter, global.OuterIterations, global.Ms);
     json["singular_edges"] = SingularEdgesJson(result->SingularEdges.Interior, result->SingularEdges.Boundary);
     json["volume"] = volume;
     json["surface_volume"] = surfaceVolume;
@@ -413,7 +416,10 @@ Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, 
       { "mean_scaled_jacobian", FieldNumber(hexes, "MeanScaledJacobian") }, { "tets", result->Tetrahedra },
       { "volume", volume }, { "surface_volume", surfaceVolume },
       { "volume_relative_error", surfaceVolume != 0.0 ? (volume - surfaceVolume) / surfaceVolume : 0.0 },
-      { "singular_edges", SingularEdgesJson(result->SingularEdges.Interior, result->SingularEdges.Boundary) } };
+      { "singular_edges", SingularEdgesJson(result->SingularEdges.Interior, result->SingularEdges.Boundary) },
+      { "global_untangling",
+        GlobalUntanglingJson(result->Improvement.Global.InvertedBefore, result->Improvement.Global.InvertedAfter,
+          result->Improvement.Global.OuterIterations, result->Improvement.Global.Ms) } };
     write(hexes, prefix + "-hex.vtu");
   }
   report["steps"]["hex"] = hexStep;

@@ -572,6 +572,7 @@ HexSweepStatus SweepHexMesh(
   ImproveHexMesh(mesh, quads.NumberOfPoints(), neighbours, improvement, statistics);
   result.UntangleSweeps = statistics.Sweeps;
   result.UntangledVertices = statistics.ImprovedVertices;
+  result.GlobalUntangling = statistics.Global;
   HexQualityCensus(mesh, result.Inverted, result.MinCornerScaledJacobian);
   result.UntangleMs = MillisecondsSince(start);
 

@@ -19,6 +19,7 @@
 #pragma once
 
 #include "HexMesh.h"
+#include "HexUntangling.h"
 #include "SurfaceMesh.h"
 #include "Tetrahedralization.h"
 
@@ -88,6 +89,8 @@ struct HexSweepResult
   int InvertedBeforeUntangling = 0, Inverted = 0;
   double MinCornerScaledJacobianBeforeUntangling = 0.0, MinCornerScaledJacobian = 0.0;
   int UntangleSweeps = 0, UntangledVertices = 0;
+  /// The global untangling, when the local one left inverted hexes (GlobalUntangling.Regions == 0: not run).
+  HexUntanglingStatistics GlobalUntangling;
   /// The boundary faces of the hex mesh (faces of exactly one hex) are the input quads (as vertex sets).
   bool BoundaryMatchesInput = false;
   /// Edges of valence ≠ 4 inside, ≠ 2 on the boundary: the O-grid's 4 block corners swept, 4 per row, valence 3.

@@ -278,6 +278,8 @@ int vtkBallHexMesh::RequestData(
   cm::SetFieldArray(fd, "BoundarySingularEdges", 2, cm::HexSingularEdges::Pairs(result->SingularEdges.Boundary));
   cm::SetFieldValue(fd, "FoldedQuads", quads->FoldedQuads);
   cm::SetFieldValue(fd, "InvertedBeforeImprovement", result->InvertedBeforeImprovement);
+  cm::SetFieldValue(fd, "GlobalUntanglingFrom", result->Improvement.Global.InvertedBefore);
+  cm::SetFieldValue(fd, "GlobalUntanglingLeft", result->Improvement.Global.InvertedAfter);
   cm::SetFieldValue(fd, "NotLocated", result->NotLocated);
   cm::SetFieldValue(fd, "ImprovementReverted", result->ImprovementReverted ? 1 : 0);
   cm::SetFieldValue(fd, "Tetrahedra", result->Tetrahedra);

@@ -292,6 +292,8 @@ int vtkHexSweep::RequestData(
   cm::SetFieldValue(fd, "Rings", result->Rings);
   cm::SetFieldValue(fd, "InvertedBeforeUntangling", result->InvertedBeforeUntangling);
   cm::SetFieldValue(fd, "UntangledVertices", result->UntangledVertices);
+  cm::SetFieldValue(fd, "GlobalUntanglingFrom", result->GlobalUntangling.InvertedBefore);
+  cm::SetFieldValue(fd, "GlobalUntanglingLeft", result->GlobalUntangling.InvertedAfter);
   cm::SetFieldValue(fd, "Tetrahedra", result->Tetrahedra);
   cm::SetFieldValue(fd, "TetPoints", result->TetPoints);
   cm::SetFieldValue(fd, "NotLocated", result->NotLocated);

@@ -136,4 +136,6 @@ cm_add_cli_test(cli.hex.shared.g0_spot_ball EXIT 0 JSON
   REQUIRES "${shared}/g0_spot.obj"
   ARGS hex "${shared}/g0_spot.obj" --target-quads 4000 --json
   JSON_EQUAL method=cube_map inverted=0 boundary_matches_input=true quads.folded_quads=0
+    global_untangling.inverted_after=0
+  STDOUT "\"inverted_before\": [1-9]"
   LABELS hex)
