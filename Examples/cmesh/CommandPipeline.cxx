@@ -119,7 +119,8 @@ int RunPipeline(const cmesh::Arguments& args)
     ? cmesh::RunOpenSurfacePipelineSteps(input.Surface, prefix, options.TargetQuadCount, options.Pictures,
         options.PictureWidth, options.PictureHeight, options.Progress)
     : genusZero ? cmesh::RunGenusZeroPipelineSteps(input.Surface, prefix, options.TargetQuadCount,
-                    options.TargetGiven, options.AreaBalance, options.Progress)
+                    options.TargetGiven, options.AreaBalance, options.Pictures, options.PictureWidth,
+                    options.PictureHeight, options.Progress)
                 : cmesh::RunPipelineSteps(input.Surface, prefix, options);
   report["input"] = args.Positional.empty() ? std::string("(generated genus-2 surface)") : args.Positional[0];
   // The hex mesh is swept along singularity-free meridian quads (or built on the cube map's): the pipeline keeps

@@ -16,6 +16,8 @@
 #include "cmMeshIO.h"
 
 #include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -315,8 +317,62 @@ int RunGenusZeroHex(const Arguments& args, const SurfaceInput& input, double rea
   return ExitOk;
 }
 
+namespace
+{
+
+// The pipeline's pictures of a genus-0 surface: the box-type quads with their 8 valence-3 corners marked, and the
+// ball's hexes clipped through the centre (the core cube and its padding shell), or why none were drawn.
+void DrawGenusZeroPictures(vtkPolyData* quads, vtkUnstructuredGrid* hexes, const std::string& prefix, int width,
+  int height, Json& report)
+{
+#ifdef CM_HAVE_RENDERING
+  if (!HaveDisplay())
+  {
+    report["pictures_skipped"] = "no X display (run under xvfb-run -a, or pass --no-pictures)";
+    return;
+  }
+  if (quads)
+  {
+    std::vector<PictureLayer> layers(2);
+    layers[0].Data = quads;
+    layers[0].Color = { 0.92, 0.9, 0.8 };
+    layers[0].ShowEdges = true;
+    auto corners = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    vtkDataArray* valence = quads->GetPointData()->GetArray("Valence");
+    for (vtkIdType p = 0; valence && p < quads->GetNumberOfPoints(); ++p)
+    {
+      if (valence->GetTuple1(p) == 3)
+      {
+        points->InsertNextPoint(quads->GetPoint(p));
+      }
+    }
+    corners->SetPoints(points);
+    layers[1].Data = corners;
+    layers[1].SphereRadius = 0.012;
+    layers[1].Color = { 0.85, 0.1, 0.1 };
+    RenderPicture(layers, prefix + "-quads.png", width, height);
+    report["pictures"].push_back(prefix + "-quads.png");
+  }
+  if (hexes)
+  {
+    RenderHexPicture(hexes, prefix + "-hex.png", width, height);
+    report["pictures"].push_back(prefix + "-hex.png");
+  }
+#else
+  (void)quads;
+  (void)hexes;
+  (void)prefix;
+  (void)width;
+  (void)height;
+  report["pictures_skipped"] = "cmesh was built without VTK rendering";
+#endif
+}
+
+} // namespace
+
 Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool targetGiven,
-  double areaBalance, bool progress)
+  double areaBalance, bool pictures, int pictureWidth, int pictureHeight, bool progress)
 {
   Json report;
   Json files = Json::array();
@@ -426,7 +482,11 @@ Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, 
   report["timings_ms"]["hex"] = MillisecondsSince(clock);
   report["files"] = files;
   report["pictures"] = Json::array();
-  report["pictures_skipped"] = "the pipeline draws no pictures of genus-0 surfaces yet";
+  if (pictures)
+  {
+    DrawGenusZeroPictures(quads, hexStep["made"].get<bool>() ? hexes : nullptr, prefix, pictureWidth,
+      pictureHeight, report);
+  }
   return report;
 }
 

@@ -36,8 +36,10 @@ vtkSmartPointer<vtkQuadFromCubeMap> GatedCubeMapQuads(
 /// `cmesh pipeline` on a genus-0 surface: cube-map quads → hex-existence verdict → ball hex mesh on those quads
 /// (vtkBallHexMesh's input 1), the same report layout as for genus ≥ 1 (steps.quad, steps.hexcheck, steps.hex;
 /// "method": "cube_map").
+/// With `pictures`: <prefix>-quads.png (the quads, the 8 corners marked) and, when made, <prefix>-hex.png (the hex
+/// mesh clipped through its centre).
 Json RunGenusZeroPipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool targetGiven,
-  double areaBalance, bool progress);
+  double areaBalance, bool pictures, int pictureWidth, int pictureHeight, bool progress);
 
 /// `cmesh quad` on a genus-0 surface.
 int RunGenusZeroQuad(const Arguments& args, const SurfaceInput& input, double readMs);

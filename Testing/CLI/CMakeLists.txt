@@ -314,6 +314,13 @@ cm_add_cli_test(cli.pipeline.genus_zero EXIT 0 JSON
   JSON_EQUAL steps.quad.method=cube_map steps.quad.valence_histogram.3=8 steps.quad.folded_quads=0
     steps.hexcheck.admits_hex_mesh=true steps.hex.made=true steps.hex.inverted=0 steps.hex.boundary_matches_input=true
     steps.hex.method=cube_map)
+# Its pictures: the quads with the 8 corners marked, and the hexes clipped through the centre (needs a display).
+cm_add_cli_test(cli.pipeline.genus_zero_pictures EXIT 0 JSON
+  ARGS pipeline "${local}/ellipsoid_321_642.obj" --target-quads 600
+    -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline-g0-pictures" --quiet
+  JSON_EQUAL "pictures.0=${CMAKE_CURRENT_BINARY_DIR}/pipeline-g0-pictures/ellipsoid_321_642-quads.png"
+    "pictures.1=${CMAKE_CURRENT_BINARY_DIR}/pipeline-g0-pictures/ellipsoid_321_642-hex.png" steps.hex.made=true
+  LABELS rendering)
 # With boundary: the boundary-aligned quads (here the plate with two square holes onto its polygon), and the steps
 # that need a closed surface say why they are not made.
 cm_add_cli_test(cli.pipeline.open_plate EXIT 0 JSON
