@@ -156,6 +156,8 @@ Json CubeMapQuadsJson(vtkQuadFromCubeMap* filter)
   json["folded_quads"] = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
   json["min_scaled_jacobian"] = FieldNumber(quads, "MinScaledJacobian");
   json["mean_scaled_jacobian"] = FieldNumber(quads, "MeanScaledJacobian");
+  json["quality_sweeps"] = result.QualitySweeps;
+  json["min_scaled_jacobian_before_quality"] = result.MinScaledJacobianBeforeQuality;
   const double hausdorff = FieldNumber(quads, "HausdorffRelative", -1.0);
   json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);
   if (hausdorff >= 0.0)

@@ -69,21 +69,7 @@ void ImproveWorstQuads(const SurfaceMesh& mesh, const MeshTopology& topology, co
   const std::vector<std::array<int, 3>> triangles = TriangulateFaces(mesh);
   QuadSurfaceRelaxation moves(mesh.Points, triangles, quads.Quads, quads.Points, quads.PointFace,
     quads.PointBarycentric);
-  // A candidate's worth: the worst quad at the point, or −1 when a corner it changes folds against the surface.
-  const auto objective = [&](int p) {
-    return moves.WorstSurfaceCornerAround(p) > 0.0 ? moves.WorstQuadAround(p) : -1.0;
-  };
-  const auto better = [](double was, double now) { return now > was; };
-  const auto poor = [&](int q) { return moves.QuadJacobian(q) < options.QualityTarget; };
-  while (result.QualitySweeps < options.QualitySweeps)
-  {
-    ++result.QualitySweeps;
-    if (moves.Sweep(moves.PointsAround(poor), objective, better) == 0 ||
-      !(MinQuadScaledJacobian(quads.Points, quads.Quads) < options.QualityTarget))
-    {
-      break;
-    }
-  }
+  result.QualitySweeps = moves.RaiseWorstQuads(options.QualityTarget, options.QualitySweeps);
   for (size_t p = 0; p < quads.Points.size(); ++p)
   {
     result.QualityMovedPoints += quads.Points[p] != before.Points[p] ? 1 : 0;

@@ -52,6 +52,12 @@ struct CubeMapOptions
   /// surface point near it, kept only if its worst corner improves. Stops when nothing folds (so a layout without
   /// folds, e.g. the round sphere's, is untouched); measured to stall within 5 sweeps. 0: off.
   int SurfaceRelaxation = 10;
+  /// Then, when nothing folds, the quads whose scaled Jacobian is below QualityTarget and their neighbours are
+  /// moved on the surface while that raises the worst quad at them (QuadSurfaceRelaxation::RaiseWorstQuads, as
+  /// the cone quads do), never folding a corner; at most QualitySweeps sweeps (0: off). The round sphere's and the
+  /// ellipsoid's quads (0.866, 0.847) are untouched.
+  double QualityTarget = 0.3;
+  int QualitySweeps = 10;
 };
 
 struct CubeMapQuadMesh
@@ -84,6 +90,9 @@ struct CubeMapQuadMesh
   int RelaxationIterations = 0;
   int FoldedQuadsBeforeRelaxation = 0;
   double CoverageBefore = 0.0, Coverage = 0.0;
+  /// The quality sweeps made (CubeMapOptions::QualitySweeps) and the smallest quad scaled Jacobian before them.
+  int QualitySweeps = 0;
+  double MinScaledJacobianBeforeQuality = 0.0;
   double RelaxationMs = 0.0;
 
   int Valence3Vertices = 0;

@@ -217,6 +217,7 @@ public:
   // as it is: smoothing it all pulled the grid out of the protrusions and raised the Hausdorff distance, see
   // GenusZero.md); the sweeps made.
   int Unfold(int maxSweeps) { return this->Moves.Unfold({}, maxSweeps, false); }
+  int RaiseWorstQuads(double target, int maxSweeps) { return this->Moves.RaiseWorstQuads(target, maxSweeps); }
 
   double MeanEdge = 1.0;
 
@@ -238,9 +239,18 @@ void RelaxOnSurface(const SurfaceMesh& mesh, const SurfaceFrame& s, const CubeMa
   result.CoverageBefore = relax.Assign();
   result.Coverage = result.CoverageBefore;
   result.RelaxationIterations = relax.Unfold(options.SurfaceRelaxation);
-  result.Coverage = result.RelaxationIterations > 0 ? relax.Assign() : result.CoverageBefore;
+  result.MinScaledJacobianBeforeQuality = MinQuadScaledJacobian(result.Points, result.Quads);
+  bool qualityMoved = false;
+  if (relax.Folded() == 0 && options.QualitySweeps > 0)
+  {
+    const std::vector<Eigen::Vector3d> before = result.Points;
+    result.QualitySweeps = relax.RaiseWorstQuads(options.QualityTarget, options.QualitySweeps);
+    qualityMoved = result.Points != before;
+  }
+  const bool moved = result.RelaxationIterations > 0 || qualityMoved;
+  result.Coverage = moved ? relax.Assign() : result.CoverageBefore;
   // The sphere images follow the points (the layout map interpolated in their new triangles).
-  for (size_t p = 0; p < result.Points.size() && result.RelaxationIterations > 0; ++p)
+  for (size_t p = 0; p < result.Points.size() && moved; ++p)
   {
     const auto& t = s.Triangles[result.PointFace[p]];
     const Eigen::Vector3d& b = result.PointBarycentric[p];

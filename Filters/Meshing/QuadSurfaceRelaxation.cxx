@@ -296,6 +296,32 @@ int QuadSurfaceRelaxation::Unfold(const std::vector<char>& fixed, int maxSweeps,
   return sweeps;
 }
 
+int QuadSurfaceRelaxation::RaiseWorstQuads(double target, int maxSweeps)
+{
+  // A candidate's worth: the worst quad at the point, or −1 when a corner it changes folds against the surface.
+  const auto objective = [&](int p) { return this->WorstSurfaceCornerAround(p) > 0.0 ? this->WorstQuadAround(p) : -1.0; };
+  const auto better = [](double was, double now) { return now > was; };
+  const auto poor = [&](int q) { return this->QuadJacobian(q) < target; };
+  const auto worst = [&]() {
+    double smallest = 1.0;
+    for (int q = 0; q < static_cast<int>(this->Quads.size()); ++q)
+    {
+      smallest = std::min(smallest, this->QuadJacobian(q));
+    }
+    return smallest;
+  };
+  int sweeps = 0;
+  while (sweeps < maxSweeps && worst() < target)
+  {
+    ++sweeps;
+    if (this->Sweep(this->PointsAround(poor), objective, better) == 0)
+    {
+      break;
+    }
+  }
+  return sweeps;
+}
+
 int QuadSurfaceRelaxation::Sweep(const std::vector<char>& active, const std::function<double(int)>& objective,
   const std::function<bool(double, double)>& accept)
 {

@@ -58,6 +58,12 @@ public:
   /// UnfoldSweep at most maxSweeps times, while a quad folds (or, with quadJacobian, is non-convex) and
   /// a sweep still moves a point. Returns the sweeps made.
   int Unfold(const std::vector<char>& fixed, int maxSweeps, bool quadJacobian);
+  /// Quality sweeps: the points of the quads whose QuadJacobian is below `target`, and their edge neighbours, move
+  /// to the candidate that raises the worst quad at them (WorstQuadAround), never to one that folds a corner against
+  /// the surface; at most maxSweeps sweeps, while a quad is below target and a sweep moves a point. A quad next to
+  /// two close singular vertices or on a sharp bend can come out of its layout with a corner of a few degrees
+  /// although its neighbours would let it open. Returns the sweeps made.
+  int RaiseWorstQuads(double target, int maxSweeps);
 
   const Eigen::Vector3d& FaceNormal(int f) const { return this->Normal[f]; }
   /// (quad, corner) pairs at each point.

@@ -201,6 +201,8 @@ int vtkQuadFromCubeMap::RequestData(
   cm::SetFieldValue(fd, "RelaxationIterations", result->RelaxationIterations);
   cm::SetFieldValue(fd, "FoldedQuadsBeforeRelaxation", result->FoldedQuadsBeforeRelaxation);
   cm::SetFieldValue(fd, "RelaxationMs", result->RelaxationMs);
+  cm::SetFieldValue(fd, "QualitySweeps", result->QualitySweeps);
+  cm::SetFieldValue(fd, "MinScaledJacobianBeforeQuality", result->MinScaledJacobianBeforeQuality);
   if (!result->ClosedManifold || result->FoldedQuads > 0)
   {
     vtkWarningMacro(<< "vtkQuadFromCubeMap: " << result->FoldedQuads << " quads fold against the surface"

@@ -239,6 +239,29 @@ TEST(CubeMapQuadsRelaxation, ReducesFoldsKeepingTheBox)
   }
 }
 
+// Spot at 4000 quads folds nowhere after the relaxation, but one quad comes out non-convex (scaled Jacobian
+// −0.20, between a horn and the head); the quality sweeps move the points of the quads below 0.3 on the surface
+// and raise it to 0.19 without folding any corner, the box structure and the Hausdorff distance (2.14%) kept.
+TEST(CubeMapQuadsRelaxation, QualitySweepsOpenTheWorstQuadOfSpot)
+{
+  CM_REQUIRE_SHARED_FILE(path, "g0_spot.obj");
+  std::string error;
+  vtkSmartPointer<vtkPolyData> surface = cm::ReadSurfaceFile(path, error);
+  ASSERT_TRUE(surface) << error;
+  vtkNew<vtkQuadFromCubeMap> filter;
+  filter->SetInputData(surface);
+  filter->SetTargetQuadCount(4000);
+  filter->SetComputeHausdorff(false);
+  filter->Update();
+  const cm::CubeMapQuadMesh* quads = filter->GetResult();
+  ASSERT_NE(quads, nullptr);
+  CheckBoxStructure(*quads);
+  EXPECT_EQ(quads->FoldedQuads, 0);
+  EXPECT_LT(quads->MinScaledJacobianBeforeQuality, 0.0);
+  EXPECT_GT(quads->QualitySweeps, 0);
+  EXPECT_GT(cm::MinQuadScaledJacobian(quads->Points, quads->Quads), 0.15);
+}
+
 // The geometric targets at 6000 quads. Not met yet (Documentation/GenusZero.md has the figures): the
 // conformal map shrinks protrusions by up to 1e-12 in area (cactus arms, bunny ears). With the zonal speck steps of
 // the area-equalizing map (default) measured: folded / Hausdorff bunny 17 / 3.2%, spot 4 / 1.7%, cactus 37 / 21.5%,
