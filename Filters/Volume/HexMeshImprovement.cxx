@@ -770,13 +770,13 @@ void RaiseQualityToTarget(HexMesh& mesh, int numFixed, const std::vector<std::ve
 void ImproveHexMesh(HexMesh& mesh, int numFixed, const std::vector<std::vector<int>>& neighbours,
   const HexImprovementOptions& options, HexImprovementStatistics& statistics)
 {
+  auto clock = std::chrono::steady_clock::now();
   const int mode = options.Sweeps > 0 ? options.GlobalUntangling : 0; // Sweeps = 0: no improvement at all
   if (mode == 2)
   {
     UntangleHexMeshGlobally(mesh, numFixed, HexUntanglingOptions(), statistics.Global);
   }
   auto stars = std::make_unique<HexStars>(mesh, numFixed, neighbours);
-  auto clock = std::chrono::steady_clock::now();
   auto lap = [&clock] {
     const auto now = std::chrono::steady_clock::now();
     const double ms = std::chrono::duration<double, std::milli>(now - clock).count();
@@ -790,8 +790,9 @@ void ImproveHexMesh(HexMesh& mesh, int numFixed, const std::vector<std::vector<i
     int inverted = 0;
     double smallest = 0.0;
     HexQualityCensus(mesh, inverted, smallest);
-    if (inverted > 0 && (UntangleHexMeshGlobally(mesh, numFixed, HexUntanglingOptions(), statistics.Global), true))
+    if (inverted > 0)
     {
+      UntangleHexMeshGlobally(mesh, numFixed, HexUntanglingOptions(), statistics.Global);
       stars = std::make_unique<HexStars>(mesh, numFixed, neighbours); // its cached corners are stale
     }
     statistics.UntangleMs += lap();

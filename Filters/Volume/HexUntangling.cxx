@@ -179,10 +179,10 @@ private:
   double MeanSize = 0.0;
 };
 
-// The ε sequence on one region (Algorithm 1 of the paper): ε from the smallest determinant, then, with σ the
-// relative decrease of F_ε over the last minimization (at least 0.1) and μ = (1 − σ) χ(D_min, ε),
-// ε = 2 √(μ (μ − D_min)) while D_min < μ (HexUntanglingOptions::MinimumDecrease replaces the paper's 0.1).
-// Returns the inverted corners left.
+// The ε sequence on one region (Algorithm 1 of the paper) from `epsilon`: with σ the relative decrease of F_ε over
+// the last minimization (at least minimumDecrease; the paper's is 0.1) and μ = (1 − σ) χ(D_min, ε),
+// ε = 2 √(μ (μ − D_min)) while D_min < μ. Stops when nothing is inverted, after StallIterations rounds without
+// fewer inverted corners, or at the work limit. Returns the inverted corners left.
 int UntangleRegion(UntanglingEnergy& energy, const HexUntanglingOptions& options, double minimumDecrease,
   double epsilon, long long workLimit, HexUntanglingStatistics& statistics)
 {
@@ -212,8 +212,7 @@ int UntangleRegion(UntanglingEnergy& energy, const HexUntanglingOptions& options
     const double after = energy.Evaluate(epsilon, nullptr);
     const double sigma = std::max(1.0 - after / before, minimumDecrease);
     minDeterminant = energy.MinDeterminant(&corners);
-    statistics.CornerEvaluations += (energy.Evaluations - evaluationsBefore) * energy.NumberOfElements() -
-      (statistics.CornerEvaluations - workBefore);
+    statistics.CornerEvaluations = workBefore + (energy.Evaluations - evaluationsBefore) * energy.NumberOfElements();
     sinceFewest = corners < fewest ? 0 : sinceFewest + 1;
     fewest = std::min(fewest, corners);
     epsilon = FoldoverFreeNextEpsilon(epsilon, minDeterminant, sigma);
