@@ -16,8 +16,6 @@
 #include "cmMeshIO.h"
 
 #include <vtkDataArray.h>
-#include <vtkNew.h>
-#include <vtkPoints.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -335,25 +333,16 @@ void DrawGenusZeroPictures(vtkPolyData* quads, vtkUnstructuredGrid* hexes, const
   }
   if (quads)
   {
-    std::vector<PictureLayer> layers(2);
-    layers[0].Data = quads;
-    layers[0].Color = { 0.92, 0.9, 0.8 };
-    layers[0].ShowEdges = true;
-    auto corners = vtkSmartPointer<vtkPolyData>::New();
-    vtkNew<vtkPoints> points;
+    std::vector<vtkIdType> corners;
     vtkDataArray* valence = quads->GetPointData()->GetArray("Valence");
     for (vtkIdType p = 0; valence && p < quads->GetNumberOfPoints(); ++p)
     {
       if (valence->GetTuple1(p) == 3)
       {
-        points->InsertNextPoint(quads->GetPoint(p));
+        corners.push_back(p);
       }
     }
-    corners->SetPoints(points);
-    layers[1].Data = corners;
-    layers[1].SphereRadius = 0.012;
-    layers[1].Color = { 0.85, 0.1, 0.1 };
-    RenderPicture(layers, prefix + "-quads.png", width, height);
+    RenderQuadPicture(quads, corners, prefix + "-quads.png", width, height);
     report["pictures"].push_back(prefix + "-quads.png");
   }
   if (hexes)

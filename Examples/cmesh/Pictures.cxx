@@ -408,6 +408,26 @@ void RenderHexPicture(vtkUnstructuredGrid* hexes, const std::string& path, int w
   RenderPicture(layers, path, width, height, view);
 }
 
+void RenderQuadPicture(vtkPolyData* quads, const std::vector<vtkIdType>& marked, const std::string& path, int width,
+  int height)
+{
+  std::vector<PictureLayer> layers(2);
+  layers[0].Data = quads;
+  layers[0].Color = { 0.92, 0.9, 0.8 };
+  layers[0].ShowEdges = true;
+  auto markedPoints = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  for (vtkIdType p : marked)
+  {
+    points->InsertNextPoint(quads->GetPoint(p));
+  }
+  markedPoints->SetPoints(points);
+  layers[1].Data = markedPoints;
+  layers[1].SphereRadius = 0.012;
+  layers[1].Color = { 0.85, 0.1, 0.1 };
+  RenderPicture(layers, path, width, height);
+}
+
 void RenderHandlesPicture(vtkPolyData* surface, vtkPolyData* handleLoops, const std::string& path, int width,
   int height)
 {

@@ -62,6 +62,9 @@ vtkSmartPointer<vtkPolyData> ClipHexMesh(vtkUnstructuredGrid* hexes, const doubl
 /// faces coloured by the cell array `ScaledJacobian` over [0, 1] (red 0, orange 0.5, pale blue 1), edges drawn.
 /// Throws std::runtime_error as RenderPicture.
 void RenderHexPicture(vtkUnstructuredGrid* hexes, const std::string& path, int width = 800, int height = 600);
+/// A quad mesh with its edges, the points `marked` (e.g. its singular vertices) as red spheres.
+void RenderQuadPicture(vtkPolyData* quads, const std::vector<vtkIdType>& marked, const std::string& path,
+  int width = 800, int height = 600);
 
 /// The hex-existence picture (`cmesh hexcheck --png`, `cmesh pipeline`'s <name>-handles.png): the quad surface
 /// (vtkHexExistenceCheck output 0) semi-transparent with its edges, the handle loops (output 1) as blue tubes, the

@@ -19,10 +19,8 @@
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
@@ -382,27 +380,12 @@ Json RunPipelineSteps(vtkPolyData* surface, const std::string& prefix, const Pip
     {
       Progress(options, "pictures");
       clock = std::chrono::steady_clock::now();
-      std::vector<PictureLayer> layers(1);
-      layers[0].Data = quadMesh;
-      layers[0].Color = { 0.92, 0.9, 0.8 };
-      layers[0].ShowEdges = true;
-      auto singularPoints = vtkSmartPointer<vtkPolyData>::New();
-      vtkNew<vtkPoints> points;
-      vtkNew<vtkIntArray> valenceOfPoint;
-      valenceOfPoint->SetName("Valence");
+      std::vector<vtkIdType> singularIds;
       for (const auto& s : singular)
       {
-        points->InsertNextPoint(quadMesh->GetPoint(s["vertex"].get<vtkIdType>()));
-        valenceOfPoint->InsertNextValue(s["valence"].get<int>());
+        singularIds.push_back(s["vertex"].get<vtkIdType>());
       }
-      singularPoints->SetPoints(points);
-      singularPoints->GetPointData()->AddArray(valenceOfPoint);
-      PictureLayer marks;
-      marks.Data = singularPoints;
-      marks.SphereRadius = 0.012;
-      marks.Color = { 0.85, 0.1, 0.1 };
-      layers.push_back(marks);
-      RenderPicture(layers, prefix + "-quads.png", options.PictureWidth, options.PictureHeight);
+      RenderQuadPicture(quadMesh, singularIds, prefix + "-quads.png", options.PictureWidth, options.PictureHeight);
       pictures.push_back(prefix + "-quads.png");
 
       // The foliation: horizontal leaves (blue) and vertical trajectories (grey) over the surface, the critical
