@@ -150,6 +150,19 @@ Json BoundaryQuadsJson(vtkPolyData* quads)
   json["min_scaled_jacobian"] = FieldNumber(quads, "MinScaledJacobian");
   json["mean_scaled_jacobian"] = FieldNumber(quads, "MeanScaledJacobian");
   json["hausdorff_relative"] = hausdorff >= 0.0 ? Json(hausdorff) : Json(nullptr);
+  if (vtkDataArray* zeros = quads->GetFieldData()->GetArray("FormZeros")) // map symmetric_form
+  {
+    Json list = Json::array();
+    for (vtkIdType z = 0; z < zeros->GetNumberOfTuples(); ++z)
+    {
+      list.push_back({ { "vertex", static_cast<long long>(zeros->GetComponent(z, 0)) },
+        { "order", static_cast<int>(zeros->GetComponent(z, 1)) } });
+    }
+    json["form_zeros"] = list;
+    json["forms_genus"] = static_cast<int>(FieldNumber(quads, "FormsGenus"));
+    json["symmetric_form"] = static_cast<int>(FieldNumber(quads, "SymmetricForm"));
+    json["boundary_snap_relative"] = FieldNumber(quads, "BoundarySnapRelative");
+  }
   return json;
 }
 
@@ -206,7 +219,8 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
     std::cout << name << ": " << quads->GetNumberOfCells() << " boundary-aligned quads ("
               << FieldString(quads, "Domain") << " onto its " << FieldString(quads, "Map") << ", modulus "
               << FieldNumber(quads, "ConformalModulus") << "), "
-              << figures["corners"].size() << " corners, 0 interior singular vertices\n";
+              << figures["corners"].size() << " corners, " << figures["interior_singular_vertices"].get<int>()
+              << " interior singular vertices\n";
     std::cout << "scaled Jacobian min " << FieldNumber(quads, "MinScaledJacobian") << " mean "
               << FieldNumber(quads, "MeanScaledJacobian") << ", folded quads 0, Hausdorff/diagonal " << hausdorff
               << "\n";
@@ -237,8 +251,8 @@ Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix
   vtkPolyData* quads = filter->GetOutput();
   Json report;
   const char* formsReason = "the surface has boundary: its quads are the boundary-aligned ones of its conformal "
-                            "rectangle, polygon or cylinder, which do not use holomorphic forms (cmesh oneform gives "
-                            "those of its Schottky double)";
+                            "rectangle, polygon or cylinder, or of a symmetric form of its Schottky double (steps.quad "
+                            "map, form_zeros; cmesh oneform gives the double's forms)";
   report["steps"]["oneform"] = { { "made", false }, { "reason", formsReason } };
   report["steps"]["strebel"] = { { "made", false }, { "reason", formsReason } };
   report["steps"]["quad"] = BoundaryQuadsJson(quads);

@@ -437,6 +437,32 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
   }
 }
 
+// General domains: the boundary points that are not of valence 3 (the boundary zeros of the form, with 2(m + 1)
+// quads) as corners, by the input vertex they sit on.
+void MarkFormCorners(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
+{
+  result.Corners.clear();
+  result.CornerQuads.clear();
+  for (int p = 0; p < static_cast<int>(result.Points.size()); ++p)
+  {
+    if (!result.IsCorner[p])
+    {
+      continue;
+    }
+    const int* v = mesh.Faces.Begin(result.PointFace[p]);
+    int vertex = v[0];
+    for (int c = 1; c < 3; ++c)
+    {
+      if ((mesh.Points[v[c]] - result.Points[p]).norm() < (mesh.Points[vertex] - result.Points[p]).norm())
+      {
+        vertex = v[c];
+      }
+    }
+    result.Corners.push_back(vertex);
+    result.CornerQuads.push_back(result.Valence[p] - 1);
+  }
+}
+
 // BoundaryQuadOptions::FoldRelaxation: the interior points of folded quads and their neighbours move on the
 // surface (QuadSurfaceRelaxation::UnfoldSweep, the cube-map quads' rule). The boundary points stay where the map
 // put them, on the input boundary. The checks are run again.
@@ -563,15 +589,31 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
   std::string notPolygon;
   const bool polygon = !givenCorners && topology.NumberOfComponents() == 1 && topology.Genus() == 0 &&
     HasRectilinearLoops(mesh, topology, options.SharpTolerance, &notPolygon);
-  if (topology.NumberOfComponents() != 1 || topology.Genus() != 0 || loops < 1 || (loops > 2 && !polygon))
+  if (topology.NumberOfComponents() != 1 || loops < 1)
   {
-    error = "the surface has " + std::to_string(topology.NumberOfComponents()) + " component(s), genus " +
-      std::to_string(topology.Genus()) + " and " + std::to_string(loops) +
-      " boundary loop(s): only disks (genus 0, 1 loop), annuli (genus 0, 2 loops) and genus-0 surfaces whose "
-      "loops make rectilinear polygons are handled yet (an outer loop whose right-angle turns have #convex - "
-      "#reflex = 4, or with 3 or more loops a smooth one that turns convexly; holes with -4 or smooth)" +
-      (notPolygon.empty() || loops < 3 ? std::string() : ": " + notPolygon);
+    error = "the surface has " + std::to_string(topology.NumberOfComponents()) + " component(s) and " +
+      std::to_string(loops) + " boundary loop(s): boundary-aligned quads need one connected surface with boundary";
     return false;
+  }
+  if (topology.Genus() != 0 || (loops > 2 && !polygon))
+  {
+    // No canonical flat domain: the quads of a symmetric form of the double.
+    result.Domain = BoundaryDomain::General;
+    if (!SymmetricFormQuads(mesh, topology, options, result, error))
+    {
+      error = "genus " + std::to_string(topology.Genus()) + " with " + std::to_string(loops) +
+        " boundary loop(s)" + (notPolygon.empty() || topology.Genus() != 0 ? std::string() : " (" + notPolygon + ")") +
+        ": " + error;
+      return false;
+    }
+    CheckQuads(mesh, result);
+    MarkFormCorners(mesh, result);
+    if (result.FoldedQuads > 0)
+    {
+      RelaxFolds(mesh, options, result);
+    }
+    result.TotalMs = MillisecondsSince(start);
+    return true;
   }
   // Ears are split on a refined copy; the quads are reported on the input's faces.
   SurfaceMesh refined;

@@ -36,6 +36,7 @@
 // number of quads at the corner). χ = 1 for the disk: 4 corners of valence 2 give 4; χ = 0 for the annulus.
 #pragma once
 
+#include "HolomorphicForms.h"
 #include "MeshTopology.h"
 #include "SurfaceMesh.h"
 
@@ -53,6 +54,7 @@ enum class BoundaryDomain
   Disk,    // genus 0, 1 boundary loop → rectangle
   Annulus, // genus 0, 2 boundary loops → flat cylinder (or a rectilinear frame)
   Planar,  // genus 0, ≥ 3 boundary loops → a rectilinear polygon with rectilinear holes
+  General, // any other surface with boundary → quads of a symmetric form of the double (BoundaryQuadsSymmetric.cxx)
 };
 
 struct BoundaryQuadOptions
@@ -133,6 +135,16 @@ struct BoundaryQuadMesh
   int FormulaSum = 0;               // Σ_int (4 − k) + Σ_bdry (3 − k)
   bool FormulaHolds = false;        // FormulaSum == 4χ
   double MaxBoundaryDistance = 0.0; // boundary quad points to the input boundary edge they were placed on
+  /// General domains (quads of a symmetric form ζ of the double): the double's genus, which candidate form gave the
+  /// quads (a basis form k < genus, or genus for their sum), its zeros on the surface (input vertex ids, or chord
+  /// midpoints beyond them; each interior zero has a mirror image on the double) and the largest move of a
+  /// boundary point onto the input boundary (the extraction leaves it within 2^-24 grid units beside it).
+  int FormsGenus = 0;
+  int SymmetricForm = -1;
+  std::vector<Zero> FormZeros;
+  double BoundarySnap = 0.0;
+  /// Faces added by splitting wide angles at the zeros where the map folded (the quads refer to the input faces).
+  int RefinedFaces = 0;
   double TotalMs = 0.0;
 };
 

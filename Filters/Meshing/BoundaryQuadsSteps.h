@@ -274,5 +274,12 @@ bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const E
   const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
   std::string& error);
 
+/// The quads of any other surface with boundary (genus ≥ 1, or a planar domain without a convex or rectilinear
+/// outer loop; BoundaryQuadsSymmetric.cxx): the symmetric part of an integer grid map of a symmetric form of the
+/// double, its first sheet. Fills `result`'s points, point faces and loops, quads and FormsGenus, SymmetricForm,
+/// FormZeros, BoundarySnap; false with `error` set when no candidate form gives a valid quad mesh.
+bool SymmetricFormQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
+  BoundaryQuadMesh& result, std::string& error);
+
 } // namespace boundaryquads
 } // namespace cm

@@ -92,18 +92,11 @@ int vtkQuadFromBoundaryMap::RequestData(
     vtkErrorMacro(<< "vtkQuadFromBoundaryMap: " << error);
     return 0;
   }
-  const int loops = report.Summary.BoundaryLoops, genus = report.Summary.Genus();
+  const int loops = report.Summary.BoundaryLoops;
   if (loops == 0)
   {
     vtkErrorMacro(<< "vtkQuadFromBoundaryMap: the surface is closed (no boundary loop); closed surfaces are "
                      "meshed by vtkQuadFromFoliation (genus >= 1) or vtkQuadFromCubeMap (genus 0)");
-    return 0;
-  }
-  if (genus != 0)
-  {
-    vtkErrorMacro(<< "vtkQuadFromBoundaryMap: the surface has genus " << genus << " and " << loops
-                  << " boundary loops; only genus-0 surfaces with boundary are handled yet: disks (1 loop), annuli "
-                     "(2 loops) and planar domains whose right-angle boundary turns make rectilinear polygons");
     return 0;
   }
   this->InvalidInput = false;
@@ -145,9 +138,23 @@ int vtkQuadFromBoundaryMap::RequestData(
   cm::SetFieldString(fd, "Domain",
     disk                                              ? "disk"
       : result->Domain == cm::BoundaryDomain::Annulus ? "annulus"
-                                                      : "planar");
+      : result->Domain == cm::BoundaryDomain::Planar  ? "planar"
+                                                      : "general");
+  const bool general = result->Domain == cm::BoundaryDomain::General;
   cm::SetFieldString(fd, "Map",
-    result->PolygonMap ? "polygon" : disk ? "rectangle" : "cylinder");
+    general ? "symmetric_form" : result->PolygonMap ? "polygon" : disk ? "rectangle" : "cylinder");
+  if (general)
+  {
+    cm::SetFieldValue(fd, "FormsGenus", result->FormsGenus);
+    cm::SetFieldValue(fd, "SymmetricForm", result->SymmetricForm);
+    cm::SetFieldValue(fd, "BoundarySnapRelative", result->BoundarySnap);
+    std::vector<double> zeros;
+    for (const cm::Zero& z : result->FormZeros)
+    {
+      zeros.insert(zeros.end(), { double(z.Vertex), double(z.Order) });
+    }
+    cm::SetFieldArray(fd, "FormZeros", 2, zeros);
+  }
   cm::SetFieldValue(fd, "HoleRotationResidual", result->HoleRotationResidual);
   cm::SetFieldValue(fd, "BoundaryLoops", result->BoundaryLoops);
   std::vector<double> corners;

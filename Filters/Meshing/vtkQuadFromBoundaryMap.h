@@ -6,8 +6,11 @@
  *
  * Input: an open, connected, oriented manifold triangle surface of genus 0 with 1 boundary loop (a disk) or 2 (an
  * annulus), or more when the right-angle turns of every loop make rectilinear polygons (a plate with rectangular
- * holes). Closed surfaces are refused (vtkQuadFromFoliation meshes genus >= 1, vtkQuadFromCubeMap genus 0); other
- * surfaces with boundary are refused too (not handled yet). The map is computed in the
+ * holes). Every other connected surface with boundary (genus >= 1, or a planar domain with no convex or rectilinear
+ * outer loop) gets the quads of a symmetric holomorphic form of its Schottky double (Domain "general", Map
+ * "symmetric_form"): every boundary loop a leaf, the singular vertices at the form's zeros (interior valence 4(m + 1),
+ * on the boundary 2(m + 1) quads), no corners at sharp turns yet. Closed surfaces are refused (vtkQuadFromFoliation
+ * meshes genus >= 1, vtkQuadFromCubeMap genus 0). The map is computed in the
  * normalized frame (cm::NormalizedFrame) and the quads are mapped back to the input's units.
  *
  * Output: vtkPolyData of quads oriented like the input; point data `Valence` (edge valence), `Corner` (1 at the
@@ -21,7 +24,9 @@
  * `FoldedQuadsBeforeRelaxation`, its sweeps `RelaxationIterations`), `MapFlippedTriangles`, `InteriorSingularVertices`,
  * `BoundaryFormulaSum` (Σ_int (4 − k) + Σ_bdry (3 − k)), `EulerCharacteristic`, `BoundaryFormula` (1 when the sum
  * is 4χ), `MinScaledJacobian`, `MeanScaledJacobian`, `MaxBoundaryDistanceRelative`, `HausdorffRelative` (over the
- * input's bounding-box diagonal; −1 when not computed), `QuadsMs`.
+ * input's bounding-box diagonal; −1 when not computed), `QuadsMs`; general domains also `FormsGenus` (the double's
+ * genus), `SymmetricForm` (the candidate form used), `FormZeros` (tuples (vertex, order) on the surface) and
+ * `BoundarySnapRelative` (the largest move of a boundary point onto the input boundary).
  */
 #ifndef vtkQuadFromBoundaryMap_h
 #define vtkQuadFromBoundaryMap_h

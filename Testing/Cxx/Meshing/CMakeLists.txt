@@ -60,6 +60,14 @@ cm_add_gtest(cmBoundaryQuadsTests
     ConformalMeshingMeshingMath VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore
   LABELS meshing)
 
+# Surfaces with boundary and no canonical flat domain (genus >= 1, concave planar domains): quads of a symmetric
+# form of the Schottky double.
+cm_add_gtest(cmBoundarySymmetricQuadsTests
+  SOURCES TestBoundarySymmetricQuads.cxx
+  LIBRARIES ConformalMeshing::FiltersMeshing ConformalMeshing::IO ConformalMeshing::Common ConformalMeshing::Sources
+    ConformalMeshingMeshingMath VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore
+  LABELS meshing)
+
 # Quads from a cone divisor: the seamless grid map with quarter-turn transitions and its extraction.
 cm_add_gtest(cmConeGridMapTests
   SOURCES TestConeGridMap.cxx

@@ -1,6 +1,7 @@
 // Boundary-aligned quads of disks and annuli (issue 15, first piece): the conformal map onto a rectangle / flat
 // cylinder and its lattice (cm::ComputeBoundaryQuads, vtkQuadFromBoundaryMap). Generated analytic domains with
 // known moduli, and the shared open meshes (skipped when ../shared/data is absent).
+#include "BoundaryQuadChecks.h"
 #include "BoundaryQuads.h"
 #include "CubeMapQuads.h"
 #include "MeshTopology.h"
@@ -249,48 +250,6 @@ cm::BoundaryQuadMesh Quads(const cm::SurfaceMesh& mesh, int target)
   return result;
 }
 
-/// Max distance from the boundary points of the quads (ends of edges in one quad) to the input's boundary edges,
-/// brute force; and the number of quad boundary points.
-double BoundaryDistance(const cm::SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& points,
-  const std::vector<std::array<int, 4>>& quads, int& count)
-{
-  std::map<std::pair<int, int>, int> edges;
-  for (const auto& q : quads)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      ++edges[{ std::min(q[c], q[(c + 1) % 4]), std::max(q[c], q[(c + 1) % 4]) }];
-    }
-  }
-  std::set<int> boundary;
-  for (const auto& [e, n] : edges)
-  {
-    if (n == 1)
-    {
-      boundary.insert(e.first);
-      boundary.insert(e.second);
-    }
-  }
-  count = static_cast<int>(boundary.size());
-  cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
-  double worst = 0.0;
-  for (int p : boundary)
-  {
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& loop : topology.BoundaryLoops())
-    {
-      for (size_t k = 0; k < loop.size(); ++k)
-      {
-        const Eigen::Vector3d a = mesh.Points[loop[k]], b = mesh.Points[loop[(k + 1) % loop.size()]];
-        const double t = std::clamp((points[p] - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-        best = std::min(best, (points[p] - a - t * (b - a)).norm());
-      }
-    }
-    worst = std::max(worst, best);
-  }
-  return worst;
-}
-
 void ExpectStructure(const cm::BoundaryQuadMesh& r, int loops)
 {
   EXPECT_EQ(r.BoundaryLoops, loops);
@@ -335,7 +294,7 @@ void ExpectThreeLoopPolygon(
   EXPECT_LT(relative, hausdorff);
   std::cout << "Hausdorff " << relative << " of the diagonal; ";
   int count = 0;
-  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  EXPECT_LT(cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
 }
 
 } // namespace
@@ -364,7 +323,7 @@ TEST(BoundaryQuads, RectangleIsTheGrid)
   EXPECT_LT(worst, 1e-9);
   EXPECT_EQ(seen.size(), 31u * 11u);
   int count = 0;
-  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  EXPECT_LT(cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
   EXPECT_EQ(count, 2 * 30 + 2 * 10);
   std::cout << "rectangle 3x1: modulus " << r.Modulus << " (E_u " << r.EnergyU << ", E_v " << r.EnergyV << "), "
             << r.NU << " x " << r.NV << " quads, max grid deviation " << worst / 10.0 << "\n";
@@ -385,7 +344,7 @@ TEST(BoundaryQuads, LShapeIsThePolygonGrid)
   EXPECT_TRUE(r.SharpCorners);
   EXPECT_EQ(r.NU * r.NV, 400); // the bounding box: 20 × 20
   int count = 0;
-  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  EXPECT_LT(cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
   std::cout << "L-shape: " << r.Quads.size() << " quads, corners " << r.Corners.size() << ", lattice "
             << r.NU << " x " << r.NV << "\n";
 }
@@ -418,7 +377,7 @@ TEST(BoundaryQuads, BentLShapeKeepsItsPolygon)
   EXPECT_EQ(r.FoldedQuads, 0);
   EXPECT_EQ(r.MapFlippedTriangles, 0);
   int count = 0;
-  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  EXPECT_LT(cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
   // Lengths along y are unchanged by the bending: every point's y is on the lattice of step 1/10 to the chords'
   // error.
   double worst = 0.0;
@@ -509,7 +468,7 @@ TEST(BoundaryQuads, BumpyPlateWithTwoHoles)
   EXPECT_LT(r.HoleRotationResidual, 0.1);
   EXPECT_NEAR(static_cast<double>(r.Quads.size()), 2000.0, 200.0);
   int count = 0;
-  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  EXPECT_LT(cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
   std::cout << "bumpy plate with two holes: " << r.Quads.size() << " quads, hole rotation residual "
             << r.HoleRotationResidual << " rad\n";
 }
@@ -574,7 +533,7 @@ TEST(BoundaryQuads, BoundaryEarIsSplitNotDegenerate)
   }
   EXPECT_EQ(static_cast<int>(r.Map.size()), mesh.NumberOfPoints());
   int count = 0;
-  EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+  EXPECT_LT(cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
 }
 
 TEST(BoundaryQuads, UnitDiskFourCorners)
@@ -587,7 +546,7 @@ TEST(BoundaryQuads, UnitDiskFourCorners)
   EXPECT_NEAR(r.Modulus, 1.0, 1e-3);
   EXPECT_EQ(r.NU, r.NV);
   int count = 0;
-  const double distance = BoundaryDistance(mesh, r.Points, r.Quads, count);
+  const double distance = cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count);
   EXPECT_LT(distance, 1e-9 * 2.0);
   EXPECT_EQ(count, 2 * r.NU + 2 * r.NV);
   double forward = 0.0, backward = 0.0;
@@ -610,7 +569,7 @@ TEST(BoundaryQuads, AnnulusFlatCylinder)
   const auto& q = r.Quads[0];
   EXPECT_GT((r.Points[q[1]] - r.Points[q[0]]).cross(r.Points[q[3]] - r.Points[q[0]]).z(), 0.0);
   int count = 0;
-  const double distance = BoundaryDistance(mesh, r.Points, r.Quads, count);
+  const double distance = cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count);
   EXPECT_LT(distance, 1e-9 * 4.0);
   EXPECT_EQ(count, 2 * r.NV);
   std::cout << "annulus [1, 2] (" << mesh.NumberOfPoints() << " vertices): modulus " << r.Modulus << " (exact "
@@ -683,10 +642,19 @@ TEST(BoundaryQuads, FilterRefusesClosedAndOtherTopologies)
   filter->Update();
   EXPECT_TRUE(filter->GetInvalidInput());
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  // A sphere with three small round holes: every loop turns concavely (Σ turning = −2π − area), so 4 convex
-  // corners on any of them would fold their quads; it needs interior singular vertices: refused.
-  filter->SetInputData(cm::ToPolyData(DiskWithRoundHoles(
-    2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) }, 0.08, 1.0)));
+  // Two disjoint rectangles: one surface is needed.
+  cm::SurfaceMesh two = Rectangle(1.0, 1.0, 8, 8);
+  const int n = two.NumberOfPoints();
+  for (int p = 0; p < n; ++p)
+  {
+    two.Points.push_back(two.Points[p] + Eigen::Vector3d(3.0, 0.0, 0.0));
+  }
+  for (int f = 0, faces = two.NumberOfFaces(); f < faces; ++f)
+  {
+    const int* v = two.Faces.Begin(f);
+    two.Faces.Add({ v[0] + n, v[1] + n, v[2] + n });
+  }
+  filter->SetInputData(cm::ToPolyData(two));
   filter->Update();
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
 }
@@ -744,7 +712,7 @@ TEST_P(SharedBoundaryQuads, AlignedQuadsAtFourThousand)
   const double diagonal =
     Eigen::Vector3d(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]).norm();
   int count = 0;
-  const double distance = BoundaryDistance(mesh, r->Points, r->Quads, count) / diagonal;
+  const double distance = cmtest::BoundaryDistance(mesh, r->Points, r->Quads, count) / diagonal;
   EXPECT_LT(distance, 1e-9);
   EXPECT_TRUE(r->ClosedBoundaryLoops);
   EXPECT_EQ(r->QuadBoundaryLoops, r->BoundaryLoops);
@@ -800,7 +768,7 @@ TEST(BoundaryQuads, AreaBalanceGivesABumpItsQuads)
     EXPECT_EQ(k == 0, r.AreaBalanceIterations == 0);
     corners[k] = r.Corners;
     int count = 0;
-    EXPECT_LT(BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
+    EXPECT_LT(cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count), 1e-12);
     double forward = 0.0, backward = 0.0;
     cm::QuadSurfaceHausdorff(mesh, r.Points, r.Quads, forward, backward);
     hausdorff[k] = std::max(forward, backward) / box.diagonal().norm();
@@ -985,7 +953,7 @@ TEST(BoundaryQuads, FoldRelaxationUnfoldsTheQuadsOverABump)
     std::string error;
     ASSERT_TRUE(cm::ComputeBoundaryQuads(mesh, topology, options, *r, error)) << error;
     int count = 0;
-    EXPECT_LT(BoundaryDistance(mesh, r->Points, r->Quads, count), 1e-12);
+    EXPECT_LT(cmtest::BoundaryDistance(mesh, r->Points, r->Quads, count), 1e-12);
   }
   ExpectStructure(relaxed, 1); // folds included
   EXPECT_EQ(plain.MapFlippedTriangles, 0);

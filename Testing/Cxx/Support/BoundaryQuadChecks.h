@@ -1,0 +1,61 @@
+// Checks shared by the boundary-aligned quad tests (TestBoundaryQuads.cxx, TestBoundarySymmetricQuads.cxx).
+#pragma once
+
+#include "MeshTopology.h"
+#include "SurfaceMesh.h"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace cmtest
+{
+
+/// Max distance from the boundary points of the quads (ends of edges in one quad) to the input's boundary edges,
+/// brute force; and the number of quad boundary points.
+inline double BoundaryDistance(const cm::SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads, int& count)
+{
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& q : quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      ++edges[{ std::min(q[c], q[(c + 1) % 4]), std::max(q[c], q[(c + 1) % 4]) }];
+    }
+  }
+  std::set<int> boundary;
+  for (const auto& [e, n] : edges)
+  {
+    if (n == 1)
+    {
+      boundary.insert(e.first);
+      boundary.insert(e.second);
+    }
+  }
+  count = static_cast<int>(boundary.size());
+  cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
+  double worst = 0.0;
+  for (int p : boundary)
+  {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& loop : topology.BoundaryLoops())
+    {
+      for (size_t k = 0; k < loop.size(); ++k)
+      {
+        const Eigen::Vector3d a = mesh.Points[loop[k]], b = mesh.Points[loop[(k + 1) % loop.size()]];
+        const double t = std::clamp((points[p] - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (points[p] - a - t * (b - a)).norm());
+      }
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+} // namespace cmtest
