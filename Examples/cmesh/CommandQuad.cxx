@@ -35,13 +35,14 @@ const char* const Usage = R"(usage: cmesh quad IN [--size H | --target-quads N] 
                  [--layout-out LAYOUT.vtp]
                  [--no-hausdorff] [--json]
 
-Builds a quad mesh of an oriented triangle surface. With boundary: boundary-aligned quads of its conformal rectangle (a disk: 4 corners at the sharpest boundary
-turns), of the rectilinear polygons its right-angle turns make (an L, a U, plates with holes: convex corners of
-valence 2, reflex ones of valence 4; a smooth hole gets 4 chosen reflex corners, and with 3 or more loops a smooth
-outer loop 4 chosen convex ones) or of its flat cylinder (an annulus), 0 interior singular vertices ("method":
-"boundary_map"; reports corners, boundary_formula, conformal_modulus); any other surface with boundary (genus >= 1,
-or loops that all turn concavely) gets the quads of a symmetric holomorphic form of its Schottky double, every loop
-a leaf, singular vertices at the form's zeros ("map": "symmetric_form"; reports form_zeros, forms_genus). Closed, genus 0 (a sphere
+Builds a quad mesh of an oriented triangle surface. With boundary: boundary-aligned quads of its conformal
+rectangle (a disk: 4 corners at the sharpest boundary turns), of the rectilinear polygons its right-angle turns
+make (an L, a U, plates with holes: convex corners of valence 2, reflex ones of valence 4; a smooth hole gets 4
+chosen reflex corners, and with 3 or more loops a smooth outer loop 4 chosen convex ones) or of its flat cylinder
+(an annulus), 0 interior singular vertices ("method": "boundary_map"; reports corners, boundary_formula,
+conformal_modulus); any other surface with boundary (genus >= 1, or loops that all turn concavely) gets the quads
+of a symmetric holomorphic form of its Schottky double, every loop a leaf, singular vertices at the form's zeros
+("map": "symmetric_form"; reports form_zeros, forms_genus). Closed, genus 0 (a sphere
 topologically): box-type quads of the cube map (vtkSphericalConformalMap, vtkQuadFromCubeMap): 6 patches of n_a x n_b quads, exactly 8 vertices of
 valence 3, counts in proportion to the shape ("method": "cube_map"; --size, --target-quads, --area-balance (default
 1 there), -o, --no-hausdorff and --json apply). Genus >= 1: from the foliation of the Strebel

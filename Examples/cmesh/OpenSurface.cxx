@@ -55,7 +55,12 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
       std::to_string(static_cast<long long>(FieldNumber(quads, "BoundaryFormulaSum"))) + ", chi " +
       std::to_string(static_cast<long long>(FieldNumber(quads, "EulerCharacteristic"))) + ")";
   }
-  if (FieldNumber(quads, "InteriorSingularVertices") != 0.0)
+  const bool formQuads = FieldString(quads, "Map") == "symmetric_form";
+  if (formQuads && FieldNumber(quads, "SingularAtZeros") != 1.0)
+  {
+    return "the singular vertices are not exactly the zeros of the symmetric form";
+  }
+  if (!formQuads && FieldNumber(quads, "InteriorSingularVertices") != 0.0)
   {
     return std::to_string(static_cast<long long>(FieldNumber(quads, "InteriorSingularVertices"))) +
       " interior singular vertices (a disk or an annulus needs none)";
@@ -162,6 +167,7 @@ Json BoundaryQuadsJson(vtkPolyData* quads)
     json["forms_genus"] = static_cast<int>(FieldNumber(quads, "FormsGenus"));
     json["symmetric_form"] = static_cast<int>(FieldNumber(quads, "SymmetricForm"));
     json["boundary_snap_relative"] = FieldNumber(quads, "BoundarySnapRelative");
+    json["singular_at_zeros"] = FieldNumber(quads, "SingularAtZeros") == 1.0;
   }
   return json;
 }

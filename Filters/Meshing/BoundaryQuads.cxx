@@ -437,6 +437,35 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
   }
 }
 
+// General domains: whether the singular points are exactly the form's zeros, with the valences their orders give.
+void CheckFormSingularities(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
+{
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : mesh.Points)
+  {
+    box.extend(p);
+  }
+  const double tolerance = 1e-9 * box.diagonal().norm();
+  int singular = 0;
+  for (size_t p = 0; p < result.Points.size(); ++p)
+  {
+    singular += result.Valence[p] != (result.PointLoop[p] >= 0 ? 3 : 4) ? 1 : 0;
+  }
+  bool ok = singular == static_cast<int>(result.FormZeros.size());
+  for (size_t z = 0; z < result.FormZeros.size() && ok; ++z)
+  {
+    const int m = result.FormZeros[z].Order;
+    const int valence = result.FormZeroOnBoundary[z] ? 2 * (m + 1) + 1 : 4 * (m + 1);
+    bool found = false;
+    for (size_t p = 0; p < result.Points.size() && !found; ++p)
+    {
+      found = (result.Points[p] - result.FormZeroPoints[z]).norm() <= tolerance && result.Valence[p] == valence;
+    }
+    ok = found;
+  }
+  result.SingularAtZeros = ok;
+}
+
 // General domains: the boundary points that are not of valence 3 (the boundary zeros of the form, with 2(m + 1)
 // quads) as corners, by the input vertex they sit on.
 void MarkFormCorners(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
@@ -607,6 +636,7 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
       return false;
     }
     CheckQuads(mesh, result);
+    CheckFormSingularities(mesh, result);
     MarkFormCorners(mesh, result);
     if (result.FoldedQuads > 0)
     {

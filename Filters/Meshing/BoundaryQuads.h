@@ -136,12 +136,18 @@ struct BoundaryQuadMesh
   bool FormulaHolds = false;        // FormulaSum == 4χ
   double MaxBoundaryDistance = 0.0; // boundary quad points to the input boundary edge they were placed on
   /// General domains (quads of a symmetric form ζ of the double): the double's genus, which candidate form gave the
-  /// quads (a basis form k < genus, or genus for their sum), its zeros on the surface (input vertex ids, or chord
-  /// midpoints beyond them; each interior zero has a mirror image on the double) and the largest move of a
+  /// quads (a basis form k < genus, or genus for their sum), its zeros on the surface (vertex ids of the mesh the
+  /// map was made on: the input's, or new ones beyond them at chord midpoints and refinements; each interior zero
+  /// has a mirror image on the double) and the largest move of a
   /// boundary point onto the input boundary (the extraction leaves it within 2^-24 grid units beside it).
   int FormsGenus = 0;
   int SymmetricForm = -1;
   std::vector<Zero> FormZeros;
+  std::vector<Eigen::Vector3d> FormZeroPoints; // their positions
+  std::vector<char> FormZeroOnBoundary;        // whether each lies on the boundary
+  /// Every singular point of the quads is at a zero of the form with the valence its order gives (interior
+  /// 4(m + 1), boundary 2(m + 1) + 1), and every zero is one.
+  bool SingularAtZeros = false;
   double BoundarySnap = 0.0;
   /// Faces added by splitting wide angles at the zeros where the map folded (the quads refer to the input faces).
   int RefinedFaces = 0;

@@ -203,6 +203,26 @@ void FirstSheetQuads(const SurfaceMesh& mesh, const MeshTopology& topology, cons
   }
 }
 
+// Quads with a corner whose normal opposes the normal of the input triangle its point lies in (the check of
+// ComputeBoundaryQuads, here to rank the candidates before it).
+int FoldedQuads(const SurfaceMesh& mesh, const BoundaryQuadMesh& quads)
+{
+  int folded = 0;
+  for (const auto& q : quads.Quads)
+  {
+    bool any = false;
+    for (int c = 0; c < 4 && !any; ++c)
+    {
+      const Eigen::Vector3d& p = quads.Points[q[c]];
+      const Eigen::Vector3d n = (quads.Points[q[(c + 1) % 4]] - p).cross(quads.Points[q[(c + 3) % 4]] - p);
+      const int* v = mesh.Faces.Begin(quads.PointFace[q[c]]);
+      any = n.dot((mesh.Points[v[1]] - mesh.Points[v[0]]).cross(mesh.Points[v[2]] - mesh.Points[v[0]])) < 0.0;
+    }
+    folded += any ? 1 : 0;
+  }
+  return folded;
+}
+
 // The largest quad's area over the mean quad area.
 double LargestQuadArea(const BoundaryQuadMesh& quads)
 {
@@ -254,8 +274,8 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
     imag.push_back(symmetric.Imag.rowwise().sum());
   }
   std::string firstError;
-  // Every candidate is tried; the quads kept are those whose largest quad is smallest against the mean (where
-  // |ζ| is small the quads grow, and cut off the surface's features).
+  // Every candidate is tried; the quads kept are those with the fewest folded quads and, among them, the largest
+  // quad smallest against the mean (where |ζ| is small the quads grow, and cut off the surface's features).
   BoundaryQuadMesh best;
   double bestSpread = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < real.size() && !budget.Exhausted(); ++k)
@@ -305,9 +325,12 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
             if (z.Vertex < cover.FirstSheetVertices) // the first sheet's ids are the input's (and chord midpoints)
             {
               candidate.FormZeros.push_back(z);
+              candidate.FormZeroPoints.push_back(cover.Mesh.Points[z.Vertex]);
+              candidate.FormZeroOnBoundary.push_back(cover.Involution[z.Vertex] == z.Vertex ? 1 : 0);
             }
           }
-          const double spread = LargestQuadArea(candidate);
+          // Fewest folded quads first (the fold relaxation may not remove them), then the least spread.
+          const double spread = LargestQuadArea(candidate) + 1e6 * FoldedQuads(mesh, candidate);
           if (spread < bestSpread)
           {
             bestSpread = spread;
@@ -388,7 +411,8 @@ bool SymmetricFormQuads(const SurfaceMesh& mesh, const MeshTopology& topology, c
     int splits = 0;
     for (int v = 0; v < work.NumberOfPoints(); ++v)
     {
-      splits += refine[v] > 0 ? RefineStar(points, faces, v, nextFactor * 3.14159265358979323846 / (refine[v] + 1), 64) : 0;
+      const double maxAngle = nextFactor * 3.14159265358979323846 / (refine[v] + 1);
+      splits += refine[v] > 0 ? RefineStar(points, faces, v, maxAngle, 64) : 0;
     }
     if (splits == 0)
     {

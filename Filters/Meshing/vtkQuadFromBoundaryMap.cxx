@@ -154,6 +154,7 @@ int vtkQuadFromBoundaryMap::RequestData(
       zeros.insert(zeros.end(), { double(z.Vertex), double(z.Order) });
     }
     cm::SetFieldArray(fd, "FormZeros", 2, zeros);
+    cm::SetFieldValue(fd, "SingularAtZeros", result->SingularAtZeros ? 1 : 0);
   }
   cm::SetFieldValue(fd, "HoleRotationResidual", result->HoleRotationResidual);
   cm::SetFieldValue(fd, "BoundaryLoops", result->BoundaryLoops);

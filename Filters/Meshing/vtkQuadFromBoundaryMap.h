@@ -25,7 +25,8 @@
  * `BoundaryFormulaSum` (Σ_int (4 − k) + Σ_bdry (3 − k)), `EulerCharacteristic`, `BoundaryFormula` (1 when the sum
  * is 4χ), `MinScaledJacobian`, `MeanScaledJacobian`, `MaxBoundaryDistanceRelative`, `HausdorffRelative` (over the
  * input's bounding-box diagonal; −1 when not computed), `QuadsMs`; general domains also `FormsGenus` (the double's
- * genus), `SymmetricForm` (the candidate form used), `FormZeros` (tuples (vertex, order) on the surface) and
+ * genus), `SymmetricForm` (the candidate form used), `FormZeros` (tuples (vertex, order) on the surface), `SingularAtZeros`
+ * (1 when the singular points are exactly the zeros, with the valences their orders give) and
  * `BoundarySnapRelative` (the largest move of a boundary point onto the input boundary).
  */
 #ifndef vtkQuadFromBoundaryMap_h

@@ -123,6 +123,7 @@ void ExpectFaithful(const cm::SurfaceMesh& mesh, const cm::BoundaryQuadMesh& r, 
     }
   }
   EXPECT_EQ(found, expected);
+  EXPECT_TRUE(r.SingularAtZeros);
   double forward = 0.0, backward = 0.0;
   cm::QuadSurfaceHausdorff(mesh, r.Points, r.Quads, forward, backward);
   const double relative = std::max(forward, backward) / Diagonal(mesh);
@@ -219,7 +220,8 @@ TEST(BoundarySymmetricQuads, GenusTwoWithOneHole)
   }
   const Eigen::Vector3d top = closed.Points[0];
   const double radius = 0.06 * box.diagonal().norm();
-  const cm::SurfaceMesh mesh = WithoutFaces(closed, [&](const Eigen::Vector3d& c) { return (c - top).norm() < radius; });
+  const cm::SurfaceMesh mesh =
+    WithoutFaces(closed, [&](const Eigen::Vector3d& c) { return (c - top).norm() < radius; });
   ExpectFaithful(mesh, Quads(mesh, 4000), 1, 0.01);
 }
 
