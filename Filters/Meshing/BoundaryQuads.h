@@ -136,7 +136,8 @@ struct BoundaryQuadMesh
   bool FormulaHolds = false;        // FormulaSum == 4χ
   double MaxBoundaryDistance = 0.0; // boundary quad points to the input boundary edge they were placed on
   /// General domains (quads of a symmetric form ζ of the double): the double's genus, which candidate form gave the
-  /// quads (a basis form k < genus, or genus for their sum), its zeros on the surface (vertex ids of the mesh the
+  /// quads (a basis form k < genus, genus for their sum, then combinations of the first form with the second and
+  /// third: ζ0 − ζk, ζ0 + ζk / 2, ζ0 / 2 + ζk), its zeros on the surface (vertex ids of the mesh the
   /// map was made on: the input's, or new ones beyond them at chord midpoints and refinements; each interior zero
   /// has a mirror image on the double) and the largest move of a
   /// boundary point onto the input boundary (the extraction leaves it within 2^-24 grid units beside it).

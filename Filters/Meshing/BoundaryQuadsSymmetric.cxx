@@ -19,6 +19,7 @@
 // 2(m + 1) quads; Σ = 4χ (IMR 2017) follows from 2 × interior orders + boundary orders = 2 genus(D) − 2.
 // Pure C++ (Eigen), no VTK.
 #include "BoundaryQuadsSteps.h"
+#include "CubeMapQuads.h" // QuadSurfaceHausdorff
 #include "DoubleCover.h"
 #include "HolomorphicForms.h"
 #include "IntegerGridMap.h"
@@ -223,23 +224,10 @@ int FoldedQuads(const SurfaceMesh& mesh, const BoundaryQuadMesh& quads)
   return folded;
 }
 
-// The largest quad's area over the mean quad area.
-double LargestQuadArea(const BoundaryQuadMesh& quads)
-{
-  double largest = 0.0, total = 0.0;
-  for (const auto& q : quads.Quads)
-  {
-    const auto& p = quads.Points;
-    const double area = 0.5 * ((p[q[2]] - p[q[0]]).cross(p[q[3]] - p[q[1]])).norm();
-    largest = std::max(largest, area);
-    total += area;
-  }
-  return quads.Quads.empty() ? std::numeric_limits<double>::infinity() : largest * quads.Quads.size() / total;
-}
-
-// One round on `mesh`: the double, its symmetric forms, and per candidate form (each basis form, then their sum)
+// One round on `mesh`: the double, its symmetric forms, and per candidate form (each basis form, their sum, and
+// combinations of the first with up to two others)
 // the grid-map attempts at a few scales, the first that gives a closed quad mesh of the double kept. On success
-// `result` holds the first sheet's quads of the best candidate (LargestQuadArea). A candidate whose map
+// `result` holds the first sheet's quads of the best candidate (fewest folds, then least Hausdorff distance). A candidate whose map
 // folds (next to a zero, where the cone angle multiplies the corner angles) marks its zeros in `refine` (their order, by
 // surface vertex id) and goes to the next; the caller refines there and tries again.
 bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int target, double areaBalance,
@@ -273,11 +261,22 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
     real.push_back(symmetric.Real.rowwise().sum());
     imag.push_back(symmetric.Imag.rowwise().sum());
   }
+  // Combinations of the first form with a few others, which move the zeros: on a planar domain (harmonic measures)
+  // a loop whose value lies between the others' gets the zeros on it instead of an interior saddle.
+  for (int k = 1; k < std::min(g, 3); ++k)
+  {
+    for (const auto& [a, b] : { std::pair{ 1.0, -1.0 }, std::pair{ 1.0, 0.5 }, std::pair{ 0.5, 1.0 } })
+    {
+      real.push_back(a * symmetric.Real.col(0) + b * symmetric.Real.col(k));
+      imag.push_back(a * symmetric.Imag.col(0) + b * symmetric.Imag.col(k));
+    }
+  }
   std::string firstError;
-  // Every candidate is tried; the quads kept are those with the fewest folded quads and, among them, the largest
-  // quad smallest against the mean (where |ζ| is small the quads grow, and cut off the surface's features).
+  // Every candidate is tried; the quads kept are those with the fewest folded quads and, among them, the smallest
+  // Hausdorff distance (where |ζ| is small the quads grow, and cut off the surface's features).
   BoundaryQuadMesh best;
-  double bestSpread = std::numeric_limits<double>::infinity();
+  int bestFolded = std::numeric_limits<int>::max();
+  double bestDistance = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < real.size() && !budget.Exhausted(); ++k)
   {
     std::vector<Zero> zeros;
@@ -292,8 +291,16 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
     const double formArea = FormWedgeArea(doubled, real[k], imag[k]);
     const double scale = 0.5 * std::sqrt(2.0 * target / formArea);
     bool folds = false, done = false;
+    // The basis forms and their sum get five scales; the combinations, tried for a better place of the zeros,
+    // two (each with and without the zeros kept apart).
+    const int scales = k <= static_cast<size_t>(g) ? 5 : 2;
+    int tried = 0;
     for (const double factor : { 1.0, 1.04, 0.96, 1.08, 0.92 })
     {
+      if (tried++ == scales)
+      {
+        break;
+      }
       for (const bool separate : { false, true })
       {
         if ((separate && zeros.size() < 2) || budget.Exhausted() || folds || done)
@@ -306,7 +313,10 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
         mapOptions.AreaBalance = areaBalance;
         mapOptions.Generators = &forms.Generators;
         mapOptions.Harmonic = &forms.Harmonic;
-        mapOptions.Budget = &budget;
+        // Each attempt's untangling gets a share of what is left (one that folds widely would take it all).
+        GridMapWorkBudget attemptBudget;
+        attemptBudget.Limit = std::min(budget.Limit - budget.Used, 40LL * cover.Mesh.NumberOfPoints() + 100000);
+        mapOptions.Budget = &attemptBudget;
         IntegerGridMap map, symmetricMap;
         QuadMesh quads;
         bool made = ComputeIntegerGridMap(cover.Mesh, doubled, real[k], imag[k], zeros, mapOptions, map,
@@ -314,6 +324,7 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
           SymmetrizeGridMap(doubled, cover.Involution, map, symmetricMap, attemptError);
         folds = made && symmetricMap.InvertedFaces > 0;
         made = made && ExtractQuads(cover.Mesh, doubled, symmetricMap, quads, attemptError);
+        budget.Used += attemptBudget.Used;
         const QuadMeshCheck check = made ? CheckQuadMesh(quads) : QuadMeshCheck();
         if (made && check.ClosedManifold)
         {
@@ -329,12 +340,20 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
               candidate.FormZeroOnBoundary.push_back(cover.Involution[z.Vertex] == z.Vertex ? 1 : 0);
             }
           }
-          // Fewest folded quads first (the fold relaxation may not remove them), then the least spread.
-          const double spread = LargestQuadArea(candidate) + 1e6 * FoldedQuads(mesh, candidate);
-          if (spread < bestSpread)
+          // Fewest folded quads first (the fold relaxation may not remove them), then the smallest Hausdorff
+          // distance to the surface (dense, both ways; measured only when the folds tie or are fewer).
+          const int folded = FoldedQuads(mesh, candidate);
+          if (folded <= bestFolded)
           {
-            bestSpread = spread;
-            best = std::move(candidate);
+            double forward = 0.0, backward = 0.0;
+            QuadSurfaceHausdorff(mesh, candidate.Points, candidate.Quads, forward, backward);
+            const double distance = std::max(forward, backward);
+            if (folded < bestFolded || distance < bestDistance)
+            {
+              bestFolded = folded;
+              bestDistance = distance;
+              best = std::move(candidate);
+            }
           }
           done = true;
           break;

@@ -181,10 +181,10 @@ TEST(BoundarySymmetricQuads, TorusWithTwoHoles)
 }
 
 // A pair of pants: the sphere with three small round holes, every loop turning concavely, so no loop can be an outer
-// rectangle; χ = −1 needs singular vertices of total −4, which the form's zeros give (here one interior zero of
-// order 1: valence 8). The quads next to that zero are large (|ζ| vanishes there and is small around it, 66× the
-// mean quad area at 4000 quads), so the dense Hausdorff distance is 1.78% of the diagonal at 4000 quads, above
-// the 1% (DISABLED_PantsWithinOnePercent holds that target).
+// rectangle; χ = −1 needs singular vertices of total −4, which the form's zeros give. With a harmonic measure (an
+// interior saddle, valence 8) the quads next to the saddle are large (|ζ| is small around it: 1.78% Hausdorff at
+// 4000 quads); the combination that puts the outer loop's value between the holes' has its two zeros on that loop
+// (boundary vertices with 4 quads), and is chosen.
 cm::SurfaceMesh Pants()
 {
   return SurfaceOf(cmtest::DiskWithRoundHoles(
@@ -195,14 +195,8 @@ TEST(BoundarySymmetricQuads, SphereWithThreeHoles)
 {
   const cm::SurfaceMesh mesh = Pants();
   const cm::BoundaryQuadMesh r = Quads(mesh, 4000);
-  ExpectFaithful(mesh, r, 3, 0.02);
+  ExpectFaithful(mesh, r, 3, 0.01);
   EXPECT_EQ(r.FormulaSum, -4);
-}
-
-TEST(BoundarySymmetricQuads, DISABLED_PantsWithinOnePercent)
-{
-  const cm::SurfaceMesh mesh = Pants();
-  ExpectFaithful(mesh, Quads(mesh, 4000), 3, 0.01);
 }
 
 // Genus 2 with one hole (vtkGenusSurfaceSource with the faces near one point removed): the double has genus 4.
