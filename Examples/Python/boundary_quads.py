@@ -4,8 +4,10 @@
 
 vtkQuadFromBoundaryMap maps a disk onto a rectangle, an annulus onto a flat cylinder, and a genus-0 surface whose
 right-angle boundary turns make rectilinear polygons (an L, a frame, a plate with rectangular holes) onto those
-polygons; the quads are the unit squares of the lattice, carried back to the surface. Every boundary point lies on
-the input boundary, each input loop is one quad loop, and the boundary formula
+polygons; the quads are the unit squares of the lattice, carried back to the surface. Any other surface with boundary
+(genus >= 1, or loops that all turn concavely) gets the quads of a symmetric form of its Schottky double (Map
+"symmetric_form"), singular exactly at the form's zeros. Every boundary point lies on the input boundary, each input
+loop is one quad loop, and the boundary formula
 sum_interior (4 - k) + sum_boundary (3 - k) = 4 chi holds. Writes boundary_quads.vtp.
 Run with Debian's /usr/bin/python3 (or pvpython) and PYTHONPATH pointing at the build's site-packages."""
 import sys
@@ -64,7 +66,11 @@ print("boundary formula: %d = 4 chi = %d; min scaled Jacobian %.3f; Hausdorff di
       % (int(field("BoundaryFormulaSum")), 4 * int(field("EulerCharacteristic")), field("MinScaledJacobian"),
          field("HausdorffRelative")))
 assert field("BoundaryFormula") == 1 and field("ClosedBoundaryLoops") == 1
-assert field("InteriorSingularVertices") == 0 and field("FoldedQuads") == 0
+assert field("FoldedQuads") == 0
+if fd.GetAbstractArray("Map").GetValue(0) == "symmetric_form":
+    assert field("SingularAtZeros") == 1  # the singular vertices are the form's zeros
+else:
+    assert field("InteriorSingularVertices") == 0
 if len(sys.argv) == 1:
     # The plate is planar: its quads are exactly the grid of step 1/10, with 4 convex and 8 reflex corners.
     assert out.GetNumberOfCells() == 1300 and valences == [2] * 4 + [4] * 8
