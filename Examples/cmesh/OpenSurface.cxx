@@ -168,6 +168,9 @@ Json BoundaryQuadsJson(vtkPolyData* quads)
     json["symmetric_form"] = static_cast<int>(FieldNumber(quads, "SymmetricForm"));
     json["boundary_snap_relative"] = FieldNumber(quads, "BoundarySnapRelative");
     json["singular_at_zeros"] = FieldNumber(quads, "SingularAtZeros") == 1.0;
+    vtkDataArray* turns = quads->GetFieldData()->GetArray("SharpTurns");
+    json["sharp_turns"] = { { "convex", turns ? static_cast<int>(turns->GetComponent(0, 0)) : 0 },
+      { "reflex", turns ? static_cast<int>(turns->GetComponent(0, 1)) : 0 } };
   }
   return json;
 }

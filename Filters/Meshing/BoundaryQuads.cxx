@@ -638,6 +638,16 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
     CheckQuads(mesh, result);
     CheckFormSingularities(mesh, result);
     MarkFormCorners(mesh, result);
+    // The sharp turns are counted (and warned about by the filter): these quads have no corners of their own.
+    const std::vector<double> turning = BoundaryTurningAngles(mesh, topology);
+    for (const auto& loop : topology.BoundaryLoops())
+    {
+      for (const int v : loop)
+      {
+        result.SharpCandidates += std::abs(turning[v] - 0.5 * Pi) <= options.SharpTolerance ? 1 : 0;
+        result.ReflexCandidates += std::abs(turning[v] + 0.5 * Pi) <= options.SharpTolerance ? 1 : 0;
+      }
+    }
     if (result.FoldedQuads > 0)
     {
       RelaxFolds(mesh, options, result);

@@ -155,6 +155,7 @@ int vtkQuadFromBoundaryMap::RequestData(
     }
     cm::SetFieldArray(fd, "FormZeros", 2, zeros);
     cm::SetFieldValue(fd, "SingularAtZeros", result->SingularAtZeros ? 1 : 0);
+    cm::SetFieldArray(fd, "SharpTurns", 2, { double(result->SharpCandidates), double(result->ReflexCandidates) });
   }
   cm::SetFieldValue(fd, "HoleRotationResidual", result->HoleRotationResidual);
   cm::SetFieldValue(fd, "BoundaryLoops", result->BoundaryLoops);
@@ -203,6 +204,12 @@ int vtkQuadFromBoundaryMap::RequestData(
                     << (result->PolygonFallback.empty() ? "they do not make a rectilinear polygon (#convex − #reflex "
                                                           "= 4)"
                                                         : result->PolygonFallback));
+  }
+  if (general && result->SharpCandidates + result->ReflexCandidates > 0)
+  {
+    vtkWarningMacro(<< "vtkQuadFromBoundaryMap: the boundary turns sharply at " << result->SharpCandidates
+                    << " convex and " << result->ReflexCandidates << " reflex vertices, which the quads of a symmetric "
+                    << "form do not make corners (only its zeros are; Documentation/BoundaryQuads.md)");
   }
   this->Result = std::move(result);
   return 1;

@@ -26,7 +26,8 @@
  * is 4χ), `MinScaledJacobian`, `MeanScaledJacobian`, `MaxBoundaryDistanceRelative`, `HausdorffRelative` (over the
  * input's bounding-box diagonal; −1 when not computed), `QuadsMs`; general domains also `FormsGenus` (the double's
  * genus), `SymmetricForm` (the candidate form used), `FormZeros` (tuples (vertex, order) on the surface), `SingularAtZeros`
- * (1 when the singular points are exactly the zeros, with the valences their orders give) and
+ * (1 when the singular points are exactly the zeros, with the valences their orders give), `SharpTurns`
+ * (convex, reflex boundary turns of about ±90°, which these quads do not make corners; a warning names them) and
  * `BoundarySnapRelative` (the largest move of a boundary point onto the input boundary).
  */
 #ifndef vtkQuadFromBoundaryMap_h
