@@ -165,6 +165,8 @@ Json BoundaryQuadsJson(vtkPolyData* quads)
     }
     json["form_zeros"] = list;
     json["forms_genus"] = static_cast<int>(FieldNumber(quads, "FormsGenus"));
+    json["corner_cones"] = FieldNumber(quads, "CornerCones") == 1.0;
+    json["corner_cones_fallback"] = FieldString(quads, "CornerConeFallback");
     json["symmetric_form"] = static_cast<int>(FieldNumber(quads, "SymmetricForm"));
     json["boundary_snap_relative"] = FieldNumber(quads, "BoundarySnapRelative");
     json["singular_at_zeros"] = FieldNumber(quads, "SingularAtZeros") == 1.0;

@@ -437,7 +437,8 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
   }
 }
 
-// General domains: whether the singular points are exactly the form's zeros, with the valences their orders give.
+// General domains: whether the singular points are exactly the expected ones (the form's zeros, or the corner
+// cones), with their valences.
 void CheckFormSingularities(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
 {
   Eigen::AlignedBox3d box;
@@ -451,15 +452,14 @@ void CheckFormSingularities(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
   {
     singular += result.Valence[p] != (result.PointLoop[p] >= 0 ? 3 : 4) ? 1 : 0;
   }
-  bool ok = singular == static_cast<int>(result.FormZeros.size());
-  for (size_t z = 0; z < result.FormZeros.size() && ok; ++z)
+  bool ok = singular == static_cast<int>(result.SingularPoints.size());
+  for (size_t z = 0; z < result.SingularPoints.size() && ok; ++z)
   {
-    const int m = result.FormZeros[z].Order;
-    const int valence = result.FormZeroOnBoundary[z] ? 2 * (m + 1) + 1 : 4 * (m + 1);
     bool found = false;
     for (size_t p = 0; p < result.Points.size() && !found; ++p)
     {
-      found = (result.Points[p] - result.FormZeroPoints[z]).norm() <= tolerance && result.Valence[p] == valence;
+      found = (result.Points[p] - result.SingularPoints[z]).norm() <= tolerance &&
+        result.Valence[p] == result.SingularValences[z];
     }
     ok = found;
   }
@@ -628,7 +628,23 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
   {
     // No canonical flat domain: the quads of a symmetric form of the double.
     result.Domain = BoundaryDomain::General;
-    if (!SymmetricFormQuads(mesh, topology, options, result, error))
+    // With sharp turns that alone satisfy Gauss–Bonnet on the double: quad corners there, from a cone grid map.
+    BoundaryQuadMesh corners = result;
+    std::string cornerError;
+    if (CornerConeQuads(mesh, topology, options, corners, cornerError))
+    {
+      CheckQuads(mesh, corners);
+      if (corners.FoldedQuads == 0 && corners.ClosedBoundaryLoops && corners.FormulaHolds)
+      {
+        result = std::move(corners);
+      }
+      else
+      {
+        cornerError = std::to_string(corners.FoldedQuads) + " quads folded against the surface";
+      }
+    }
+    result.CornerConeFallback = result.CornerCones ? std::string() : cornerError;
+    if (!result.CornerCones && !SymmetricFormQuads(mesh, topology, options, result, error))
     {
       error = "genus " + std::to_string(topology.Genus()) + " with " + std::to_string(loops) +
         " boundary loop(s)" + (notPolygon.empty() || topology.Genus() != 0 ? std::string() : " (" + notPolygon + ")") +

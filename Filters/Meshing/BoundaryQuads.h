@@ -144,11 +144,16 @@ struct BoundaryQuadMesh
   int FormsGenus = 0;
   int SymmetricForm = -1;
   std::vector<Zero> FormZeros;
-  std::vector<Eigen::Vector3d> FormZeroPoints; // their positions
-  std::vector<char> FormZeroOnBoundary;        // whether each lies on the boundary
-  /// Every singular point of the quads is at a zero of the form with the valence its order gives (interior
-  /// 4(m + 1), boundary 2(m + 1) + 1), and every zero is one.
+  /// The singular points these quads must have, where and with which edge valence: a zero of order m in the
+  /// interior 4(m + 1), on the boundary 2(m + 1) + 1; a corner of k quads k + 1 (CornerCones).
+  std::vector<Eigen::Vector3d> SingularPoints;
+  std::vector<int> SingularValences;
+  /// Every singular point of the quads is one of SingularPoints with its valence, and every one of those is one.
   bool SingularAtZeros = false;
+  /// The map is the symmetric part of a cone grid map of the double with cones at the sharp boundary turns (the
+  /// corners are quad corners: BoundaryQuadsConeDouble.cxx) rather than of a symmetric form's grid map.
+  bool CornerCones = false;
+  std::string CornerConeFallback; // why not (empty when CornerCones)
   double BoundarySnap = 0.0;
   /// Faces added by splitting wide angles at the zeros where the map folded (the quads refer to the input faces).
   int RefinedFaces = 0;

@@ -3,6 +3,8 @@
 #pragma once
 
 #include "BoundaryQuads.h"
+#include "DoubleCover.h"
+#include "QuadExtraction.h"
 #include "SparseCholesky.h"
 
 #include <Eigen/Core>
@@ -279,6 +281,24 @@ bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const E
 /// double, its first sheet. Fills `result`'s points, point faces and loops, quads and FormsGenus, SymmetricForm,
 /// FormZeros, BoundarySnap; false with `error` set when no candidate form gives a valid quad mesh.
 bool SymmetricFormQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
+  BoundaryQuadMesh& result, std::string& error);
+
+/// The first sheet's quads of a closed quad mesh of the double (those whose centre lies on it), with their boundary
+/// points moved onto the nearest input boundary edge (BoundaryQuadsSymmetric.cxx): fills `result`'s points, point
+/// faces (input faces) and loops, quads, BoundarySnap and MaxBoundaryDistance.
+void FirstSheetQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const DoubleCover& cover,
+  const QuadMesh& quads, BoundaryQuadMesh& result);
+
+/// The symmetric part S_F = A_F + R^{k_F} ρ A_{σF} of a grid atlas A of the double (σ its involution; the gauge k
+/// and its global rotation solved so that S is seamless and every boundary edge lies on an integer iso-line), with
+/// every vertex that is not singular moved one fixed-point unit off the integer lines (BoundaryQuadsConeDouble.cxx).
+bool SymmetrizeConeAtlas(const MeshTopology& topology, const std::vector<int>& involution, const GridAtlas& atlas,
+  GridAtlas& result, std::string& error);
+
+/// Corner quads of a surface with boundary (BoundaryQuadsConeDouble.cxx): cones of valence 2k on the double at the
+/// sharp boundary turns of k quads (convex 1, reflex 3), when they alone satisfy Gauss–Bonnet there; the cone grid
+/// map of the double, its symmetric part, the first sheet's quads. False with `error` (the reason) otherwise.
+bool CornerConeQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
   BoundaryQuadMesh& result, std::string& error);
 
 } // namespace boundaryquads

@@ -112,8 +112,8 @@ BoundaryIndex IndexBoundary(const MeshTopology& topology, int numVertices)
   return index;
 }
 
-// The first sheet's quads of the double's quad mesh, with their boundary points moved onto the input boundary
-// (the nearest boundary edge at a boundary vertex of the face holding the point).
+} // namespace
+
 void FirstSheetQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const DoubleCover& cover,
   const QuadMesh& quads, BoundaryQuadMesh& result)
 {
@@ -203,6 +203,9 @@ void FirstSheetQuads(const SurfaceMesh& mesh, const MeshTopology& topology, cons
     result.Points.push_back(snapped);
   }
 }
+
+namespace
+{
 
 // Quads with a corner whose normal opposes the normal of the input triangle its point lies in (the check of
 // ComputeBoundaryQuads, here to rank the candidates before it).
@@ -336,8 +339,9 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
             if (z.Vertex < cover.FirstSheetVertices) // the first sheet's ids are the input's (and chord midpoints)
             {
               candidate.FormZeros.push_back(z);
-              candidate.FormZeroPoints.push_back(cover.Mesh.Points[z.Vertex]);
-              candidate.FormZeroOnBoundary.push_back(cover.Involution[z.Vertex] == z.Vertex ? 1 : 0);
+              const bool onBoundary = cover.Involution[z.Vertex] == z.Vertex;
+              candidate.SingularPoints.push_back(cover.Mesh.Points[z.Vertex]);
+              candidate.SingularValences.push_back(onBoundary ? 2 * (z.Order + 1) + 1 : 4 * (z.Order + 1));
             }
           }
           // Fewest folded quads first (the fold relaxation may not remove them), then the smallest Hausdorff

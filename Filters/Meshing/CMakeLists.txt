@@ -5,6 +5,7 @@ add_library(ConformalMeshingMeshingMath STATIC IntegerGridMap.cxx GridMapRoundin
   BoundaryQuadsCorners.cxx BoundaryQuadsLattice.cxx BoundaryQuadsBalance.cxx BoundaryQuadsPolygon.cxx
   BoundaryQuadsPolygonMetric.cxx
   BoundaryQuadsSymmetric.cxx
+  BoundaryQuadsConeDouble.cxx
   StarRefinement.cxx IsometricFrames.cxx ConeGridMap.cxx ConeGridMapField.cxx ConeGridMapFit.cxx ConeQuads.cxx
   QuadLayout.cxx)
 target_include_directories(ConformalMeshingMeshingMath PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

@@ -146,6 +146,8 @@ int vtkQuadFromBoundaryMap::RequestData(
   if (general)
   {
     cm::SetFieldValue(fd, "FormsGenus", result->FormsGenus);
+    cm::SetFieldValue(fd, "CornerCones", result->CornerCones ? 1 : 0);
+    cm::SetFieldString(fd, "CornerConeFallback", result->CornerConeFallback);
     cm::SetFieldValue(fd, "SymmetricForm", result->SymmetricForm);
     cm::SetFieldValue(fd, "BoundarySnapRelative", result->BoundarySnap);
     std::vector<double> zeros;
@@ -205,7 +207,7 @@ int vtkQuadFromBoundaryMap::RequestData(
                                                           "= 4)"
                                                         : result->PolygonFallback));
   }
-  if (general && result->SharpCandidates + result->ReflexCandidates > 0)
+  if (general && !result->CornerCones && result->SharpCandidates + result->ReflexCandidates > 0)
   {
     vtkWarningMacro(<< "vtkQuadFromBoundaryMap: the boundary turns sharply at " << result->SharpCandidates
                     << " convex and " << result->ReflexCandidates << " reflex vertices, which the quads of a symmetric "

@@ -196,13 +196,15 @@ cm_add_cli_test(cli.quad.boundary_open_square_text EXIT 0
   ARGS quad "${local}/open_square.obj" --target-quads 100 --no-hausdorff
   STDOUT "open_square\\.obj: [0-9]+ boundary-aligned quads \\(disk onto its rectangle, modulus 1"
   LABELS quad)
-# Genus 1 with one boundary loop: the quads of a symmetric form of the genus-2 double, the loop a leaf, the two
-# zeros on the boundary (boundary vertices with 4 quads, edge valence 5): -2 - 2 = 4 chi.
-cm_add_cli_test(cli.quad.shared.chipped_torus_symmetric_form EXIT 0 JSON
+# Genus 1 with one boundary loop, a chip with 4 reflex turns: the symmetric part of the cone grid map of the genus-2
+# double with cones of valence 6 there, i.e. the flat torus minus a rectangle: 4 corners of 3 quads (edge valence 4),
+# no other singular vertex, -1 x 4 = 4 chi.
+cm_add_cli_test(cli.quad.shared.chipped_torus_corners EXIT 0 JSON
   REQUIRES "${shared}/b_chipped_torus.obj"
   ARGS quad "${shared}/b_chipped_torus.obj" --target-quads 4000 --json
-  JSON_EQUAL domain=general map=symmetric_form forms_genus=2 boundary_formula.holds=true boundary_formula.sum=-4
-    closed_boundary_loops=true folded_quads=0
+  JSON_EQUAL domain=general map=symmetric_form forms_genus=2 corner_cones=true boundary_formula.holds=true
+    boundary_formula.sum=-4 closed_boundary_loops=true folded_quads=0 interior_singular_vertices=0
+    singular_at_zeros=true
   LABELS quad)
 cm_add_cli_test(cli.quad.shared.vase_disk EXIT 0 JSON
   REQUIRES "${shared}/b_vase.off"

@@ -110,7 +110,21 @@ void ExpectFaithful(const cm::SurfaceMesh& mesh, const cm::BoundaryQuadMesh& r, 
     (onBoundary ? boundaryZeros : interiorZeros) += 1;
     ++expected[onBoundary ? 2 * (z.Order + 1) + 1 : 4 * (z.Order + 1)];
   }
-  EXPECT_EQ(orders, 2 * r.FormsGenus - 2);
+  if (r.CornerCones)
+  {
+    // Corners at the sharp turns: a reflex one with 3 quads (valence 4), a convex one with 1 (valence 2).
+    for (size_t c = 0; c < r.Corners.size(); ++c)
+    {
+      EXPECT_TRUE(boundaryVertex[r.Corners[c]]);
+      ++expected[r.CornerQuads[c] + 1];
+      ++boundaryZeros;
+    }
+    EXPECT_EQ(r.SharpCandidates + r.ReflexCandidates, static_cast<int>(r.Corners.size()));
+  }
+  else
+  {
+    EXPECT_EQ(orders, 2 * r.FormsGenus - 2);
+  }
   EXPECT_EQ(r.InteriorSingular, interiorZeros);
   EXPECT_EQ(r.BoundarySingular, boundaryZeros);
   std::map<int, int> found;
@@ -128,10 +142,15 @@ void ExpectFaithful(const cm::SurfaceMesh& mesh, const cm::BoundaryQuadMesh& r, 
   cm::QuadSurfaceHausdorff(mesh, r.Points, r.Quads, forward, backward);
   const double relative = std::max(forward, backward) / Diagonal(mesh);
   EXPECT_LT(relative, hausdorff);
-  std::cout << r.Quads.size() << " quads, form " << r.SymmetricForm << " of the genus-" << r.FormsGenus
+  std::cout << r.Quads.size() << " quads, " << (r.CornerCones ? "corner cones" : "form ") << r.SymmetricForm << " of the genus-" << r.FormsGenus
             << " double, " << interiorZeros << " interior and " << boundaryZeros << " boundary zeros, Hausdorff "
             << 100.0 * relative << "%, boundary snap " << r.BoundarySnap / Diagonal(mesh) << ", " << r.TotalMs
             << " ms\n";
+}
+
+double MinScaledJacobian(const cm::BoundaryQuadMesh& r)
+{
+  return cm::MinQuadScaledJacobian(r.Points, r.Quads);
 }
 
 cm::BoundaryQuadMesh Quads(const cm::SurfaceMesh& mesh, int target)
@@ -171,6 +190,25 @@ TEST(BoundarySymmetricQuads, TorusWithOneHole)
   const cm::BoundaryQuadMesh r = Quads(mesh, 3000);
   ExpectFaithful(mesh, r, 1, 0.01);
   EXPECT_NEAR(static_cast<double>(r.Quads.size()), 3000.0, 300.0);
+}
+
+// Genus 1 with a square hole (the cells of 6 × 6 parameter steps removed): its 4 reflex corners alone satisfy
+// Gauss–Bonnet on the double (4 cones of valence 6: 4 × (4 − 6) = 4χ(D)), so the quads are the flat torus minus a
+// rectangle: corners of 3 quads at the 4 turns, no other singular vertex, and nearly square quads.
+TEST(BoundarySymmetricQuads, TorusWithSquareHoleHasItsCorners)
+{
+  const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(2.0, 0.8, 96, 40);
+  const cm::SurfaceMesh mesh = WithoutFaces(torus, [](const Eigen::Vector3d& c) {
+    const double u = std::atan2(c.y(), c.x());
+    const double v = std::atan2(c.z(), std::hypot(c.x(), c.y()) - 2.0);
+    return std::abs(u) < 6.0 * Pi / 96.0 && std::abs(v) < 6.0 * Pi / 40.0;
+  });
+  const cm::BoundaryQuadMesh r = Quads(mesh, 3000);
+  ASSERT_TRUE(r.CornerCones) << r.CornerConeFallback;
+  ExpectFaithful(mesh, r, 1, 0.01);
+  EXPECT_EQ(r.Corners.size(), 4u);
+  EXPECT_EQ(r.InteriorSingular, 0);
+  EXPECT_GT(MinScaledJacobian(r), 0.9);
 }
 
 // Genus 1 with two holes: the double has genus 3, total order 4.
@@ -285,8 +323,15 @@ TEST(BoundarySymmetricQuads, SharedChippedTorus)
   filter->Update();
   ASSERT_NE(filter->GetResult(), nullptr);
   const cm::SurfaceMesh mesh = SurfaceOf(surface);
-  ExpectFaithful(mesh, *filter->GetResult(), 1, 0.01);
+  // Its hole is a chip with 4 reflex turns of −86°: the flat torus minus a rectangle, corners of 3 quads there.
+  const cm::BoundaryQuadMesh& r = *filter->GetResult();
+  ExpectFaithful(mesh, r, 1, 0.01);
+  EXPECT_TRUE(r.CornerCones) << r.CornerConeFallback;
+  EXPECT_EQ(r.Corners.size(), 4u);
+  EXPECT_EQ(r.InteriorSingular, 0);
+  EXPECT_GT(MinScaledJacobian(r), 0.9);
   vtkFieldData* fd = filter->GetOutput()->GetFieldData();
   EXPECT_EQ(vtkStringArray::SafeDownCast(fd->GetAbstractArray("Map"))->GetValue(0), "symmetric_form");
   EXPECT_EQ(fd->GetArray("FormsGenus")->GetComponent(0, 0), 2.0);
+  EXPECT_EQ(fd->GetArray("CornerCones")->GetComponent(0, 0), 1.0);
 }
