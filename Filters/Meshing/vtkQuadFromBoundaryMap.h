@@ -8,8 +8,10 @@
  * annulus), or more when the right-angle turns of every loop make rectilinear polygons (a plate with rectangular
  * holes). Every other connected surface with boundary (genus >= 1, or a planar domain with no convex or rectilinear
  * outer loop) gets the quads of a symmetric holomorphic form of its Schottky double (Domain "general", Map
- * "symmetric_form"): every boundary loop a leaf, the singular vertices at the form's zeros (interior valence 4(m + 1),
- * on the boundary 2(m + 1) quads), no corners at sharp turns yet. Closed surfaces are refused (vtkQuadFromFoliation
+ * "symmetric_form"): with corners at the sharp boundary turns when they alone satisfy Gauss–Bonnet on the double (the
+ * symmetric part of a cone grid map there, `CornerCones` 1), else from a symmetric holomorphic form, every boundary
+ * loop a leaf and the singular vertices at the form's zeros (interior valence 4(m + 1), on the boundary 2(m + 1)
+ * quads; `CornerConeFallback` says why the corners were not used). Closed surfaces are refused (vtkQuadFromFoliation
  * meshes genus >= 1, vtkQuadFromCubeMap genus 0). The map is computed in the
  * normalized frame (cm::NormalizedFrame) and the quads are mapped back to the input's units.
  *
