@@ -104,29 +104,13 @@ GridTransition MirrorTransition(const MeshTopology& topology, const GridAtlas& a
   return { (4 - T.Rotation) & 3, Reflect(T.Translation) };
 }
 
-} // namespace
-
-bool SymmetrizeConeAtlas(const MeshTopology& topology, const std::vector<int>& involution, const GridAtlas& atlas,
-  GridAtlas& result, std::string& error)
+// The gauge of the mirror charts: k_G ≡ k_F + r − m across every edge (r A's rotation, m the mirror atlas's), by
+// breadth-first search from face 0. False when some edge disagrees.
+bool SolveMirrorGauge(const MeshTopology& topology, const GridAtlas& atlas, const std::vector<int>& mirror,
+  const std::vector<int>& involution, std::vector<int>& gauge, std::string& error)
 {
-  const FaceList& faces = topology.GetFaces();
   const int numFaces = topology.NumberOfFaces();
-  std::vector<int> mirror;
-  if (!MirrorFaces(topology, involution, mirror))
-  {
-    error = "the involution does not map faces to faces";
-    return false;
-  }
-  for (size_t v = 0; v < atlas.SingularIndex.size(); ++v)
-  {
-    if ((atlas.SingularIndex[v] >= 0) != (atlas.SingularIndex[involution[v]] >= 0))
-    {
-      error = "the cone at vertex " + std::to_string(v) + " has no mirror cone";
-      return false;
-    }
-  }
-  // The gauge: k_G ≡ k_F + r − m across every edge (r A's rotation, m the mirror atlas's), by breadth first search.
-  std::vector<int> gauge(numFaces, -1);
+  gauge.assign(numFaces, -1);
   gauge[0] = 0;
   std::queue<int> queue;
   queue.push(0);
@@ -151,6 +135,70 @@ bool SymmetrizeConeAtlas(const MeshTopology& topology, const std::vector<int>& i
         return false;
       }
     }
+  }
+  return true;
+}
+
+// Every vertex that is not singular one fixed-point unit off the integer lines: (1, 1) in one chart, rotated with
+// the transitions around its fan (a rotation of (1, 1) is (±1, ±1), odd in both coordinates).
+void ShiftOffIntegerLines(const MeshTopology& topology, GridAtlas& atlas)
+{
+  const FaceList& faces = topology.GetFaces();
+  const int numFaces = topology.NumberOfFaces();
+  std::vector<char> shifted(static_cast<size_t>(numFaces) * 3, 0);
+  for (int f0 = 0; f0 < numFaces; ++f0)
+  {
+    for (int c0 = 0; c0 < 3; ++c0)
+    {
+      const int v = faces.Vertex(f0, c0);
+      if (shifted[3 * f0 + c0] || atlas.SingularIndex[v] >= 0)
+      {
+        continue;
+      }
+      Point delta{ 1, 1 };
+      int f = f0;
+      for (int guard = 0; guard <= topology.VertexDegree(v); ++guard)
+      {
+        const int c = CornerOf(faces, f, v);
+        atlas.Charts[f][c][0] += delta[0];
+        atlas.Charts[f][c][1] += delta[1];
+        shifted[3 * f + c] = 1;
+        delta = Rotate(delta, atlas.Across[f][(c + 2) % 3].Rotation);
+        f = Across(topology, f, (c + 2) % 3);
+        if (f == f0)
+        {
+          break;
+        }
+      }
+    }
+  }
+}
+
+} // namespace
+
+bool SymmetrizeConeAtlas(const MeshTopology& topology, const std::vector<int>& involution, const GridAtlas& atlas,
+  GridAtlas& result, std::string& error)
+{
+  const FaceList& faces = topology.GetFaces();
+  const int numFaces = topology.NumberOfFaces();
+  std::vector<int> mirror;
+  if (!MirrorFaces(topology, involution, mirror))
+  {
+    error = "the involution does not map faces to faces";
+    return false;
+  }
+  for (size_t v = 0; v < atlas.SingularIndex.size(); ++v)
+  {
+    if ((atlas.SingularIndex[v] >= 0) != (atlas.SingularIndex[involution[v]] >= 0))
+    {
+      error = "the cone at vertex " + std::to_string(v) + " has no mirror cone";
+      return false;
+    }
+  }
+  std::vector<int> gauge;
+  if (!SolveMirrorGauge(topology, atlas, mirror, involution, gauge, error))
+  {
+    return false;
   }
   // Sum charts for each global rotation K of the gauge; the one that puts every boundary edge on an integer line.
   const auto& charts = atlas.Charts;
@@ -246,36 +294,8 @@ bool SymmetrizeConeAtlas(const MeshTopology& topology, const std::vector<int>& i
       result.Across[f][c] = { r, t };
     }
   }
-  // Every vertex that is not a cone one fixed-point unit off the integer lines: (1, 1) in one chart, rotated with
-  // the transitions around its fan (a rotation of (1, 1) is (±1, ±1), odd in both coordinates).
   result.Charts = sum;
-  std::vector<char> shifted(static_cast<size_t>(numFaces) * 3, 0);
-  for (int f0 = 0; f0 < numFaces; ++f0)
-  {
-    for (int c0 = 0; c0 < 3; ++c0)
-    {
-      const int v = faces.Vertex(f0, c0);
-      if (shifted[3 * f0 + c0] || atlas.SingularIndex[v] >= 0)
-      {
-        continue;
-      }
-      Point delta{ 1, 1 };
-      int f = f0;
-      for (int guard = 0; guard <= topology.VertexDegree(v); ++guard)
-      {
-        const int c = CornerOf(faces, f, v);
-        result.Charts[f][c][0] += delta[0];
-        result.Charts[f][c][1] += delta[1];
-        shifted[3 * f + c] = 1;
-        delta = Rotate(delta, result.Across[f][(c + 2) % 3].Rotation);
-        f = Across(topology, f, (c + 2) % 3);
-        if (f == f0)
-        {
-          break;
-        }
-      }
-    }
-  }
+  ShiftOffIntegerLines(topology, result);
   return true;
 }
 

@@ -227,6 +227,33 @@ int FoldedQuads(const SurfaceMesh& mesh, const BoundaryQuadMesh& quads)
   return folded;
 }
 
+// The candidate forms (real and imaginary parts, edge cochains of the double): each basis form, their sum, and
+// combinations of the first with a few others, which move the zeros: on a planar domain (harmonic measures) a loop
+// whose value lies between the others' gets the zeros on it instead of an interior saddle.
+void CandidateForms(const SymmetricForms& symmetric, std::vector<Eigen::VectorXd>& real,
+  std::vector<Eigen::VectorXd>& imag)
+{
+  const int g = static_cast<int>(symmetric.Real.cols());
+  for (int k = 0; k < g; ++k)
+  {
+    real.push_back(symmetric.Real.col(k));
+    imag.push_back(symmetric.Imag.col(k));
+  }
+  if (g > 1)
+  {
+    real.push_back(symmetric.Real.rowwise().sum());
+    imag.push_back(symmetric.Imag.rowwise().sum());
+  }
+  for (int k = 1; k < std::min(g, 3); ++k)
+  {
+    for (const auto& [a, b] : { std::pair{ 1.0, -1.0 }, std::pair{ 1.0, 0.5 }, std::pair{ 0.5, 1.0 } })
+    {
+      real.push_back(a * symmetric.Real.col(0) + b * symmetric.Real.col(k));
+      imag.push_back(a * symmetric.Imag.col(0) + b * symmetric.Imag.col(k));
+    }
+  }
+}
+
 // One round on `mesh`: the double, its symmetric forms, and per candidate form (each basis form, their sum, and
 // combinations of the first with up to two others)
 // the grid-map attempts at a few scales, the first that gives a closed quad mesh of the double kept. On success
@@ -254,26 +281,7 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
   result.FormsGenus = doubled.Genus();
   const int g = static_cast<int>(symmetric.Real.cols());
   std::vector<Eigen::VectorXd> real, imag;
-  for (int k = 0; k < g; ++k)
-  {
-    real.push_back(symmetric.Real.col(k));
-    imag.push_back(symmetric.Imag.col(k));
-  }
-  if (g > 1)
-  {
-    real.push_back(symmetric.Real.rowwise().sum());
-    imag.push_back(symmetric.Imag.rowwise().sum());
-  }
-  // Combinations of the first form with a few others, which move the zeros: on a planar domain (harmonic measures)
-  // a loop whose value lies between the others' gets the zeros on it instead of an interior saddle.
-  for (int k = 1; k < std::min(g, 3); ++k)
-  {
-    for (const auto& [a, b] : { std::pair{ 1.0, -1.0 }, std::pair{ 1.0, 0.5 }, std::pair{ 0.5, 1.0 } })
-    {
-      real.push_back(a * symmetric.Real.col(0) + b * symmetric.Real.col(k));
-      imag.push_back(a * symmetric.Imag.col(0) + b * symmetric.Imag.col(k));
-    }
-  }
+  CandidateForms(symmetric, real, imag);
   std::string firstError;
   // Every candidate is tried; the quads kept are those with the fewest folded quads and, among them, the smallest
   // Hausdorff distance (where |ζ| is small the quads grow, and cut off the surface's features).

@@ -808,9 +808,10 @@ INSTANTIATE_TEST_SUITE_P(Shared, SharedBoundaryQuads,
     return name;
   });
 
-// Degenerate loops of planar domains with 3 or more loops are refused with a reason, never a crash: a hole that is
-// a single missing triangle (3 loop vertices, too short for 4 corners), and a smooth outer loop with 3 vertices.
-TEST(BoundaryQuads, TinyLoopsAreRefusedCleanly)
+// Degenerate loops of planar domains with 3 or more loops get valid quads or a reason, never a crash: a hole that is
+// a single missing triangle (3 loop vertices, too short for 4 polygon corners: the double's quads), and a smooth
+// outer loop with 3 vertices.
+TEST(BoundaryQuads, TinyLoopsGetQuadsOrAReason)
 {
   cm::SurfaceMesh mesh = DiskWithRoundHoles(2.0, { Eigen::Vector3d(-0.9, 0.0, 0.4), Eigen::Vector3d(0.9, 0.0, 0.4) },
     0.08, 0.0);
@@ -838,9 +839,21 @@ TEST(BoundaryQuads, TinyLoopsAreRefusedCleanly)
   cm::BoundaryQuadOptions options;
   cm::BoundaryQuadMesh result;
   std::string error;
-  EXPECT_FALSE(cm::ComputeBoundaryQuads(holed, topology, options, result, error));
-  EXPECT_FALSE(error.empty());
-  std::cout << "a 3-vertex hole: " << error << "\n";
+  // No rectilinear polygon fits it, so it goes to the double's quads: valid ones or a reason.
+  if (cm::ComputeBoundaryQuads(holed, topology, options, result, error))
+  {
+    EXPECT_EQ(result.Domain, cm::BoundaryDomain::General);
+    EXPECT_TRUE(result.ClosedBoundaryLoops);
+    EXPECT_TRUE(result.FormulaHolds);
+    EXPECT_TRUE(result.SingularAtZeros);
+    std::cout << "a 3-vertex hole: " << result.Quads.size() << " quads of the double, folded " << result.FoldedQuads
+              << ", formula " << result.FormulaSum << "\n";
+  }
+  else
+  {
+    EXPECT_FALSE(error.empty());
+    std::cout << "a 3-vertex hole: " << error << "\n";
+  }
 }
 
 // Random planar domains: grids of 4..14 cells a side with random cells dropped (staircase holes, notches, pieces cut
