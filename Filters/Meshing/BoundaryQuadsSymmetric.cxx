@@ -255,11 +255,11 @@ void CandidateForms(const SymmetricForms& symmetric, std::vector<Eigen::VectorXd
 }
 
 // One round on `mesh`: the double, its symmetric forms, and per candidate form (each basis form, their sum, and
-// combinations of the first with up to two others)
-// the grid-map attempts at a few scales, the first that gives a closed quad mesh of the double kept. On success
-// `result` holds the first sheet's quads of the best candidate (fewest folds, then least Hausdorff distance). A candidate whose map
-// folds (next to a zero, where the cone angle multiplies the corner angles) marks its zeros in `refine` (their order, by
-// surface vertex id) and goes to the next; the caller refines there and tries again.
+// combinations of the first with up to two others) the grid-map attempts at a few scales, the first that gives a
+// closed quad mesh of the double kept. On success `result` holds the first sheet's quads of the best candidate
+// (fewest folds, then least Hausdorff distance). A candidate whose map folds (next to a zero, where the cone angle
+// multiplies the corner angles) marks its zeros in `refine` (their order, by surface vertex id) and goes to the
+// next; the caller refines there and tries again.
 bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int target, double areaBalance,
   GridMapWorkBudget& budget,
   BoundaryQuadMesh& result, std::vector<int>& refine, std::string& error)

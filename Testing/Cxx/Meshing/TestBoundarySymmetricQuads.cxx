@@ -142,7 +142,9 @@ void ExpectFaithful(const cm::SurfaceMesh& mesh, const cm::BoundaryQuadMesh& r, 
   cm::QuadSurfaceHausdorff(mesh, r.Points, r.Quads, forward, backward);
   const double relative = std::max(forward, backward) / Diagonal(mesh);
   EXPECT_LT(relative, hausdorff);
-  std::cout << r.Quads.size() << " quads, " << (r.CornerCones ? "corner cones" : "form ") << r.SymmetricForm << " of the genus-" << r.FormsGenus
+  std::cout << r.Quads.size() << " quads, "
+            << (r.CornerCones ? std::string("corner cones") : "form " + std::to_string(r.SymmetricForm))
+            << " of the genus-" << r.FormsGenus
             << " double, " << interiorZeros << " interior and " << boundaryZeros << " boundary zeros, Hausdorff "
             << 100.0 * relative << "%, boundary snap " << r.BoundarySnap / Diagonal(mesh) << ", " << r.TotalMs
             << " ms\n";
