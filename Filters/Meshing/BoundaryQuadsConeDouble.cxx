@@ -18,6 +18,7 @@
 #include "QuadExtraction.h"
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <queue>
 
@@ -310,6 +311,30 @@ bool CornerConeQuads(const SurfaceMesh& mesh, const MeshTopology& topology, cons
   const std::vector<double> turning = BoundaryTurningAngles(mesh, topology);
   std::vector<Cone> cones;
   int sum = 0;
+  // Corners closer than a grid step along their loop (a staircase of small steps) cannot each be a quad corner.
+  const double step = GridStep(mesh, options);
+  double closest = std::numeric_limits<double>::infinity();
+  for (const auto& loop : topology.BoundaryLoops())
+  {
+    const std::vector<double> arc = LoopArc(mesh, loop);
+    double first = -1.0, last = -1.0;
+    for (size_t k = 0; k < loop.size(); ++k)
+    {
+      if (std::abs(std::abs(turning[loop[k]]) - 0.5 * Pi) <= options.SharpTolerance)
+      {
+        closest = last >= 0.0 ? std::min(closest, arc[k] - last) : closest;
+        first = first >= 0.0 ? first : arc[k];
+        last = arc[k];
+      }
+    }
+    closest = first >= 0.0 && last > first ? std::min(closest, arc[loop.size()] - last + first) : closest;
+  }
+  if (closest < step)
+  {
+    error = "two sharp turns are closer than a grid step along their loop (" + std::to_string(closest) + " < " +
+      std::to_string(step) + "): too fine for quad corners at this count";
+    return false;
+  }
   for (const auto& loop : topology.BoundaryLoops())
   {
     for (const int v : loop)
