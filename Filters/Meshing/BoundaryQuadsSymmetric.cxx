@@ -288,8 +288,20 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
   BoundaryQuadMesh best;
   int bestFolded = std::numeric_limits<int>::max();
   double bestDistance = std::numeric_limits<double>::infinity();
+  // The combinations are tried only when the basis forms and their sum leave folds or a Hausdorff distance above
+  // 1% of the diagonal (each costs a factorization of the double's Laplacian per attempt).
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : mesh.Points)
+  {
+    box.extend(p);
+  }
+  const size_t basisAndSum = g > 1 ? g + 1 : g;
   for (size_t k = 0; k < real.size() && !budget.Exhausted(); ++k)
   {
+    if (k == basisAndSum && bestFolded == 0 && bestDistance <= 0.01 * box.diagonal().norm())
+    {
+      break;
+    }
     std::vector<Zero> zeros;
     int pairs = 0;
     std::string attemptError;

@@ -1,13 +1,15 @@
 // The boundary-aligned quads of 80k-vertex surfaces with boundary (issue 15's speed target: an 80k-vertex face
 // within 1 s): a bumpy disk with a smooth boundary (the rectangle map, corners by the shape rule), a bumpy L (the
 // polygon map through the flat metric of its 6 corners) and a bumpy elliptic plate with two round holes (no sharp
-// turn at all: 4 chosen convex corners on the outer loop, 4 chosen reflex ones on each hole, turned), at 4000 quads.
+// turn at all: 4 chosen convex corners on the outer loop, 4 chosen reflex ones on each hole, turned), at 4000 quads;
+// and two 80k-vertex tori with a hole (the general topology: quads of the double).
 #include "BoundaryQuads.h"
 #include "MeshTopology.h"
 #include "RoundHolePlate.h"
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 
 namespace
@@ -61,6 +63,7 @@ void Run(benchmark::State& state, const cm::SurfaceMesh& mesh)
     state.counters["quads"] = static_cast<double>(result.Quads.size());
     state.counters["corners"] = static_cast<double>(result.Corners.size());
     state.counters["polygon"] = result.PolygonMap ? 1.0 : 0.0;
+    state.counters["corner_cones"] = result.CornerCones ? 1.0 : 0.0;
     state.counters["folded"] = result.FoldedQuads;
   }
   state.counters["vertices"] = mesh.NumberOfPoints();
@@ -108,9 +111,66 @@ void BumpyEllipticPlateWithRoundHoles(benchmark::State& state)
   Run(state, plate);
 }
 
+// The torus of revolution (R = 2, r = 0.8) on a 400 × 200 grid with a hole (80k vertices): `square` removes the
+// cells of |u| < 0.2, |v| < 0.5 (4 reflex corners: the corner cones of the double), else those within 0.35 of
+// (2.8, 0, 0) (a jagged round hole whose steps are finer than a grid step: the symmetric forms of the double).
+cm::SurfaceMesh TorusWithHole(bool square)
+{
+  const int nu = 400, nv = 200;
+  auto at = [&](int i, int j) {
+    const double u = 2.0 * M_PI * (i % nu) / nu, v = 2.0 * M_PI * (j % nv) / nv;
+    return Eigen::Vector3d((2.0 + 0.8 * std::cos(v)) * std::cos(u), (2.0 + 0.8 * std::cos(v)) * std::sin(u),
+      0.8 * std::sin(v));
+  };
+  cm::SurfaceMesh mesh;
+  std::vector<int> id(nu * nv, -1);
+  auto point = [&](const std::array<int, 2>& q) {
+    int& p = id[(q[0] % nu) * nv + q[1] % nv];
+    if (p < 0)
+    {
+      p = mesh.NumberOfPoints();
+      mesh.Points.push_back(at(q[0], q[1]));
+    }
+    return p;
+  };
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      const std::array<std::array<int, 2>, 4> q{ { { i, j }, { i + 1, j }, { i + 1, j + 1 }, { i, j + 1 } } };
+      for (const auto& t : { std::array<int, 3>{ 0, 1, 2 }, std::array<int, 3>{ 0, 2, 3 } })
+      {
+        const Eigen::Vector3d c =
+          (at(q[t[0]][0], q[t[0]][1]) + at(q[t[1]][0], q[t[1]][1]) + at(q[t[2]][0], q[t[2]][1])) / 3.0;
+        const double u = std::atan2(c.y(), c.x()), v = std::atan2(c.z(), std::hypot(c.x(), c.y()) - 2.0);
+        if (square ? std::abs(u) < 0.2 && std::abs(v) < 0.5 : (c - Eigen::Vector3d(2.8, 0.0, 0.0)).norm() < 0.35)
+        {
+          continue;
+        }
+        mesh.Faces.Add({ point(q[t[0]]), point(q[t[1]]), point(q[t[2]]) });
+      }
+    }
+  }
+  return mesh;
+}
+
+void TorusWithSquareHole(benchmark::State& state)
+{
+  static const cm::SurfaceMesh torus = TorusWithHole(true);
+  Run(state, torus);
+}
+
+void TorusWithRoundHole(benchmark::State& state)
+{
+  static const cm::SurfaceMesh torus = TorusWithHole(false);
+  Run(state, torus);
+}
+
 } // namespace
 
 BENCHMARK(BumpyEllipticPlateWithRoundHoles)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BumpyDisk)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BumpyLShape)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(TorusWithSquareHole)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(TorusWithRoundHole)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();
