@@ -396,8 +396,12 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
     }
     for (const Zero& z : zeros)
     {
+      // The surface's vertex (a zero at a chord midpoint of the double is not one, and is not refined at).
       const int v = z.Vertex < cover.FirstSheetVertices ? z.Vertex : cover.Involution[z.Vertex];
-      refine[v] = folds ? std::max(refine[v], z.Order) : refine[v];
+      if (folds && v < static_cast<int>(refine.size()))
+      {
+        refine[v] = std::max(refine[v], z.Order);
+      }
     }
   }
   if (best.SymmetricForm >= 0)
