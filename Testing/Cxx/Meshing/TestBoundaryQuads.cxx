@@ -61,30 +61,8 @@ cm::SurfaceMesh Rectangle(double w, double h, int nx, int ny)
 template <typename Drop>
 cm::SurfaceMesh RectilinearDomain(int w, int h, int k, Drop drop)
 {
-  const cm::SurfaceMesh full = Rectangle(w, h, w * k, h * k);
-  std::vector<int> index(full.NumberOfPoints(), -1);
-  cm::SurfaceMesh mesh;
-  for (int f = 0; f < full.NumberOfFaces(); ++f)
-  {
-    const int* v = full.Faces.Begin(f);
-    const Eigen::Vector3d centre = (full.Points[v[0]] + full.Points[v[1]] + full.Points[v[2]]) / 3.0;
-    if (drop(centre.x(), centre.y()))
-    {
-      continue;
-    }
-    std::array<int, 3> t{};
-    for (int c = 0; c < 3; ++c)
-    {
-      if (index[v[c]] < 0)
-      {
-        index[v[c]] = mesh.NumberOfPoints();
-        mesh.Points.push_back(full.Points[v[c]]);
-      }
-      t[c] = index[v[c]];
-    }
-    mesh.Faces.Add({ t[0], t[1], t[2] });
-  }
-  return mesh;
+  return cmtest::WithoutFaces(
+    Rectangle(w, h, w * k, h * k), [&drop](const Eigen::Vector3d& centre) { return drop(centre.x(), centre.y()); });
 }
 
 /// The plate [0, 5] × [0, 3] with the square holes [1, 2] × [1, 2] and [3, 4] × [1, 2] (cells of size 1/k).

@@ -29,34 +29,6 @@ namespace
 
 constexpr double Pi = 3.14159265358979323846;
 
-/// `mesh` without the faces whose centroid satisfies `drop`, the unused points removed.
-template <typename Drop>
-cm::SurfaceMesh WithoutFaces(const cm::SurfaceMesh& full, Drop drop)
-{
-  std::vector<int> index(full.NumberOfPoints(), -1);
-  cm::SurfaceMesh mesh;
-  for (int f = 0; f < full.NumberOfFaces(); ++f)
-  {
-    const int* v = full.Faces.Begin(f);
-    if (drop((full.Points[v[0]] + full.Points[v[1]] + full.Points[v[2]]) / 3.0))
-    {
-      continue;
-    }
-    std::array<int, 3> t{};
-    for (int c = 0; c < 3; ++c)
-    {
-      if (index[v[c]] < 0)
-      {
-        index[v[c]] = mesh.NumberOfPoints();
-        mesh.Points.push_back(full.Points[v[c]]);
-      }
-      t[c] = index[v[c]];
-    }
-    mesh.Faces.Add({ t[0], t[1], t[2] });
-  }
-  return mesh;
-}
-
 cm::SurfaceMesh SurfaceOf(vtkPolyData* polyData)
 {
   cm::SurfaceMesh mesh;
@@ -170,7 +142,7 @@ cm::BoundaryQuadMesh Quads(const cm::SurfaceMesh& mesh, int target)
 cm::SurfaceMesh TorusWithHoles(int holes)
 {
   const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(2.0, 0.8, 96, 40);
-  return WithoutFaces(torus, [holes](const Eigen::Vector3d& c) {
+  return cmtest::WithoutFaces(torus, [holes](const Eigen::Vector3d& c) {
     for (int k = 0; k < holes; ++k)
     {
       const double t = 2.0 * Pi * k / holes;
@@ -200,7 +172,7 @@ TEST(BoundarySymmetricQuads, TorusWithOneHole)
 TEST(BoundarySymmetricQuads, TorusWithSquareHoleHasItsCorners)
 {
   const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(2.0, 0.8, 96, 40);
-  const cm::SurfaceMesh mesh = WithoutFaces(torus, [](const Eigen::Vector3d& c) {
+  const cm::SurfaceMesh mesh = cmtest::WithoutFaces(torus, [](const Eigen::Vector3d& c) {
     const double u = std::atan2(c.y(), c.x());
     const double v = std::atan2(c.z(), std::hypot(c.x(), c.y()) - 2.0);
     return std::abs(u) < 6.0 * Pi / 96.0 && std::abs(v) < 6.0 * Pi / 40.0;
@@ -255,7 +227,7 @@ TEST(BoundarySymmetricQuads, GenusTwoWithOneHole)
   const Eigen::Vector3d top = closed.Points[0];
   const double radius = 0.06 * box.diagonal().norm();
   const cm::SurfaceMesh mesh =
-    WithoutFaces(closed, [&](const Eigen::Vector3d& c) { return (c - top).norm() < radius; });
+    cmtest::WithoutFaces(closed, [&](const Eigen::Vector3d& c) { return (c - top).norm() < radius; });
   ExpectFaithful(mesh, Quads(mesh, 4000), 1, 0.01);
 }
 

@@ -1,4 +1,4 @@
-// Checks shared by the boundary-aligned quad tests (TestBoundaryQuads.cxx, TestBoundarySymmetricQuads.cxx).
+// Surfaces and checks shared by the boundary-aligned quad tests (TestBoundaryQuads.cxx, TestBoundarySymmetricQuads.cxx).
 #pragma once
 
 #include "MeshTopology.h"
@@ -56,6 +56,34 @@ inline double BoundaryDistance(const cm::SurfaceMesh& mesh, const std::vector<Ei
     worst = std::max(worst, best);
   }
   return worst;
+}
+
+/// `full` without the faces whose centroid satisfies `drop`, the unused points removed.
+template <typename Drop>
+inline cm::SurfaceMesh WithoutFaces(const cm::SurfaceMesh& full, Drop drop)
+{
+  std::vector<int> index(full.NumberOfPoints(), -1);
+  cm::SurfaceMesh mesh;
+  for (int f = 0; f < full.NumberOfFaces(); ++f)
+  {
+    const int* v = full.Faces.Begin(f);
+    if (drop((full.Points[v[0]] + full.Points[v[1]] + full.Points[v[2]]) / 3.0))
+    {
+      continue;
+    }
+    std::array<int, 3> t{};
+    for (int c = 0; c < 3; ++c)
+    {
+      if (index[v[c]] < 0)
+      {
+        index[v[c]] = mesh.NumberOfPoints();
+        mesh.Points.push_back(full.Points[v[c]]);
+      }
+      t[c] = index[v[c]];
+    }
+    mesh.Faces.Add({ t[0], t[1], t[2] });
+  }
+  return mesh;
 }
 
 } // namespace cmtest
