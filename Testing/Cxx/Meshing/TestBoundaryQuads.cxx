@@ -910,7 +910,14 @@ TEST(BoundaryQuads, RandomPlanarDomainsSucceedOrSayWhy)
     ++succeeded;
     EXPECT_TRUE(r.FormulaHolds) << "trial " << trial << ": " << r.FormulaSum << " vs 4 chi";
     EXPECT_TRUE(r.ClosedBoundaryLoops) << "trial " << trial;
-    EXPECT_EQ(r.InteriorSingular, 0) << "trial " << trial;
+    if (r.Domain == cm::BoundaryDomain::General) // the double's quads: singular exactly at the zeros or corners
+    {
+      EXPECT_TRUE(r.SingularAtZeros) << "trial " << trial;
+    }
+    else
+    {
+      EXPECT_EQ(r.InteriorSingular, 0) << "trial " << trial;
+    }
     for (const auto& q : r.Quads)
     {
       for (int p : q)

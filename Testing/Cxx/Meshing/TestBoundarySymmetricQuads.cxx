@@ -7,6 +7,7 @@
 #include "BoundaryQuadsSteps.h"
 #include "CubeMapQuads.h"
 #include "MeshTopology.h"
+#include "MeshValidation.h"
 #include "SharedData.h"
 #include "TestSurfaces.h"
 #include "VTKTestUtilities.h"
@@ -23,6 +24,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <random>
 
 namespace
 {
@@ -309,3 +311,71 @@ TEST(BoundarySymmetricQuads, SharedChippedTorus)
   EXPECT_EQ(fd->GetArray("FormsGenus")->GetComponent(0, 0), 2.0);
   EXPECT_EQ(fd->GetArray("CornerCones")->GetComponent(0, 0), 1.0);
 }
+
+// Random tori with holes: 1 to 3 holes, each a rectangle of parameter cells (sharp corners) or a round cut (a
+// staircase), on grids of 24..60 × 12..30 cells, at 50..1500 quads. Every call either fails with a reason or returns
+// quads whose loops are the input's, on its boundary, with Σ = 4χ, singular exactly at the zeros or corners.
+TEST(BoundarySymmetricQuads, RandomToriWithHolesSucceedOrSayWhy)
+{
+  std::mt19937 random(20261218);
+  int succeeded = 0, refused = 0, corners = 0;
+  for (int trial = 0; trial < 30; ++trial)
+  {
+    const int nu = std::uniform_int_distribution<int>(24, 60)(random);
+    const int nv = std::uniform_int_distribution<int>(12, 30)(random);
+    const int holes = std::uniform_int_distribution<int>(1, 3)(random);
+    std::vector<std::array<double, 4>> cuts; // (u, v, half-width, 1 for a rectangle / 0 for a round cut)
+    for (int k = 0; k < holes; ++k)
+    {
+      cuts.push_back({ 2.0 * Pi * k / holes, std::uniform_real_distribution<double>(-1.0, 1.0)(random),
+        std::uniform_real_distribution<double>(0.15, 0.5)(random),
+        std::uniform_int_distribution<int>(0, 1)(random) == 1 ? 1.0 : 0.0 });
+    }
+    const cm::SurfaceMesh torus = cmtest::TorusOfRevolution(2.0, 0.8, nu, nv);
+    const cm::SurfaceMesh mesh = cmtest::WithoutFaces(torus, [&](const Eigen::Vector3d& c) {
+      const double u = std::atan2(c.y(), c.x());
+      const double v = std::atan2(c.z(), std::hypot(c.x(), c.y()) - 2.0);
+      for (const auto& cut : cuts)
+      {
+        const double du = std::remainder(u - cut[0], 2.0 * Pi), dv = std::remainder(v - cut[1], 2.0 * Pi);
+        if (cut[3] == 1.0 ? std::abs(du) < cut[2] && std::abs(dv) < 2.0 * cut[2] : std::hypot(du, dv) < cut[2])
+        {
+          return true;
+        }
+      }
+      return false;
+    });
+    cm::ValidationOptions validation;
+    validation.RequireClosed = false;
+    validation.Faces = cm::RequiredFaces::Triangles;
+    const cm::ValidationReport report = cm::ValidateSurface(mesh, validation);
+    if (report.HasErrors() || report.Topology->BoundaryLoops().empty())
+    {
+      continue; // a pinched vertex between two cuts: not this function's input
+    }
+    cm::BoundaryQuadOptions options;
+    options.TargetQuadCount = std::uniform_int_distribution<int>(50, 1500)(random);
+    cm::BoundaryQuadMesh r;
+    std::string error;
+    bool ok = false;
+    EXPECT_NO_THROW(ok = cm::ComputeBoundaryQuads(mesh, *report.Topology, options, r, error)) << "trial " << trial;
+    if (!ok)
+    {
+      EXPECT_FALSE(error.empty()) << "trial " << trial;
+      std::cout << "trial " << trial << ": " << error.substr(0, 160) << "\n";
+      ++refused;
+      continue;
+    }
+    ++succeeded;
+    corners += r.CornerCones ? 1 : 0;
+    EXPECT_TRUE(r.FormulaHolds) << "trial " << trial;
+    EXPECT_TRUE(r.ClosedBoundaryLoops) << "trial " << trial;
+    EXPECT_TRUE(r.SingularAtZeros) << "trial " << trial;
+    int count = 0;
+    EXPECT_LT(cmtest::BoundaryDistance(mesh, r.Points, r.Quads, count) / Diagonal(mesh), 1e-9) << "trial " << trial;
+  }
+  std::cout << "random tori with holes: " << succeeded << " meshed (" << corners << " with corner cones), "
+            << refused << " refused with a reason\n";
+  EXPECT_GT(succeeded, 0);
+}
+
