@@ -58,9 +58,13 @@ double AreaDistortion(const MeshTopology& topology, const Eigen::MatrixXd& map, 
 // energy decreases by less than 0.1%. Returns the number of iterations.
 int BalanceChartAreas(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
   const std::vector<int>& unknown, int numUnknowns,
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& solver, double balance, int maxIterations,
+  const SparseCholesky& solver, double balance, int maxIterations,
   Eigen::MatrixXd& map)
 {
+  if (numUnknowns == 0 || !solver.ok())
+  {
+    return 0; // nothing to move (every vertex pinned), or no factor to move it with
+  }
   const int numFaces = topology.NumberOfFaces();
   const FaceList& faces = topology.GetFaces();
   const IsometricFrames frames(faces, points);
@@ -137,7 +141,7 @@ int BalanceChartAreas(const MeshTopology& topology, const std::vector<Eigen::Vec
       break;
     }
     previousEnergy = energy;
-    const Eigen::MatrixXd x = solver.solve(rhs);
+    const Eigen::MatrixXd x = solver.Solve(rhs);
     if (!x.allFinite())
     {
       break;

@@ -202,12 +202,11 @@ bool SolveHarmonicCorrection(const SurfaceMesh& mesh, const MeshTopology& topolo
     }
   }
   correction.Phi = correction.FixedValue;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& solver = correction.Solver;
+  SparseCholesky& solver = correction.Solver;
   if (numUnknowns > 0 && factor)
   {
     const Eigen::SparseMatrix<double> laplacian = ReducedCotanLaplacian(topology, weights, unknown, numUnknowns);
-    solver.compute(laplacian);
-    if (solver.info() != Eigen::Success)
+    if (!solver.Compute(laplacian))
     {
       error = "the cotan Laplacian of the grid-map correction could not be factored";
       return false;
@@ -216,8 +215,8 @@ bool SolveHarmonicCorrection(const SurfaceMesh& mesh, const MeshTopology& topolo
   }
   if (numUnknowns > 0 && solve)
   {
-    const Eigen::MatrixXd x = solver.solve(rhs);
-    if (solver.info() != Eigen::Success || !x.allFinite())
+    const Eigen::MatrixXd x = solver.Solve(rhs);
+    if (!x.allFinite())
     {
       error = "the grid-map correction solve failed";
       return false;

@@ -4,6 +4,8 @@
 // Internal to Filters/Meshing. Pure C++ (Eigen), no VTK.
 #pragma once
 
+#include "SparseCholesky.h"
+
 #include "IntegerGridMap.h"
 
 #include <Eigen/SparseCholesky>
@@ -75,7 +77,7 @@ struct HarmonicCorrection
   /// Cotan weights per edge.
   Eigen::VectorXd Weights;
   /// The reduced cotan Laplacian, factored when a correction is solved or the areas are balanced.
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Solver;
+  SparseCholesky Solver; // SimplicialLDLT with its factor on huge pages (SparseCholesky.h)
   /// n × 2: φ.
   Eigen::MatrixXd Phi;
 };
