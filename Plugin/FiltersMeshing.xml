@@ -263,13 +263,13 @@
       </Hints>
     </SourceProxy>
     <SourceProxy name="QuadFromBoundaryMap" class="vtkQuadFromBoundaryMap" label="Quad From Boundary Map">
-      <Documentation short_help="Boundary-aligned quads of an open disk (rectangle grid, 4 corners, or the grid of the rectilinear polygon its right-angle corners make) or annulus (flat cylinder grid)."
-        long_help="Conformal map onto a rectangle (two mixed Dirichlet/Neumann cotan solves), onto the rectilinear polygon of its sharp corners (side lengths from the flat metric with angles pi/2 and 3pi/2 there) or onto a flat cylinder (a harmonic function and its circle-valued conjugate); the lattice read off by point location.">
-        Input: an open genus-0 triangle surface with 1 boundary loop (a disk) or 2 (an annulus). Output: the quads
-        (point data Valence, Corner, Lattice, InputFace, BoundaryLoop; cell data ScaledJacobian; field data
-        Method = boundary_map, Domain, Corners, ConformalModulus, Counts, BoundaryFormula, FoldedQuads,
-        HausdorffRelative). Closed surfaces are refused (Quad From Foliation, Quad From Cube Map); other
-        surfaces with boundary are not handled yet.
+      <Documentation short_help="Boundary-aligned quads of any surface with boundary: an open disk (rectangle grid, 4 corners, or the grid of the rectilinear polygon its right-angle corners make), an annulus (flat cylinder grid), or any other topology through its Schottky double."
+        long_help="Conformal map onto a rectangle (two mixed Dirichlet/Neumann cotan solves), onto the rectilinear polygon of its sharp corners (side lengths from the flat metric with angles pi/2 and 3pi/2 there) or onto a flat cylinder (a harmonic function and its circle-valued conjugate); the lattice read off by point location. Genus 1 or more, or loops that all turn concavely: the symmetric part of a grid map of the double (corners at the sharp turns when they alone satisfy Gauss-Bonnet there, else the zeros of a symmetric holomorphic form as singular vertices).">
+        Input: an open, connected, oriented triangle surface. Output: the quads (point data Valence, Corner,
+        Lattice, InputFace, BoundaryLoop; cell data ScaledJacobian; field data Method = boundary_map, Domain
+        (disk, annulus, planar, general), Map, Corners, ConformalModulus, Counts, BoundaryFormula, FoldedQuads,
+        HausdorffRelative; for Domain general also FormsGenus, CornerCones, FormZeros, SingularAtZeros,
+        SharpTurns). Closed surfaces are refused (Quad From Foliation, Quad From Cube Map).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
