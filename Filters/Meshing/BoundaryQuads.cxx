@@ -510,12 +510,13 @@ void RelaxFolds(const SurfaceMesh& mesh, const BoundaryQuadOptions& options, Bou
     ClosestPointOnTriangle(result.Points[p], mesh.Points[t[0]], mesh.Points[t[1]], mesh.Points[t[2]], bary[p]);
   }
   QuadSurfaceRelaxation moves(mesh.Points, triangles, result.Quads, result.Points, result.PointFace, bary);
-  std::vector<char> onBoundary(result.Points.size(), 0);
-  for (size_t p = 0; p < onBoundary.size(); ++p)
+  // The boundary points stay, and so do the interior singular points (the zeros of the double's quads).
+  std::vector<char> fixed(result.Points.size(), 0);
+  for (size_t p = 0; p < fixed.size(); ++p)
   {
-    onBoundary[p] = result.PointLoop[p] >= 0 ? 1 : 0;
+    fixed[p] = result.PointLoop[p] >= 0 || (p < result.Valence.size() && result.Valence[p] != 4) ? 1 : 0;
   }
-  result.RelaxationIterations = moves.Unfold(onBoundary, options.FoldRelaxation, true);
+  result.RelaxationIterations = moves.Unfold(fixed, options.FoldRelaxation, true);
   CheckQuads(mesh, result);
 }
 
@@ -626,7 +627,7 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
   }
   if (topology.Genus() != 0 || (loops > 2 && !polygon))
   {
-    // No canonical flat domain: the quads of a symmetric form of the double.
+    // No canonical flat domain: quads from the Schottky double.
     result.Domain = BoundaryDomain::General;
     // With sharp turns that alone satisfy Gauss–Bonnet on the double: quad corners there, from a cone grid map.
     BoundaryQuadMesh corners = result;
@@ -652,9 +653,13 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
       return false;
     }
     CheckQuads(mesh, result);
+    if (result.FoldedQuads > 0)
+    {
+      RelaxFolds(mesh, options, result); // the singular points stay where the map put them
+    }
     CheckFormSingularities(mesh, result);
     MarkFormCorners(mesh, result);
-    // The sharp turns are counted (and warned about by the filter): these quads have no corners of their own.
+    // The sharp turns, counted: the filter warns when they are not corners (the form's quads).
     const std::vector<double> turning = BoundaryTurningAngles(mesh, topology);
     for (const auto& loop : topology.BoundaryLoops())
     {
@@ -663,10 +668,6 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
         result.SharpCandidates += std::abs(turning[v] - 0.5 * Pi) <= options.SharpTolerance ? 1 : 0;
         result.ReflexCandidates += std::abs(turning[v] + 0.5 * Pi) <= options.SharpTolerance ? 1 : 0;
       }
-    }
-    if (result.FoldedQuads > 0)
-    {
-      RelaxFolds(mesh, options, result);
     }
     result.TotalMs = MillisecondsSince(start);
     return true;
