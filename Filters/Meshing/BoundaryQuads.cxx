@@ -360,6 +360,29 @@ bool AnnulusQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const E
 }
 
 /// Valences, the formula, boundary loops and folds of the quads.
+} // namespace
+
+int boundaryquads::CountFoldedQuads(const SurfaceMesh& mesh, const BoundaryQuadMesh& quads)
+{
+  int folded = 0;
+  for (const auto& q : quads.Quads)
+  {
+    bool any = false;
+    for (int c = 0; c < 4 && !any; ++c)
+    {
+      const Eigen::Vector3d& p = quads.Points[q[c]];
+      const Eigen::Vector3d n = (quads.Points[q[(c + 1) % 4]] - p).cross(quads.Points[q[(c + 3) % 4]] - p);
+      const int* v = mesh.Faces.Begin(quads.PointFace[q[c]]);
+      any = n.dot((mesh.Points[v[1]] - mesh.Points[v[0]]).cross(mesh.Points[v[2]] - mesh.Points[v[0]])) < 0.0;
+    }
+    folded += any ? 1 : 0;
+  }
+  return folded;
+}
+
+namespace
+{
+
 void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
 {
   const int np = static_cast<int>(result.Points.size());
@@ -419,22 +442,7 @@ void CheckQuads(const SurfaceMesh& mesh, BoundaryQuadMesh& result)
     std::unique(loopsSeen.begin(), loopsSeen.end()) == loopsSeen.end();
   result.ClosedBoundaryLoops = loopsOk;
   result.FormulaHolds = result.FormulaSum == 4 * result.EulerCharacteristic;
-  // Folds: a quad corner whose normal opposes the normal of the input triangle the corner point lies in.
-  result.FoldedQuads = 0;
-  for (const auto& q : result.Quads)
-  {
-    bool folded = false;
-    for (int c = 0; c < 4; ++c)
-    {
-      const Eigen::Vector3d& p = result.Points[q[c]];
-      const Eigen::Vector3d n = (result.Points[q[(c + 1) % 4]] - p).cross(result.Points[q[(c + 3) % 4]] - p);
-      const int* v = mesh.Faces.Begin(result.PointFace[q[c]]);
-      const Eigen::Vector3d normal =
-        (mesh.Points[v[1]] - mesh.Points[v[0]]).cross(mesh.Points[v[2]] - mesh.Points[v[0]]);
-      folded = folded || n.dot(normal) < 0.0;
-    }
-    result.FoldedQuads += folded ? 1 : 0;
-  }
+  result.FoldedQuads = CountFoldedQuads(mesh, result);
 }
 
 // General domains: whether the singular points are exactly the expected ones (the form's zeros, or the corner
@@ -665,8 +673,9 @@ bool ComputeBoundaryQuads(const SurfaceMesh& mesh, const MeshTopology& topology,
     {
       for (const int v : loop)
       {
-        result.SharpCandidates += std::abs(turning[v] - 0.5 * Pi) <= options.SharpTolerance ? 1 : 0;
-        result.ReflexCandidates += std::abs(turning[v] + 0.5 * Pi) <= options.SharpTolerance ? 1 : 0;
+        const int quads = CornerQuadsOfTurn(turning[v], options.SharpTolerance);
+        result.SharpCandidates += quads == 1 ? 1 : 0;
+        result.ReflexCandidates += quads == 3 ? 1 : 0;
       }
     }
     result.TotalMs = MillisecondsSince(start);

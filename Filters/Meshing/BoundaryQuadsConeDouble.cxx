@@ -17,6 +17,7 @@
 #include "DoubleCover.h"
 #include "QuadExtraction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -239,15 +240,8 @@ bool SymmetrizeConeAtlas(const MeshTopology& topology, const std::vector<int>& i
   };
   // Of the rotations that do, the one with the fewest folded charts (the other adds a map turned by a half turn
   // against A, whose sum with A collapses).
-  auto inverted = [&](const std::vector<std::array<Point, 3>>& sum) {
-    int count = 0;
-    for (const auto& c : sum)
-    {
-      const __int128 cross = static_cast<__int128>(c[1][0] - c[0][0]) * (c[2][1] - c[0][1]) -
-        static_cast<__int128>(c[1][1] - c[0][1]) * (c[2][0] - c[0][0]);
-      count += cross <= 0 ? 1 : 0;
-    }
-    return count;
+  auto inverted = [](const std::vector<std::array<Point, 3>>& sum) {
+    return static_cast<int>(std::count_if(sum.begin(), sum.end(), [](const auto& c) { return !PositiveChart(c); }));
   };
   int bestK = -1, fewest = numFaces + 1;
   for (int K = 0; K < 4; ++K)
@@ -304,7 +298,6 @@ bool SymmetrizeConeAtlas(const MeshTopology& topology, const std::vector<int>& i
 bool CornerConeQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
   BoundaryQuadMesh& result, std::string& error)
 {
-  constexpr double Pi = 3.14159265358979323846;
   const DoubleCover cover = BuildDoubleCover(mesh, topology);
   const MeshTopology doubled(cover.Mesh.NumberOfPoints(), cover.Mesh.Faces);
   // The divisor of the double: a cone of valence 2k at a boundary turn of about π − kπ/2 (k quads).
@@ -320,7 +313,7 @@ bool CornerConeQuads(const SurfaceMesh& mesh, const MeshTopology& topology, cons
     double first = -1.0, last = -1.0;
     for (size_t k = 0; k < loop.size(); ++k)
     {
-      if (std::abs(std::abs(turning[loop[k]]) - 0.5 * Pi) <= options.SharpTolerance)
+      if (CornerQuadsOfTurn(turning[loop[k]], options.SharpTolerance) != 2)
       {
         closest = last >= 0.0 ? std::min(closest, arc[k] - last) : closest;
         first = first >= 0.0 ? first : arc[k];
@@ -339,9 +332,7 @@ bool CornerConeQuads(const SurfaceMesh& mesh, const MeshTopology& topology, cons
   {
     for (const int v : loop)
     {
-      const int quads = std::abs(turning[v] - 0.5 * Pi) <= options.SharpTolerance ? 1
-        : std::abs(turning[v] + 0.5 * Pi) <= options.SharpTolerance             ? 3
-                                                                                : 2;
+      const int quads = CornerQuadsOfTurn(turning[v], options.SharpTolerance);
       if (quads != 2)
       {
         cones.push_back({ v, 2 * quads });
@@ -376,13 +367,8 @@ bool CornerConeQuads(const SurfaceMesh& mesh, const MeshTopology& topology, cons
   {
     return false;
   }
-  int inverted = 0;
-  for (const auto& c : atlas.Charts)
-  {
-    const __int128 cross = static_cast<__int128>(c[1][0] - c[0][0]) * (c[2][1] - c[0][1]) -
-      static_cast<__int128>(c[1][1] - c[0][1]) * (c[2][0] - c[0][0]);
-    inverted += cross <= 0 ? 1 : 0;
-  }
+  const int inverted = static_cast<int>(
+    std::count_if(atlas.Charts.begin(), atlas.Charts.end(), [](const auto& c) { return !PositiveChart(c); }));
   if (inverted > 0)
   {
     error = "the symmetric part of the cone grid map folds " + std::to_string(inverted) + " triangles";

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <tuple>
@@ -282,6 +283,24 @@ bool PolygonQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const E
 /// FormZeros, BoundarySnap; false with `error` set when no candidate form gives a valid quad mesh.
 bool SymmetricFormQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const BoundaryQuadOptions& options,
   BoundaryQuadMesh& result, std::string& error);
+
+/// Quads with a corner whose normal opposes the normal of the input triangle its point lies in (BoundaryQuads.cxx).
+int CountFoldedQuads(const SurfaceMesh& mesh, const BoundaryQuadMesh& quads);
+
+/// The quads a boundary turn asks for at its vertex: 1 within `tolerance` of a convex right angle (turning π/2),
+/// 3 of a reflex one (−π/2), else 2 (a regular boundary vertex).
+inline int CornerQuadsOfTurn(double turning, double tolerance)
+{
+  constexpr double halfPi = 1.57079632679489661923;
+  return std::abs(turning - halfPi) <= tolerance ? 1 : std::abs(turning + halfPi) <= tolerance ? 3 : 2;
+}
+
+/// Whether a fixed-point triangle chart (IntegerGridMap::One units) is positively oriented, exactly.
+inline bool PositiveChart(const std::array<std::array<std::int64_t, 2>, 3>& c)
+{
+  return static_cast<__int128>(c[1][0] - c[0][0]) * (c[2][1] - c[0][1]) -
+    static_cast<__int128>(c[1][1] - c[0][1]) * (c[2][0] - c[0][0]) > 0;
+}
 
 /// The first sheet's quads of a closed quad mesh of the double (those whose centre lies on it), with their boundary
 /// points moved onto the nearest input boundary edge (BoundaryQuadsSymmetric.cxx): fills `result`'s points, point

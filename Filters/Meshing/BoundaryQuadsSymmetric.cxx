@@ -79,10 +79,7 @@ bool SymmetrizeGridMap(const MeshTopology& topology, const std::vector<int>& inv
   result.InvertedFaces = 0;
   for (int f = 0; f < topology.NumberOfFaces(); ++f)
   {
-    const auto c = FaceChart(topology, result, f);
-    const __int128 cross = static_cast<__int128>(c[1][0] - c[0][0]) * (c[2][1] - c[0][1]) -
-      static_cast<__int128>(c[1][1] - c[0][1]) * (c[2][0] - c[0][0]);
-    result.InvertedFaces += cross <= 0 ? 1 : 0;
+    result.InvertedFaces += PositiveChart(FaceChart(topology, result, f)) ? 0 : 1;
   }
   result.ScaleU = 2.0 * map.ScaleU;
   result.ScaleV = 2.0 * map.ScaleV;
@@ -206,26 +203,6 @@ void FirstSheetQuads(const SurfaceMesh& mesh, const MeshTopology& topology, cons
 
 namespace
 {
-
-// Quads with a corner whose normal opposes the normal of the input triangle its point lies in (the check of
-// ComputeBoundaryQuads, here to rank the candidates before it).
-int FoldedQuads(const SurfaceMesh& mesh, const BoundaryQuadMesh& quads)
-{
-  int folded = 0;
-  for (const auto& q : quads.Quads)
-  {
-    bool any = false;
-    for (int c = 0; c < 4 && !any; ++c)
-    {
-      const Eigen::Vector3d& p = quads.Points[q[c]];
-      const Eigen::Vector3d n = (quads.Points[q[(c + 1) % 4]] - p).cross(quads.Points[q[(c + 3) % 4]] - p);
-      const int* v = mesh.Faces.Begin(quads.PointFace[q[c]]);
-      any = n.dot((mesh.Points[v[1]] - mesh.Points[v[0]]).cross(mesh.Points[v[2]] - mesh.Points[v[0]])) < 0.0;
-    }
-    folded += any ? 1 : 0;
-  }
-  return folded;
-}
 
 // The candidate forms (real and imaginary parts, edge cochains of the double): each basis form, their sum, and
 // combinations of the first with a few others, which move the zeros: on a planar domain (harmonic measures) a loop
@@ -366,7 +343,7 @@ bool QuadsOfDouble(const SurfaceMesh& mesh, const MeshTopology& topology, int ta
           }
           // Fewest folded quads first (the fold relaxation may not remove them), then the smallest Hausdorff
           // distance to the surface (dense, both ways; measured only when the folds tie or are fewer).
-          const int folded = FoldedQuads(mesh, candidate);
+          const int folded = CountFoldedQuads(mesh, candidate);
           if (folded <= bestFolded)
           {
             double forward = 0.0, backward = 0.0;

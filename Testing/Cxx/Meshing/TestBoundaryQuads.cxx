@@ -885,10 +885,7 @@ TEST(BoundaryQuads, RandomPlanarDomainsSucceedOrSayWhy)
         }
       }
     }
-    cm::ValidationOptions validation;
-    validation.RequireClosed = false;
-    validation.Faces = cm::RequiredFaces::Triangles;
-    const cm::ValidationReport report = cm::ValidateSurface(mesh, validation);
+    const cm::ValidationReport report = cmtest::ValidateOpenSurface(mesh);
     if (report.HasErrors() || report.Topology->BoundaryLoops().empty())
     {
       continue; // a pinched vertex between dropped cells, or pieces: not this function's input

@@ -345,10 +345,7 @@ TEST(BoundarySymmetricQuads, RandomToriWithHolesSucceedOrSayWhy)
       }
       return false;
     });
-    cm::ValidationOptions validation;
-    validation.RequireClosed = false;
-    validation.Faces = cm::RequiredFaces::Triangles;
-    const cm::ValidationReport report = cm::ValidateSurface(mesh, validation);
+    const cm::ValidationReport report = cmtest::ValidateOpenSurface(mesh);
     if (report.HasErrors() || report.Topology->BoundaryLoops().empty())
     {
       continue; // a pinched vertex between two cuts: not this function's input

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "MeshTopology.h"
+#include "MeshValidation.h"
 #include "SurfaceMesh.h"
 
 #include <Eigen/Core>
@@ -84,6 +85,15 @@ inline cm::SurfaceMesh WithoutFaces(const cm::SurfaceMesh& full, Drop drop)
     mesh.Faces.Add({ t[0], t[1], t[2] });
   }
   return mesh;
+}
+
+/// The validation of a triangle surface that may be open (the input the boundary quads take).
+inline cm::ValidationReport ValidateOpenSurface(const cm::SurfaceMesh& mesh)
+{
+  cm::ValidationOptions validation;
+  validation.RequireClosed = false;
+  validation.Faces = cm::RequiredFaces::Triangles;
+  return cm::ValidateSurface(mesh, validation);
 }
 
 } // namespace cmtest
