@@ -24,26 +24,44 @@ namespace
 
 constexpr double Pi = 3.14159265358979323846;
 
-/// The disk's map onto the unit square (u, v) (the rectangle [0, M] × [0, 1] scaled by 1/M in u) and its lattice.
-// Area balancing of the disk's map (BoundaryQuadOptions::AreaBalance) on the rectangle [0, M] × [0, 1], where the
-// conformal map is a similarity per face; u and v follow the balanced map.
-bool BalanceDiskMap(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian,
-  const std::array<std::vector<char>, 2>& fixed, double balance, BoundaryQuadMesh& result, Eigen::VectorXd& u,
-  Eigen::VectorXd& v, std::string& error)
+/// The lattice (i / nu, j / nv) of the unit square, pulled back through the density-equalizing warp of the disk's
+/// rectangle [0, M] × [0, 1] when area balancing is asked for (DensityEqualizingWarp): the conformal map stays, and
+/// lattice points gather where it shrinks the surface. Points on the sides stay on them.
+bool DiskLattice(const SurfaceMesh& mesh, const MeshTopology& topology, const std::array<std::vector<char>, 2>& fixed,
+  double balance, BoundaryQuadMesh& result, std::vector<Eigen::Vector2d>& lattice, std::string& error)
 {
-  for (Eigen::Vector2d& x : result.Map)
+  const int nu = result.NU, nv = result.NV;
+  lattice.resize((nu + 1) * (nv + 1));
+  std::vector<std::array<bool, 2>> held(lattice.size());
+  for (int j = 0; j <= nv; ++j)
   {
-    x.x() *= result.Modulus;
+    for (int i = 0; i <= nu; ++i)
+    {
+      lattice[j * (nu + 1) + i] = Eigen::Vector2d(result.Modulus * i / nu, double(j) / nv);
+      held[j * (nu + 1) + i] = { i == 0 || i == nu, j == 0 || j == nv };
+    }
   }
-  result.AreaBalanceIterations =
-    BalanceBoundaryMap(topology, mesh.Points, laplacian, fixed, std::min(balance, 1.0), 50, result.Map, error);
-  for (size_t i = 0; i < result.Map.size(); ++i)
+  if (balance > 0.0)
   {
-    result.Map[i].x() /= result.Modulus;
-    u[i] = result.Map[i].x();
-    v[i] = result.Map[i].y();
+    std::vector<Eigen::Vector2d> rectangle(result.Map);
+    for (Eigen::Vector2d& x : rectangle)
+    {
+      x.x() *= result.Modulus;
+    }
+    DensityEqualizingWarp warp;
+    if (!warp.Build(topology.GetFaces(), mesh.Points, rectangle, fixed, std::min(balance, 1.0), DensityFlowOptions(),
+          error))
+    {
+      return false;
+    }
+    warp.Pullback(lattice, held);
+    result.AreaBalanceIterations = warp.NumberOfSteps();
   }
-  return result.AreaBalanceIterations >= 0;
+  for (Eigen::Vector2d& x : lattice)
+  {
+    x.x() /= result.Modulus;
+  }
+  return true;
 }
 
 bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian,
@@ -118,11 +136,6 @@ bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eige
   {
     result.Map[i] = Eigen::Vector2d(u[i], v[i]);
   }
-  if (options.AreaBalance > 0.0 &&
-    !BalanceDiskMap(mesh, topology, laplacian, { fixedU, fixedV }, options.AreaBalance, result, u, v, error))
-  {
-    return false;
-  }
   const ImageLocator locator(ImageTriangles(topology, result.Map, nullptr, result.MapFlippedTriangles));
 
   const std::array<int, 2> counts = options.Counts[0] > 0 && options.Counts[1] > 0
@@ -145,13 +158,18 @@ bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eige
       }
     }
   }
+  std::vector<Eigen::Vector2d> lattice;
+  if (!DiskLattice(mesh, topology, { fixedU, fixedV }, options.AreaBalance, result, lattice, error))
+  {
+    return false;
+  }
   PointAdder adder{ mesh, result };
   const int nu = result.NU, nvv = result.NV;
   for (int j = 0; j <= nvv; ++j)
   {
     for (int i = 0; i <= nu; ++i)
     {
-      const double s = double(i) / nu, r = double(j) / nvv;
+      const double s = lattice[j * (nu + 1) + i].x(), r = lattice[j * (nu + 1) + i].y();
       const int corner = (j == 0 && i == 0) ? 0 : (j == 0 && i == nu) ? 1 : (j == nvv && i == nu) ? 2
         : (j == nvv && i == 0) ? 3 : -1;
       bool placed = true;
@@ -170,7 +188,7 @@ bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eige
       }
       else
       {
-        adder.AddInterior(locator, Eigen::Vector2d(s, r), i, j);
+        adder.AddInterior(locator, lattice[j * (nu + 1) + i], i, j);
       }
       if (!placed)
       {

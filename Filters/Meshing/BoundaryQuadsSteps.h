@@ -48,14 +48,39 @@ private:
 bool SolveFixed(const Eigen::SparseMatrix<double>& laplacian, const std::vector<char>& fixed,
   const Eigen::VectorXd& values, const Eigen::VectorXd* source, Eigen::VectorXd& x, std::string& error);
 
-/// Area balancing of a fold-free boundary map (BoundaryQuadsBalance.cxx): as-rigid-as-possible iterations towards
-/// target scales λ_f^{1−β} s^β (λ_f the map's own scale, s one common scale), coordinate c held at the vertices
-/// with fixed[c] set (the others slide along their side). The map (in a frame where the lattice is square) stays
-/// fold-free: a step that would fold a face is halved. Returns the iterations, 0 when the map given folds, −1 with
-/// `error` when the Laplacian cannot be factored.
-int BalanceBoundaryMap(const MeshTopology& topology, const std::vector<Eigen::Vector3d>& points,
-  const Eigen::SparseMatrix<double>& laplacian, const std::array<std::vector<char>, 2>& fixed, double balance,
-  int maxIterations, std::vector<Eigen::Vector2d>& map, std::string& error);
+/// Controls of the density-equalizing flow.
+struct DensityFlowOptions
+{
+  int CoarsestCells = 16; // cells of the first density grid along the rectangle's longer side
+  int GridCells = 64;     // of the last one; each pass doubles them
+  int MaxSteps = 200;     // time steps per pass
+};
+
+/// Area balancing of a rectangle map by the density-equalizing flow of Gastner and Newman (BoundaryQuadsDensity.cxx):
+/// a diffeomorphism Φ of the rectangle that moves each face's mass (surface area^β · map area^(1−β)) to where the
+/// density is even, i.e. Φ(image of a face) has an area proportional to its mass. The density diffuses with no flux
+/// through the sides and points move with its flux velocity −∇ρ/ρ, tangent to the sides and zero at the corners.
+/// The lattice is pulled back through Φ (Pullback) and located in the conformal map, which stays as it is: no
+/// triangle is deformed, so none can fold.
+class DensityEqualizingWarp
+{
+public:
+  DensityEqualizingWarp();
+  ~DensityEqualizingWarp();
+  /// Φ for `map` (rectangle coordinates; its bounding box is the rectangle), coordinate c held at the vertices with
+  /// fixed[c] set. False with `error` when the map or the surface is degenerate.
+  bool Build(const FaceList& faces, const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector2d>& map,
+    const std::array<std::vector<char>, 2>& fixed, double balance, const DensityFlowOptions& options,
+    std::string& error);
+  /// x ← Φ⁻¹(x), integrated backwards through every pass; held[i][c] keeps coordinate c of x[i] (points on a side).
+  void Pullback(std::vector<Eigen::Vector2d>& x, const std::vector<std::array<bool, 2>>& held) const;
+  /// The time steps of all passes.
+  int NumberOfSteps() const;
+
+private:
+  struct Pass;
+  std::vector<std::unique_ptr<Pass>> Passes;
+};
 
 inline double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 {

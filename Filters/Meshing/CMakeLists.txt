@@ -2,7 +2,7 @@
 add_library(ConformalMeshingMeshingMath STATIC IntegerGridMap.cxx GridMapRounding.cxx GridMapCorrection.cxx
   GridMapUntangling.cxx AreaBalance.cxx QuadExtraction.cxx QuadMeshGate.cxx QuadMeshing.cxx
   SurfaceDistance.cxx CubeMapQuads.cxx CubeMapRelaxation.cxx QuadSurfaceRelaxation.cxx BoundaryQuads.cxx
-  BoundaryQuadsCorners.cxx BoundaryQuadsLattice.cxx BoundaryQuadsBalance.cxx BoundaryQuadsPolygon.cxx
+  BoundaryQuadsCorners.cxx BoundaryQuadsLattice.cxx BoundaryQuadsDensity.cxx BoundaryQuadsPolygon.cxx
   BoundaryQuadsPolygonMetric.cxx
   BoundaryQuadsSymmetric.cxx
   BoundaryQuadsConeDouble.cxx

@@ -60,6 +60,12 @@ cm_add_gtest(cmBoundaryQuadsTests
     ConformalMeshingMeshingMath VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore
   LABELS meshing)
 
+# The density-equalizing warp of the disk's rectangle (area balancing): closed-form cartograms.
+cm_add_gtest(cmDensityEqualizingWarpTests
+  SOURCES TestDensityEqualizingWarp.cxx
+  LIBRARIES ConformalMeshingMeshingMath
+  LABELS meshing)
+
 # Surfaces with boundary and no canonical flat domain (genus >= 1, concave planar domains): quads of a symmetric
 # form of the Schottky double.
 cm_add_gtest(cmBoundarySymmetricQuadsTests
