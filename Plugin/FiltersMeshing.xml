@@ -295,8 +295,9 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="AreaBalance" command="SetAreaBalance" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Disks: 0 keeps the conformal rectangle map, 1 moves it towards quads of equal surface area
-          (protrusions get their share). Corners, sides and counts are unchanged.</Documentation>
+        <Documentation>Disks: 0 keeps the conformal rectangle map's lattice, 1 pulls it back through a
+          density-equalizing flow of the rectangle, towards quads of equal surface area (protrusions get their
+          share). Corners, sides and counts are unchanged.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ComputeHausdorff" command="SetComputeHausdorff" number_of_elements="1"
         default_values="1">

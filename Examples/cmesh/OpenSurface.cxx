@@ -84,8 +84,12 @@ std::string BoundaryQuadsGateFailure(vtkPolyData* quads)
   return {};
 }
 
-vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(
-  vtkPolyData* surface, int targetQuads, bool hausdorff, std::string& failure, bool& invalidInput, double areaBalance)
+namespace
+{
+
+/// One run of vtkQuadFromBoundaryMap; `failure` is the filter's error or the gate's reason (empty when it passes).
+vtkSmartPointer<vtkQuadFromBoundaryMap> BoundaryQuadsRun(vtkPolyData* surface, int targetQuads, bool hausdorff,
+  double areaBalance, std::string& failure, bool& invalidInput)
 {
   auto filter = vtkSmartPointer<vtkQuadFromBoundaryMap>::New();
   const ProgressLines progress(filter, "boundary quads");
@@ -105,13 +109,56 @@ vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(
   if (!failure.empty())
   {
     failure = "the boundary quads did not pass the validation gate: " + failure;
-    return nullptr;
   }
-  if (!errors.Text().empty())
+  else if (!errors.Text().empty())
   {
     std::cerr << "cmesh: warning: " << errors.Text() << "\n";
   }
   return filter;
+}
+
+} // namespace
+
+vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(vtkPolyData* surface, int targetQuads, bool hausdorff,
+  std::string& failure, bool& invalidInput, double areaBalance, bool areaBalanceGiven)
+{
+  auto filter = BoundaryQuadsRun(surface, targetQuads, hausdorff, areaBalance, failure, invalidInput);
+  if (!filter)
+  {
+    return nullptr;
+  }
+  // A disk whose conformal rectangle shrinks part of it (a head on its shoulders: the crown gets a few coarse
+  // quads) is retried with area balancing, β = 1 then ½, unless the user chose β: the balanced quads are kept when
+  // they pass the gate and are closer to the surface (or when the conformal ones failed the gate).
+  auto distance = [](vtkQuadFromBoundaryMap* f) { return FieldNumber(f->GetOutput(), "HausdorffRelative", -1.0); };
+  const bool rectangle = FieldString(filter->GetOutput(), "Map") == "rectangle";
+  const bool poor = !failure.empty() || distance(filter) > AutomaticBalanceHausdorff;
+  if (!areaBalanceGiven && rectangle && poor)
+  {
+    std::string tried;
+    for (const double balance : { 1.0, 0.5 })
+    {
+      std::string balancedFailure;
+      bool balancedInvalid = false;
+      auto balanced = BoundaryQuadsRun(surface, targetQuads, hausdorff, balance, balancedFailure, balancedInvalid);
+      if (balanced && balancedFailure.empty() && (!failure.empty() || distance(balanced) < distance(filter)))
+      {
+        filter = balanced;
+        failure.clear();
+      }
+      // The gate's reason without its prefix and explanation (given once, for the conformal quads).
+      const std::string prefix = "the boundary quads did not pass the validation gate: ";
+      std::string reason = balancedFailure.rfind(prefix, 0) == 0 ? balancedFailure.substr(prefix.size()) : balancedFailure;
+      reason = reason.substr(0, reason.find(" ("));
+      tried += std::string(tried.empty() ? "" : "; ") + "with area balancing " + (balance == 1.0 ? "1" : "0.5") +
+        ", " + (balancedFailure.empty() ? "passed but farther from the surface" : reason);
+    }
+    if (!failure.empty())
+    {
+      failure += " (retried: " + tried + ")";
+    }
+  }
+  return failure.empty() ? filter : nullptr;
 }
 
 Json BoundaryQuadsJson(vtkPolyData* quads)
@@ -149,6 +196,7 @@ Json BoundaryQuadsJson(vtkPolyData* quads)
   json["closed_boundary_loops"] = FieldNumber(quads, "ClosedBoundaryLoops") == 1.0;
   json["max_boundary_distance_relative"] = FieldNumber(quads, "MaxBoundaryDistanceRelative");
   json["folded_quads"] = static_cast<int>(FieldNumber(quads, "FoldedQuads"));
+  json["area_balance"] = FieldNumber(quads, "AreaBalance");
   json["area_balance_iterations"] = static_cast<int>(FieldNumber(quads, "AreaBalanceIterations"));
   json["folded_quads_before_relaxation"] = static_cast<int>(FieldNumber(quads, "FoldedQuadsBeforeRelaxation"));
   json["relaxation_iterations"] = static_cast<int>(FieldNumber(quads, "RelaxationIterations"));
@@ -193,7 +241,7 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
   bool invalidInput = false;
   const auto filter = GatedBoundaryQuads(input.Surface,
     TargetQuadsArgument(args, cm::SurfaceArea(input.Mesh), 1000, 1), !args.Has("--no-hausdorff"), failure,
-    invalidInput, AreaBalanceArgument(args));
+    invalidInput, AreaBalanceArgument(args), args.Has("--area-balance"));
   if (!filter)
   {
     if (invalidInput)
@@ -221,6 +269,7 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
     {
       json[key] = value;
     }
+    json["area_balance_automatic"] = !args.Has("--area-balance") && FieldNumber(quads, "AreaBalance") > 0.0;
     json["timings_ms"] = { { "read", input.ReadMs }, { "validation", input.ValidationMs },
       { "quads", FieldNumber(quads, "QuadsMs") }, { "total", totalMs } };
     PrintJson(json);
@@ -232,6 +281,12 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
               << FieldNumber(quads, "ConformalModulus") << "), "
               << figures["corners"].size() << " corners, " << figures["interior_singular_vertices"].get<int>()
               << " interior singular vertices\n";
+    if (FieldNumber(quads, "AreaBalance") > 0.0)
+    {
+      std::cout << "area balancing " << FieldNumber(quads, "AreaBalance")
+                << (args.Has("--area-balance") ? "" : " (automatic: the conformal quads missed part of the surface)")
+                << "\n";
+    }
     std::cout << "scaled Jacobian min " << FieldNumber(quads, "MinScaledJacobian") << " mean "
               << FieldNumber(quads, "MeanScaledJacobian") << ", folded quads 0, Hausdorff/diagonal " << hausdorff
               << "\n";

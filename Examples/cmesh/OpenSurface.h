@@ -21,11 +21,17 @@ namespace cmesh
 /// no corner folded against the surface), empty when they pass.
 std::string BoundaryQuadsGateFailure(vtkPolyData* quads);
 
+/// The Hausdorff distance (over the bounding-box diagonal) above which a disk's conformal quads are retried with
+/// area balancing when the user did not choose it.
+constexpr double AutomaticBalanceHausdorff = 0.01;
+
 /// vtkQuadFromBoundaryMap on `surface` held to the gate (BoundaryQuadsGateFailure); null with `failure` set when the
-/// filter fails (`invalidInput` then says whether it blamed its input) or the quads fail the gate.
-vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(
-  vtkPolyData* surface, int targetQuads, bool hausdorff, std::string& failure, bool& invalidInput,
-  double areaBalance = 0.0);
+/// filter fails (`invalidInput` then says whether it blamed its input) or the quads fail the gate. Unless
+/// `areaBalanceGiven`, a disk's rectangle quads that fail the gate or lie farther than AutomaticBalanceHausdorff from
+/// the surface are retried with area balancing 1 and ½, and the balanced ones kept when they pass and are closer
+/// (the output's AreaBalance field says which was used).
+vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(vtkPolyData* surface, int targetQuads, bool hausdorff,
+  std::string& failure, bool& invalidInput, double areaBalance = 0.0, bool areaBalanceGiven = false);
 
 /// The figures of the boundary quads for the JSON reports ("method": "boundary_map", domain, map, corners,
 /// boundary_formula, ...).

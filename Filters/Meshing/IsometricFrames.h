@@ -1,5 +1,5 @@
-// Per-face isometric frames of a triangle mesh, shared by the as-rigid-as-possible area balancing of the integer
-// grid map (AreaBalance.cxx) and of the boundary maps (BoundaryQuadsBalance.cxx). Pure C++ (Eigen).
+// Per-face isometric frames of a triangle mesh, for the as-rigid-as-possible area balancing of the integer grid map
+// (AreaBalance.cxx). Pure C++ (Eigen).
 #pragma once
 
 #include "SurfaceMesh.h"

@@ -175,6 +175,7 @@ int vtkQuadFromBoundaryMap::RequestData(
   cm::SetFieldValue(fd, "ClosedBoundaryLoops", result->ClosedBoundaryLoops ? 1 : 0);
   cm::SetFieldValue(fd, "FoldedQuads", result->FoldedQuads);
   cm::SetFieldValue(fd, "MapFlippedTriangles", result->MapFlippedTriangles);
+  cm::SetFieldValue(fd, "AreaBalance", disk && !result->PolygonMap ? this->AreaBalance : 0.0);
   cm::SetFieldValue(fd, "AreaBalanceIterations", result->AreaBalanceIterations);
   cm::SetFieldValue(fd, "FoldedQuadsBeforeRelaxation", result->FoldedQuadsBeforeRelaxation);
   cm::SetFieldValue(fd, "RelaxationIterations", result->RelaxationIterations);

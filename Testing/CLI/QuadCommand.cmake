@@ -192,6 +192,20 @@ cm_add_cli_test(cli.quad.boundary_disk_area_balance EXIT 0 JSON
   JSON_EQUAL method=boundary_map domain=disk map=rectangle interior_singular_vertices=0 boundary_formula.holds=true
     closed_boundary_loops=true folded_quads=0
   LABELS quad)
+# A disk with a tall bump (z = 0.4 exp(-r^2 / 0.02)): the conformal rectangle gives the bump few quads (Hausdorff
+# 3.4% of the diagonal at 900 quads), so cmesh retries with area balancing (the density-equalizing flow) and keeps
+# it: 0.37%, no fold. --area-balance 0 asks for the conformal quads and gets them.
+cm_add_cli_test(cli.quad.boundary_disk_automatic_balance EXIT 0 JSON
+  ARGS quad "${local}/bump_disk.obj" --target-quads 900 --json
+  JSON_EQUAL method=boundary_map domain=disk map=rectangle area_balance=1.0 area_balance_automatic=true
+    interior_singular_vertices=0 boundary_formula.holds=true closed_boundary_loops=true folded_quads=0
+  STDOUT "\"hausdorff_relative\": 0\.00[0-9]+"
+  LABELS quad)
+cm_add_cli_test(cli.quad.boundary_disk_conformal_when_asked EXIT 0 JSON
+  ARGS quad "${local}/bump_disk.obj" --target-quads 900 --area-balance 0 --json
+  JSON_EQUAL area_balance=0.0 area_balance_automatic=false folded_quads=0
+  STDOUT "\"hausdorff_relative\": 0\.0[1-9][0-9]+"
+  LABELS quad)
 cm_add_cli_test(cli.quad.boundary_open_square_text EXIT 0
   ARGS quad "${local}/open_square.obj" --target-quads 100 --no-hausdorff
   STDOUT "open_square\\.obj: [0-9]+ boundary-aligned quads \\(disk onto its rectangle, modulus 1"

@@ -716,9 +716,10 @@ TEST_P(SharedBoundaryQuads, AlignedQuadsAtFourThousand)
   }
 }
 
-// A square with a tall narrow bump (height 0.5, width 0.1): the conformal rectangle shrinks the bump, so its quads
-// are coarse there. Area balancing (BoundaryQuadOptions::AreaBalance) gives the bump its share of the quads: the
-// Hausdorff distance falls by about half, while the corners, the sides on the boundary, the counts and the fold-free map stay.
+// A square with a narrow bump (height 0.4, σ² = 0.02): the conformal rectangle shrinks the bump, so its quads are
+// coarse there. Area balancing (BoundaryQuadOptions::AreaBalance: the lattice pulled back through the
+// density-equalizing flow of the rectangle) gives the bump its share of the quads: the Hausdorff distance falls to
+// about a quarter, while the corners, the sides on the boundary, the counts and the fold-free map stay.
 TEST(BoundaryQuads, AreaBalanceGivesABumpItsQuads)
 {
   cm::SurfaceMesh mesh = Rectangle(1.0, 1.0, 100, 100);
@@ -754,12 +755,12 @@ TEST(BoundaryQuads, AreaBalanceGivesABumpItsQuads)
               << 100.0 * hausdorff[k] << "% of the diagonal, " << r.AreaBalanceIterations << " iterations\n";
   }
   EXPECT_EQ(corners[0], corners[1]);
-  EXPECT_LT(hausdorff[1], 0.6 * hausdorff[0]); // measured: 1.79% -> 0.92%
+  EXPECT_LT(hausdorff[1], 0.4 * hausdorff[0]); // measured: 1.65% -> 0.45% (as-rigid-as-possible: 0.92%)
 }
 
-// The targets on the face scan, not met yet: 1 triangle flips in the map (the cotan Laplacian of the scan
-// has negative weights; no intrinsic Delaunay remeshing here yet), 4 quads fold, and quads bridge two parts of the
-// surface: Hausdorff 12.5% (quads -> input 11.2%), min scaled Jacobian 0.058 (mean 0.969), 72 x 56 quads.
+// The targets on the face scan (a head on its shoulders), not met yet. Conformal: no map flip, 4 quads fold,
+// Hausdorff 10.0% (the crown gets 5 quads). With the density-equalizing area balancing (β = 1, as here): Hausdorff
+// 1.5% (the eye slits and the mouth), but 37 quads fold where the neck's quads are stretched 8:1.
 TEST(BoundaryQuads, DISABLED_FaceFoldFreeAtOnePercent)
 {
   CM_REQUIRE_SHARED_FILE(path, "b_face1.obj");
@@ -768,6 +769,7 @@ TEST(BoundaryQuads, DISABLED_FaceFoldFreeAtOnePercent)
   ASSERT_TRUE(surface) << error;
   vtkNew<vtkQuadFromBoundaryMap> filter;
   filter->SetInputData(surface);
+  filter->SetAreaBalance(1.0);
   filter->Update();
   ASSERT_NE(filter->GetResult(), nullptr);
   EXPECT_EQ(filter->GetResult()->MapFlippedTriangles, 0);
