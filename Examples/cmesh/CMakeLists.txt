@@ -9,7 +9,7 @@ if (TARGET VTK::RenderingOpenGL2 AND TARGET VTK::IOImage)
   # Offscreen PNG pictures (needs an X server at run time; xvfb-run on headless machines).
   set(cmesh_rendering Pictures.cxx)
 endif ()
-add_executable(cmesh cmesh.cxx CommandLine.cxx SurfaceInput.cxx PipelineSteps.cxx GenusZero.cxx OpenSurface.cxx
+add_executable(cmesh cmesh.cxx CommandLine.cxx SurfaceInput.cxx PipelineSteps.cxx GenusZero.cxx OpenSurface.cxx StrebelBoundary.cxx
   AdaptiveQuads.cxx ${cmesh_rendering} ${cmesh_commands})
 if (cmesh_rendering)
   target_compile_definitions(cmesh PRIVATE CM_HAVE_RENDERING)

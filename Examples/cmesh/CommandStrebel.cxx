@@ -1,6 +1,7 @@
 // cmesh strebel: the orientable Strebel differential Φ = ω² of a closed surface — closed leaves, zeros, critical
 // graph and cylinders (vtkStrebelDifferential).
 #include "CommandLine.h"
+#include "OpenSurface.h"
 #include "PipelineSteps.h"
 #include "SurfaceInput.h"
 
@@ -43,6 +44,14 @@ leaves cut the surface into, with their heights and circumferences in the |Phi| 
                       merge critical levels closer than T x their zeros' 1-ring resolution (default 1, 0: never)
   --hodge-star S      symmetrized (default) or galerkin estimate of the conjugate *h
 
+With boundary (a disk or an annulus): q = dz^2 of the conformal map that cmesh quad uses ("mode": "boundary"). A
+disk's rectangle [0, M] x [0, 1]: leaves v = const from side to side, closed on the double (one cylinder of height
+1 and circumference 2M, simple poles at the 4 corners); an annulus's flat cylinder: leaves parallel to both loops
+(one cylinder, height / circumference = the conformal modulus). Reports boundary_loops, corners, boundary_formula,
+poles, cylinders; -o writes MapCoordinates, LeafCoordinate, OmegaReal, OmegaImag. Other surfaces with boundary
+(genus >= 1, rectilinear polygons, concave planar domains) exit 1 with the reason; --class, --scale, --leaves,
+--critical-out, --picture-out, --critical-level-tolerance and --hodge-star apply to closed surfaces.
+
 Exit codes: 0 success, 2 bad input, 1 no valid result (the reason is printed) or internal error.)";
 
 void Write(vtkPolyData* data, const std::string& path)
@@ -63,6 +72,10 @@ int RunStrebel(const cmesh::Arguments& args)
   }
   // The filter validates the surface itself; its InvalidInput flag tells bad input from failure.
   cmesh::SurfaceInput input = cmesh::ReadSurface(args.Positional[0]);
+  if (cmesh::HasBoundaryEdges(input.Mesh))
+  {
+    return cmesh::RunBoundaryStrebel(args, input, cmesh::MillisecondsSince(start));
+  }
   const std::string star = args.Get("--hodge-star", "symmetrized");
   if (star != "symmetrized" && star != "galerkin")
   {

@@ -320,7 +320,17 @@ Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix
                             "rectangle, polygon or cylinder, or of a symmetric form of its Schottky double (steps.quad "
                             "map, form_zeros; cmesh oneform gives the double's forms)";
   report["steps"]["oneform"] = { { "made", false }, { "reason", formsReason } };
-  report["steps"]["strebel"] = { { "made", false }, { "reason", formsReason } };
+  // A disk's rectangle and an annulus's cylinder are the boundary Strebel differential dz² (cmesh strebel).
+  const cm::BoundaryQuadMesh& map = *filter->GetResult();
+  if ((map.Domain == cm::BoundaryDomain::Disk || map.Domain == cm::BoundaryDomain::Annulus) && !map.PolygonMap)
+  {
+    report["steps"]["strebel"] = BoundaryStrebelFigures(map);
+    report["steps"]["strebel"]["made"] = true;
+  }
+  else
+  {
+    report["steps"]["strebel"] = { { "made", false }, { "reason", formsReason } };
+  }
   report["steps"]["quad"] = BoundaryQuadsJson(quads);
   report["steps"]["quad"]["target_quads"] = targetQuads;
   report["steps"]["hexcheck"] = { { "admits_hex_mesh", nullptr },

@@ -11,6 +11,11 @@
 #include <string>
 
 class vtkPolyData;
+
+namespace cm
+{
+struct BoundaryQuadMesh;
+}
 class vtkQuadFromBoundaryMap;
 
 namespace cmesh
@@ -36,6 +41,20 @@ vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(vtkPolyData* surface,
 /// The figures of the boundary quads for the JSON reports ("method": "boundary_map", domain, map, corners,
 /// boundary_formula, ...).
 Json BoundaryQuadsJson(vtkPolyData* quads);
+
+/// The boundary Strebel differential's figures (mode "boundary", domain, quadratic_differential, conformal_modulus,
+/// boundary_loops, zeros, poles, corners, boundary_formula, double_genus, cylinders) of a disk's rectangle map or an
+/// annulus's cylinder map (Domain Disk or Annulus, not PolygonMap).
+Json BoundaryStrebelFigures(const cm::BoundaryQuadMesh& map);
+
+/// Whether some edge of `mesh` has one face (the surface has boundary).
+bool HasBoundaryEdges(const cm::SurfaceMesh& mesh);
+
+/// `cmesh strebel` on a surface with boundary (StrebelBoundary.cxx): q = dz² of the conformal rectangle of a disk
+/// (1 cylinder on the double, simple poles at the 4 corners) or the flat cylinder of an annulus; other surfaces with
+/// boundary exit 1 with the reason. Writes the surface with `MapCoordinates`, `LeafCoordinate`, `OmegaReal`,
+/// `OmegaImag` (-o).
+int RunBoundaryStrebel(const Arguments& args, SurfaceInput& input, double readMs);
 
 /// `cmesh quad` on a validated surface with boundary (a disk or an annulus).
 int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double readMs);

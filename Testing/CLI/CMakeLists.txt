@@ -261,6 +261,41 @@ cm_add_cli_test(cli.oneform.cycles_in_not_json EXIT 2
   STDERR "is not valid JSON" STDOUT_NOT "."
   REQUIRES "${shared}/g1_torus_gu.obj")
 
+# --- cmesh strebel on surfaces with boundary: dz^2 of the conformal rectangle / flat cylinder ---------------------
+# The 3 x 1 rectangle is its own conformal rectangle: 1 cylinder (height 1, leaves of length 3, circumference 6 on
+# the double), simple poles at the 4 corners, the boundary formula 4 = 4 chi.
+cm_add_cli_test(cli.strebel.boundary_rectangle EXIT 0 JSON
+  ARGS strebel "${local}/rectangle_3x1.obj" --json
+  JSON_EQUAL mode=boundary domain=disk boundary_loops=1 cylinder_count=1 cylinders.0.height=1.0 zeros=[]
+    poles.0.order=-1 poles.3.order=-1 corners.0.valence=2 boundary_formula.sum=4 boundary_formula.holds=true
+    double_genus=0 map_flipped_triangles=0
+  STDOUT "\"leaf_length\": (2\\.99999|3\\.0)"
+  LABELS strebel)
+# The annulus 1 <= r <= 2: the flat cylinder of height log 2 / 2 pi = 0.1103 over circumference 1, no pole.
+cm_add_cli_test(cli.strebel.boundary_annulus EXIT 0 JSON
+  ARGS strebel "${local}/annulus_1_2.obj" --json
+  JSON_EQUAL mode=boundary domain=annulus boundary_loops=2 cylinder_count=1 cylinders.0.circumference=1.0 poles=[]
+    corners=[] boundary_formula.sum=0 boundary_formula.holds=true double_genus=1
+  STDOUT "\"height\": 0\\.110[0-9]*"
+  LABELS strebel)
+cm_add_cli_test(cli.strebel.boundary_text EXIT 0
+  ARGS strebel "${local}/annulus_1_2.obj"
+  STDOUT "an annulus, conformal modulus 0\\.110" "1 cylinder of circumference 1"
+  LABELS strebel)
+# A rectilinear polygon (the L) and a plate with two holes: their cylinders are not computed (exit 1, the reason).
+cm_add_cli_test(cli.strebel.boundary_polygon EXIT 1
+  ARGS strebel "${local}/l_shape_tri.obj"
+  STDERR "rectilinear polygon" "cmesh quad meshes every surface with boundary"
+  LABELS strebel)
+cm_add_cli_test(cli.strebel.boundary_three_loops EXIT 1
+  ARGS strebel "${local}/plate_two_holes.obj"
+  STDERR "genus 0 with 3 boundary loops"
+  LABELS strebel)
+cm_add_cli_test(cli.strebel.boundary_class_option EXIT 2
+  ARGS strebel "${local}/annulus_1_2.obj" --class meridians
+  STDERR "--class applies to closed surfaces"
+  LABELS strebel)
+
 # --- cmesh convert: .msh read back by Gmsh itself, Exodus II read back by VTK ------------------------------
 set(converted "${CMAKE_CURRENT_BINARY_DIR}/converted")
 file(MAKE_DIRECTORY "${converted}")
@@ -330,6 +365,12 @@ cm_add_cli_test(cli.pipeline.open_plate EXIT 0 JSON
     steps.quad.boundary_formula.holds=true steps.quad.boundary_formula.sum=-4 steps.quad.closed_boundary_loops=true
     steps.quad.folded_quads=0 steps.oneform.made=false steps.strebel.made=false steps.hexcheck.admits_hex_mesh=null
     steps.hex.made=false "steps.hex.reason=the surface is not closed: it bounds no solid" singularities=none)
+# An annulus: its flat cylinder is the boundary Strebel differential, reported as steps.strebel.
+cm_add_cli_test(cli.pipeline.open_annulus EXIT 0 JSON
+  ARGS pipeline "${local}/annulus_1_2.obj" --target-quads 300 -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline-annulus"
+    --no-pictures --quiet
+  JSON_EQUAL steps.quad.map=cylinder steps.strebel.made=true steps.strebel.mode=boundary steps.strebel.domain=annulus
+    steps.strebel.cylinder_count=1 steps.strebel.poles=[] steps.oneform.made=false)
 # With boundary: the forms of the Schottky double. The annulus 1 < r < 2 doubles to the torus tau = i pi / log 2
 # = 4.532i; a disk doubles to a sphere and has none.
 cm_add_cli_test(cli.oneform.annulus_double EXIT 0 JSON
