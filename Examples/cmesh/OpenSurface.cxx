@@ -152,6 +152,10 @@ vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(vtkPolyData* surface,
       reason = reason.substr(0, reason.find(" ("));
       tried += std::string(tried.empty() ? "" : "; ") + "with area balancing " + (balance == 1.0 ? "1" : "0.5") +
         ", " + (balancedFailure.empty() ? "passed but farther from the surface" : reason);
+      if (failure.empty() && distance(filter) <= AutomaticBalanceHausdorff)
+      {
+        break; // good enough: β = ½ is tried only when β = 1 fails or stays off the surface
+      }
     }
     if (!failure.empty())
     {

@@ -47,6 +47,7 @@ public:
   {
     const int nx = static_cast<int>(cells.rows()), ny = static_cast<int>(cells.cols());
     this->Coefficients = this->Cx * cells * this->Cy.transpose();
+    this->Floor = 1e-12 * std::max(cells.mean(), std::numeric_limits<double>::min());
     this->Hx = size.x() / nx;
     this->Hy = size.y() / ny;
     this->Lambda.resize(nx);
@@ -82,7 +83,8 @@ public:
       for (int j = 0; j <= ny; ++j)
       {
         const int i0 = std::max(0, i - 1), i1 = std::min(nx - 1, i), j0 = std::max(0, j - 1), j1 = std::min(ny - 1, j);
-        const double mean = 0.25 * (rho(i0, j0) + rho(i1, j0) + rho(i0, j1) + rho(i1, j1));
+        // Floored: an empty neighbourhood (no mass at all, only at t = 0) must not divide by zero.
+        const double mean = std::max(0.25 * (rho(i0, j0) + rho(i1, j0) + rho(i0, j1) + rho(i1, j1)), this->Floor);
         const double dx = i0 == i1 ? 0.0 : 0.5 * (rho(i1, j0) + rho(i1, j1) - rho(i0, j0) - rho(i0, j1)) / this->Hx;
         const double dy = j0 == j1 ? 0.0 : 0.5 * (rho(i0, j1) + rho(i1, j1) - rho(i0, j0) - rho(i1, j0)) / this->Hy;
         vx(i, j) = -dx / mean;
@@ -116,7 +118,7 @@ private:
   }
 
   Eigen::MatrixXd Cx, Cy, Coefficients;
-  double Hx = 1.0, Hy = 1.0;
+  double Hx = 1.0, Hy = 1.0, Floor = 0.0;
   std::vector<double> Lambda, Mu;
 };
 
