@@ -44,13 +44,15 @@ leaves cut the surface into, with their heights and circumferences in the |Phi| 
                       merge critical levels closer than T x their zeros' 1-ring resolution (default 1, 0: never)
   --hodge-star S      symmetrized (default) or galerkin estimate of the conjugate *h
 
-With boundary (a disk or an annulus): q = dz^2 of the conformal map that cmesh quad uses ("mode": "boundary"). A
-disk's rectangle [0, M] x [0, 1]: leaves v = const from side to side, closed on the double (one cylinder of height
-1 and circumference 2M, simple poles at the 4 corners); an annulus's flat cylinder: leaves parallel to both loops
-(one cylinder, height / circumference = the conformal modulus). Reports boundary_loops, corners, boundary_formula,
-poles, cylinders; -o writes MapCoordinates, LeafCoordinate, OmegaReal, OmegaImag. Other surfaces with boundary
-(genus >= 1, rectilinear polygons, concave planar domains) exit 1 with the reason; --class, --scale, --leaves,
---critical-out, --picture-out, --critical-level-tolerance and --hodge-star apply to closed surfaces.
+With boundary (genus 0): q = dz^2 of the flat map that cmesh quad uses ("mode": "boundary"). A disk's rectangle
+[0, M] x [0, 1]: leaves v = const from side to side, closed on the double (one cylinder of height 1 and
+circumference 2M, simple poles at the 4 corners); an annulus's flat cylinder: leaves parallel to both loops (one
+cylinder, height / circumference = the conformal modulus); a rectilinear domain (an L, a plate with rectangular
+holes): its horizontal leaves, cut into cylinders at the corners' levels (simple poles at convex corners, simple
+zeros at reflex ones). Reports boundary_loops, corners, boundary_formula, poles, zeros, cylinders; -o writes
+MapCoordinates, LeafCoordinate, OmegaReal, OmegaImag. Genus >= 1 with boundary and planar domains with no
+rectilinear polygon exit 1 with the reason; --class, --scale, --leaves, --critical-out, --picture-out,
+--critical-level-tolerance and --hodge-star apply to closed surfaces.
 
 Exit codes: 0 success, 2 bad input, 1 no valid result (the reason is printed) or internal error.)";
 

@@ -15,6 +15,7 @@ class vtkPolyData;
 namespace cm
 {
 struct BoundaryQuadMesh;
+class MeshTopology;
 }
 class vtkQuadFromBoundaryMap;
 
@@ -47,13 +48,18 @@ Json BoundaryQuadsJson(vtkPolyData* quads);
 /// annulus's cylinder map (Domain Disk or Annulus, not PolygonMap).
 Json BoundaryStrebelFigures(const cm::BoundaryQuadMesh& map);
 
+/// The same for a rectilinear domain's polygon map (PolygonMap): its cylinders, poles (convex corners) and zeros
+/// (reflex corners), and `total_area`, the flat area the cylinders tile.
+Json PolygonStrebelFigures(const cm::BoundaryQuadMesh& map, const cm::MeshTopology& topology);
+
 /// Whether some edge of `mesh` has one face (the surface has boundary).
 bool HasBoundaryEdges(const cm::SurfaceMesh& mesh);
 
 /// `cmesh strebel` on a surface with boundary (StrebelBoundary.cxx): q = dz² of the conformal rectangle of a disk
-/// (1 cylinder on the double, simple poles at the 4 corners) or the flat cylinder of an annulus; other surfaces with
-/// boundary exit 1 with the reason. Writes the surface with `MapCoordinates`, `LeafCoordinate`, `OmegaReal`,
-/// `OmegaImag` (-o).
+/// (1 cylinder on the double, simple poles at the 4 corners), the flat cylinder of an annulus, or the polygon of a
+/// rectilinear domain (its horizontal leaves cut into cylinders at the corners' levels); genus ≥ 1 and planar domains
+/// with no rectilinear polygon exit 1 with the reason. Writes the surface with `MapCoordinates`, `LeafCoordinate`,
+/// `OmegaReal`, `OmegaImag` (-o).
 int RunBoundaryStrebel(const Arguments& args, SurfaceInput& input, double readMs);
 
 /// `cmesh quad` on a validated surface with boundary (a disk or an annulus).

@@ -4,7 +4,9 @@
 // pillowcase): one cylinder of height 1 and circumference 2M, with simple poles of q at the 4 corners. On an annulus
 // mapped onto the flat cylinder, the leaves are the loops u = const parallel to the boundary: one cylinder whose
 // height over its circumference is the conformal modulus, no zero, no pole. Both are Strebel differentials with the
-// boundary as leaves (or, on the disk, as leaves and orthogonal trajectories): seed 000's boundary alignment.
+// boundary as leaves (or, on the disk, as leaves and orthogonal trajectories): seed 000's boundary alignment. On a
+// rectilinear domain (an L, a plate with rectangular holes) the horizontal leaves of the flat metric are cut into
+// cylinders at the corners' levels: convex corners are simple poles of q on the double, reflex ones simple zeros.
 #include "OpenSurface.h"
 
 #include "BoundaryQuads.h"
@@ -22,6 +24,8 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <functional>
+#include <numeric>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -113,6 +117,124 @@ Json BoundaryStrebelFigures(const cm::BoundaryQuadMesh& map)
   return json;
 }
 
+Json PolygonStrebelFigures(const cm::BoundaryQuadMesh& map, const cm::MeshTopology& topology)
+{
+  // The flat coordinates, scaled so that the bounding box is 1 high (as the rectangle [0, M] × [0, 1]).
+  Eigen::AlignedBox2d box;
+  for (const auto& loop : topology.BoundaryLoops())
+  {
+    for (int v : loop)
+    {
+      box.extend(map.Map[v]);
+    }
+  }
+  const double height = box.sizes().y(), tolerance = 1e-6;
+  auto at = [&](int v) { return Eigen::Vector2d((map.Map[v] - box.min()) / height); };
+  // Critical levels: the corners' (a convex corner is a simple pole of q on the double, a reflex one a simple zero).
+  std::vector<double> levels;
+  Json poles = Json::array(), zeros = Json::array(), corners = Json::array();
+  long long sum = 0;
+  for (size_t c = 0; c < map.Corners.size(); ++c)
+  {
+    const bool convex = map.CornerQuads[c] == 1;
+    (convex ? poles : zeros).push_back({ { "vertex", map.Corners[c] }, { "order", convex ? -1 : 1 } });
+    corners.push_back({ { "vertex", map.Corners[c] }, { "valence", map.CornerQuads[c] + 1 } });
+    sum += 2 - map.CornerQuads[c]; // 3 − edge valence
+    levels.push_back(at(map.Corners[c]).y());
+  }
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end(), [&](double a, double b) { return b - a < tolerance; }),
+    levels.end());
+  // Between two consecutive levels every horizontal leaf crosses the domain in the same intervals (even–odd rule
+  // on the boundary edges): each is a band of a cylinder. Bands with the same interval on either side of a level
+  // are one cylinder unless a corner lies on that level within it (the leaf there is critical).
+  struct Band
+  {
+    int Level;
+    double Left, Right;
+  };
+  std::vector<Band> bands;
+  for (size_t k = 0; k + 1 < levels.size(); ++k)
+  {
+    const double y = 0.5 * (levels[k] + levels[k + 1]);
+    std::vector<double> crossings;
+    for (const auto& loop : topology.BoundaryLoops())
+    {
+      for (size_t i = 0; i < loop.size(); ++i)
+      {
+        const Eigen::Vector2d a = at(loop[i]), b = at(loop[(i + 1) % loop.size()]);
+        if ((a.y() < y) != (b.y() < y))
+        {
+          crossings.push_back(a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
+        }
+      }
+    }
+    std::sort(crossings.begin(), crossings.end());
+    for (size_t i = 0; i + 1 < crossings.size(); i += 2)
+    {
+      bands.push_back({ static_cast<int>(k), crossings[i], crossings[i + 1] });
+    }
+  }
+  std::vector<int> parent(bands.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int i) { return parent[i] == i ? i : parent[i] = find(parent[i]); };
+  for (size_t i = 0; i < bands.size(); ++i)
+  {
+    for (size_t j = 0; j < bands.size(); ++j)
+    {
+      if (bands[j].Level != bands[i].Level + 1 || std::abs(bands[i].Left - bands[j].Left) > tolerance ||
+        std::abs(bands[i].Right - bands[j].Right) > tolerance)
+      {
+        continue;
+      }
+      const double level = levels[bands[j].Level];
+      bool critical = false;
+      for (int c : map.Corners)
+      {
+        const Eigen::Vector2d p = at(c);
+        critical = critical || (std::abs(p.y() - level) < tolerance && p.x() > bands[i].Left - tolerance &&
+                                 p.x() < bands[i].Right + tolerance);
+      }
+      if (!critical)
+      {
+        parent[find(static_cast<int>(j))] = find(static_cast<int>(i));
+      }
+    }
+  }
+  std::map<int, std::pair<double, double>> cylinders; // root: (height, leaf length)
+  for (size_t i = 0; i < bands.size(); ++i)
+  {
+    auto& c = cylinders[find(static_cast<int>(i))];
+    c.first += levels[bands[i].Level + 1] - levels[bands[i].Level];
+    c.second = bands[i].Right - bands[i].Left;
+  }
+  Json list = Json::array();
+  double area = 0.0;
+  for (const auto& [root, c] : cylinders)
+  {
+    list.push_back({ { "height", c.first }, { "leaf_length", c.second }, { "circumference_on_double", 2 * c.second } });
+    area += c.first * c.second;
+  }
+  const int loops = static_cast<int>(topology.BoundaryLoops().size()), chi = 2 - loops;
+  Json json;
+  json["mode"] = "boundary";
+  json["domain"] = loops == 1 ? "disk" : "planar";
+  json["quadratic_differential"] = "dz^2 of the rectilinear polygon's flat metric (bounding box 1 high)";
+  json["conformal_modulus"] = box.sizes().x() / height;
+  json["boundary_loops"] = loops;
+  json["boundary_leaves"] = "the horizontal sides are leaves, the vertical ones orthogonal trajectories";
+  json["zeros"] = zeros;
+  json["poles"] = poles;
+  json["corners"] = corners;
+  json["boundary_formula"] = { { "sum", sum }, { "euler_characteristic", chi }, { "holds", sum == 4 * chi } };
+  json["double_genus"] = loops - 1;
+  json["cylinder_count"] = list.size();
+  json["cylinders"] = list;
+  json["total_area"] = area; // Σ height × leaf length: the polygon's flat area (the bands tile it)
+  json["map_flipped_triangles"] = map.MapFlippedTriangles;
+  return json;
+}
+
 bool HasBoundaryEdges(const cm::SurfaceMesh& mesh)
 {
   std::map<std::pair<int, int>, int> uses;
@@ -157,12 +279,12 @@ int RunBoundaryStrebel(const Arguments& args, SurfaceInput& input, double readMs
   {
     throw BadInput("'" + name + "' is not a valid input: " + input.Report.ErrorMessage());
   }
-  const std::string supported = " (the boundary Strebel differential is computed for disks mapped onto a rectangle "
-                                "and for annuli; other surfaces with boundary need the cylinders of a rectilinear "
-                                "polygon's flat metric or of a symmetric form on the double, which are not computed "
-                                "here). cmesh quad meshes every surface with boundary; cmesh oneform gives the "
+  const std::string supported = " (the boundary Strebel differential is computed for disks, annuli and rectilinear "
+                                "polygons, from their flat maps; other surfaces with boundary need the cylinders of a "
+                                "symmetric form on the double, whose leaves need not close, and these are not "
+                                "computed). cmesh quad meshes every surface with boundary; cmesh oneform gives the "
                                 "symmetric forms of the double";
-  if (input.Report.Summary.Genus() > 0 || input.Report.Summary.BoundaryLoops > 2)
+  if (input.Report.Summary.Genus() > 0)
   {
     throw Failure("'" + name + "': genus " + std::to_string(input.Report.Summary.Genus()) + " with " +
       std::to_string(input.Report.Summary.BoundaryLoops) + " boundary loops" + supported);
@@ -174,15 +296,17 @@ int RunBoundaryStrebel(const Arguments& args, SurfaceInput& input, double readMs
   filter->SetComputeHausdorff(false);
   filter->Update();
   const cm::BoundaryQuadMesh* map = filter->GetResult();
-  if (!map)
+  const bool polygon = map && map->PolygonMap;
+  const bool disk = map && !polygon && map->Domain == cm::BoundaryDomain::Disk;
+  const bool annulus = map && !polygon && map->Domain == cm::BoundaryDomain::Annulus;
+  if (!map && filter->GetInvalidInput())
   {
-    ThrowFilterFailure(name, errors, filter->GetInvalidInput());
+    ThrowFilterFailure(name, errors, true);
   }
-  const bool disk = map->Domain == cm::BoundaryDomain::Disk, annulus = map->Domain == cm::BoundaryDomain::Annulus;
-  if (!(disk || annulus) || map->PolygonMap)
+  if (!(polygon || disk || annulus))
   {
-    throw Failure("'" + name + "': its sharp turns make it a rectilinear polygon, whose flat metric's horizontal " +
-      "leaves are cut into several cylinders at the reflex corners" + supported);
+    throw Failure("'" + name + "': genus 0 with " + std::to_string(input.Report.Summary.BoundaryLoops) +
+      " boundary loops whose turns make no rectilinear polygon" + supported);
   }
   // z = x + i y: the disk's rectangle [0, M] × [0, 1] (leaves y = v); the annulus's cylinder of circumference 1 and
   // height M (leaves y = M u, x = v mod 1).
@@ -201,10 +325,10 @@ int RunBoundaryStrebel(const Arguments& args, SurfaceInput& input, double readMs
   for (int v = 0; v < nv; ++v)
   {
     const Eigen::Vector2d& m = map->Map[v];
-    x[v] = disk ? modulus * m.x() : m.y();
-    y[v] = disk ? m.y() : modulus * m.x();
+    x[v] = polygon ? m.x() : disk ? modulus * m.x() : m.y();
+    y[v] = polygon ? m.y() : disk ? m.y() : modulus * m.x();
     coordinates->InsertNextTuple2(x[v], y[v]);
-    leaf->InsertNextTuple1(disk ? m.y() : m.x());
+    leaf->InsertNextTuple1(polygon || disk ? m.y() : m.x());
   }
   output->GetPointData()->AddArray(coordinates);
   output->GetPointData()->AddArray(leaf);
@@ -217,7 +341,7 @@ int RunBoundaryStrebel(const Arguments& args, SurfaceInput& input, double readMs
       throw BadInput(error);
     }
   }
-  const Json figures = BoundaryStrebelFigures(*map);
+  const Json figures = polygon ? PolygonStrebelFigures(*map, *input.Report.Topology) : BoundaryStrebelFigures(*map);
   const double totalMs = readMs + MillisecondsSince(start);
   if (args.Has("--json"))
   {
@@ -234,8 +358,16 @@ int RunBoundaryStrebel(const Arguments& args, SurfaceInput& input, double readMs
   else
   {
     std::cout << name << ": " << nv << " vertices, " << input.Mesh.NumberOfFaces() << " faces, "
-              << (disk ? "a disk" : "an annulus") << ", conformal modulus " << modulus << "\n";
-    if (disk)
+              << (polygon ? "a rectilinear domain" : disk ? "a disk" : "an annulus") << ", conformal modulus "
+              << (polygon ? figures["conformal_modulus"].get<double>() : modulus) << "\n";
+    if (polygon)
+    {
+      std::cout << "q = dz^2 of the rectilinear polygon: " << figures["cylinder_count"].get<int>()
+                << " cylinders (their bands cut at the corners' levels), " << figures["poles"].size()
+                << " simple poles at the convex corners, " << figures["zeros"].size()
+                << " simple zeros at the reflex ones\n";
+    }
+    else if (disk)
     {
       std::cout << "q = dz^2 of the rectangle [0, " << modulus << "] x [0, 1]: 1 cylinder of height 1 (leaves of "
                 << "length " << modulus << " from side to side, closed on the double), simple poles at the corners";

@@ -282,14 +282,28 @@ cm_add_cli_test(cli.strebel.boundary_text EXIT 0
   ARGS strebel "${local}/annulus_1_2.obj"
   STDOUT "an annulus, conformal modulus 0\\.110" "1 cylinder of circumference 1"
   LABELS strebel)
-# A rectilinear polygon (the L) and a plate with two holes: their cylinders are not computed (exit 1, the reason).
-cm_add_cli_test(cli.strebel.boundary_polygon EXIT 1
-  ARGS strebel "${local}/l_shape_tri.obj"
-  STDERR "rectilinear polygon" "cmesh quad meshes every surface with boundary"
+# Rectilinear domains: the horizontal leaves of the flat metric, cut at the corners' levels. The L (a 2 x 2 square
+# minus a quadrant, bounding box scaled to height 1): 2 cylinders (the full-width lower half, the upper left
+# quarter), simple poles at its 5 convex corners and a simple zero at the reflex one (-5 + 1 = -4 on the sphere).
+cm_add_cli_test(cli.strebel.boundary_l_shape EXIT 0 JSON
+  ARGS strebel "${local}/l_shape_tri.obj" --json
+  JSON_EQUAL mode=boundary domain=disk cylinder_count=2 cylinders.0.height=0.5 cylinders.0.leaf_length=1.0
+    cylinders.1.leaf_length=0.5 total_area=0.75 zeros.0.order=1 poles.4.order=-1 boundary_formula.sum=4
+    boundary_formula.holds=true double_genus=0
   LABELS strebel)
-cm_add_cli_test(cli.strebel.boundary_three_loops EXIT 1
-  ARGS strebel "${local}/plate_two_holes.obj"
-  STDERR "genus 0 with 3 boundary loops"
+# The plate with two square holes (3 loops, its double has genus 2): 5 cylinders, the middle band cut in 3 by the
+# holes; 4 poles and 8 zeros (-4 + 8 = 4 = 4 * 2 - 4); the bands tile the flat area 2 - 2/9.
+cm_add_cli_test(cli.strebel.boundary_plate EXIT 0 JSON
+  ARGS strebel "${local}/plate_two_holes.obj" --json
+  JSON_EQUAL mode=boundary domain=planar boundary_loops=3 cylinder_count=5 double_genus=2 boundary_formula.sum=-4
+    boundary_formula.holds=true
+  STDOUT "\"total_area\": 1\\.777"
+  LABELS strebel)
+# Genus 1 with boundary: a symmetric form's leaves need not close; not computed (exit 1, the reason).
+cm_add_cli_test(cli.strebel.boundary_genus_one EXIT 1
+  ARGS strebel "${shared}/b_chipped_torus.obj"
+  STDERR "genus 1 with 1 boundary loops" "cmesh quad meshes every surface with boundary"
+  REQUIRES "${shared}/b_chipped_torus.obj"
   LABELS strebel)
 cm_add_cli_test(cli.strebel.boundary_class_option EXIT 2
   ARGS strebel "${local}/annulus_1_2.obj" --class meridians
