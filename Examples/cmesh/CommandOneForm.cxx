@@ -275,6 +275,22 @@ int RunOneForm(const cmesh::Arguments& args)
           { "boundary_order", symmetric->BoundaryZeroOrder[k] } });
       }
       json["symmetric_zero_orders"] = counts;
+      // The boundary formula of the quads each form's grid map gives (an interior zero of order m: valence
+      // 4(m + 1); a boundary one: 2(m + 1) quads), Σ_int (4 − valence) + Σ_bdry (3 − edge valence) = 4χ, i.e.
+      // −4 × interior − 2 × boundary = 4χ, the same as 2 × interior + boundary = −2χ = 2G − 2 on the double. The
+      // forms have no corners.
+      const int chi = 2 - 2 * input.Report.Summary.Genus() - input.Report.Summary.BoundaryLoops;
+      cmesh::Json sums = cmesh::Json::array();
+      bool holds = true;
+      for (int k = 0; k < g; ++k)
+      {
+        const int sum = -4 * symmetric->InteriorZeroOrder[k] - 2 * symmetric->BoundaryZeroOrder[k];
+        sums.push_back(sum);
+        holds = holds && sum == 4 * chi;
+      }
+      json["corners"] = cmesh::Json::array();
+      json["boundary_formula"] = { { "sum", sums.empty() ? cmesh::Json(nullptr) : sums[0] }, { "per_form", sums },
+        { "euler_characteristic", chi }, { "holds", holds } };
     }
     json["timings_ms"] = { { "read", input.ReadMs },
       { "topology", forms->TopologyMs }, { "factorization", forms->FactorizationMs }, { "solve", forms->SolveMs },

@@ -389,12 +389,17 @@ cm_add_cli_test(cli.pipeline.open_annulus EXIT 0 JSON
 # = 4.532i; a disk doubles to a sphere and has none.
 cm_add_cli_test(cli.oneform.annulus_double EXIT 0 JSON
   ARGS oneform "${local}/annulus_1_2.obj" --json
-  JSON_EQUAL genus=0 boundary_loops=2 forms_on=double_cover forms_genus=1
+  JSON_EQUAL genus=0 boundary_loops=2 forms_on=double_cover forms_genus=1 corners=[] boundary_formula.sum=0
+    boundary_formula.holds=true
   STDOUT "\"imag_min_eigenvalue\": 4\\.5[23][0-9]*")
-# The forms written are the double's symmetric ones: Im of each vanishes on the boundary (a leaf, to rounding).
+# The forms written are the double's symmetric ones: Im of each vanishes on the boundary (a leaf, to rounding). Their
+# zeros (total order 2 on the genus-2 double, on the boundary here) satisfy the boundary formula of the quads of
+# their grid maps: -4 x interior - 2 x boundary orders = 4 chi = -4.
 cm_add_cli_test(cli.oneform.plate_symmetric_forms EXIT 0 JSON
   ARGS oneform "${local}/plate_two_holes.obj" --json
-  JSON_EQUAL forms_genus=2 boundary_alignment=leaf symmetric_zero_orders.1.form=1
+  JSON_EQUAL forms_genus=2 boundary_alignment=leaf symmetric_zero_orders.1.form=1 corners=[]
+    boundary_formula.euler_characteristic=-1 boundary_formula.per_form.0=-4 boundary_formula.per_form.1=-4
+    boundary_formula.holds=true
   STDOUT "\"boundary_leaf_residual\": [0-9.]+e-1[0-9]")
 cm_add_cli_test(cli.oneform.boundary_alignment_unknown EXIT 2
   ARGS oneform "${local}/plate_two_holes.obj" --boundary-alignment tangent
