@@ -46,11 +46,12 @@ cm::SurfaceMesh Grid(int n, Drop drop, Place place)
   return mesh;
 }
 
-void Run(benchmark::State& state, const cm::SurfaceMesh& mesh)
+void Run(benchmark::State& state, const cm::SurfaceMesh& mesh, double areaBalance = 0.0)
 {
   const cm::MeshTopology topology(mesh.NumberOfPoints(), mesh.Faces);
   cm::BoundaryQuadOptions options;
   options.TargetQuadCount = 4000;
+  options.AreaBalance = areaBalance;
   for (auto _ : state)
   {
     cm::BoundaryQuadMesh result;
@@ -65,6 +66,7 @@ void Run(benchmark::State& state, const cm::SurfaceMesh& mesh)
     state.counters["polygon"] = result.PolygonMap ? 1.0 : 0.0;
     state.counters["corner_cones"] = result.CornerCones ? 1.0 : 0.0;
     state.counters["folded"] = result.FoldedQuads;
+    state.counters["balance_steps"] = result.AreaBalanceIterations;
   }
   state.counters["vertices"] = mesh.NumberOfPoints();
 }
@@ -79,6 +81,19 @@ void BumpyDisk(benchmark::State& state)
       return Eigen::Vector3d(u, v, 0.2 * std::sin(3.0 * u) * std::sin(3.0 * v));
     });
   Run(state, disk);
+}
+
+// The same disk with a tall Gaussian bump (0.8 exp(−r²/0.08)), area-balanced (β = 1): the density-equalizing flow's
+// cost on 80k vertices (what `cmesh quad` adds when it retries a disk whose conformal quads miss the bump).
+void BumpyDiskBalanced(benchmark::State& state)
+{
+  static const cm::SurfaceMesh disk = Grid(
+    282, [](double, double) { return false; },
+    [](double x, double y) {
+      const double u = x * std::sqrt(1.0 - 0.5 * y * y), v = y * std::sqrt(1.0 - 0.5 * x * x);
+      return Eigen::Vector3d(u, v, 0.8 * std::exp(-(u * u + v * v) / 0.08));
+    });
+  Run(state, disk, 1.0);
 }
 
 // The L = [−1, 1]² without its upper right quarter, with bumps.
@@ -170,6 +185,7 @@ void TorusWithRoundHole(benchmark::State& state)
 
 BENCHMARK(BumpyEllipticPlateWithRoundHoles)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BumpyDisk)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BumpyDiskBalanced)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BumpyLShape)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(TorusWithSquareHole)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(TorusWithRoundHole)->Unit(benchmark::kMillisecond)->Iterations(1);
