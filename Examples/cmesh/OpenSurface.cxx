@@ -2,9 +2,11 @@
 #include "PipelineSteps.h"
 
 #include "BoundaryQuads.h"
+#include "MeshTopology.h"
 #include "QuadMeshing.h"
 #include "vtkQuadFromBoundaryMap.h"
 
+#include "cmMeshConversion.h"
 #include "cmMeshIO.h"
 #ifdef CM_HAVE_RENDERING
 #include "Pictures.h"
@@ -324,9 +326,18 @@ Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix
                             "rectangle, polygon or cylinder, or of a symmetric form of its Schottky double (steps.quad "
                             "map, form_zeros; cmesh oneform gives the double's forms)";
   report["steps"]["oneform"] = { { "made", false }, { "reason", formsReason } };
-  // A disk's rectangle and an annulus's cylinder are the boundary Strebel differential dz² (cmesh strebel).
+  // A disk's rectangle, an annulus's cylinder and a rectilinear domain's polygon are the boundary Strebel
+  // differential dz² (cmesh strebel).
   const cm::BoundaryQuadMesh& map = *filter->GetResult();
-  if ((map.Domain == cm::BoundaryDomain::Disk || map.Domain == cm::BoundaryDomain::Annulus) && !map.PolygonMap)
+  cm::SurfaceMesh mesh;
+  std::string conversionError;
+  if (map.PolygonMap && cm::FromPolyData(surface, mesh, conversionError) &&
+    static_cast<int>(map.Map.size()) == mesh.NumberOfPoints())
+  {
+    report["steps"]["strebel"] = PolygonStrebelFigures(map, cm::MeshTopology(mesh.NumberOfPoints(), mesh.Faces));
+    report["steps"]["strebel"]["made"] = true;
+  }
+  else if ((map.Domain == cm::BoundaryDomain::Disk || map.Domain == cm::BoundaryDomain::Annulus) && !map.PolygonMap)
   {
     report["steps"]["strebel"] = BoundaryStrebelFigures(map);
     report["steps"]["strebel"]["made"] = true;

@@ -370,14 +370,16 @@ cm_add_cli_test(cli.pipeline.genus_zero_pictures EXIT 0 JSON
   JSON_EQUAL "pictures.0=${CMAKE_CURRENT_BINARY_DIR}/pipeline-g0-pictures/ellipsoid_321_642-quads.png"
     "pictures.1=${CMAKE_CURRENT_BINARY_DIR}/pipeline-g0-pictures/ellipsoid_321_642-hex.png" steps.hex.made=true
   LABELS rendering)
-# With boundary: the boundary-aligned quads (here the plate with two square holes onto its polygon), and the steps
-# that need a closed surface say why they are not made.
+# With boundary: the boundary-aligned quads (here the plate with two square holes onto its polygon), the boundary
+# Strebel differential of that polygon (5 cylinders, as cmesh strebel), and the steps that need a closed surface say
+# why they are not made.
 cm_add_cli_test(cli.pipeline.open_plate EXIT 0 JSON
   ARGS pipeline "${local}/plate_two_holes.obj" --target-quads 1300 -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline-open"
     --no-pictures --quiet
   JSON_EQUAL steps.quad.method=boundary_map steps.quad.map=polygon steps.quad.domain=planar steps.quad.quads=1300
     steps.quad.boundary_formula.holds=true steps.quad.boundary_formula.sum=-4 steps.quad.closed_boundary_loops=true
-    steps.quad.folded_quads=0 steps.oneform.made=false steps.strebel.made=false steps.hexcheck.admits_hex_mesh=null
+    steps.quad.folded_quads=0 steps.oneform.made=false steps.strebel.made=true steps.strebel.cylinder_count=5
+    steps.strebel.double_genus=2 steps.hexcheck.admits_hex_mesh=null
     steps.hex.made=false "steps.hex.reason=the surface is not closed: it bounds no solid" singularities=none)
 # An annulus: its flat cylinder is the boundary Strebel differential, reported as steps.strebel.
 cm_add_cli_test(cli.pipeline.open_annulus EXIT 0 JSON
