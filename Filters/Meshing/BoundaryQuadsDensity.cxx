@@ -197,6 +197,25 @@ Eigen::MatrixXd RasterizedDensity(const FaceList& faces, const std::vector<doubl
       cells(x0, y0) += mass[f];
       continue;
     }
+    if ((x1 - x0 + 1) * (y1 - y0 + 1) > 256)
+    {
+      // A triangle over many cells (a long sliver the flow stretched): its mass spread over the centroids of the
+      // k² triangles of its regular subdivision, which bounds the work per triangle.
+      const int k = 1 + static_cast<int>(std::sqrt(double((x1 - x0 + 1) * (y1 - y0 + 1))));
+      for (int i = 0; i < k; ++i)
+      {
+        for (int j = 0; i + j < k; ++j)
+        {
+          for (int up = 0; up < (i + j + 1 < k ? 2 : 1); ++up)
+          {
+            const double a = (i + (up == 0 ? 1.0 : 2.0) / 3.0) / k, b = (j + (up == 0 ? 1.0 : 2.0) / 3.0) / k;
+            const Eigen::Vector2d p = triangle[0] + a * (triangle[1] - triangle[0]) + b * (triangle[2] - triangle[0]);
+            cells(cellOf(p, 0), cellOf(p, 1)) += mass[f] / (k * k);
+          }
+        }
+      }
+      continue;
+    }
     double covered = 0.0;
     std::vector<std::tuple<int, int, double>> overlaps;
     for (int x = x0; x <= x1; ++x)
