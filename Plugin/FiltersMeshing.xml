@@ -295,9 +295,9 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="AreaBalance" command="SetAreaBalance" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Disks: 0 keeps the conformal rectangle map's lattice, 1 pulls it back through a
-          density-equalizing flow of the rectangle, towards quads of equal surface area (protrusions get their
-          share). Corners, sides and counts are unchanged.</Documentation>
+        <Documentation>0 keeps the conformal map's lattice; 1 pulls a disk's or an annulus's lattice back through a
+          density-equalizing flow of its rectangle or cylinder, towards quads of equal surface area (protrusions
+          get their share). Corners, sides and counts are unchanged; polygon maps are not balanced.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ComputeHausdorff" command="SetComputeHausdorff" number_of_elements="1"
         default_values="1">

@@ -88,11 +88,12 @@ metric and its iso-lines (vtkQuadFromConeMetric). Default target 4000 quads. The
                      small, e.g. ears); 1 deforms the grid map, as rigidly as possible and without folds,
                      towards quads of equal surface area (same valences, zeros, quad count and periods; the
                      quads are no longer conformal). Reports area_distortion before and after. With
-                     boundary (a disk mapped onto a rectangle): the lattice is pulled back through a
-                     density-equalizing flow of the rectangle towards quads of equal surface area, each side
-                     sliding along its line (JSON area_balance, area_balance_iterations); without the option
-                     a disk whose conformal quads fail the gate or lie more than 1% of the diagonal off the
-                     surface is retried with B = 1 and 0.5 (area_balance_automatic). With --singularities adaptive:
+                     boundary (a disk onto a rectangle, an annulus onto a cylinder): the lattice is pulled
+                     back through a density-equalizing flow of the rectangle or cylinder towards quads of
+                     equal surface area, each side sliding along its line (JSON area_balance,
+                     area_balance_iterations); without the option a disk or annulus whose conformal quads fail
+                     the gate or lie more than 1% of the diagonal off the surface is retried with B = 1 and
+                     0.5 (area_balance_automatic). With --singularities adaptive:
                      the cone grid map targets the flat metric's scale to the power 1 - B (quads more even
                      in size where the cones leave the area factor uneven)
   -o OUT             write the quad mesh (.vtu or .vtp; point data Valence, Singular; cell data CylinderId)

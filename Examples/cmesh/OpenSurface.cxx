@@ -129,11 +129,13 @@ vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(vtkPolyData* surface,
   {
     return nullptr;
   }
-  // A disk whose conformal rectangle shrinks part of it (a head on its shoulders: the crown gets a few coarse
-  // quads) is retried with area balancing, β = 1 then ½, unless the user chose β: the balanced quads are kept when
-  // they pass the gate and are closer to the surface (or when the conformal ones failed the gate).
+  // A disk or an annulus whose conformal rectangle or cylinder shrinks part of it (a head on its shoulders: the
+  // crown gets a few coarse quads) is retried with area balancing, β = 1 then ½, unless the user chose β: the
+  // balanced quads are kept when they pass the gate and are closer to the surface (or when the conformal ones
+  // failed the gate).
   auto distance = [](vtkQuadFromBoundaryMap* f) { return FieldNumber(f->GetOutput(), "HausdorffRelative", -1.0); };
-  const bool rectangle = FieldString(filter->GetOutput(), "Map") == "rectangle";
+  const std::string mapKind = FieldString(filter->GetOutput(), "Map");
+  const bool rectangle = mapKind == "rectangle" || mapKind == "cylinder";
   const bool poor = !failure.empty() || distance(filter) > AutomaticBalanceHausdorff;
   if (!areaBalanceGiven && rectangle && poor)
   {

@@ -33,9 +33,9 @@ constexpr double AutomaticBalanceHausdorff = 0.01;
 
 /// vtkQuadFromBoundaryMap on `surface` held to the gate (BoundaryQuadsGateFailure); null with `failure` set when the
 /// filter fails (`invalidInput` then says whether it blamed its input) or the quads fail the gate. Unless
-/// `areaBalanceGiven`, a disk's rectangle quads that fail the gate or lie farther than AutomaticBalanceHausdorff from
-/// the surface are retried with area balancing 1 and ½, and the balanced ones kept when they pass and are closer
-/// (the output's AreaBalance field says which was used).
+/// `areaBalanceGiven`, a disk's rectangle or an annulus's cylinder quads that fail the gate or lie farther than
+/// AutomaticBalanceHausdorff from the surface are retried with area balancing 1 and ½, and the balanced ones kept
+/// when they pass and are closer (the output's AreaBalance field says which was used).
 vtkSmartPointer<vtkQuadFromBoundaryMap> GatedBoundaryQuads(vtkPolyData* surface, int targetQuads, bool hausdorff,
   std::string& failure, bool& invalidInput, double areaBalance = 0.0, bool areaBalanceGiven = false);
 

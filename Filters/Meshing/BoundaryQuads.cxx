@@ -260,6 +260,55 @@ Eigen::VectorXd DualPathForm(const MeshTopology& topology, const std::vector<int
   return omega;
 }
 
+/// The annulus's lattice (i / nu, j / nv), pulled back through the density-equalizing warp of its flat cylinder
+/// [0, M] × R/Z (periodic in v) when area balancing is asked for; points on the loops stay on them.
+bool AnnulusLattice(const SurfaceMesh& mesh, const MeshTopology& topology, double balance, BoundaryQuadMesh& result,
+  std::vector<Eigen::Vector2d>& lattice, std::string& error)
+{
+  const int nu = result.NU, nv = result.NV;
+  lattice.resize((nu + 1) * nv);
+  std::vector<std::array<bool, 2>> held(lattice.size());
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i <= nu; ++i)
+    {
+      lattice[j * (nu + 1) + i] = Eigen::Vector2d(result.Modulus * i / nu, double(j) / nv);
+      held[j * (nu + 1) + i] = { i == 0 || i == nu, false };
+    }
+  }
+  if (balance > 0.0)
+  {
+    std::vector<Eigen::Vector2d> cylinder(result.Map);
+    for (Eigen::Vector2d& x : cylinder)
+    {
+      x.x() *= result.Modulus;
+    }
+    std::array<std::vector<char>, 2> fixed{ std::vector<char>(mesh.NumberOfPoints(), 0),
+      std::vector<char>(mesh.NumberOfPoints(), 0) };
+    for (const std::vector<int>& loop : topology.BoundaryLoops())
+    {
+      for (int b : loop)
+      {
+        fixed[0][b] = 1; // u is 0 or 1 on the loops
+      }
+    }
+    DensityFlowOptions flow;
+    flow.PeriodY = 1.0;
+    DensityEqualizingWarp warp;
+    if (!warp.Build(topology.GetFaces(), mesh.Points, cylinder, fixed, std::min(balance, 1.0), flow, error))
+    {
+      return false;
+    }
+    warp.Pullback(lattice, held);
+    result.AreaBalanceIterations = warp.NumberOfSteps();
+  }
+  for (Eigen::Vector2d& x : lattice)
+  {
+    x.x() /= result.Modulus;
+  }
+  return true;
+}
+
 /// The annulus's map onto the flat cylinder [0, 1] × R/Z and its lattice.
 bool AnnulusQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::VectorXd& weights,
   const Eigen::SparseMatrix<double>& laplacian, const BoundaryQuadOptions& options, BoundaryQuadMesh& result,
@@ -343,13 +392,18 @@ bool AnnulusQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const E
       t[s].push_back(t[s].back() + Along(topology, h, paths[s][k], paths[s][k + 1]));
     }
   }
+  std::vector<Eigen::Vector2d> lattice;
+  if (!AnnulusLattice(mesh, topology, options.AreaBalance, result, lattice, error))
+  {
+    return false;
+  }
   PointAdder adder{ mesh, result };
   const int nu = result.NU, nvv = result.NV;
   for (int j = 0; j < nvv; ++j)
   {
     for (int i = 0; i <= nu; ++i)
     {
-      const double s = double(i) / nu, r = double(j) / nvv;
+      const double s = lattice[j * (nu + 1) + i].x(), r = lattice[j * (nu + 1) + i].y();
       if (i == 0 || i == nu)
       {
         const int side = i == 0 ? 0 : 1;

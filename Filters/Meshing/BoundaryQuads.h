@@ -71,10 +71,11 @@ struct BoundaryQuadOptions
   /// Otherwise, with ≥ 4 sharp convex corners the 4 that turn most are the rectangle's corners, else the shape
   /// rule (ChooseDiskCorners).
   double SharpTolerance = 0.7853981633974483; // π/4
-  /// Disks: area balancing β in [0, 1] of the rectangle map: 0 keeps the conformal map's lattice, β > 0 pulls it
-  /// back through the density-equalizing flow of the rectangle (DensityEqualizingWarp), towards quads of equal
-  /// surface area at 1 (protrusions, which the conformal map shrinks, get their share). The corners, the sides and
-  /// the counts are unchanged.
+  /// Disks and annuli: area balancing β in [0, 1] of the rectangle or cylinder map: 0 keeps the conformal map's
+  /// lattice, β > 0 pulls it back through the density-equalizing flow of the rectangle (periodic around the
+  /// cylinder; DensityEqualizingWarp), towards quads of equal surface area at 1 (protrusions, which the conformal
+  /// map shrinks, get their share). The corners, the sides and the counts are unchanged. Polygon maps are not
+  /// balanced; the symmetric forms' grid maps are, as the closed surfaces' (IntegerGridMapOptions::AreaBalance).
   double AreaBalance = 0.0;
   /// When quads fold against the surface: at most this many sweeps moving the interior points of folded quads
   /// and their neighbours on the surface (QuadSurfaceRelaxation.h; boundary points stay). 0: none.

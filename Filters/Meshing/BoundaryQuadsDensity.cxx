@@ -26,10 +26,25 @@ namespace
 
 constexpr double Pi = 3.14159265358979323846;
 
-double MapArea(const FaceList& faces, const std::vector<Eigen::Vector2d>& map, int f)
+/// The image of face f, its y unwrapped to the nearest copies of its first vertex's when y has period `period` > 0
+/// (a face across the seam of the annulus's cylinder).
+std::array<Eigen::Vector2d, 3> FaceImage(const FaceList& faces, const std::vector<Eigen::Vector2d>& map, int f,
+  double period)
 {
-  const Eigen::Vector2d& a = map[faces.Vertex(f, 0)];
-  return 0.5 * Cross2(map[faces.Vertex(f, 1)] - a, map[faces.Vertex(f, 2)] - a);
+  std::array<Eigen::Vector2d, 3> p{ map[faces.Vertex(f, 0)], map[faces.Vertex(f, 1)], map[faces.Vertex(f, 2)] };
+  if (period > 0.0)
+  {
+    for (int c = 1; c < 3; ++c)
+    {
+      p[c].y() -= period * std::round((p[c].y() - p[0].y()) / period);
+    }
+  }
+  return p;
+}
+
+double MapArea(const std::array<Eigen::Vector2d, 3>& p)
+{
+  return 0.5 * Cross2(p[1] - p[0], p[2] - p[0]);
 }
 
 /// The density of a rectangle [x0, x0 + width] × [y0, y0 + height] on an nx × ny cell grid that diffuses with no flux
@@ -39,11 +54,13 @@ double MapArea(const FaceList& faces, const std::vector<Eigen::Vector2d>& map, i
 class DiffusingDensity
 {
 public:
-  DiffusingDensity(const Eigen::MatrixXd& cells, const Eigen::Vector2d& origin, const Eigen::Vector2d& size)
+  DiffusingDensity(
+    const Eigen::MatrixXd& cells, const Eigen::Vector2d& origin, const Eigen::Vector2d& size, bool periodicY)
     : Origin(origin)
     , Size(size)
+    , PeriodicY(periodicY)
     , Cx(Dct(static_cast<int>(cells.rows())))
-    , Cy(Dct(static_cast<int>(cells.cols())))
+    , Cy(periodicY ? Dft(static_cast<int>(cells.cols())) : Dct(static_cast<int>(cells.cols())))
   {
     const int nx = static_cast<int>(cells.rows()), ny = static_cast<int>(cells.cols());
     this->Coefficients = this->Cx * cells * this->Cy.transpose();
@@ -58,7 +75,10 @@ public:
     }
     for (int l = 0; l < ny; ++l)
     {
-      this->Mu[l] = (2.0 - 2.0 * std::cos(Pi * l / ny)) / (this->Hy * this->Hy);
+      // Periodic: rows 2m − 1 and 2m of the real DFT are the cosine and sine of frequency m (row n − 1 the
+      // Nyquist cosine when n is even).
+      const double angle = periodicY ? 2.0 * Pi * ((l + 1) / 2) / ny : Pi * l / ny;
+      this->Mu[l] = (2.0 - 2.0 * std::cos(angle)) / (this->Hy * this->Hy);
     }
   }
 
@@ -82,7 +102,9 @@ public:
     {
       for (int j = 0; j <= ny; ++j)
       {
-        const int i0 = std::max(0, i - 1), i1 = std::min(nx - 1, i), j0 = std::max(0, j - 1), j1 = std::min(ny - 1, j);
+        const int i0 = std::max(0, i - 1), i1 = std::min(nx - 1, i);
+        const int j0 = this->PeriodicY ? (j - 1 + ny) % ny : std::max(0, j - 1);
+        const int j1 = this->PeriodicY ? j % ny : std::min(ny - 1, j);
         // Floored: an empty neighbourhood (no mass at all, only at t = 0) must not divide by zero.
         const double mean = std::max(0.25 * (rho(i0, j0) + rho(i1, j0) + rho(i0, j1) + rho(i1, j1)), this->Floor);
         const double dx = i0 == i1 ? 0.0 : 0.5 * (rho(i1, j0) + rho(i1, j1) - rho(i0, j0) - rho(i0, j1)) / this->Hx;
@@ -102,8 +124,27 @@ public:
   }
 
   Eigen::Vector2d Origin, Size;
+  bool PeriodicY = false; // y has period Size.y() (the annulus's flat cylinder)
 
 private:
+  /// The orthonormal real DFT: the constant, then cos and sin of each frequency (and the Nyquist cosine).
+  static Eigen::MatrixXd Dft(int n)
+  {
+    Eigen::MatrixXd c(n, n);
+    for (int k = 0; k < n; ++k)
+    {
+      const int frequency = (k + 1) / 2;
+      const bool nyquist = n % 2 == 0 && k == n - 1, sine = k % 2 == 0 && k > 0 && !nyquist;
+      for (int j = 0; j < n; ++j)
+      {
+        const double angle = 2.0 * Pi * frequency * j / n;
+        c(k, j) = k == 0 || nyquist ? (nyquist ? std::cos(Pi * j) : 1.0) / std::sqrt(double(n))
+                                    : std::sqrt(2.0 / n) * (sine ? std::sin(angle) : std::cos(angle));
+      }
+    }
+    return c;
+  }
+
   static Eigen::MatrixXd Dct(int n)
   {
     Eigen::MatrixXd c(n, n);
@@ -128,7 +169,8 @@ Eigen::Vector2d Interpolate(const Eigen::MatrixXd& vx, const Eigen::MatrixXd& vy
 {
   const int nx = static_cast<int>(vx.rows()) - 1, ny = static_cast<int>(vx.cols()) - 1;
   const double s = std::clamp((x.x() - density.Origin.x()) / density.Size.x() * nx, 0.0, double(nx));
-  const double r = std::clamp((x.y() - density.Origin.y()) / density.Size.y() * ny, 0.0, double(ny));
+  double r = (x.y() - density.Origin.y()) / density.Size.y() * ny;
+  r = density.PeriodicY ? r - ny * std::floor(r / ny) : std::clamp(r, 0.0, double(ny));
   const int i = std::min(nx - 1, static_cast<int>(s)), j = std::min(ny - 1, static_cast<int>(r));
   const double a = s - i, b = r - j;
   auto blend = [&](const Eigen::MatrixXd& v) {
@@ -172,18 +214,21 @@ double ClippedArea(std::vector<Eigen::Vector2d> polygon, const Eigen::Vector2d& 
 /// The density mass / map area on nx × ny cells: each face's mass is spread over the cells in proportion to the
 /// area of its image in each (exact overlaps, so an even density rasterizes to an even one).
 Eigen::MatrixXd RasterizedDensity(const FaceList& faces, const std::vector<double>& mass,
-  const std::vector<Eigen::Vector2d>& map, const Eigen::Vector2d& origin, const Eigen::Vector2d& size, int nx, int ny)
+  const std::vector<Eigen::Vector2d>& map, const Eigen::Vector2d& origin, const Eigen::Vector2d& size, int nx, int ny,
+  bool periodicY)
 {
   Eigen::MatrixXd cells = Eigen::MatrixXd::Zero(nx, ny);
   const Eigen::Vector2d h(size.x() / nx, size.y() / ny);
+  // Cell indices; with a periodic y they run past the grid (a face across the seam) and wrap where mass is added.
   auto cellOf = [&](const Eigen::Vector2d& p, int axis) {
-    const int n = axis == 0 ? nx : ny;
-    return std::clamp(static_cast<int>(std::floor((p[axis] - origin[axis]) / h[axis])), 0, n - 1);
+    const int index = static_cast<int>(std::floor((p[axis] - origin[axis]) / h[axis]));
+    return axis == 1 && periodicY ? index : std::clamp(index, 0, (axis == 0 ? nx : ny) - 1);
   };
+  auto add = [&](int x, int y, double m) { cells(x, periodicY ? ((y % ny) + ny) % ny : y) += m; };
   for (int f = 0; f < faces.Size(); ++f)
   {
-    const std::vector<Eigen::Vector2d> triangle{ map[faces.Vertex(f, 0)], map[faces.Vertex(f, 1)],
-      map[faces.Vertex(f, 2)] };
+    const auto image = FaceImage(faces, map, f, periodicY ? size.y() : 0.0);
+    const std::vector<Eigen::Vector2d> triangle(image.begin(), image.end());
     const double area = 0.5 * std::abs(Cross2(triangle[1] - triangle[0], triangle[2] - triangle[0]));
     Eigen::AlignedBox2d box;
     for (const Eigen::Vector2d& p : triangle)
@@ -194,7 +239,7 @@ Eigen::MatrixXd RasterizedDensity(const FaceList& faces, const std::vector<doubl
               y1 = cellOf(box.max(), 1);
     if (x0 == x1 && y0 == y1)
     {
-      cells(x0, y0) += mass[f];
+      add(x0, y0, mass[f]);
       continue;
     }
     if ((x1 - x0 + 1) * (y1 - y0 + 1) > 256)
@@ -210,7 +255,7 @@ Eigen::MatrixXd RasterizedDensity(const FaceList& faces, const std::vector<doubl
           {
             const double a = (i + (up == 0 ? 1.0 : 2.0) / 3.0) / k, b = (j + (up == 0 ? 1.0 : 2.0) / 3.0) / k;
             const Eigen::Vector2d p = triangle[0] + a * (triangle[1] - triangle[0]) + b * (triangle[2] - triangle[0]);
-            cells(cellOf(p, 0), cellOf(p, 1)) += mass[f] / (k * k);
+            add(cellOf(p, 0), cellOf(p, 1), mass[f] / (k * k));
           }
         }
       }
@@ -234,12 +279,12 @@ Eigen::MatrixXd RasterizedDensity(const FaceList& faces, const std::vector<doubl
     if (!(covered > 1e-12 * area) || overlaps.empty())
     {
       const Eigen::Vector2d centroid = (triangle[0] + triangle[1] + triangle[2]) / 3.0;
-      cells(cellOf(centroid, 0), cellOf(centroid, 1)) += mass[f];
+      add(cellOf(centroid, 0), cellOf(centroid, 1), mass[f]);
       continue;
     }
     for (const auto& [x, y, overlap] : overlaps)
     {
-      cells(x, y) += mass[f] * overlap / covered;
+      add(x, y, mass[f] * overlap / covered);
     }
   }
   return cells / (h.x() * h.y());
@@ -302,7 +347,11 @@ double MidpointStep(const DiffusingDensity& density, double t, double dt, const 
   const Eigen::Vector2d low = density.Origin, high = density.Origin + density.Size;
   for (size_t i = 0; i < x.size(); ++i)
   {
-    x[i] = (x[i] + dt * v1[i]).cwiseMax(low).cwiseMin(high);
+    const Eigen::Vector2d moved = x[i] + dt * v1[i];
+    x[i].x() = std::clamp(moved.x(), low.x(), high.x());
+    x[i].y() = density.PeriodicY
+      ? moved.y() - density.Size.y() * std::floor((moved.y() - low.y()) / density.Size.y())
+      : std::clamp(moved.y(), low.y(), high.y());
     error = std::max(error, std::abs(dt) * (v1[i] - v0[i]).norm());
   }
   return error;
@@ -316,6 +365,7 @@ bool DensityEqualizingWarp::Build(const FaceList& faces, const std::vector<Eigen
 {
   this->Passes.clear();
   const int numFaces = faces.Size();
+  const bool periodic = options.PeriodY > 0.0;
   Eigen::AlignedBox2d box;
   for (int f = 0; f < numFaces; ++f)
   {
@@ -323,6 +373,11 @@ bool DensityEqualizingWarp::Build(const FaceList& faces, const std::vector<Eigen
     {
       box.extend(map[faces.Vertex(f, c)]);
     }
+  }
+  if (periodic)
+  {
+    box.min().y() = 0.0;
+    box.max().y() = options.PeriodY;
   }
   const Eigen::Vector2d size = box.sizes();
   if (!(size.minCoeff() > 0.0))
@@ -335,7 +390,7 @@ bool DensityEqualizingWarp::Build(const FaceList& faces, const std::vector<Eigen
   double totalMass = 0.0;
   for (int f = 0; f < numFaces; ++f)
   {
-    const double area = std::abs(MapArea(faces, map, f));
+    const double area = std::abs(MapArea(FaceImage(faces, map, f, options.PeriodY)));
     const Eigen::Vector3d& p = points[faces.Vertex(f, 0)];
     const double surface = 0.5 * (points[faces.Vertex(f, 1)] - p).cross(points[faces.Vertex(f, 2)] - p).norm();
     mass[f] = std::pow(surface, balance) * std::pow(area, 1.0 - balance);
@@ -367,7 +422,8 @@ bool DensityEqualizingWarp::Build(const FaceList& faces, const std::vector<Eigen
     const int ny = std::max(2, static_cast<int>(std::round(size.y() / side)));
     const double cell = std::min(size.x() / nx, size.y() / ny);
     auto pass = std::make_unique<Pass>(
-      Pass{ DiffusingDensity(RasterizedDensity(faces, mass, advected, box.min(), size, nx, ny), box.min(), size),
+      Pass{ DiffusingDensity(
+              RasterizedDensity(faces, mass, advected, box.min(), size, nx, ny, periodic), box.min(), size, periodic),
         {} });
     // ρ(·, t) is smooth on the grid's scale from t ~ cell²; the pass ends when the slowest mode is e^{−8} of itself.
     const double end = 8.0 / pass->Density.SlowestRate();

@@ -54,6 +54,7 @@ struct DensityFlowOptions
   int CoarsestCells = 16; // cells of the first density grid along the rectangle's longer side
   int GridCells = 64;     // of the last one; each pass doubles them
   int MaxSteps = 200;     // time steps per pass
+  double PeriodY = 0.0;   // > 0: y is periodic with this period, on [0, PeriodY) (the annulus's flat cylinder)
 };
 
 /// Area balancing of a rectangle map by the density-equalizing flow of Gastner and Newman (BoundaryQuadsDensity.cxx):

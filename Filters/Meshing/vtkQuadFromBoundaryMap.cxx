@@ -175,7 +175,7 @@ int vtkQuadFromBoundaryMap::RequestData(
   cm::SetFieldValue(fd, "ClosedBoundaryLoops", result->ClosedBoundaryLoops ? 1 : 0);
   cm::SetFieldValue(fd, "FoldedQuads", result->FoldedQuads);
   cm::SetFieldValue(fd, "MapFlippedTriangles", result->MapFlippedTriangles);
-  cm::SetFieldValue(fd, "AreaBalance", disk && !result->PolygonMap ? this->AreaBalance : 0.0);
+  cm::SetFieldValue(fd, "AreaBalance", result->PolygonMap ? 0.0 : this->AreaBalance);
   cm::SetFieldValue(fd, "AreaBalanceIterations", result->AreaBalanceIterations);
   cm::SetFieldValue(fd, "FoldedQuadsBeforeRelaxation", result->FoldedQuadsBeforeRelaxation);
   cm::SetFieldValue(fd, "RelaxationIterations", result->RelaxationIterations);
@@ -188,10 +188,10 @@ int vtkQuadFromBoundaryMap::RequestData(
   cm::SetFieldValue(fd, "MaxBoundaryDistanceRelative", result->MaxBoundaryDistance);
   cm::SetFieldValue(fd, "HausdorffRelative", hausdorff);
   cm::SetFieldValue(fd, "QuadsMs", result->TotalMs);
-  if (this->AreaBalance > 0.0 && (!disk || result->PolygonMap))
+  if (this->AreaBalance > 0.0 && result->PolygonMap)
   {
-    vtkWarningMacro(<< "vtkQuadFromBoundaryMap: AreaBalance applies to disks mapped onto a rectangle; this "
-                    << (result->PolygonMap ? "polygon" : "cylinder") << " map is not balanced");
+    vtkWarningMacro(<< "vtkQuadFromBoundaryMap: AreaBalance does not apply to a rectilinear polygon's map; it is "
+                       "not balanced");
   }
   if (result->FoldedQuads > 0 || result->MapFlippedTriangles > 0 || !result->ClosedBoundaryLoops)
   {

@@ -72,10 +72,11 @@ public:
   ///@}
 
   ///@{
-  /// Disks: area balancing in [0, 1] of the rectangle map (0, the default: conformal; 1: the lattice pulled back
-  /// through the density-equalizing flow of the rectangle, towards quads of equal surface area, so protrusions such
-  /// as a head on its shoulders get their share). Corners, sides and counts are unchanged. Field data `AreaBalance`
-  /// (the value used on a rectangle map, else 0). cmesh retries a poor conformal result with 1 and 0.5.
+  /// Area balancing in [0, 1] (0, the default: conformal; 1: towards quads of equal surface area, so protrusions
+  /// such as a head on its shoulders get their share): a disk's or an annulus's lattice is pulled back through the
+  /// density-equalizing flow of its rectangle or cylinder, a symmetric form's grid map is balanced as the closed
+  /// surfaces'; polygon maps are not balanced. Corners, sides and counts are unchanged. Field data `AreaBalance`
+  /// (the value used, 0 on a polygon map). cmesh retries a poor conformal rectangle or cylinder with 1 and 0.5.
   vtkSetClampMacro(AreaBalance, double, 0.0, 1.0);
   vtkGetMacro(AreaBalance, double);
   ///@}

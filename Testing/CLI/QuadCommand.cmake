@@ -206,6 +206,15 @@ cm_add_cli_test(cli.quad.boundary_disk_conformal_when_asked EXIT 0 JSON
   JSON_EQUAL area_balance=0.0 area_balance_automatic=false folded_quads=0
   STDOUT "\"hausdorff_relative\": 0\.0[1-9][0-9]+"
   LABELS quad)
+# An annulus with a bump (1 <= r <= 2, z = 0.4 exp(-|p - (1.5, 0)|^2 / 0.045)): the flat cylinder's quads miss it
+# (2.1% at 900 quads); the periodic density-equalizing flow of the cylinder brings it to 0.49%, no fold, no
+# singular vertex.
+cm_add_cli_test(cli.quad.boundary_annulus_automatic_balance EXIT 0 JSON
+  ARGS quad "${local}/bump_annulus.obj" --target-quads 900 --json
+  JSON_EQUAL domain=annulus map=cylinder area_balance=1.0 area_balance_automatic=true interior_singular_vertices=0
+    corners=[] boundary_formula.holds=true closed_boundary_loops=true folded_quads=0
+  STDOUT "\"hausdorff_relative\": 0\\.00[0-9]+"
+  LABELS quad)
 cm_add_cli_test(cli.quad.boundary_open_square_text EXIT 0
   ARGS quad "${local}/open_square.obj" --target-quads 100 --no-hausdorff
   STDOUT "open_square\\.obj: [0-9]+ boundary-aligned quads \\(disk onto its rectangle, modulus 1"

@@ -193,3 +193,44 @@ TEST(DensityEqualizingWarp, KeepsSidesCornersAndOrientation)
   EXPECT_EQ(inverted, 0);
   EXPECT_GT(near, 100);
 }
+
+// The annulus's flat cylinder is periodic in y: a surface stretched along y by Y(y) = y + a sin(2π y) / (2π) has
+// the density ρ(y) = 1 + a cos(2π y), with its maximum at y = 0 ≡ 1, across the seam. The periodic flow is the 1-D
+// cartogram around the circle, Φ = Y (symmetric about y = 0, so not turned): Y(Φ⁻¹(q)) = q mod 1; x does not move.
+TEST(DensityEqualizingWarp, EqualizesAroundAPeriodicDirection)
+{
+  const double a = 0.6;
+  auto stretch = [&](double y) { return y + a / (2.0 * Pi) * std::sin(2.0 * Pi * y); };
+  const GridMap grid = RectangleGrid(0.5, 1.0, 20, 80);
+  const auto points = Surface(grid, [&](double x, double y) { return Eigen::Vector3d(x, stretch(y), 0.0); });
+  std::array<std::vector<char>, 2> fixed{ grid.Fixed[0], std::vector<char>(grid.Map.size(), 0) };
+  cm::boundaryquads::DensityFlowOptions options;
+  options.PeriodY = 1.0;
+  cm::boundaryquads::DensityEqualizingWarp warp;
+  std::string error;
+  ASSERT_TRUE(warp.Build(grid.Topology.GetFaces(), points, grid.Map, fixed, 1.0, options, error)) << error;
+  std::vector<Eigen::Vector2d> x;
+  std::vector<std::array<bool, 2>> held;
+  for (int j = 0; j < 20; ++j)
+  {
+    for (int i = 0; i <= 5; ++i)
+    {
+      x.emplace_back(0.5 * i / 5, j / 20.0);
+      held.push_back({ i == 0 || i == 5, false });
+    }
+  }
+  const std::vector<Eigen::Vector2d> q = x;
+  warp.Pullback(x, held);
+  double worstY = 0.0, worstX = 0.0;
+  for (size_t i = 0; i < x.size(); ++i)
+  {
+    EXPECT_TRUE(x[i].y() >= 0.0 && x[i].y() < 1.0);
+    const double d = stretch(x[i].y()) - q[i].y();
+    worstY = std::max(worstY, std::abs(d - std::round(d)));
+    worstX = std::max(worstX, std::abs(x[i].x() - q[i].x()));
+  }
+  std::cout << "periodic: |Y(pullback(q)) - q| <= " << worstY << " mod 1, x moved " << worstX << ", "
+            << warp.NumberOfSteps() << " steps\n";
+  EXPECT_LT(worstY, 1e-3);
+  EXPECT_LT(worstX, 1e-9);
+}
