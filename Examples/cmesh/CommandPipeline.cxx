@@ -37,7 +37,8 @@ the surface bounds a solid torus (genus 1), the hex mesh swept from the quads (v
 made sweepable: 4k edges per meridian, a twist of a multiple of k). Without IN it runs on the embedded default
 input, a genus-2 surface the project generates. --area-balance B (0 to 1, default 0; 0.75 on a solid torus, whose quads
 bound the hex mesh: unbalanced quads miss thin parts) evens out the quads' sizes on the surface (as cmesh quad
---area-balance).
+--area-balance; with boundary, a disk or annulus is balanced by itself when its conformal quads miss the surface,
+and --area-balance chooses instead).
 
 Writes OUTDIR/<name>-oneform.vtp, <name>-foliation.vtp, <name>-foliation-leaves.vtp, <name>-quads.vtu and .vtp,
 <name>-hex.vtu (solid tori), <name>-report.json (all figures of every step; steps.hex.made is false with a
@@ -110,14 +111,9 @@ int RunPipeline(const cmesh::Arguments& args)
     open = valid && !validation.Topology->BoundaryLoops().empty();
     genusZero = valid && !open && validation.Topology->Genus() == 0;
   }
-  if (open && args.Has("--area-balance"))
-  {
-    throw cmesh::BadInput("--area-balance applies to closed surfaces; '" + args.Positional[0] +
-      "' has boundary and gets boundary-aligned quads");
-  }
   cmesh::Json report = open
     ? cmesh::RunOpenSurfacePipelineSteps(input.Surface, prefix, options.TargetQuadCount, options.Pictures,
-        options.PictureWidth, options.PictureHeight, options.Progress)
+        options.PictureWidth, options.PictureHeight, options.Progress, options.AreaBalance, options.AreaBalanceGiven)
     : genusZero ? cmesh::RunGenusZeroPipelineSteps(input.Surface, prefix, options.TargetQuadCount,
                     options.TargetGiven, options.AreaBalance, options.Pictures, options.PictureWidth,
                     options.PictureHeight, options.Progress)

@@ -304,7 +304,7 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
 }
 
 Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool pictures,
-  int pictureWidth, int pictureHeight, bool progress)
+  int pictureWidth, int pictureHeight, bool progress, double areaBalance, bool areaBalanceGiven)
 {
   if (progress)
   {
@@ -313,7 +313,8 @@ Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix
   const auto clock = std::chrono::steady_clock::now();
   std::string failure;
   bool invalidInput = false;
-  const auto filter = GatedBoundaryQuads(surface, targetQuads, true, failure, invalidInput);
+  const auto filter =
+    GatedBoundaryQuads(surface, targetQuads, true, failure, invalidInput, areaBalance, areaBalanceGiven);
   if (!filter)
   {
     if (invalidInput)

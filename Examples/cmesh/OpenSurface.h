@@ -71,6 +71,6 @@ int RunBoundaryQuad(const Arguments& args, const SurfaceInput& input, double rea
 /// with boundary bounds no solid. Throws BadInput when the filter
 /// refuses the surface, Failure when the quads fail the gate.
 Json RunOpenSurfacePipelineSteps(vtkPolyData* surface, const std::string& prefix, int targetQuads, bool pictures,
-  int pictureWidth, int pictureHeight, bool progress);
+  int pictureWidth, int pictureHeight, bool progress, double areaBalance = 0.0, bool areaBalanceGiven = false);
 
 } // namespace cmesh

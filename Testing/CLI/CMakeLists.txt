@@ -381,6 +381,15 @@ cm_add_cli_test(cli.pipeline.open_plate EXIT 0 JSON
     steps.quad.folded_quads=0 steps.oneform.made=false steps.strebel.made=true steps.strebel.cylinder_count=5
     steps.strebel.double_genus=2 steps.hexcheck.admits_hex_mesh=null
     steps.hex.made=false "steps.hex.reason=the surface is not closed: it bounds no solid" singularities=none)
+# A disk with a bump: the pipeline's quads are balanced by themselves (as cmesh quad's), or as --area-balance says.
+cm_add_cli_test(cli.pipeline.open_bump_automatic_balance EXIT 0 JSON
+  ARGS pipeline "${local}/bump_disk.obj" --target-quads 900 -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline-bump"
+    --no-pictures --quiet
+  JSON_EQUAL steps.quad.map=rectangle steps.quad.area_balance=1.0 steps.quad.folded_quads=0 steps.strebel.made=true)
+cm_add_cli_test(cli.pipeline.open_bump_area_balance_option EXIT 0 JSON
+  ARGS pipeline "${local}/bump_disk.obj" --target-quads 900 --area-balance 0 -o
+    "${CMAKE_CURRENT_BINARY_DIR}/pipeline-bump-conformal" --no-pictures --quiet
+  JSON_EQUAL steps.quad.map=rectangle steps.quad.area_balance=0.0 steps.quad.folded_quads=0)
 # An annulus: its flat cylinder is the boundary Strebel differential, reported as steps.strebel.
 cm_add_cli_test(cli.pipeline.open_annulus EXIT 0 JSON
   ARGS pipeline "${local}/annulus_1_2.obj" --target-quads 300 -o "${CMAKE_CURRENT_BINARY_DIR}/pipeline-annulus"
