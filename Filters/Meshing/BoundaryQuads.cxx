@@ -24,6 +24,38 @@ namespace
 
 constexpr double Pi = 3.14159265358979323846;
 
+/// The lattice, given in the flat domain's frame (x = M u), pulled back through the density-equalizing warp of
+/// that domain when area balancing is asked for (DensityEqualizingWarp; y periodic with `period` > 0: the annulus's
+/// cylinder), then brought to the map's frame (u = x / M). The conformal map stays; lattice points gather where it
+/// shrinks the surface, and the coordinates `held` keep their values (points on the sides or loops).
+bool PullBackLattice(const SurfaceMesh& mesh, const MeshTopology& topology, const std::array<std::vector<char>, 2>& fixed,
+  double balance, double period, BoundaryQuadMesh& result, const std::vector<std::array<bool, 2>>& held,
+  std::vector<Eigen::Vector2d>& lattice, std::string& error)
+{
+  if (balance > 0.0)
+  {
+    std::vector<Eigen::Vector2d> domain(result.Map);
+    for (Eigen::Vector2d& x : domain)
+    {
+      x.x() *= result.Modulus;
+    }
+    DensityFlowOptions flow;
+    flow.PeriodY = period;
+    DensityEqualizingWarp warp;
+    if (!warp.Build(topology.GetFaces(), mesh.Points, domain, fixed, std::min(balance, 1.0), flow, error))
+    {
+      return false;
+    }
+    warp.Pullback(lattice, held);
+    result.AreaBalanceIterations = warp.NumberOfSteps();
+  }
+  for (Eigen::Vector2d& x : lattice)
+  {
+    x.x() /= result.Modulus;
+  }
+  return true;
+}
+
 /// The lattice (i / nu, j / nv) of the unit square, pulled back through the density-equalizing warp of the disk's
 /// rectangle [0, M] × [0, 1] when area balancing is asked for (DensityEqualizingWarp): the conformal map stays, and
 /// lattice points gather where it shrinks the surface. Points on the sides stay on them.
@@ -41,27 +73,7 @@ bool DiskLattice(const SurfaceMesh& mesh, const MeshTopology& topology, const st
       held[j * (nu + 1) + i] = { i == 0 || i == nu, j == 0 || j == nv };
     }
   }
-  if (balance > 0.0)
-  {
-    std::vector<Eigen::Vector2d> rectangle(result.Map);
-    for (Eigen::Vector2d& x : rectangle)
-    {
-      x.x() *= result.Modulus;
-    }
-    DensityEqualizingWarp warp;
-    if (!warp.Build(topology.GetFaces(), mesh.Points, rectangle, fixed, std::min(balance, 1.0), DensityFlowOptions(),
-          error))
-    {
-      return false;
-    }
-    warp.Pullback(lattice, held);
-    result.AreaBalanceIterations = warp.NumberOfSteps();
-  }
-  for (Eigen::Vector2d& x : lattice)
-  {
-    x.x() /= result.Modulus;
-  }
-  return true;
+  return PullBackLattice(mesh, topology, fixed, balance, 0.0, result, held, lattice, error);
 }
 
 bool DiskQuads(const SurfaceMesh& mesh, const MeshTopology& topology, const Eigen::SparseMatrix<double>& laplacian,
@@ -276,37 +288,16 @@ bool AnnulusLattice(const SurfaceMesh& mesh, const MeshTopology& topology, doubl
       held[j * (nu + 1) + i] = { i == 0 || i == nu, false };
     }
   }
-  if (balance > 0.0)
+  std::array<std::vector<char>, 2> fixed{ std::vector<char>(mesh.NumberOfPoints(), 0),
+    std::vector<char>(mesh.NumberOfPoints(), 0) };
+  for (const std::vector<int>& loop : topology.BoundaryLoops())
   {
-    std::vector<Eigen::Vector2d> cylinder(result.Map);
-    for (Eigen::Vector2d& x : cylinder)
+    for (int b : loop)
     {
-      x.x() *= result.Modulus;
+      fixed[0][b] = 1; // u is 0 or 1 on the loops
     }
-    std::array<std::vector<char>, 2> fixed{ std::vector<char>(mesh.NumberOfPoints(), 0),
-      std::vector<char>(mesh.NumberOfPoints(), 0) };
-    for (const std::vector<int>& loop : topology.BoundaryLoops())
-    {
-      for (int b : loop)
-      {
-        fixed[0][b] = 1; // u is 0 or 1 on the loops
-      }
-    }
-    DensityFlowOptions flow;
-    flow.PeriodY = 1.0;
-    DensityEqualizingWarp warp;
-    if (!warp.Build(topology.GetFaces(), mesh.Points, cylinder, fixed, std::min(balance, 1.0), flow, error))
-    {
-      return false;
-    }
-    warp.Pullback(lattice, held);
-    result.AreaBalanceIterations = warp.NumberOfSteps();
   }
-  for (Eigen::Vector2d& x : lattice)
-  {
-    x.x() /= result.Modulus;
-  }
-  return true;
+  return PullBackLattice(mesh, topology, fixed, balance, 1.0, result, held, lattice, error);
 }
 
 /// The annulus's map onto the flat cylinder [0, 1] × R/Z and its lattice.
